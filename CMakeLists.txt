@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(mog VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Multi-object push-grasp planning for convex extruded objects in the plane")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MOG_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(MOG_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(MOG_WERROR "Treat warnings in mog's own code as errors" ON)
+option(MOG_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MOG_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(MogOptions)
+include(MogEmbed)
+
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(mujoco 2.2 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(src)
+add_subdirectory(apps)
+
+if(MOG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MOG_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(MOG_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+include(GNUInstallDirs)
+install(TARGETS mog_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY data/objects DESTINATION ${CMAKE_INSTALL_DATADIR}/mog)

@@ -1,0 +1,15 @@
+# The command-line tool: its commands live in a library so tests can run them in-process.
+add_library(mog_cli_lib STATIC
+  mog/cli.cpp
+  mog/cmd_objects.cpp
+  mog/cmd_scene.cpp
+  mog/cmd_render.cpp
+  mog/cmd_demo.cpp)
+target_include_directories(mog_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/mog)
+target_link_libraries(mog_cli_lib PUBLIC mog::io CLI11::CLI11)
+mog_warnings(mog_cli_lib)
+
+add_executable(mog_cli mog/main.cpp)
+set_target_properties(mog_cli PROPERTIES OUTPUT_NAME mog RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(mog_cli PRIVATE mog_cli_lib)
+mog_warnings(mog_cli)

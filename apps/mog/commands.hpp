@@ -1,0 +1,39 @@
+#pragma once
+// One function per mog command: each adds its subcommand and flags to the app and
+// returns the action that runs once the flags are parsed.
+
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "mog/io/json_read.hpp"
+#include "mog/model/object_shape.hpp"
+#include "mog/model/scene.hpp"
+
+namespace mog::cli {
+
+/// What every command shares: the library files given with --library.
+struct Context {
+  std::vector<std::string> library_files;
+  std::ostream* out = nullptr;
+
+  /// The built-in library plus --library files.
+  [[nodiscard]] model::ObjectLibrary library() const;
+  /// The scene of a --scene value; the built-in default scene when `path` is empty.
+  [[nodiscard]] model::Scene scene(const std::string& path, const model::ObjectLibrary& library) const;
+  /// Writes a result document to `out`, pretty-printed.
+  void print(const io::Json& result) const;
+};
+
+using Action = std::function<void()>;
+
+/// Each registers a subcommand on `app`; `action` is set to run it.
+void add_objects_command(CLI::App& app, Context& ctx, Action& action);
+void add_scene_command(CLI::App& app, Context& ctx, Action& action);
+void add_render_command(CLI::App& app, Context& ctx, Action& action);
+void add_demo_command(CLI::App& app, Context& ctx, Action& action);
+
+}  // namespace mog::cli

@@ -1,0 +1,21 @@
+# Compiler settings shared by every mog target.
+
+# No floating-point contraction: results (ranked candidate lists, plans) must be
+# bit-identical across builds and machines of the same architecture.
+add_compile_options(-ffp-contract=off)
+
+if(MOG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# mog_warnings(<target>): warnings (and, with MOG_WERROR, errors) on mog's own code only.
+function(mog_warnings target)
+  target_compile_options(${target} PRIVATE
+    -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
+    -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
+    -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+  if(MOG_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()

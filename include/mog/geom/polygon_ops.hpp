@@ -1,0 +1,71 @@
+#pragma once
+// Operations on convex polygons given as counter-clockwise vertex rings.
+//
+// They take std::span<const Vec2> so they work on ConvexPolygon::vertices() and on
+// scratch buffers alike. Preconditions: rings are convex and counter-clockwise; an
+// empty ring (or one of 1-2 points) is the empty set. None of them allocates except
+// those returning a std::vector.
+
+#include <array>
+#include <span>
+#include <vector>
+
+#include "mog/geom/convex_polygon.hpp"
+#include "mog/geom/tolerances.hpp"
+#include "mog/geom/vec2.hpp"
+
+namespace mog::geom {
+
+/// Signed area (m^2) by the shoelace formula: positive for counter-clockwise rings.
+double signed_area(std::span<const Vec2> ring);
+
+/// Area centroid of a ring with non-zero area; the vertex mean otherwise.
+Vec2 centroid(std::span<const Vec2> ring);
+
+/// Convex hull of any points, counter-clockwise, without collinear or duplicate points
+/// (Andrew's monotone chain). Fewer than 3 points come back when all are collinear.
+std::vector<Vec2> convex_hull(std::span<const Vec2> points);
+
+/// True when p is inside the closed convex ring (boundary included, within
+/// kLengthTolerance).
+bool contains(std::span<const Vec2> ring, Vec2 p);
+
+/// True when the two closed convex sets share at least one point (touching counts).
+bool intersects(std::span<const Vec2> a, std::span<const Vec2> b);
+
+/// True when the interiors overlap by more than `tolerance_m` along every separating
+/// axis candidate (so touching, or overlapping by less than the tolerance, is not an
+/// overlap). Used for collision checks, where grazing contact is no collision.
+bool overlaps(std::span<const Vec2> a, std::span<const Vec2> b, double tolerance_m = kLengthTolerance);
+
+/// Penetration depth (m) by the separating axis theorem: the smallest overlap of the two
+/// projections over all edge normals of both; negative when separated (then its
+/// magnitude is a lower bound of the distance).
+double penetration_depth(std::span<const Vec2> a, std::span<const Vec2> b);
+
+/// Euclidean distance (m) between two convex polygons; 0 when they touch or overlap.
+double distance(std::span<const Vec2> a, std::span<const Vec2> b);
+
+/// A fixed-capacity ring for clipping results: no allocation.
+struct ClipBuffer {
+  std::array<Vec2, kMaxClipVertices> points{};
+  std::size_t count = 0;
+  [[nodiscard]] std::span<const Vec2> ring() const { return {points.data(), count}; }
+};
+
+/// Intersection of two convex rings (Sutherland-Hodgman: `subject` clipped by each edge
+/// of `clip`), written into `out`. The result is convex and counter-clockwise; it is
+/// empty (count 0) when the two do not overlap, and may be degenerate (zero area) when
+/// they only touch. Capacities: subject.size() + clip.size() <= kMaxClipVertices.
+void intersect_convex(std::span<const Vec2> subject, std::span<const Vec2> clip, ClipBuffer& out);
+
+/// Area (m^2) of the intersection of two convex rings.
+double intersection_area(std::span<const Vec2> a, std::span<const Vec2> b);
+
+/// Convenience wrapper: the intersection ring as a vector (empty when disjoint).
+std::vector<Vec2> intersection(const ConvexPolygon& a, const ConvexPolygon& b);
+
+/// Extent (m) of a ring's projection on the unit direction `u`: max - min of dot(v, u).
+double width_along(std::span<const Vec2> ring, Vec2 u);
+
+}  // namespace mog::geom

@@ -1,0 +1,45 @@
+#pragma once
+// Strict JSON reading with error messages that name the source, the JSON path and the
+// value. Everything here throws mog::InputError.
+
+#include <initializer_list>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+namespace mog::io {
+
+/// Insertion-ordered, so output fields keep the order they are written in.
+using Json = nlohmann::ordered_json;
+
+/// Deepest nesting of arrays and objects accepted; scenes need 4.
+inline constexpr std::size_t kMaxJsonDepth = 64;
+
+/// Parses `text` as one JSON document: valid UTF-8, no duplicate keys, nesting at most
+/// kMaxJsonDepth, nothing but whitespace after the value. Errors name `source` and
+/// where: a line and column for syntax, a JSON path for structure.
+Json parse_json(std::string_view text, const std::string& source);
+
+/// Path helpers: "objects" + index 2 -> "objects[2]", "objects[2]" + "pose" ->
+/// "objects[2].pose".
+std::string path_index(const std::string& path, std::size_t i);
+std::string path_key(const std::string& path, std::string_view key);
+
+/// A short rendering of a JSON value for messages (long values are cut).
+std::string brief(const Json& value);
+
+/// Field access on a JSON object at `path`; errors name the path and the value.
+const Json& require_object(const Json& v, const std::string& path);
+const Json& require_array(const Json& v, const std::string& path);
+const Json& require_field(const Json& obj, std::string_view key, const std::string& path);
+/// nullptr when absent.
+const Json* optional_field(const Json& obj, std::string_view key);
+/// A finite number (booleans are not numbers).
+double require_number(const Json& v, const std::string& path);
+std::string require_string(const Json& v, const std::string& path);
+/// Rejects keys outside `allowed`, listing the allowed ones.
+void reject_unknown_keys(const Json& obj, std::initializer_list<std::string_view> allowed,
+                         const std::string& path);
+
+}  // namespace mog::io

@@ -1,0 +1,31 @@
+#pragma once
+// Object library files: {"objects": [{"name", "vertices", "height", "color", "class",
+// "scene_spacing_width"}, ...]} with optional "units" (must be metres), "frame",
+// "source" and "classes" descriptions.
+
+#include <string>
+#include <string_view>
+
+#include "mog/io/json_read.hpp"
+#include "mog/model/object_shape.hpp"
+
+namespace mog::io {
+
+/// Adds every shape of a library document to `library`. Throws InputError naming
+/// `source`, the path and the value.
+void add_library(std::string_view text, const std::string& source, model::ObjectLibrary& library);
+
+/// The library built into the binary: the paper's 34 shapes (data/objects/paper_objects.json).
+const model::ObjectLibrary& builtin_library();
+
+/// The built-in library plus the shapes of each file, in order.
+model::ObjectLibrary load_library(std::span<const std::string> extra_files);
+
+/// Reads a shape's "vertices" array (object frame, any order, convex) at `path`.
+geom::ConvexPolygon read_footprint(const Json& vertices, const std::string& path);
+
+/// One shape as JSON: name, class, color, vertices, height, area, min_diameter,
+/// scene_spacing_width.
+Json shape_to_json(const model::ObjectShape& shape);
+
+}  // namespace mog::io

@@ -1,0 +1,43 @@
+#pragma once
+// Scene files.
+//
+//   {"objects": [
+//      {"id": "a", "shape": "red_triangle", "pose": [0.01, -0.02, 0.3]},
+//      {"id": "b", "vertices": [[-0.01,-0.01],[0.01,-0.01],[0.0,0.012]], "height": 0.03,
+//       "color": "blue", "pose": [0.05, 0.0, 0.0]}],
+//    "gripper": {"preset": "robotiq-2f85", "force": 80}}
+//
+// Poses are [x, y, theta] in the world (table) frame: metres and radians. An object
+// names a library `shape`, or gives inline `vertices` (object frame, any order, convex)
+// and `height`, never both. The optional `gripper` block starts from `preset` (default
+// robotiq-2f85) and overrides any of opening, plate_thickness, plate_length,
+// plate_height (m) and force (N). Optional top-level "name" and "description" strings.
+
+#include <string>
+#include <string_view>
+
+#include "mog/io/json_read.hpp"
+#include "mog/model/object_shape.hpp"
+#include "mog/model/scene.hpp"
+
+namespace mog::io {
+
+/// Parses and validates a scene document. Throws InputError naming `source`, the JSON
+/// path and the offending value.
+model::Scene parse_scene(std::string_view text, const std::string& source, const model::ObjectLibrary& library);
+
+/// read_text_file + parse_scene.
+model::Scene load_scene(const std::string& path, const model::ObjectLibrary& library);
+
+/// The normalised scene: itself a valid scene document (library objects by name, inline
+/// shapes with counter-clockwise vertices, angles wrapped to (-pi, pi], the full gripper).
+Json scene_to_json(const model::Scene& scene);
+
+/// The gripper block with every field.
+Json gripper_to_json(const model::Gripper& gripper);
+
+/// The built-in default scene (data/scenes/default.json): the paper's three-object
+/// class lined up as in its protocol.
+std::string_view default_scene_text();
+
+}  // namespace mog::io

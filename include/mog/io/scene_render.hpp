@@ -1,0 +1,33 @@
+#pragma once
+// Pictures of scenes and grasps seen from above.
+
+#include <span>
+#include <string>
+
+#include "mog/grasp/grasp.hpp"
+#include "mog/model/scene.hpp"
+
+namespace mog::io {
+
+/// How to draw one grasp over a scene.
+struct GraspMark {
+  grasp::Grasp grasp;
+  std::string color = "#1f2937";  ///< jaws and axis colour
+  /// full: both jaws and the internal region S; axis: only the closing axis between the
+  /// inner jaw faces, with a tick for each jaw (for drawing hundreds of candidates).
+  enum class Style { full, axis } style = Style::full;
+  double opacity = 1.0;
+};
+
+struct RenderOptions {
+  double width_px = 900.0;  ///< picture width; the height follows the scene's aspect ratio
+  std::string title;        ///< caption at the top left; none when empty
+  bool labels = true;       ///< write each object's id on it
+};
+
+/// The table with each object filled in its colour and labelled by id, and the grasps
+/// on top. The view fits the objects and the grasps with a margin.
+std::string render_scene_svg(const model::Scene& scene, std::span<const GraspMark> grasps,
+                             const RenderOptions& options = {});
+
+}  // namespace mog::io

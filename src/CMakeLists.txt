@@ -1,0 +1,45 @@
+# One static library per module (see ARCHITECTURE.md), each with a mog:: alias.
+
+function(mog_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(mog_${name} STATIC ${M_SOURCES})
+  add_library(mog::${name} ALIAS mog_${name})
+  target_include_directories(mog_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+  target_link_libraries(mog_${name} PUBLIC ${M_DEPS})
+  target_compile_features(mog_${name} PUBLIC cxx_std_20)
+  mog_warnings(mog_${name})
+endfunction()
+
+mog_module(geom SOURCES
+  geom/convex_polygon.cpp
+  geom/polygon_ops.cpp
+  geom/antipodal.cpp)
+
+mog_module(model DEPS mog::geom SOURCES
+  model/input_error.cpp
+  model/color.cpp
+  model/object_shape.cpp
+  model/gripper.cpp
+  model/scene.cpp)
+
+mog_module(grasp DEPS mog::model SOURCES
+  grasp/grasp.cpp)
+
+mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
+  ${PROJECT_SOURCE_DIR}/data/objects/paper_objects.json mog::io builtin_library_text)
+mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp
+  ${PROJECT_SOURCE_DIR}/data/scenes/default.json mog::io default_scene_text)
+
+mog_module(io DEPS mog::model mog::grasp nlohmann_json::nlohmann_json SOURCES
+  io/json_read.cpp
+  io/json_write.cpp
+  io/library_json.cpp
+  io/scene_json.cpp
+  io/file_io.cpp
+  io/parse_text.cpp
+  io/svg.cpp
+  io/scene_render.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)

@@ -1,0 +1,234 @@
+#include "mog/geom/polygon_ops.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+namespace mog::geom {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// a ring of fewer than 3 points has no interior: treated as the empty set.
+bool is_empty_ring(std::span<const Vec2> ring) { return ring.size() < 3; }
+
+struct Interval {
+  double lo;
+  double hi;
+};
+
+Interval project(std::span<const Vec2> ring, Vec2 axis) {
+  Interval r{kInf, -kInf};
+  for (const Vec2& p : ring) {
+    const double d = dot(p, axis);
+    r.lo = std::min(r.lo, d);
+    r.hi = std::max(r.hi, d);
+  }
+  return r;
+}
+
+// smallest overlap of projections on the unit normals of `edges_of`'s edges.
+double min_overlap_on_normals(std::span<const Vec2> edges_of, std::span<const Vec2> a,
+                              std::span<const Vec2> b) {
+  double best = kInf;
+  const std::size_t n = edges_of.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 e = edges_of[(i + 1) % n] - edges_of[i];
+    const double len = norm(e);
+    if (len <= 0.0) continue;
+    const Vec2 axis{e.y / len, -e.x / len};
+    const Interval pa = project(a, axis);
+    const Interval pb = project(b, axis);
+    best = std::min(best, std::min(pa.hi, pb.hi) - std::max(pa.lo, pb.lo));
+  }
+  return best;
+}
+
+double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double len2 = norm_squared(ab);
+  double t = len2 > 0.0 ? dot(p - a, ab) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return norm(p - (a + t * ab));
+}
+
+// drops corners within kConvexityTolerance of the line through their neighbours.
+void remove_collinear(std::vector<Vec2>& ring) {
+  bool changed = true;
+  while (changed && ring.size() >= 3) {
+    changed = false;
+    for (std::size_t i = 0; i < ring.size() && ring.size() >= 3; ++i) {
+      const Vec2 prev = ring[(i + ring.size() - 1) % ring.size()];
+      const Vec2 next = ring[(i + 1) % ring.size()];
+      const double base = norm(next - prev);
+      const double off = base > 0.0 ? cross(next - prev, ring[i] - prev) / base : 0.0;
+      if (std::abs(off) <= kConvexityTolerance) {
+        ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
+        changed = true;
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+double signed_area(std::span<const Vec2> ring) {
+  if (is_empty_ring(ring)) return 0.0;
+  // relative to the first vertex: exact for translated copies, better rounding.
+  const Vec2 o = ring[0];
+  double twice = 0.0;
+  for (std::size_t i = 1; i + 1 < ring.size(); ++i) {
+    twice += cross(ring[i] - o, ring[i + 1] - o);
+  }
+  return 0.5 * twice;
+}
+
+Vec2 centroid(std::span<const Vec2> ring) {
+  if (ring.empty()) return {};
+  const Vec2 o = ring[0];
+  double twice_area = 0.0;
+  Vec2 acc{};
+  for (std::size_t i = 1; i + 1 < ring.size(); ++i) {
+    const Vec2 a = ring[i] - o;
+    const Vec2 b = ring[i + 1] - o;
+    const double c = cross(a, b);
+    twice_area += c;
+    acc += c * (a + b);
+  }
+  if (std::abs(twice_area) <= 0.0) {
+    Vec2 mean{};
+    for (const Vec2& p : ring) mean += p;
+    return (1.0 / static_cast<double>(ring.size())) * mean;
+  }
+  return o + (1.0 / (3.0 * twice_area)) * acc;
+}
+
+std::vector<Vec2> convex_hull(std::span<const Vec2> points) {
+  std::vector<Vec2> p(points.begin(), points.end());
+  std::sort(p.begin(), p.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  p.erase(std::unique(p.begin(), p.end(),
+                      [](Vec2 a, Vec2 b) { return norm(a - b) <= kLengthTolerance; }),
+          p.end());
+  if (p.size() < 3) return p;
+  std::vector<Vec2> hull(2 * p.size());
+  std::size_t k = 0;
+  // lower chain, then upper chain; pops collinear points (cross <= 0).
+  for (const Vec2& q : p) {
+    while (k >= 2 && cross(hull[k - 1] - hull[k - 2], q - hull[k - 2]) <= 0.0) --k;
+    hull[k++] = q;
+  }
+  const std::size_t lower = k + 1;
+  for (std::size_t i = p.size() - 1; i-- > 0;) {
+    while (k >= lower && cross(hull[k - 1] - hull[k - 2], p[i] - hull[k - 2]) <= 0.0) --k;
+    hull[k++] = p[i];
+  }
+  hull.resize(k - 1);
+  remove_collinear(hull);
+  return hull;
+}
+
+bool contains(std::span<const Vec2> ring, Vec2 p) {
+  if (is_empty_ring(ring)) return false;
+  const std::size_t n = ring.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = ring[i];
+    const Vec2 e = ring[(i + 1) % n] - a;
+    if (cross(e, p - a) < -kLengthTolerance * norm(e)) return false;
+  }
+  return true;
+}
+
+double penetration_depth(std::span<const Vec2> a, std::span<const Vec2> b) {
+  if (is_empty_ring(a) || is_empty_ring(b)) return -kInf;
+  return std::min(min_overlap_on_normals(a, a, b), min_overlap_on_normals(b, a, b));
+}
+
+bool intersects(std::span<const Vec2> a, std::span<const Vec2> b) {
+  return penetration_depth(a, b) >= -kLengthTolerance;
+}
+
+bool overlaps(std::span<const Vec2> a, std::span<const Vec2> b, double tolerance_m) {
+  return penetration_depth(a, b) > tolerance_m;
+}
+
+double distance(std::span<const Vec2> a, std::span<const Vec2> b) {
+  if (is_empty_ring(a) || is_empty_ring(b)) return kInf;
+  if (intersects(a, b)) return 0.0;
+  // disjoint convex sets: the closest pair involves a vertex of one and an edge of the other.
+  double best = kInf;
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::span<const Vec2> v = pass == 0 ? a : b;
+    const std::span<const Vec2> e = pass == 0 ? b : a;
+    for (const Vec2& p : v) {
+      for (std::size_t i = 0; i < e.size(); ++i) {
+        best = std::min(best, point_segment_distance(p, e[i], e[(i + 1) % e.size()]));
+      }
+    }
+  }
+  return best;
+}
+
+void intersect_convex(std::span<const Vec2> subject, std::span<const Vec2> clip, ClipBuffer& out) {
+  out.count = 0;
+  if (is_empty_ring(subject) || is_empty_ring(clip)) return;
+  assert(subject.size() + clip.size() <= kMaxClipVertices);
+  std::array<Vec2, kMaxClipVertices> scratch;
+  // ping-pong between `out` and `scratch`, ending in `out`.
+  Vec2* src = scratch.data();
+  Vec2* dst = out.points.data();
+  std::size_t n = subject.size();
+  const std::size_t m = clip.size();
+  // edge j (from 1) writes into `out` when j is odd; start so that edge m does.
+  if (m % 2 == 0) std::swap(src, dst);
+  std::copy(subject.begin(), subject.end(), src);
+  for (std::size_t j = 0; j < m; ++j) {
+    const Vec2 c0 = clip[j];
+    const Vec2 e = clip[(j + 1) % m] - c0;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 p = src[i];
+      const Vec2 q = src[(i + 1) % n];
+      const double dp = cross(e, p - c0);
+      const double dq = cross(e, q - c0);
+      if (dp >= 0.0) dst[k++] = p;
+      // strict signs: a vertex on the line is kept once, never duplicated.
+      if ((dp > 0.0 && dq < 0.0) || (dp < 0.0 && dq > 0.0)) {
+        const double t = dp / (dp - dq);
+        dst[k++] = p + t * (q - p);
+      }
+    }
+    n = k;
+    std::swap(src, dst);
+    if (n < 3) {
+      n = 0;
+      break;
+    }
+  }
+  // the result is in `src`, which is `out` unless the loop stopped early.
+  if (src != out.points.data()) std::copy(src, src + n, out.points.data());
+  out.count = n;
+}
+
+double intersection_area(std::span<const Vec2> a, std::span<const Vec2> b) {
+  ClipBuffer buf;
+  intersect_convex(a, b, buf);
+  return std::max(0.0, signed_area(buf.ring()));
+}
+
+std::vector<Vec2> intersection(const ConvexPolygon& a, const ConvexPolygon& b) {
+  ClipBuffer buf;
+  intersect_convex(a.vertices(), b.vertices(), buf);
+  const std::span<const Vec2> r = buf.ring();
+  return {r.begin(), r.end()};
+}
+
+double width_along(std::span<const Vec2> ring, Vec2 u) {
+  if (ring.empty()) return 0.0;
+  const Interval iv = project(ring, u);
+  return iv.hi - iv.lo;
+}
+
+}  // namespace mog::geom

@@ -1,0 +1,167 @@
+#include "mog/io/scene_json.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include "mog/io/file_io.hpp"
+#include "mog/io/library_json.hpp"
+#include "mog/model/input_error.hpp"
+#include "mog/model/limits.hpp"
+
+namespace mog::io {
+
+namespace {
+
+geom::Pose2 read_pose(const Json& j, const std::string& path) {
+  require_array(j, path);
+  if (j.size() != 3) throw InputError({}, path, "a pose must be [x, y, theta] (m, m, rad), got " + brief(j));
+  return {require_number(j[0], path_index(path, 0)), require_number(j[1], path_index(path, 1)),
+          require_number(j[2], path_index(path, 2))};
+}
+
+model::SceneObject read_object(const Json& j, const std::string& path, const model::ObjectLibrary& library) {
+  require_object(j, path);
+  reject_unknown_keys(j, {"id", "shape", "vertices", "height", "color", "pose"}, path);
+  const Json& id_json = require_field(j, "id", path);
+  const std::string id = require_string(id_json, path_key(path, "id"));
+  const Json* shape_name = optional_field(j, "shape");
+  const Json* vertices = optional_field(j, "vertices");
+  if (shape_name != nullptr && vertices != nullptr) {
+    throw InputError({}, path, "object \"" + id + "\" gives both \"shape\" and \"vertices\"; give one");
+  }
+  if (shape_name == nullptr && vertices == nullptr) {
+    throw InputError({}, path, "object \"" + id + "\" needs a library \"shape\" or inline \"vertices\" and \"height\"");
+  }
+  const geom::Pose2 pose = read_pose(require_field(j, "pose", path), path_key(path, "pose"));
+  if (shape_name != nullptr) {
+    for (const char* key : {"height", "color"}) {
+      if (j.contains(key)) {
+        throw InputError({}, path_key(path, key),
+                         std::string("comes from the library shape; give \"") + key + "\" only with inline vertices");
+      }
+    }
+    const std::string name = require_string(*shape_name, path_key(path, "shape"));
+    const model::ObjectShape* shape = library.find(name);
+    if (shape == nullptr) {
+      throw InputError({}, path_key(path, "shape"),
+                       "unknown shape \"" + name + "\" (`mog objects` lists the library)");
+    }
+    return {id, *shape, pose};
+  }
+  model::ObjectShape shape{
+      .name = {},
+      .object_class = {},
+      .footprint = read_footprint(*vertices, path_key(path, "vertices")),
+      .height_m = require_number(require_field(j, "height", path), path_key(path, "height")),
+      .color_name = {},
+      .color = model::kDefaultObjectColor,
+      .spacing_width_m = 0.0,
+  };
+  if (const Json* c = optional_field(j, "color")) {
+    shape.color_name = require_string(*c, path_key(path, "color"));
+    const auto rgb = model::parse_color(shape.color_name);
+    if (!rgb) {
+      throw InputError({}, path_key(path, "color"),
+                       "unknown colour \"" + shape.color_name + "\" (use " + std::string(model::color_names()) + ")");
+    }
+    shape.color = *rgb;
+  }
+  return {id, std::move(shape), pose};
+}
+
+model::Gripper read_gripper(const Json& j, const std::string& path) {
+  require_object(j, path);
+  reject_unknown_keys(j, {"preset", "opening", "plate_thickness", "plate_length", "plate_height", "force"}, path);
+  model::Gripper g;
+  if (const Json* p = optional_field(j, "preset")) {
+    const std::string name = require_string(*p, path_key(path, "preset"));
+    const auto preset = model::gripper_preset(name);
+    if (!preset) {
+      std::string names;
+      for (std::string_view n : model::gripper_preset_names()) names += (names.empty() ? "" : ", ") + std::string(n);
+      throw InputError({}, path_key(path, "preset"), "unknown gripper preset \"" + name + "\" (known: " + names + ")");
+    }
+    g = *preset;
+  }
+  const auto field = [&](const char* key, double& out) {
+    if (const Json* v = optional_field(j, key)) out = require_number(*v, path_key(path, key));
+  };
+  field("opening", g.opening_m);
+  field("plate_thickness", g.plate_thickness_m);
+  field("plate_length", g.plate_length_m);
+  field("plate_height", g.plate_height_m);
+  field("force", g.force_n);
+  model::validate_gripper(g, path);
+  return g;
+}
+
+}  // namespace
+
+model::Scene parse_scene(std::string_view text, const std::string& source, const model::ObjectLibrary& library) {
+  try {
+    const Json doc = parse_json(text, source);
+    require_object(doc, "(document)");
+    reject_unknown_keys(doc, {"objects", "gripper", "name", "description"}, "");
+    for (const char* key : {"name", "description"}) {
+      if (const Json* v = optional_field(doc, key)) require_string(*v, key);
+    }
+    const Json& objects = require_array(require_field(doc, "objects", ""), "objects");
+    if (objects.empty()) throw InputError({}, "objects", "is empty; a scene needs at least one object");
+    if (objects.size() > model::kMaxSceneObjects) {
+      throw InputError({}, "objects",
+                       "has " + std::to_string(objects.size()) + " objects, at most " +
+                           std::to_string(model::kMaxSceneObjects) + " are supported");
+    }
+    std::vector<model::SceneObject> parsed;
+    parsed.reserve(objects.size());
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      parsed.push_back(read_object(objects[i], path_index("objects", i), library));
+    }
+    model::Gripper gripper;
+    if (const Json* g = optional_field(doc, "gripper")) gripper = read_gripper(*g, "gripper");
+    return model::Scene::make(std::move(parsed), gripper);
+  } catch (const InputError& e) {
+    throw e.source().empty() ? e.with_source(source) : e;
+  }
+}
+
+model::Scene load_scene(const std::string& path, const model::ObjectLibrary& library) {
+  return parse_scene(read_text_file(path), path == "-" ? "<stdin>" : path, library);
+}
+
+Json gripper_to_json(const model::Gripper& g) {
+  Json j = Json::object();
+  j["preset"] = g.preset;
+  j["opening"] = g.opening_m;
+  j["plate_thickness"] = g.plate_thickness_m;
+  j["plate_length"] = g.plate_length_m;
+  j["plate_height"] = g.plate_height_m;
+  j["force"] = g.force_n;
+  return j;
+}
+
+Json scene_to_json(const model::Scene& scene) {
+  Json objects = Json::array();
+  for (const model::SceneObject& o : scene.objects()) {
+    Json j = Json::object();
+    j["id"] = o.id();
+    const model::ObjectShape& s = o.shape();
+    if (!s.name.empty()) {
+      j["shape"] = s.name;
+    } else {
+      Json v = Json::array();
+      for (const geom::Vec2& p : s.footprint.vertices()) v.push_back({p.x, p.y});
+      j["vertices"] = std::move(v);
+      j["height"] = s.height_m;
+      if (!s.color_name.empty()) j["color"] = s.color_name;
+    }
+    j["pose"] = {o.pose().x, o.pose().y, model::wrap_angle(o.pose().theta)};
+    objects.push_back(std::move(j));
+  }
+  Json doc = Json::object();
+  doc["objects"] = std::move(objects);
+  doc["gripper"] = gripper_to_json(scene.gripper());
+  return doc;
+}
+
+}  // namespace mog::io

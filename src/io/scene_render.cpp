@@ -1,0 +1,83 @@
+#include "mog/io/scene_render.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mog/io/svg.hpp"
+#include "mog/model/color.hpp"
+
+namespace mog::io {
+
+namespace {
+
+// a round scale bar length: 1, 2 or 5 times a power of ten, near a fifth of the view.
+double nice_length(double span_m) {
+  const double target = span_m / 5.0;
+  const double p = std::pow(10.0, std::floor(std::log10(target)));
+  for (const double m : {5.0, 2.0, 1.0}) {
+    if (m * p <= target) return m * p;
+  }
+  return p;
+}
+
+std::string length_label(double m) {
+  char buf[32];
+  if (m >= 1.0) {
+    std::snprintf(buf, sizeof buf, "%g m", m);
+  } else {
+    std::snprintf(buf, sizeof buf, "%g mm", m * 1000.0);
+  }
+  return buf;
+}
+
+void draw_grasp(SvgDocument& svg, const GraspMark& mark, const model::Gripper& gripper) {
+  const grasp::GraspGeometry g = grasp::grasp_geometry(mark.grasp, gripper);
+  if (mark.style == GraspMark::Style::full) {
+    svg.polygon(g.region, "#38bdf8", "#0369a1", 0.25 * mark.opacity, 1.0);
+    svg.polygon(g.left_jaw, mark.color, mark.color, 0.9 * mark.opacity, 1.0);
+    svg.polygon(g.right_jaw, mark.color, mark.color, 0.6 * mark.opacity, 1.0);
+    const double half = 0.5 * gripper.opening_m;
+    svg.line(g.center - half * g.axis, g.center + half * g.axis, "#0369a1", 1.0, true, mark.opacity);
+    svg.circle(g.center, 2.5, "#0369a1");
+    return;
+  }
+  const double half = 0.5 * gripper.opening_m;
+  const double tick = 0.5 * gripper.plate_length_m;
+  const geom::Vec2 l = g.center + half * g.axis;
+  const geom::Vec2 r = g.center - half * g.axis;
+  svg.line(r, l, mark.color, 1.2, false, mark.opacity);
+  svg.line(l - tick * g.across, l + tick * g.across, mark.color, 1.6, false, mark.opacity);
+  svg.line(r - tick * g.across, r + tick * g.across, mark.color, 1.6, false, mark.opacity);
+}
+
+}  // namespace
+
+std::string render_scene_svg(const model::Scene& scene, std::span<const GraspMark> grasps,
+                             const RenderOptions& options) {
+  Box box;
+  for (const model::SceneObject& o : scene.objects()) box.add(o.footprint().vertices());
+  for (const GraspMark& m : grasps) {
+    const grasp::GraspGeometry g = grasp::grasp_geometry(m.grasp, scene.gripper());
+    box.add(g.left_jaw);
+    box.add(g.right_jaw);
+  }
+  const double span = box.empty() ? 0.1 : std::max(box.xmax - box.xmin, box.ymax - box.ymin);
+  box.inflate(0.08 * span + 0.005);
+  if (!options.title.empty()) box.ymax += 0.06 * span;
+  SvgDocument svg(box, options.width_px);
+
+  for (const model::SceneObject& o : scene.objects()) {
+    svg.polygon(o.footprint().vertices(), model::to_hex(o.shape().color), "#333333", 0.85, 1.2);
+  }
+  for (const GraspMark& m : grasps) draw_grasp(svg, m, scene.gripper());
+  if (options.labels) {
+    const double size = std::clamp(options.width_px / 60.0, 10.0, 16.0);
+    for (const model::SceneObject& o : scene.objects()) svg.text(o.footprint().centroid(), o.id(), size);
+  }
+  const double bar = nice_length(span);
+  svg.scale_bar(bar, length_label(bar));
+  if (!options.title.empty()) svg.caption(12.0, 22.0, options.title, 15.0, "#111");
+  return svg.str();
+}
+
+}  // namespace mog::io
