@@ -183,7 +183,7 @@ Json parse_json(std::string_view text, const std::string& source) {
       if (const std::size_t p = msg.find(": "); p != std::string::npos && msg.find("parse error") != std::string::npos) {
         msg = msg.substr(p + 2);
       }
-      const bool truncated = sax.error_byte >= text.size();
+      const bool truncated = msg.find("unexpected end of input") != std::string::npos;
       throw InputError(source, {},
                        std::string(truncated ? "truncated JSON" : "invalid JSON") + " at " +
                            where(text, sax.error_byte > 0 ? sax.error_byte - 1 : 0) + ": " + msg);

@@ -1,0 +1,150 @@
+#include "mog/geom/polygon_ops.hpp"
+
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "test_support.hpp"
+
+namespace mog::geom {
+namespace {
+
+ConvexPolygon rect(double x0, double y0, double x1, double y1) {
+  return ConvexPolygon::make_or_throw(std::vector<Vec2>{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
+}
+
+TEST(PolygonOps, SquareAreasAndIntersections) {
+  const ConvexPolygon a = rect(0, 0, 2, 2);
+  const ConvexPolygon b = rect(1, 1, 3, 4);
+  EXPECT_DOUBLE_EQ(a.area(), 4.0);
+  EXPECT_DOUBLE_EQ(b.area(), 6.0);
+  EXPECT_DOUBLE_EQ(intersection_area(a.vertices(), b.vertices()), 1.0);
+  EXPECT_TRUE(intersects(a.vertices(), b.vertices()));
+  EXPECT_TRUE(overlaps(a.vertices(), b.vertices()));
+  EXPECT_DOUBLE_EQ(distance(a.vertices(), b.vertices()), 0.0);
+  const std::vector<Vec2> ring = intersection(a, b);
+  EXPECT_EQ(ring.size(), 4u);
+  EXPECT_DOUBLE_EQ(signed_area(ring), 1.0);
+}
+
+TEST(PolygonOps, TriangleInSquare) {
+  const ConvexPolygon sq = rect(0, 0, 1, 1);
+  // right triangle with legs 1 and 2 from the origin: the part inside the unit square
+  // is the trapezoid below y = 1 - x/2... area 1 - 1/4 = 0.75.
+  const ConvexPolygon tri = ConvexPolygon::make_or_throw(std::vector<Vec2>{{0, 0}, {2, 0}, {0, 1}});
+  EXPECT_DOUBLE_EQ(tri.area(), 1.0);
+  EXPECT_NEAR(intersection_area(sq.vertices(), tri.vertices()), 0.75, 1e-15);
+  EXPECT_NEAR(intersection_area(tri.vertices(), sq.vertices()), 0.75, 1e-15);
+  const Vec2 c = tri.centroid();
+  EXPECT_NEAR(c.x, 2.0 / 3.0, 1e-15);
+  EXPECT_NEAR(c.y, 1.0 / 3.0, 1e-15);
+}
+
+TEST(PolygonOps, ContainedAndDisjoint) {
+  const ConvexPolygon big = rect(-1, -1, 1, 1);
+  const ConvexPolygon small = rect(-0.25, -0.25, 0.25, 0.25);
+  EXPECT_DOUBLE_EQ(intersection_area(big.vertices(), small.vertices()), 0.25);
+  const ConvexPolygon far = rect(3, 0, 4, 1);
+  EXPECT_FALSE(intersects(big.vertices(), far.vertices()));
+  EXPECT_DOUBLE_EQ(intersection_area(big.vertices(), far.vertices()), 0.0);
+  EXPECT_DOUBLE_EQ(distance(big.vertices(), far.vertices()), 2.0);
+  // corner to corner: distance sqrt(2).
+  const ConvexPolygon diag = rect(2, 2, 3, 3);
+  EXPECT_NEAR(distance(big.vertices(), diag.vertices()), std::sqrt(2.0), 1e-15);
+  EXPECT_TRUE(contains(big.vertices(), {0.5, -1.0}));  // boundary counts
+  EXPECT_FALSE(contains(big.vertices(), {1.5, 0.0}));
+}
+
+TEST(PolygonOps, TouchingIntersectsButDoesNotOverlap) {
+  const ConvexPolygon a = rect(0, 0, 1, 1);
+  const ConvexPolygon b = rect(1, 0, 2, 1);
+  EXPECT_TRUE(intersects(a.vertices(), b.vertices()));
+  EXPECT_FALSE(overlaps(a.vertices(), b.vertices()));
+  EXPECT_DOUBLE_EQ(distance(a.vertices(), b.vertices()), 0.0);
+  EXPECT_NEAR(intersection_area(a.vertices(), b.vertices()), 0.0, 1e-15);
+  EXPECT_NEAR(penetration_depth(a.vertices(), b.vertices()), 0.0, 1e-15);
+}
+
+TEST(PolygonOps, HullOfScatteredPoints) {
+  const std::vector<Vec2> pts{{0, 0}, {1, 0}, {0.5, 0.5}, {1, 1}, {0, 1}, {0.5, 0}, {0.2, 0.7}};
+  const std::vector<Vec2> hull = convex_hull(pts);
+  ASSERT_EQ(hull.size(), 4u);
+  EXPECT_DOUBLE_EQ(signed_area(hull), 1.0);
+}
+
+TEST(PolygonOps, WidthAlong) {
+  const ConvexPolygon a = rect(0, 0, 2, 1);
+  EXPECT_DOUBLE_EQ(width_along(a.vertices(), {1, 0}), 2.0);
+  EXPECT_DOUBLE_EQ(width_along(a.vertices(), {0, 1}), 1.0);
+}
+
+// randomised cross-checks against Boost.Geometry: intersection area, distance and the
+// intersection test on thousands of random convex pairs, some far, some touching-close.
+TEST(PolygonOpsOracle, AgreesWithBoostGeometryOnRandomPairs) {
+  std::mt19937_64 rng(20221014);
+  std::uniform_real_distribution<double> offset(-0.06, 0.06);
+  int overlapping = 0;
+  int disjoint = 0;
+  for (int trial = 0; trial < 5000; ++trial) {
+    const ConvexPolygon a = test::random_convex(rng, {0, 0});
+    const ConvexPolygon b = test::random_convex(rng, {offset(rng), offset(rng)});
+    const test::BPolygon ba = test::to_boost(a.vertices());
+    const test::BPolygon bb = test::to_boost(b.vertices());
+    ASSERT_TRUE(test::bg::is_valid(ba)) << trial;
+    test::BMulti inter;
+    test::bg::intersection(ba, bb, inter);
+    const double boost_area = test::bg::area(inter);
+    const double boost_dist = test::bg::distance(ba, bb);
+    const bool boost_hit = test::bg::intersects(ba, bb);
+    const double scale = std::max(a.area(), b.area());
+    ASSERT_NEAR(intersection_area(a.vertices(), b.vertices()), boost_area, 1e-9 * scale + 1e-15) << "trial " << trial;
+    ASSERT_NEAR(intersection_area(b.vertices(), a.vertices()), boost_area, 1e-9 * scale + 1e-15) << "trial " << trial;
+    ASSERT_NEAR(distance(a.vertices(), b.vertices()), boost_dist, 1e-12) << "trial " << trial;
+    if (boost_dist > 1e-9 || boost_area > 1e-12) {
+      ASSERT_EQ(intersects(a.vertices(), b.vertices()), boost_hit) << "trial " << trial;
+    }
+    (boost_hit ? overlapping : disjoint)++;
+  }
+  // both outcomes must be well represented for the check to mean anything.
+  EXPECT_GT(overlapping, 1000);
+  EXPECT_GT(disjoint, 1000);
+}
+
+TEST(PolygonOpsOracle, AreaAndCentroidAgreeWithBoost) {
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const ConvexPolygon a = test::random_convex(rng, {0.3, -0.2});
+    const test::BPolygon ba = test::to_boost(a.vertices());
+    ASSERT_NEAR(a.area(), test::bg::area(ba), 1e-15);
+    test::BPoint c;
+    test::bg::centroid(ba, c);
+    ASSERT_NEAR(a.centroid().x, c.x(), 1e-12);
+    ASSERT_NEAR(a.centroid().y, c.y(), 1e-12);
+    // hull of the vertices is the polygon itself.
+    ASSERT_EQ(convex_hull(a.vertices()).size(), a.size());
+  }
+}
+
+TEST(PolygonOpsOracle, ContainsAgreesWithBoostWithin) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  int inside = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const ConvexPolygon a = test::random_convex(rng, {0, 0});
+    const test::BPolygon ba = test::to_boost(a.vertices());
+    for (int k = 0; k < 50; ++k) {
+      const Vec2 p{u(rng), u(rng)};
+      const bool mine = contains(a.vertices(), p);
+      const bool theirs = test::bg::covered_by(test::BPoint(p.x, p.y), ba);
+      if (test::bg::distance(test::BPoint(p.x, p.y), ba.outer()) > 1e-9) {
+        ASSERT_EQ(mine, theirs);
+      }
+      inside += mine ? 1 : 0;
+    }
+  }
+  EXPECT_GT(inside, 500);
+}
+
+}  // namespace
+}  // namespace mog::geom
