@@ -4,7 +4,9 @@ add_library(mog_cli_lib STATIC
   mog/cmd_objects.cpp
   mog/cmd_scene.cpp
   mog/cmd_render.cpp
-  mog/cmd_demo.cpp)
+  mog/cmd_demo.cpp
+  mog/cmd_check.cpp
+  mog/cmd_candidates.cpp)
 target_include_directories(mog_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/mog)
 target_link_libraries(mog_cli_lib PUBLIC mog::io CLI11::CLI11)
 mog_warnings(mog_cli_lib)

@@ -14,7 +14,8 @@ function(mog_warnings target)
   target_compile_options(${target} PRIVATE
     -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
     -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
-    -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+    -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
+    -Wno-missing-field-initializers)  # designated initializers leave defaults on purpose
   if(MOG_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

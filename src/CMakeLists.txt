@@ -25,7 +25,9 @@ mog_module(model DEPS mog::geom SOURCES
   model/scene.cpp)
 
 mog_module(grasp DEPS mog::model SOURCES
-  grasp/grasp.cpp)
+  grasp/grasp.cpp
+  grasp/conditions.cpp
+  grasp/candidates.cpp)
 
 mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
   ${PROJECT_SOURCE_DIR}/data/objects/paper_objects.json mog::io builtin_library_text)
@@ -41,5 +43,6 @@ mog_module(io DEPS mog::model mog::grasp nlohmann_json::nlohmann_json SOURCES
   io/parse_text.cpp
   io/svg.cpp
   io/scene_render.cpp
+  io/grasp_json.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)

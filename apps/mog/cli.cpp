@@ -6,6 +6,8 @@
 
 #include "commands.hpp"
 #include "mog/io/file_io.hpp"
+#include "mog/io/grasp_json.hpp"
+#include "mog/io/parse_text.hpp"
 #include "mog/io/json_write.hpp"
 #include "mog/io/library_json.hpp"
 #include "mog/io/scene_json.hpp"
@@ -25,6 +27,33 @@ void Context::print(const io::Json& result) const {
   out->flush();
 }
 
+std::vector<std::size_t> group_of(const model::Scene& scene, const std::string& group_flag) {
+  if (group_flag.empty()) return io::resolve_group(scene, {}, "--group");
+  return io::resolve_group(scene, io::parse_id_list(group_flag, "--group"), "--group");
+}
+
+void add_candidate_flags(CLI::App& cmd, CandidateFlags& f) {
+  cmd.add_option("--positions", f.positions, "N_p: position samples (grid cells or random points)")
+      ->check(CLI::Range(std::size_t{1}, grasp::kMaxPositions))
+      ->capture_default_str();
+  cmd.add_option("--orientations", f.orientations, "N_theta: orientations evenly over [0, pi)")
+      ->check(CLI::Range(std::size_t{1}, grasp::kMaxOrientations))
+      ->capture_default_str();
+  cmd.add_option("--scheme", f.scheme, "position samples: grid (the paper's) or random")
+      ->check(CLI::IsMember({"grid", "random"}))
+      ->capture_default_str();
+  cmd.add_option("--seed", f.seed, "seed of every random choice (a non-negative integer)")->capture_default_str();
+}
+
+grasp::CandidateOptions candidate_options(const CandidateFlags& f) {
+  grasp::CandidateOptions o;
+  o.scheme = f.scheme == "random" ? grasp::PositionScheme::random : grasp::PositionScheme::grid;
+  o.num_positions = f.positions;
+  o.num_orientations = f.orientations;
+  o.seed = io::parse_uint(f.seed, "--seed");
+  return o;
+}
+
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   CLI::App app{"mog: multi-object push-grasp planning for convex objects in the plane.\n"
                "Every command prints JSON on stdout; errors go to stderr with exit code 2.",
@@ -41,6 +70,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_objects_command(app, ctx, action);
   add_scene_command(app, ctx, action);
   add_render_command(app, ctx, action);
+  add_check_command(app, ctx, action);
+  add_candidates_command(app, ctx, action);
   add_demo_command(app, ctx, action);
   try {
     try {

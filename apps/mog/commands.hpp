@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "mog/grasp/candidates.hpp"
 #include "mog/io/json_read.hpp"
 #include "mog/model/object_shape.hpp"
 #include "mog/model/scene.hpp"
@@ -30,10 +31,25 @@ struct Context {
 
 using Action = std::function<void()>;
 
+/// --group ID,ID,...: the scene indices of those ids, or every object without the flag.
+std::vector<std::size_t> group_of(const model::Scene& scene, const std::string& group_flag);
+
+/// Flags of candidate generation, shared by candidates, render and plan.
+struct CandidateFlags {
+  std::size_t positions = 70;
+  std::size_t orientations = 7;
+  std::string seed = "0";
+  std::string scheme = "grid";
+};
+void add_candidate_flags(CLI::App& cmd, CandidateFlags& flags);
+grasp::CandidateOptions candidate_options(const CandidateFlags& flags);
+
 /// Each registers a subcommand on `app`; `action` is set to run it.
 void add_objects_command(CLI::App& app, Context& ctx, Action& action);
 void add_scene_command(CLI::App& app, Context& ctx, Action& action);
 void add_render_command(CLI::App& app, Context& ctx, Action& action);
 void add_demo_command(CLI::App& app, Context& ctx, Action& action);
+void add_check_command(CLI::App& app, Context& ctx, Action& action);
+void add_candidates_command(CLI::App& app, Context& ctx, Action& action);
 
 }  // namespace mog::cli

@@ -50,6 +50,16 @@ double parse_double(std::string_view text, const std::string& flag) {
   return v;
 }
 
+std::uint64_t parse_uint(std::string_view text, const std::string& flag) {
+  const std::string_view t = trim(text);
+  std::uint64_t v = 0;
+  const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (t.empty() || ec != std::errc() || ptr != t.data() + t.size()) {
+    throw InputError(flag, {}, "expected a non-negative integer below 2^64, got " + quoted(text));
+  }
+  return v;
+}
+
 grasp::Grasp parse_grasp(std::string_view text, const std::string& flag) {
   const std::vector<std::string_view> parts = split(text, ',');
   if (parts.size() != 3) {

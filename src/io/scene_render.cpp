@@ -41,6 +41,11 @@ void draw_grasp(SvgDocument& svg, const GraspMark& mark, const model::Gripper& g
     svg.circle(g.center, 2.5, "#0369a1");
     return;
   }
+  if (mark.style == GraspMark::Style::spoke) {
+    const double half = 0.06 * gripper.opening_m;
+    svg.line(g.center - half * g.axis, g.center + half * g.axis, mark.color, 2.0, false, mark.opacity);
+    return;
+  }
   const double half = 0.5 * gripper.opening_m;
   const double tick = 0.5 * gripper.plate_length_m;
   const geom::Vec2 l = g.center + half * g.axis;
@@ -58,12 +63,17 @@ std::string render_scene_svg(const model::Scene& scene, std::span<const GraspMar
   for (const model::SceneObject& o : scene.objects()) box.add(o.footprint().vertices());
   for (const GraspMark& m : grasps) {
     const grasp::GraspGeometry g = grasp::grasp_geometry(m.grasp, scene.gripper());
-    box.add(g.left_jaw);
-    box.add(g.right_jaw);
+    if (m.style == GraspMark::Style::spoke) {
+      box.add(g.center);
+    } else {
+      box.add(g.left_jaw);
+      box.add(g.right_jaw);
+    }
   }
   const double span = box.empty() ? 0.1 : std::max(box.xmax - box.xmin, box.ymax - box.ymin);
   box.inflate(0.08 * span + 0.005);
   if (!options.title.empty()) box.ymax += 0.06 * span;
+  if (!options.legend.empty()) box.xmax += 0.35 * span;
   SvgDocument svg(box, options.width_px);
 
   for (const model::SceneObject& o : scene.objects()) {
@@ -77,6 +87,11 @@ std::string render_scene_svg(const model::Scene& scene, std::span<const GraspMar
   const double bar = nice_length(span);
   svg.scale_bar(bar, length_label(bar));
   if (!options.title.empty()) svg.caption(12.0, 22.0, options.title, 15.0, "#111");
+  for (std::size_t i = 0; i < options.legend.size(); ++i) {
+    const double y = 24.0 + 20.0 * static_cast<double>(i);
+    svg.swatch(svg.width_px() - 190.0, y - 10.0, 14.0, options.legend[i].color);
+    svg.caption(svg.width_px() - 170.0, y + 1.0, options.legend[i].label, 13.0, "#222");
+  }
   return svg.str();
 }
 

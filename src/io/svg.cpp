@@ -78,6 +78,11 @@ void SvgDocument::caption(double x_px, double y_px, std::string_view s, double s
            xml_escape(color) + "\">" + xml_escape(s) + "</text>\n";
 }
 
+void SvgDocument::swatch(double x_px, double y_px, double size_px, std::string_view fill) {
+  body_ += "<rect x=\"" + fmt(x_px) + "\" y=\"" + fmt(y_px) + "\" width=\"" + fmt(size_px) + "\" height=\"" +
+           fmt(size_px) + "\" fill=\"" + xml_escape(fill) + "\"/>\n";
+}
+
 void SvgDocument::scale_bar(double length_m, std::string_view label) {
   const double x0 = 12.0;
   const double y0 = height_px_ - 12.0;

@@ -146,3 +146,80 @@ TEST_F(Cli, DemoRunsOnTheDefaultScene) {
 
 }  // namespace
 }  // namespace mog::cli
+
+namespace mog::cli {
+namespace {
+
+TEST_F(Cli, CheckPrintsTheConditions) {
+  const std::string scene = file("s.json", R"({"objects": [{"id": "a", "shape": "small_yellow_cube", "pose": [0, 0, 0]},
+                                                            {"id": "b", "shape": "small_yellow_cube", "pose": [0.0, 0.05, 0]}]})");
+  const Outcome r = mog({"check", "--scene", scene, "--grasp", "0,0,0"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const io::Json j = io::Json::parse(r.out);
+  for (const char* key : {"grasp", "group", "collision", "colliding", "h0", "h_fmin", "diameter_ok", "areas", "area_ok",
+                          "admissible", "reason"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["reason"], "area");  // b is outside S
+  EXPECT_NEAR(j["areas"]["a"].get<double>(), 0.025 * 0.020, 1e-15);
+  EXPECT_EQ(j["areas"]["b"].get<double>(), 0.0);
+  const Outcome one = mog({"check", "--scene", scene, "--grasp", "0,0,0", "--group", "a"});
+  ASSERT_EQ(one.code, 0) << one.err;
+  const io::Json k = io::Json::parse(one.out);
+  EXPECT_EQ(k["reason"], "admissible");
+  EXPECT_EQ(k["group"], io::Json::array({"a"}));
+  EXPECT_NEAR(k["h0"].get<double>(), 0.025, 1e-15);
+}
+
+TEST_F(Cli, CheckRejectsUnknownIdsAndBadGrasps) {
+  Outcome r = mog({"check", "--grasp", "0,0,0", "--group", "pentagon,nope"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--group: unknown object id \"nope\" (the scene has: pentagon, thin, rect)"));
+  r = mog({"check", "--grasp", "0,0"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--grasp: expected X,Y,THETA"));
+  EXPECT_EQ(mog({"check"}).code, 2);
+  EXPECT_EQ(mog({"check", "--grasp", "0,0,0", "--group", "thin,thin"}).code, 2);
+}
+
+TEST_F(Cli, CandidatesListsRankedThenColliding) {
+  const Outcome r = mog({"candidates"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const io::Json j = io::Json::parse(r.out);
+  EXPECT_GT(j["time_s"].get<double>(), 0.0);
+  const io::Json& list = j["candidates"];
+  ASSERT_EQ(list.size(), j["generated"].get<std::size_t>());
+  const std::size_t free = j["collision_free"].get<std::size_t>();
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    EXPECT_EQ(list[i]["reason"] == "collision", i >= free) << i;
+    if (i > 0 && i < free) {
+      EXPECT_GE(list[i - 1]["total_area"].get<double>(), list[i]["total_area"].get<double>());
+    }
+  }
+}
+
+TEST_F(Cli, CandidatesRejectsBadCounts) {
+  EXPECT_EQ(mog({"candidates", "--positions", "0"}).code, 2);
+  EXPECT_EQ(mog({"candidates", "--positions", "-3"}).code, 2);
+  EXPECT_EQ(mog({"candidates", "--orientations", "abc"}).code, 2);
+  EXPECT_EQ(mog({"candidates", "--scheme", "spiral"}).code, 2);
+  EXPECT_EQ(mog({"candidates", "--seed", "-1"}).code, 2);
+  EXPECT_EQ(mog({"candidates", "--positions", "20", "--orientations", "3", "--scheme", "random", "--seed", "4"}).code, 0);
+}
+
+TEST_F(Cli, RenderCandidatesWritesALegend) {
+  const std::string out = path("c.svg");
+  const Outcome r = mog({"render", "--candidates", "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const io::Json j = io::Json::parse(r.out);
+  EXPECT_GT(j["candidates"]["admissible"].get<int>(), 0);
+  std::ifstream in(out);
+  const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const test::XmlSummary x = test::parse_xml(svg);
+  ASSERT_TRUE(x.ok);
+  EXPECT_THAT(x.all_text, HasSubstr("admissible ("));
+  EXPECT_THAT(x.all_text, HasSubstr("collision ("));
+}
+
+}  // namespace
+}  // namespace mog::cli

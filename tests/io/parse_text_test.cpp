@@ -49,3 +49,18 @@ TEST(ParseText, IdList) {
 
 }  // namespace
 }  // namespace mog::io
+
+namespace mog::io {
+namespace {
+
+TEST(ParseText, Uint) {
+  EXPECT_EQ(parse_uint("42", "--seed"), 42u);
+  EXPECT_EQ(parse_uint("18446744073709551615", "--seed"), 18446744073709551615ull);
+  EXPECT_THROW((void)parse_uint("-1", "--seed"), InputError);
+  EXPECT_THROW((void)parse_uint("18446744073709551616", "--seed"), InputError);
+  EXPECT_THROW((void)parse_uint("1.5", "--seed"), InputError);
+  EXPECT_THROW((void)parse_uint("", "--seed"), InputError);
+}
+
+}  // namespace
+}  // namespace mog::io

@@ -3,6 +3,7 @@
 
 #include <span>
 #include <string>
+#include <vector>
 
 #include "mog/grasp/grasp.hpp"
 #include "mog/model/scene.hpp"
@@ -13,9 +14,11 @@ namespace mog::io {
 struct GraspMark {
   grasp::Grasp grasp;
   std::string color = "#1f2937";  ///< jaws and axis colour
-  /// full: both jaws and the internal region S; axis: only the closing axis between the
-  /// inner jaw faces, with a tick for each jaw (for drawing hundreds of candidates).
-  enum class Style { full, axis } style = Style::full;
+  /// full: both jaws and the internal region S; axis: the closing axis between the
+  /// inner jaw faces with a tick for each jaw; spoke: a short needle through the grasp
+  /// centre along the closing axis (hundreds of candidates read as stars, one spoke per
+  /// orientation).
+  enum class Style { full, axis, spoke } style = Style::full;
   double opacity = 1.0;
 };
 
@@ -23,6 +26,12 @@ struct RenderOptions {
   double width_px = 900.0;  ///< picture width; the height follows the scene's aspect ratio
   std::string title;        ///< caption at the top left; none when empty
   bool labels = true;       ///< write each object's id on it
+  /// Colour swatches with labels, drawn in the top right corner.
+  struct LegendEntry {
+    std::string color;
+    std::string label;
+  };
+  std::vector<LegendEntry> legend;
 };
 
 /// The table with each object filled in its colour and labelled by id, and the grasps

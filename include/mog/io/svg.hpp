@@ -33,6 +33,8 @@ class SvgDocument {
   void text(geom::Vec2 at_W, std::string_view s, double size_px, std::string_view color = "#111");
   /// Text at pixel coordinates (for captions), left-aligned.
   void caption(double x_px, double y_px, std::string_view s, double size_px, std::string_view color = "#333");
+  /// A filled square at pixel coordinates (legends).
+  void swatch(double x_px, double y_px, double size_px, std::string_view fill);
   /// A scale bar of `length_m` in the lower left corner.
   void scale_bar(double length_m, std::string_view label);
 

@@ -1,0 +1,60 @@
+// mog candidates: generated, filtered and ranked grasp candidates.
+
+#include <chrono>
+#include <memory>
+
+#include "commands.hpp"
+#include "mog/io/grasp_json.hpp"
+
+namespace mog::cli {
+
+namespace {
+
+struct CandidatesFlags {
+  std::string scene;
+  std::string group;
+  CandidateFlags candidates;
+};
+
+}  // namespace
+
+void add_candidates_command(CLI::App& app, Context& ctx, Action& action) {
+  CLI::App* cmd = app.add_subcommand(
+      "candidates", "Generate grasp candidates over the group's hull, check them and rank them by total area");
+  auto f = std::make_shared<CandidatesFlags>();
+  cmd->add_option("--scene", f->scene, "scene JSON file (default: the built-in default scene)")->type_name("FILE");
+  cmd->add_option("--group", f->group, "ids of the objects to grasp (default: every object)")->type_name("ID,ID,...");
+  add_candidate_flags(*cmd, f->candidates);
+  cmd->callback([&ctx, &action, f] {
+    action = [&ctx, f] {
+      const model::ObjectLibrary lib = ctx.library();
+      const model::Scene scene = ctx.scene(f->scene, lib);
+      const grasp::CandidateOptions options = candidate_options(f->candidates);
+      const auto start = std::chrono::steady_clock::now();
+      const grasp::GraspEvaluator ev(scene, group_of(scene, f->group));
+      const grasp::CandidateSet set = grasp::generate_candidates(ev, options);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      io::Json list = io::Json::array();
+      std::size_t admissible = 0;
+      for (const grasp::Candidate& c : set.ranked) {
+        list.push_back(io::candidate_to_json(ev, set, c));
+        admissible += c.conditions.reason == grasp::Reason::admissible ? 1 : 0;
+      }
+      for (const grasp::Candidate& c : set.colliding) list.push_back(io::candidate_to_json(ev, set, c));
+      io::Json j = io::Json::object();
+      j["group"] = io::ids_to_json(scene, ev.group());
+      j["h_fmin"] = set.h_fmin;
+      j["time_s"] = seconds;
+      j["scheme"] = std::string(grasp::to_string(options.scheme));
+      j["positions"] = set.positions;
+      j["orientations"] = options.num_orientations;
+      j["generated"] = set.generated();
+      j["collision_free"] = set.ranked.size();
+      j["admissible"] = admissible;
+      j["candidates"] = std::move(list);
+      ctx.print(j);
+    };
+  });
+}
+
+}  // namespace mog::cli

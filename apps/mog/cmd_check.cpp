@@ -1,0 +1,40 @@
+// mog check: the necessary conditions at one grasp.
+
+#include <memory>
+
+#include "commands.hpp"
+#include "mog/io/grasp_json.hpp"
+#include "mog/io/parse_text.hpp"
+
+namespace mog::cli {
+
+namespace {
+
+struct CheckFlags {
+  std::string scene;
+  std::string grasp;
+  std::string group;
+};
+
+}  // namespace
+
+void add_check_command(CLI::App& app, Context& ctx, Action& action) {
+  CLI::App* cmd = app.add_subcommand("check", "Check the two necessary conditions (and collisions) at a grasp");
+  auto f = std::make_shared<CheckFlags>();
+  cmd->add_option("--scene", f->scene, "scene JSON file (default: the built-in default scene)")->type_name("FILE");
+  cmd->add_option("--grasp", f->grasp, "X,Y,THETA (m, m, rad); theta is the closing axis")
+      ->required()
+      ->type_name("X,Y,THETA");
+  cmd->add_option("--group", f->group, "ids of the objects to grasp (default: every object)")->type_name("ID,ID,...");
+  cmd->callback([&ctx, &action, f] {
+    action = [&ctx, f] {
+      const model::ObjectLibrary lib = ctx.library();
+      const model::Scene scene = ctx.scene(f->scene, lib);
+      const grasp::Grasp g = io::parse_grasp(f->grasp, "--grasp");
+      const grasp::GraspEvaluator ev(scene, group_of(scene, f->group));
+      ctx.print(io::check_to_json(ev, g));
+    };
+  });
+}
+
+}  // namespace mog::cli

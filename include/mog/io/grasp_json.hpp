@@ -1,0 +1,34 @@
+#pragma once
+// JSON forms of grasps, condition checks and candidate sets.
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "mog/grasp/candidates.hpp"
+#include "mog/io/json_read.hpp"
+
+namespace mog::io {
+
+Json grasp_to_json(const grasp::Grasp& g);
+
+/// Ids of scene objects by index.
+Json ids_to_json(const model::Scene& scene, std::span<const std::size_t> indices);
+
+/// {id: A_i} for a group, in group order.
+Json areas_to_json(const model::Scene& scene, std::span<const std::size_t> group, std::span<const double> areas);
+
+/// The result of `mog check`: grasp, group, collision, colliding, h0, h_fmin,
+/// diameter_ok, areas, area_ok, admissible, reason.
+Json check_to_json(const grasp::GraspEvaluator& evaluator, const grasp::Grasp& g);
+
+/// One candidate: grasp, total_area, h0, areas, reason.
+Json candidate_to_json(const grasp::GraspEvaluator& evaluator, const grasp::CandidateSet& set,
+                       const grasp::Candidate& c);
+
+/// Scene indices of the ids in `ids`; the whole scene when `ids` is empty. Throws
+/// InputError(source = flag) naming an unknown id and listing the scene's ids.
+std::vector<std::size_t> resolve_group(const model::Scene& scene, std::span<const std::string> ids,
+                                       const std::string& flag);
+
+}  // namespace mog::io

@@ -1,0 +1,223 @@
+#include "mog/grasp/conditions.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "mog/geom/antipodal.hpp"
+#include "test_support.hpp"
+
+namespace mog::grasp {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+model::ObjectShape shape_of(geom::ConvexPolygon p) {
+  return {.name = {}, .object_class = {}, .footprint = std::move(p), .height_m = 0.03};
+}
+
+model::SceneObject box(const std::string& id, double sx, double sy, geom::Pose2 pose) {
+  return {id, shape_of(geom::ConvexPolygon::rectangle(sx, sy)), pose};
+}
+
+std::vector<std::size_t> all(const model::Scene& s) {
+  std::vector<std::size_t> g(s.size());
+  for (std::size_t i = 0; i < g.size(); ++i) g[i] = i;
+  return g;
+}
+
+TEST(Conditions, SmallSquareCentredBetweenTheJaws) {
+  const model::Scene s = model::Scene::make({box("sq", 0.015, 0.015, {0.2, 0.1, 0.0})});
+  const GraspEvaluator ev(s, all(s));
+  std::vector<double> areas(1);
+  const ConditionResult r = ev.evaluate({0.2, 0.1, 0.0}, areas);
+  EXPECT_FALSE(r.collision);
+  EXPECT_NEAR(areas[0], 0.015 * 0.015, 1e-15);
+  EXPECT_NEAR(r.total_area, 0.015 * 0.015, 1e-15);
+  EXPECT_NEAR(r.h0, 0.015, 1e-15);
+  EXPECT_NEAR(ev.h_fmin(), 0.015, 1e-15);
+  EXPECT_TRUE(r.area_ok);
+  EXPECT_TRUE(r.diameter_ok);
+  EXPECT_EQ(r.reason, Reason::admissible);
+}
+
+TEST(Conditions, SquareWiderThanSAcrossTheAxis) {
+  // a 30 mm square: S is 20 mm across, so A = 20 x 30 mm; its extent along the axis is 30 mm.
+  const model::Scene s = model::Scene::make({box("sq", 0.03, 0.03, {0, 0, 0})});
+  const GraspEvaluator ev(s, all(s));
+  std::vector<double> areas(1);
+  const ConditionResult r = ev.evaluate({0, 0, 0}, areas);
+  EXPECT_NEAR(areas[0], 0.03 * 0.02, 1e-15);
+  EXPECT_NEAR(r.h0, 0.03, 1e-15);
+  EXPECT_EQ(r.reason, Reason::admissible);
+  // the same along the other axis.
+  EXPECT_NEAR(ev.evaluate({0, 0, kPi / 2}).h0, 0.03, 1e-15);
+}
+
+TEST(Conditions, TwoBoxesInARowWithAGap) {
+  // 12 mm and 10 mm wide boxes along x with a 9 mm gap: h0 = 12 + 9 + 10 mm.
+  const model::Scene s = model::Scene::make(
+      {box("a", 0.012, 0.03, {-0.0105, 0.0, 0.0}), box("b", 0.010, 0.03, {0.0095, 0.0, 0.0})});
+  // a spans [-0.0165, -0.0045]; b spans [0.0045, 0.0145].
+  const GraspEvaluator ev(s, all(s));
+  const ConditionResult r = ev.evaluate({0, 0, 0});
+  EXPECT_NEAR(r.h0, 0.0145 + 0.0165, 1e-15);
+  EXPECT_NEAR(ev.h_fmin(), 0.022, 1e-15);
+  EXPECT_EQ(r.reason, Reason::admissible);
+  // with theta = pi the jaws swap sides; nothing else changes.
+  EXPECT_NEAR(ev.evaluate({0, 0, kPi}).h0, 0.031, 1e-15);
+}
+
+TEST(Conditions, ObjectOutsideSFailsTheAreaCondition) {
+  const model::Scene s =
+      model::Scene::make({box("in", 0.015, 0.015, {0, 0, 0}), box("out", 0.015, 0.015, {0.0, 0.03, 0.0})});
+  const GraspEvaluator ev(s, all(s));
+  std::vector<double> areas(2);
+  const ConditionResult r = ev.evaluate({0, 0, 0}, areas);
+  EXPECT_GT(areas[0], 0.0);
+  EXPECT_EQ(areas[1], 0.0);
+  EXPECT_FALSE(r.area_ok);
+  EXPECT_EQ(r.reason, Reason::area);
+  // grasping only the first is fine.
+  EXPECT_EQ(GraspEvaluator(s, {0}).evaluate({0, 0, 0}).reason, Reason::admissible);
+}
+
+TEST(Conditions, ObjectTouchingSOnlyHasNoArea) {
+  // the square's edge lies on S's side at t = 0.01.
+  const model::Scene s = model::Scene::make({box("t", 0.015, 0.015, {0.0, 0.0175, 0.0})});
+  const GraspEvaluator ev(s, all(s));
+  EXPECT_EQ(ev.evaluate({0, 0, 0}).reason, Reason::area);
+}
+
+TEST(Conditions, JawOverAnObjectIsACollisionEvenOutsideTheGroup) {
+  const model::Scene s =
+      model::Scene::make({box("in", 0.015, 0.015, {0, 0, 0}), box("under_jaw", 0.008, 0.008, {0.041, 0.0, 0.0})});
+  const GraspEvaluator ev(s, {0});
+  const ConditionResult r = ev.evaluate({0, 0, 0});
+  EXPECT_TRUE(r.collision);
+  EXPECT_EQ(r.reason, Reason::collision);
+  EXPECT_EQ(ev.colliding_objects({0, 0, 0}), std::vector<std::size_t>{1});
+  // rotated by 90 degrees the jaws are clear of it.
+  EXPECT_FALSE(ev.evaluate({0, 0, kPi / 2}).collision);
+  // grazing contact is not a collision: the jaw's inner face at x = 0.0375 touches a box
+  // whose right edge is there.
+  const model::Scene g = model::Scene::make({box("touch", 0.0075, 0.01, {0.03375, 0.0, 0.0})});
+  EXPECT_FALSE(GraspEvaluator(g, {0}).evaluate({0, 0, 0}).collision);
+}
+
+TEST(Conditions, TooWideGroup) {
+  // two 40 mm wide squares: h_fmin = 80 mm > 75 mm opening.
+  const model::Scene s =
+      model::Scene::make({box("a", 0.04, 0.04, {-0.021, 0, 0}), box("b", 0.04, 0.04, {0.021, 0, 0})});
+  const GraspEvaluator ev(s, all(s));
+  EXPECT_TRUE(ev.too_wide());
+  EXPECT_NEAR(ev.h_fmin(), 0.08, 1e-15);
+  EXPECT_EQ(ev.evaluate({0, 0, kPi / 2}).reason, Reason::too_wide);
+  EXPECT_EQ(ev.evaluate({0, 0, 0}).reason, Reason::collision);  // the jaws land on them
+}
+
+TEST(Conditions, CornerDippingIntoSFailsTheDiameterCondition) {
+  // a 30 mm square turned 45 degrees, its centre 25 mm across the axis: only its corner
+  // reaches S, an intersection 12.4 mm long along the axis, below its 30 mm width.
+  const model::Scene s = model::Scene::make({box("d", 0.03, 0.03, {0.0, 0.025, kPi / 4})});
+  const GraspEvaluator ev(s, all(s));
+  const ConditionResult r = ev.evaluate({0, 0, 0});
+  EXPECT_FALSE(r.collision);
+  EXPECT_TRUE(r.area_ok);
+  EXPECT_NEAR(r.h0, 2 * (0.01 - (0.025 - 0.015 * std::sqrt(2.0))), 1e-12);
+  EXPECT_LT(r.h0, ev.h_fmin());
+  EXPECT_EQ(r.reason, Reason::diameter);
+}
+
+TEST(Conditions, PaperObjectsLinedUp) {
+  // three 36 x 12 mm rectangles with their short sides along x and 4 mm gaps.
+  const geom::ConvexPolygon r = geom::ConvexPolygon::rectangle(0.036, 0.012);
+  std::vector<model::SceneObject> objs;
+  for (int i = 0; i < 3; ++i) objs.emplace_back("r" + std::to_string(i), shape_of(r), geom::Pose2{0.016 * (i - 1), 0.0, kPi / 2});
+  const model::Scene s = model::Scene::make(std::move(objs));
+  const GraspEvaluator ev(s, all(s));
+  const ConditionResult res = ev.evaluate({0, 0, 0});
+  EXPECT_NEAR(ev.h_fmin(), 0.036, 1e-15);
+  EXPECT_NEAR(res.h0, 0.044, 1e-15);  // 3 x 12 mm + 2 x 4 mm
+  EXPECT_NEAR(res.total_area, 3 * 0.012 * 0.020, 1e-15);
+  EXPECT_EQ(res.reason, Reason::admissible);
+}
+
+// randomised: the same conditions by an independent route, Boost.Geometry clipping and
+// distances in the world frame, literally as eq. 4 and eq. 10 state them.
+TEST(ConditionsOracle, AgreesWithBoostGeometry) {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> pos(-0.05, 0.05);
+  std::uniform_real_distribution<double> ang(-kPi, kPi);
+  int admissible = 0, collisions = 0, area_fail = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<model::SceneObject> objs;
+    for (int k = 0; k < 40 && objs.size() < 5; ++k) {
+      geom::ConvexPolygon p = test::random_convex(rng, {pos(rng), pos(rng)}, 0.015);
+      if (p.area() < 1e-5 || geom::min_final_diameter(p) < 0.002) continue;
+      bool free = true;
+      for (const auto& o : objs) free = free && !geom::overlaps(o.footprint().vertices(), p.vertices(), 1e-6);
+      if (free) objs.emplace_back("o" + std::to_string(objs.size()), shape_of(std::move(p)), geom::Pose2{});
+    }
+    const model::Scene s = model::Scene::make(std::move(objs));
+    const GraspEvaluator whole(s, all(s));
+    const GraspEvaluator first(s, {0});
+    const geom::Vec2 c0 = s.object(0).footprint().centroid();
+    for (int q = 0; q < 50; ++q) {
+      const GraspEvaluator& ev = q % 2 == 0 ? whole : first;
+      // half of the grasps aim at the first object, so many are admissible for it.
+      const Grasp g = q % 4 < 2 ? Grasp{0.5 * pos(rng), 0.5 * pos(rng), ang(rng)}
+                                : Grasp{c0.x + 0.1 * pos(rng), c0.y + 0.1 * pos(rng), ang(rng)};
+      const GraspGeometry geo = grasp_geometry(g, s.gripper());
+      std::vector<double> areas(ev.group().size());
+      const ConditionResult r = ev.evaluate(g, areas);
+      bool near_boundary = false;
+      bool boost_collision = false;
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        const auto obj = test::to_boost(s.object(i).footprint().vertices());
+        for (const Quad* jaw : {&geo.left_jaw, &geo.right_jaw}) {
+          // grazing overlaps below the collision tolerance are no collision by design.
+          const double depth = geom::penetration_depth(ring(*jaw), s.object(i).footprint().vertices());
+          near_boundary = near_boundary || (depth > -1e-9 && depth < kCollisionTolerance + 1e-9);
+          test::BMulti hit;
+          test::bg::intersection(test::to_boost(ring(*jaw)), obj, hit);
+          boost_collision = boost_collision || test::bg::area(hit) > 0.0;
+        }
+      }
+      double bl = INFINITY, br = INFINITY;
+      bool all_reach = true;
+      for (std::size_t k = 0; k < ev.group().size(); ++k) {
+        const auto obj = test::to_boost(s.object(ev.group()[k]).footprint().vertices());
+        test::BMulti o_i;
+        test::bg::intersection(test::to_boost(ring(geo.region)), obj, o_i);
+        const double a = test::bg::area(o_i);
+        ASSERT_NEAR(areas[k], a > kAreaTolerance ? a : 0.0, 1e-12) << trial;
+        if (a > kAreaTolerance) {
+          bl = std::min(bl, test::bg::distance(test::to_boost(ring(geo.left_jaw)), o_i));
+          br = std::min(br, test::bg::distance(test::to_boost(ring(geo.right_jaw)), o_i));
+        } else {
+          all_reach = false;
+        }
+      }
+      if (near_boundary) continue;
+      ASSERT_EQ(r.collision, boost_collision) << trial << "," << q;
+      ASSERT_EQ(r.area_ok, all_reach);
+      const double h0 = std::isfinite(bl) ? s.gripper().opening_m - (bl + br) : 0.0;
+      ASSERT_NEAR(r.h0, h0, 1e-12) << trial << "," << q;
+      double hf = 0;
+      for (const std::size_t i : ev.group()) hf += geom::min_final_diameter(s.object(i).shape().footprint);
+      ASSERT_EQ(r.diameter_ok, h0 >= hf);
+      admissible += r.reason == Reason::admissible ? 1 : 0;
+      collisions += r.collision ? 1 : 0;
+      area_fail += r.reason == Reason::area ? 1 : 0;
+    }
+  }
+  EXPECT_GT(admissible, 50);
+  EXPECT_GT(collisions, 500);
+  EXPECT_GT(area_fail, 500);
+}
+
+}  // namespace
+}  // namespace mog::grasp
