@@ -46,3 +46,6 @@ mog_module(io DEPS mog::model mog::grasp nlohmann_json::nlohmann_json SOURCES
   io/grasp_json.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
+
+mog_module(experiments DEPS mog::model SOURCES
+  experiments/protocol.cpp)

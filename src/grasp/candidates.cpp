@@ -89,6 +89,7 @@ CandidateSet generate_candidates(const GraspEvaluator& ev, const CandidateOption
   const std::size_t total = positions.size() * options.num_orientations;
   set.area_table.assign(total * set.group_size, 0.0);
   set.ranked.reserve(total);
+  set.colliding.reserve(total);
   std::uint32_t index = 0;
   for (const geom::Vec2& p : positions) {
     for (std::size_t k = 0; k < options.num_orientations; ++k) {

@@ -1,0 +1,43 @@
+// The analytic stage of the planner (GenGraspCands + RankGraspCands with the two
+// conditions) on scenes of the paper's protocol, 2-7 objects. One iteration is one
+// scene: generate the 70 x 7 candidates, reject collisions, check both conditions and
+// rank. The paper's released Python code takes about 260-380 ms for this per scene.
+
+#include <benchmark/benchmark.h>
+
+#include "mog/experiments/protocol.hpp"
+#include "mog/grasp/candidates.hpp"
+#include "mog/io/library_json.hpp"
+
+namespace {
+
+using namespace mog;
+
+void BM_GenerateAndRank(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const std::vector<model::Scene> scenes = experiments::protocol_scenes(n, 10, 10, 2022 + n, io::builtin_library());
+  std::vector<grasp::GraspEvaluator> evaluators;
+  for (const model::Scene& s : scenes) {
+    std::vector<std::size_t> group(s.size());
+    for (std::size_t i = 0; i < group.size(); ++i) group[i] = i;
+    evaluators.emplace_back(s, group);
+  }
+  std::size_t i = 0;
+  double collision_free = 0;
+  double admissible = 0;
+  for (auto _ : state) {
+    const grasp::CandidateSet set = grasp::generate_candidates(evaluators[i % evaluators.size()]);
+    benchmark::DoNotOptimize(set.ranked.data());
+    collision_free += static_cast<double>(set.ranked.size());
+    for (const auto& c : set.ranked) admissible += c.conditions.reason == grasp::Reason::admissible ? 1 : 0;
+    ++i;
+  }
+  state.counters["collision_free"] = benchmark::Counter(collision_free / static_cast<double>(i));
+  state.counters["admissible"] = benchmark::Counter(admissible / static_cast<double>(i));
+  state.counters["scenes_per_s"] = benchmark::Counter(static_cast<double>(i), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_GenerateAndRank)->DenseRange(2, 7)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
