@@ -34,7 +34,7 @@ mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
 mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp
   ${PROJECT_SOURCE_DIR}/data/scenes/default.json mog::io default_scene_text)
 
-mog_module(io DEPS mog::model mog::grasp nlohmann_json::nlohmann_json SOURCES
+mog_module(io DEPS mog::model mog::grasp mog::plan nlohmann_json::nlohmann_json SOURCES
   io/json_read.cpp
   io/json_write.cpp
   io/library_json.cpp
@@ -44,8 +44,25 @@ mog_module(io DEPS mog::model mog::grasp nlohmann_json::nlohmann_json SOURCES
   io/svg.cpp
   io/scene_render.cpp
   io/grasp_json.cpp
+  io/plan_json.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
 
-mog_module(experiments DEPS mog::model SOURCES
+mog_module(experiments DEPS mog::plan SOURCES
   experiments/protocol.cpp)
+
+# Debian's MuJoCo 2.2.2 package exports /usr/include/libqhull_r/, which exists only with
+# libqhull-dev; MuJoCo's public headers need none of it, so drop the dangling path.
+get_target_property(_mog_mujoco_inc mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+list(FILTER _mog_mujoco_inc EXCLUDE REGEX "libqhull")
+set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mog_mujoco_inc}")
+
+mog_module(physics DEPS mog::grasp SOURCES
+  physics/mjcf.cpp
+  physics/mujoco_runtime.cpp
+  physics/mujoco_simulator.cpp)
+target_link_libraries(mog_physics PRIVATE mujoco::mujoco Threads::Threads)
+
+mog_module(plan DEPS mog::physics SOURCES
+  plan/grasp_planner.cpp)
+target_link_libraries(mog_plan PRIVATE Threads::Threads)

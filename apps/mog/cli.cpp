@@ -54,6 +54,20 @@ grasp::CandidateOptions candidate_options(const CandidateFlags& f) {
   return o;
 }
 
+void add_physics_flags(CLI::App& cmd, PhysicsFlags& f) {
+  cmd.add_option("--criterion", f.criterion,
+                 "what a successful simulated grasp is: lift (close near-frictionless, then lift every group "
+                 "object), gap (the paper's released code), lift-frictionless")
+      ->check(CLI::IsMember({"lift", "gap", "lift-frictionless"}))
+      ->capture_default_str();
+}
+
+physics::PhysicsOptions physics_options(const PhysicsFlags& f) {
+  physics::PhysicsOptions o;
+  o.criterion = *physics::parse_criterion(f.criterion);
+  return o;
+}
+
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   CLI::App app{"mog: multi-object push-grasp planning for convex objects in the plane.\n"
                "Every command prints JSON on stdout; errors go to stderr with exit code 2.",
@@ -72,6 +86,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_render_command(app, ctx, action);
   add_check_command(app, ctx, action);
   add_candidates_command(app, ctx, action);
+  add_plan_command(app, ctx, action);
   add_demo_command(app, ctx, action);
   try {
     try {

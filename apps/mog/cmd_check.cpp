@@ -1,10 +1,13 @@
 // mog check: the necessary conditions at one grasp.
 
+#include <array>
 #include <memory>
 
 #include "commands.hpp"
 #include "mog/io/grasp_json.hpp"
 #include "mog/io/parse_text.hpp"
+#include "mog/io/plan_json.hpp"
+#include "mog/physics/mujoco_simulator.hpp"
 
 namespace mog::cli {
 
@@ -14,6 +17,8 @@ struct CheckFlags {
   std::string scene;
   std::string grasp;
   std::string group;
+  bool simulate = false;
+  PhysicsFlags physics;
 };
 
 }  // namespace
@@ -26,13 +31,21 @@ void add_check_command(CLI::App& app, Context& ctx, Action& action) {
       ->required()
       ->type_name("X,Y,THETA");
   cmd->add_option("--group", f->group, "ids of the objects to grasp (default: every object)")->type_name("ID,ID,...");
+  cmd->add_flag("--simulate", f->simulate, "also simulate the grasp in MuJoCo");
+  add_physics_flags(*cmd, f->physics);
   cmd->callback([&ctx, &action, f] {
     action = [&ctx, f] {
       const model::ObjectLibrary lib = ctx.library();
       const model::Scene scene = ctx.scene(f->scene, lib);
       const grasp::Grasp g = io::parse_grasp(f->grasp, "--grasp");
       const grasp::GraspEvaluator ev(scene, group_of(scene, f->group));
-      ctx.print(io::check_to_json(ev, g));
+      io::Json result = io::check_to_json(ev, g);
+      if (f->simulate) {
+        const std::array<geom::Vec2, 1> focus{geom::Vec2{g.x, g.y}};
+        const auto sim = physics::make_mujoco_simulator(scene, physics_options(f->physics), focus);
+        result["simulation"] = io::simulation_to_json(scene, sim->simulate(g, ev.group()));
+      }
+      ctx.print(result);
     };
   });
 }

@@ -2,11 +2,16 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "commands.hpp"
 #include "mog/io/file_io.hpp"
 #include "mog/io/grasp_json.hpp"
+#include "mog/io/plan_json.hpp"
+#include "mog/model/input_error.hpp"
+#include "mog/physics/mujoco_simulator.hpp"
 #include "mog/io/parse_text.hpp"
 #include "mog/io/scene_render.hpp"
 
@@ -21,6 +26,8 @@ struct RenderFlags {
   double width_px = 900.0;
   std::string title;
   bool candidates = false;
+  bool simulate = false;
+  PhysicsFlags physics;
   std::string group;
   CandidateFlags candidate_flags;
 };
@@ -37,6 +44,42 @@ std::string reason_color(grasp::Reason r) {
   return "#000000";
 }
 
+// frames of a simulated grasp into the folder `f.out`: frame_0000.svg, ... and their list.
+void render_simulation(const Context& ctx, const model::Scene& scene, const grasp::Grasp& g,
+                       const std::vector<std::size_t>& group, const RenderFlags& f, io::Json& result) {
+  io::ensure_writable_directory(f.out);
+  const std::array<geom::Vec2, 1> focus{geom::Vec2{g.x, g.y}};
+  const auto sim = physics::make_mujoco_simulator(scene, physics_options(f.physics), focus);
+  const physics::SimulationResult r = sim->simulate(g, group, true);
+  io::RenderOptions options;
+  options.width_px = f.width_px;
+  const std::vector<io::GraspMark> open{{.grasp = g}};
+  options.title = "t = 0.000 s";  // reserve room for the caption
+  options.view = io::fitted_view(scene, open, options);
+  io::Json files = io::Json::array();
+  for (std::size_t k = 0; k < r.frames.size(); ++k) {
+    const physics::Frame& fr = r.frames[k];
+    char title[160];
+    std::snprintf(title, sizeof title, "t = %.3f s, %s, gap %.1f mm, lift %.1f mm%s", fr.time_s, fr.phase.c_str(),
+                  1e3 * (scene.gripper().opening_m - fr.left_jaw_travel_m - fr.right_jaw_travel_m), 1e3 * fr.lift_m,
+                  k + 1 == r.frames.size() ? (std::string(", ") + std::string(physics::to_string(r.verdict))).c_str() : "");
+    options.title = title;
+    options.poses = fr.poses;
+    options.heights_m = fr.heights_m;
+    const std::vector<io::GraspMark> mark{{.grasp = g, .left_travel_m = fr.left_jaw_travel_m,
+                                           .right_travel_m = fr.right_jaw_travel_m}};
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04zu.svg", k);
+    const std::string path = (std::filesystem::path(f.out) / name).string();
+    io::write_file_atomic(path, io::render_scene_svg(scene, mark, options));
+    files.push_back(path);
+  }
+  result["simulation"] = io::simulation_to_json(scene, r);
+  result["frames"] = std::move(files);
+  result["out"] = f.out;
+  ctx.print(result);
+}
+
 }  // namespace
 
 void add_render_command(CLI::App& app, Context& ctx, Action& action) {
@@ -45,7 +88,7 @@ void add_render_command(CLI::App& app, Context& ctx, Action& action) {
   cmd->add_option("--scene", f->scene, "scene JSON file (default: the built-in default scene)")->type_name("FILE");
   cmd->add_option("--grasp", f->grasp, "grasp to draw: X,Y,THETA (m, m, rad); theta is the closing axis")
       ->type_name("X,Y,THETA");
-  cmd->add_option("--out", f->out, "output SVG file")->required()->type_name("FILE.svg");
+  cmd->add_option("--out", f->out, "output SVG file (a folder with --simulate)")->required()->type_name("FILE.svg");
   cmd->add_option("--width", f->width_px, "picture width in pixels")->check(CLI::Range(100.0, 10000.0));
   cmd->add_option("--title", f->title, "caption at the top");
   cmd->add_flag("--candidates", f->candidates,
@@ -54,6 +97,9 @@ void add_render_command(CLI::App& app, Context& ctx, Action& action) {
   cmd->add_option("--group", f->group, "with --candidates: ids of the objects to grasp (default: all)")
       ->type_name("ID,ID,...");
   add_candidate_flags(*cmd, f->candidate_flags);
+  cmd->add_flag("--simulate", f->simulate,
+                "with --grasp: simulate it and write frames seen from above into the folder given by --out");
+  add_physics_flags(*cmd, f->physics);
   cmd->callback([&ctx, &action, f] {
     action = [&ctx, f] {
       const model::ObjectLibrary lib = ctx.library();
@@ -68,6 +114,12 @@ void add_render_command(CLI::App& app, Context& ctx, Action& action) {
       io::RenderOptions options;
       options.width_px = f->width_px;
       options.title = f->title;
+      if (f->simulate) {
+        if (f->grasp.empty()) throw InputError("--simulate", {}, "needs --grasp X,Y,THETA");
+        if (f->candidates) throw InputError("--simulate", {}, "cannot be combined with --candidates");
+        render_simulation(ctx, scene, marks.front().grasp, group_of(scene, f->group), *f, result);
+        return;
+      }
       if (f->candidates) {
         const grasp::GraspEvaluator ev(scene, group_of(scene, f->group));
         const grasp::CandidateSet set = grasp::generate_candidates(ev, candidate_options(f->candidate_flags));

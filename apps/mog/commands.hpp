@@ -11,6 +11,7 @@
 
 #include "mog/grasp/candidates.hpp"
 #include "mog/io/json_read.hpp"
+#include "mog/physics/grasp_simulator.hpp"
 #include "mog/model/object_shape.hpp"
 #include "mog/model/scene.hpp"
 
@@ -44,6 +45,13 @@ struct CandidateFlags {
 void add_candidate_flags(CLI::App& cmd, CandidateFlags& flags);
 grasp::CandidateOptions candidate_options(const CandidateFlags& flags);
 
+/// Flags of the physics check.
+struct PhysicsFlags {
+  std::string criterion = "lift";
+};
+void add_physics_flags(CLI::App& cmd, PhysicsFlags& flags);
+physics::PhysicsOptions physics_options(const PhysicsFlags& flags);
+
 /// Each registers a subcommand on `app`; `action` is set to run it.
 void add_objects_command(CLI::App& app, Context& ctx, Action& action);
 void add_scene_command(CLI::App& app, Context& ctx, Action& action);
@@ -51,5 +59,6 @@ void add_render_command(CLI::App& app, Context& ctx, Action& action);
 void add_demo_command(CLI::App& app, Context& ctx, Action& action);
 void add_check_command(CLI::App& app, Context& ctx, Action& action);
 void add_candidates_command(CLI::App& app, Context& ctx, Action& action);
+void add_plan_command(CLI::App& app, Context& ctx, Action& action);
 
 }  // namespace mog::cli

@@ -171,6 +171,16 @@ double distance(std::span<const Vec2> a, std::span<const Vec2> b) {
   return best;
 }
 
+double distance(std::span<const Vec2> ring, Vec2 p) {
+  if (is_empty_ring(ring)) return kInf;
+  if (contains(ring, p)) return 0.0;
+  double best = kInf;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    best = std::min(best, point_segment_distance(p, ring[i], ring[(i + 1) % ring.size()]));
+  }
+  return best;
+}
+
 void intersect_convex(std::span<const Vec2> subject, std::span<const Vec2> clip, ClipBuffer& out) {
   out.count = 0;
   if (is_empty_ring(subject) || is_empty_ring(clip)) return;

@@ -185,6 +185,8 @@ ConditionResult GraspEvaluator::evaluate(const Grasp& g, std::span<double> areas
   // eq. 4: h0 = w - (b_l + b_r) with b_l = ho - s_max, b_r = s_min + ho: the o_i lie in
   // S, which spans the jaws' length, so their distance to a jaw is along the axis.
   r.h0 = s_max >= s_min ? s_max - s_min : 0.0;
+  r.b_left = s_max >= s_min ? ho - s_max : gr.opening_m;
+  r.b_right = s_max >= s_min ? s_min + ho : gr.opening_m;
   r.area_ok = all_reach;
   r.diameter_ok = r.h0 >= h_fmin_;
   if (r.collision) {

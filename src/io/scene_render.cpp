@@ -33,11 +33,20 @@ std::string length_label(double m) {
 void draw_grasp(SvgDocument& svg, const GraspMark& mark, const model::Gripper& gripper) {
   const grasp::GraspGeometry g = grasp::grasp_geometry(mark.grasp, gripper);
   if (mark.style == GraspMark::Style::full) {
-    svg.polygon(g.region, "#38bdf8", "#0369a1", 0.25 * mark.opacity, 1.0);
-    svg.polygon(g.left_jaw, mark.color, mark.color, 0.9 * mark.opacity, 1.0);
-    svg.polygon(g.right_jaw, mark.color, mark.color, 0.6 * mark.opacity, 1.0);
+    // the jaws moved in by their travel; S between their inner faces.
     const double half = 0.5 * gripper.opening_m;
-    svg.line(g.center - half * g.axis, g.center + half * g.axis, "#0369a1", 1.0, true, mark.opacity);
+    const double left_face = half - mark.left_travel_m;
+    const double right_face = -half + mark.right_travel_m;
+    const double ht = 0.5 * gripper.plate_thickness_m;
+    const double hl = 0.5 * gripper.plate_length_m;
+    const grasp::Quad region = grasp::oriented_rectangle(g.center + (0.5 * (left_face + right_face)) * g.axis, g.axis,
+                                                          0.5 * (left_face - right_face), hl);
+    const grasp::Quad left = grasp::oriented_rectangle(g.center + (left_face + ht) * g.axis, g.axis, ht, hl);
+    const grasp::Quad right = grasp::oriented_rectangle(g.center + (right_face - ht) * g.axis, g.axis, ht, hl);
+    svg.polygon(region, "#38bdf8", "#0369a1", 0.25 * mark.opacity, 1.0);
+    svg.polygon(left, mark.color, mark.color, 0.9 * mark.opacity, 1.0);
+    svg.polygon(right, mark.color, mark.color, 0.6 * mark.opacity, 1.0);
+    svg.line(g.center + right_face * g.axis, g.center + left_face * g.axis, "#0369a1", 1.0, true, mark.opacity);
     svg.circle(g.center, 2.5, "#0369a1");
     return;
   }
@@ -57,8 +66,7 @@ void draw_grasp(SvgDocument& svg, const GraspMark& mark, const model::Gripper& g
 
 }  // namespace
 
-std::string render_scene_svg(const model::Scene& scene, std::span<const GraspMark> grasps,
-                             const RenderOptions& options) {
+Box fitted_view(const model::Scene& scene, std::span<const GraspMark> grasps, const RenderOptions& options) {
   Box box;
   for (const model::SceneObject& o : scene.objects()) box.add(o.footprint().vertices());
   for (const GraspMark& m : grasps) {
@@ -74,15 +82,37 @@ std::string render_scene_svg(const model::Scene& scene, std::span<const GraspMar
   box.inflate(0.08 * span + 0.005);
   if (!options.title.empty()) box.ymax += 0.06 * span;
   if (!options.legend.empty()) box.xmax += 0.35 * span;
+  return box;
+}
+
+std::string render_scene_svg(const model::Scene& scene, std::span<const GraspMark> grasps,
+                             const RenderOptions& options) {
+  const Box box = options.view.empty() ? fitted_view(scene, grasps, options) : options.view;
+  const double span = std::max(box.xmax - box.xmin, box.ymax - box.ymin) / 1.3;
   SvgDocument svg(box, options.width_px);
 
-  for (const model::SceneObject& o : scene.objects()) {
-    svg.polygon(o.footprint().vertices(), model::to_hex(o.shape().color), "#333333", 0.85, 1.2);
+  std::vector<geom::ConvexPolygon> footprints;
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    const model::SceneObject& o = scene.object(i);
+    footprints.push_back(i < options.poses.size() ? o.shape().footprint.transformed(options.poses[i]) : o.footprint());
+  }
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    const bool lifted = i < options.heights_m.size() && options.heights_m[i] > 0.002;
+    svg.polygon(footprints[i].vertices(), model::to_hex(scene.object(i).shape().color), lifted ? "#111111" : "#333333",
+                lifted ? 0.55 : 0.85, lifted ? 2.5 : 1.2);
   }
   for (const GraspMark& m : grasps) draw_grasp(svg, m, scene.gripper());
   if (options.labels) {
     const double size = std::clamp(options.width_px / 60.0, 10.0, 16.0);
-    for (const model::SceneObject& o : scene.objects()) svg.text(o.footprint().centroid(), o.id(), size);
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+      std::string label = scene.object(i).id();
+      if (i < options.heights_m.size() && options.heights_m[i] > 0.002) {
+        char rise[32];
+        std::snprintf(rise, sizeof rise, " +%.0f mm", 1e3 * options.heights_m[i]);
+        label += rise;
+      }
+      svg.text(footprints[i].centroid(), label, size);
+    }
   }
   const double bar = nice_length(span);
   svg.scale_bar(bar, length_label(bar));

@@ -64,6 +64,8 @@ TEST(Conditions, TwoBoxesInARowWithAGap) {
   const GraspEvaluator ev(s, all(s));
   const ConditionResult r = ev.evaluate({0, 0, 0});
   EXPECT_NEAR(r.h0, 0.0145 + 0.0165, 1e-15);
+  EXPECT_NEAR(r.b_left, 0.0375 - 0.0145, 1e-15);   // left jaw on the +x side
+  EXPECT_NEAR(r.b_right, 0.0375 - 0.0165, 1e-15);
   EXPECT_NEAR(ev.h_fmin(), 0.022, 1e-15);
   EXPECT_EQ(r.reason, Reason::admissible);
   // with theta = pi the jaws swap sides; nothing else changes.
@@ -206,6 +208,10 @@ TEST(ConditionsOracle, AgreesWithBoostGeometry) {
       ASSERT_EQ(r.area_ok, all_reach);
       const double h0 = std::isfinite(bl) ? s.gripper().opening_m - (bl + br) : 0.0;
       ASSERT_NEAR(r.h0, h0, 1e-12) << trial << "," << q;
+      if (std::isfinite(bl)) {
+        ASSERT_NEAR(r.b_left, bl, 1e-12);
+        ASSERT_NEAR(r.b_right, br, 1e-12);
+      }
       double hf = 0;
       for (const std::size_t i : ev.group()) hf += geom::min_final_diameter(s.object(i).shape().footprint);
       ASSERT_EQ(r.diameter_ok, h0 >= hf);

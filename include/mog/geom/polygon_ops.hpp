@@ -46,6 +46,9 @@ double penetration_depth(std::span<const Vec2> a, std::span<const Vec2> b);
 /// Euclidean distance (m) between two convex polygons; 0 when they touch or overlap.
 double distance(std::span<const Vec2> a, std::span<const Vec2> b);
 
+/// Euclidean distance (m) from a point to a convex polygon; 0 inside or on it.
+double distance(std::span<const Vec2> ring, Vec2 p);
+
 /// A fixed-capacity ring for clipping results: no allocation.
 struct ClipBuffer {
   std::array<Vec2, kMaxClipVertices> points{};

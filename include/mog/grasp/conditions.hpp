@@ -30,6 +30,10 @@ struct ConditionResult {
   bool collision = false;
   double total_area = 0.0;  ///< A_T: sum of the group's intersection areas with S
   double h0 = 0.0;          ///< initial multi-object diameter (eq. 4); 0 when S is empty
+  /// b_l, b_r of eq. 4: distance from the left / right jaw's inner face to the nearest
+  /// non-empty o_i along the closing axis; the opening when every o_i is empty.
+  double b_left = 0.0;
+  double b_right = 0.0;
   bool area_ok = false;     ///< every group object has A_i > 0
   bool diameter_ok = false; ///< h0 >= h_fmin
   Reason reason = Reason::admissible;

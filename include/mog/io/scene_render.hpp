@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mog/grasp/grasp.hpp"
+#include "mog/io/svg.hpp"
 #include "mog/model/scene.hpp"
 
 namespace mog::io {
@@ -20,6 +21,9 @@ struct GraspMark {
   /// orientation).
   enum class Style { full, axis, spoke } style = Style::full;
   double opacity = 1.0;
+  /// How far each jaw has moved in from the open position (m), for simulation frames.
+  double left_travel_m = 0.0;
+  double right_travel_m = 0.0;
 };
 
 struct RenderOptions {
@@ -32,11 +36,20 @@ struct RenderOptions {
     std::string label;
   };
   std::vector<LegendEntry> legend;
+  /// When not empty: draw each object at this pose instead of its scene pose (frames).
+  std::vector<geom::Pose2> poses;
+  /// When not empty: each object's rise above the table (m); lifted objects are marked.
+  std::vector<double> heights_m;
+  /// The world box to show; fitted to the scene and grasps when empty.
+  Box view;
 };
 
 /// The table with each object filled in its colour and labelled by id, and the grasps
-/// on top. The view fits the objects and the grasps with a margin.
+/// on top. The view fits the objects and the grasps with a margin unless given.
 std::string render_scene_svg(const model::Scene& scene, std::span<const GraspMark> grasps,
                              const RenderOptions& options = {});
+
+/// The view render_scene_svg fits to a scene and grasps (world frame, m).
+Box fitted_view(const model::Scene& scene, std::span<const GraspMark> grasps, const RenderOptions& options);
 
 }  // namespace mog::io

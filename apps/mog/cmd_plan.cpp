@@ -1,0 +1,54 @@
+// mog plan: a grasp for a group by the paper's planner (Alg. 2) or a baseline.
+
+#include <memory>
+
+#include "commands.hpp"
+#include "mog/io/parse_text.hpp"
+#include "mog/io/plan_json.hpp"
+
+namespace mog::cli {
+
+namespace {
+
+struct PlanFlags {
+  std::string scene;
+  std::string group;
+  std::string method = "gp";
+  std::size_t threads = 1;
+  CandidateFlags candidates;
+  PhysicsFlags physics;
+};
+
+}  // namespace
+
+void add_plan_command(CLI::App& app, Context& ctx, Action& action) {
+  CLI::App* cmd = app.add_subcommand("plan", "Plan a push-grasp of a group: rank, filter, verify in MuJoCo");
+  auto f = std::make_shared<PlanFlags>();
+  cmd->add_option("--scene", f->scene, "scene JSON file (default: the built-in default scene)")->type_name("FILE");
+  cmd->add_option("--group", f->group, "ids of the objects to grasp (default: every object)")->type_name("ID,ID,...");
+  cmd->add_option("--method", f->method,
+                  "gp (rank + filter + simulate, the paper's planner), rand-phys, rank-phys, rand-fil-phys")
+      ->check(CLI::IsMember({"gp", "rand-phys", "rank-phys", "rand-fil-phys"}))
+      ->capture_default_str();
+  cmd->add_option("--threads", f->threads, "simulate this many candidates at once (the answer does not change)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
+      ->capture_default_str();
+  add_candidate_flags(*cmd, f->candidates);
+  add_physics_flags(*cmd, f->physics);
+  cmd->callback([&ctx, &action, f] {
+    action = [&ctx, f] {
+      const model::ObjectLibrary lib = ctx.library();
+      const model::Scene scene = ctx.scene(f->scene, lib);
+      plan::PlannerOptions options;
+      options.method = *plan::parse_method(f->method);
+      options.candidates = candidate_options(f->candidates);
+      options.seed = options.candidates.seed;
+      options.threads = f->threads;
+      const physics::PhysicsOptions physics = physics_options(f->physics);
+      const plan::PlanResult r = plan::plan_grasp(scene, group_of(scene, f->group), options, physics);
+      ctx.print(io::plan_to_json(scene, r, physics.criterion));
+    };
+  });
+}
+
+}  // namespace mog::cli

@@ -1,0 +1,136 @@
+#pragma once
+// CheckGraspSuccess (paper, sec. 6.2): a physics simulation of one push-grasp. The rest
+// of mog talks to this interface; only the MuJoCo implementation sees MuJoCo.
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mog/geom/pose2.hpp"
+#include "mog/grasp/grasp.hpp"
+
+namespace mog::physics {
+
+/// The outcome of one simulated grasp.
+enum class Verdict : std::uint8_t {
+  success,
+  failure,
+  /// The simulation itself went wrong (a MuJoCo warning or error, NaN, an energy
+  /// blow-up, deep penetration, jaws that never come to rest): no statement about the
+  /// grasp. Planners treat it as not a success.
+  inconclusive,
+};
+
+std::string_view to_string(Verdict v);
+
+/// What "the grasp succeeded" means. See docs/physics.md for the measurements behind the
+/// choice of the default.
+enum class SuccessCriterion : std::uint8_t {
+  /// Default. Close with the paper's near-frictionless contact between objects
+  /// (mu = 0.01); the jaws must come to rest on a frictionless line equilibrium (closed
+  /// gap >= h_fmin - line_tolerance, every group object between the jaws); then lift with
+  /// realistic friction between objects (object_lift_friction) and every group object
+  /// must rise with the gripper.
+  lift,
+  /// The paper's released code: after closing, gap >= h_fmin - half the smallest minimum
+  /// diameter of the group, and every group object still overlaps the closed region.
+  /// No lift.
+  gap,
+  /// The paper's text taken literally: lift with mu = 0.01 between objects. Inner objects
+  /// of a row are then held by 2 x 0.01 x force only, so the verdict mostly measures
+  /// object mass. For comparison only.
+  lift_frictionless,
+};
+
+std::string_view to_string(SuccessCriterion c);
+/// "lift", "gap", "lift-frictionless".
+std::optional<SuccessCriterion> parse_criterion(std::string_view text);
+
+/// Physics parameters. Units on every field; defaults are documented in docs/physics.md.
+struct PhysicsOptions {
+  SuccessCriterion criterion = SuccessCriterion::lift;
+  double timestep_s = 0.001;
+  /// Free closing speed of each jaw; the Robotiq 2F-85 closes at 0.02-0.15 m/s.
+  double close_speed_mps = 0.15;
+  /// Object density. Heavier than the real 10-30 g objects so contacts under 100 N
+  /// penetrate < 0.1 mm; light enough that 7 objects weigh 7 % of the jaws' friction.
+  double object_density_kg_m3 = 10000.0;
+  double jaw_friction = 0.5;           ///< rubber pads
+  double table_friction = 0.3;         ///< plastic on a table
+  double object_friction = 0.01;       ///< between objects while closing: the paper's value
+  double object_lift_friction = 0.3;   ///< between objects while lifting (criterion lift)
+  double lift_height_m = 0.02;
+  double lift_duration_s = 0.08;       ///< minimum-jerk lift
+  double hold_duration_s = 0.03;       ///< held still after the lift
+  double max_close_duration_s = 1.0;   ///< jaws not at rest by then: inconclusive
+  /// The jaws are at rest when each moved less than rest_speed x rest_window over the
+  /// last rest_window.
+  double rest_speed_mps = 0.005;
+  double rest_window_s = 0.02;
+  /// The jaws start this far before the first object in S: the free stroke before it
+  /// changes nothing and costs steps.
+  double preposition_clearance_m = 5e-4;
+  double line_tolerance_m = 1e-3;      ///< criterion lift: closed gap >= h_fmin - this
+  double slip_tolerance_m = 5e-3;      ///< an object is held when it rose >= gripper rise - this
+  /// Objects farther than this from the region the gripper can reach are left out of the
+  /// simulation (they cannot be touched in one grasp).
+  double neighbourhood_m = 0.04;
+  /// Record the state every this many seconds when frames are requested.
+  double frame_interval_s = 0.01;
+};
+
+/// The state at one instant, for pictures of a simulated grasp.
+struct Frame {
+  double time_s = 0.0;
+  std::string phase;                   ///< "close", "lift"
+  std::vector<geom::Pose2> poses;      ///< every scene object (unsimulated ones stay put)
+  std::vector<double> heights_m;       ///< every scene object's rise of its base above the table
+  double left_jaw_travel_m = 0.0;      ///< how far each jaw has moved in from the open position
+  double right_jaw_travel_m = 0.0;
+  double lift_m = 0.0;                 ///< gripper rise
+};
+
+/// What one simulation found. Indices are scene indices.
+struct SimulationResult {
+  Verdict verdict = Verdict::inconclusive;
+  SuccessCriterion criterion = SuccessCriterion::lift;
+  std::string reason;                  ///< why it failed or was inconclusive; empty on success
+  std::vector<std::size_t> held;       ///< objects lifted with the gripper (lift criteria)
+  double final_gap_m = 0.0;            ///< between the inner jaw faces once at rest
+  double h_fmin_m = 0.0;
+  bool gap_criterion_met = false;      ///< the released code's criterion, for comparison
+  std::vector<geom::Pose2> final_poses;  ///< every scene object
+  std::vector<double> final_tilt_rad;      ///< every scene object: angle of its z axis from vertical
+  std::size_t steps = 0;
+  double sim_time_s = 0.0;             ///< simulated time
+  double wall_time_s = 0.0;
+  std::vector<Frame> frames;           ///< when requested
+};
+
+/// Simulates grasps on one scene. Implementations are read-only after construction and
+/// simulate() may be called from several threads at once; results do not depend on the
+/// thread count. Not copyable.
+class GraspSimulator {
+ public:
+  GraspSimulator() = default;
+  GraspSimulator(const GraspSimulator&) = delete;
+  GraspSimulator& operator=(const GraspSimulator&) = delete;
+  virtual ~GraspSimulator() = default;
+
+  /// Closes the jaws at `g`, then (by the criterion) lifts, and judges whether every
+  /// object of `group` (scene indices) was grasped. Never throws for a broken simulation:
+  /// that is an inconclusive verdict.
+  [[nodiscard]] virtual SimulationResult simulate(const grasp::Grasp& g, std::span<const std::size_t> group,
+                                                  bool record_frames = false) const = 0;
+
+  /// Lets the scene evolve for `duration_s` with the gripper far above it, open: objects
+  /// at rest must stay at rest. The verdict is success unless the simulation broke.
+  [[nodiscard]] virtual SimulationResult rest(double duration_s) const = 0;
+
+  [[nodiscard]] virtual const PhysicsOptions& options() const = 0;
+};
+
+}  // namespace mog::physics

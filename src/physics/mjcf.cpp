@@ -1,0 +1,142 @@
+#include "mjcf.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+
+namespace mog::physics::detail {
+
+namespace {
+
+std::string fmt(const char* f, ...) __attribute__((format(printf, 1, 2)));
+std::string fmt(const char* f, ...) {
+  char buf[1024];
+  va_list ap;
+  va_start(ap, f);
+  std::vsnprintf(buf, sizeof buf, f, ap);
+  va_end(ap);
+  return buf;
+}
+
+// contact stiffness: the stiffest the time step allows (time constant 2 dt), nearly
+// hard impedance; penetration at 100 N stays at 0.01-0.05 mm.
+constexpr double kSolImp0 = 0.99;
+constexpr double kSolImp1 = 0.999;
+constexpr double kSolImpWidth = 0.001;
+
+}  // namespace
+
+std::string object_body_name(std::size_t k) { return "obj" + std::to_string(k); }
+
+bool is_rectangle(const geom::ConvexPolygon& p) {
+  if (p.size() != 4) return false;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const geom::Vec2 a = p.vertex(i);
+    const geom::Vec2 b = p.vertex((i + 1) % 4);
+    const geom::Vec2 c = p.vertex((i + 2) % 4);
+    const double d = geom::dot(b - a, c - b);
+    if (std::abs(d) > 1e-6 * geom::norm(b - a) * geom::norm(c - b)) return false;
+  }
+  return true;
+}
+
+double jaw_bottom(const model::Scene& scene, std::span<const std::size_t> objects) {
+  double lowest_top = 0.002 * 4;
+  for (const std::size_t i : objects) lowest_top = std::min(lowest_top, scene.object(i).shape().height_m);
+  return 0.25 * lowest_top;  // 2 mm for every object of 8 mm or more
+}
+
+std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> objects, const PhysicsOptions& o) {
+  const model::Gripper& g = scene.gripper();
+  const std::size_t n = objects.size();
+  const double tc = 2.0 * o.timestep_s;
+  // contacts: a box pair has up to 8, mesh pairs with multiccd a few more; sized to the
+  // most observed (55 contacts, 176 rows for 7 objects) with a wide margin.
+  const std::size_t nconmax = 30 + 24 * n;
+  const std::size_t njmax = 4 * nconmax + 10;
+  std::string x;
+  x += "<mujoco model=\"mog_grasp\">\n";
+  x += "  <compiler angle=\"radian\" inertiafromgeom=\"true\" exactmeshinertia=\"true\"/>\n";
+  x += fmt("  <option timestep=\"%.9g\" gravity=\"0 0 -9.81\" integrator=\"Euler\" solver=\"Newton\" iterations=\"50\" "
+           "tolerance=\"1e-8\" cone=\"elliptic\" noslip_iterations=\"0\" impratio=\"1\">\n"
+           "    <flag multiccd=\"enable\"/>\n  </option>\n",
+           o.timestep_s);
+  x += fmt("  <size nconmax=\"%zu\" njmax=\"%zu\"/>\n", nconmax, njmax);
+  x += "  <default>\n";
+  x += fmt("    <geom condim=\"3\" solref=\"%.9g 1\" solimp=\"%g %g %g\" margin=\"0\"/>\n", tc, kSolImp0, kSolImp1,
+           kSolImpWidth);
+  x += fmt("    <joint solreflimit=\"%.9g 1\" solimplimit=\"%g %g %g\"/>\n", tc, kSolImp0, kSolImp1, kSolImpWidth);
+  x += "  </default>\n  <asset>\n";
+  for (std::size_t k = 0; k < n; ++k) {
+    const model::ObjectShape& s = scene.object(objects[k]).shape();
+    if (is_rectangle(s.footprint)) continue;
+    x += "    <mesh name=\"" + object_body_name(k) + "\" vertex=\"";
+    for (const double z : {0.0, s.height_m}) {
+      for (const geom::Vec2& v : s.footprint.vertices()) x += fmt("%.9g %.9g %.9g  ", v.x, v.y, z);
+    }
+    x += "\"/>\n";
+  }
+  x += "  </asset>\n  <worldbody>\n";
+  // priorities: jaw (2) and table (1) contacts use the jaw's and the table's friction,
+  // object-object contacts the objects' own.
+  x += fmt("    <geom name=\"table\" type=\"plane\" size=\"5 5 0.1\" friction=\"%g 0.005 0.0001\" priority=\"1\"/>\n",
+           o.table_friction);
+  const double half_open = 0.5 * g.opening_m;
+  const double stroke = half_open - 0.5 * kMinGap;
+  const double z0 = jaw_bottom(scene, objects);
+  const double lift_mass = kGripperMass + 2 * kJawMass;
+  x += fmt("    <body name=\"%s\" mocap=\"true\">\n      <body name=\"gripper\">\n", kBaseBody);
+  x += fmt("        <joint name=\"%s\" type=\"slide\" axis=\"0 0 1\" damping=\"%.9g\"/>\n", kLiftJoint,
+           2.0 * std::sqrt(kLiftStiffness * lift_mass));
+  x += fmt("        <inertial pos=\"0 0 0.06\" mass=\"%g\" diaginertia=\"0.01 0.01 0.01\"/>\n", kGripperMass);
+  // each jaw: a motor of the gripper force against joint damping force/speed, so it
+  // closes at close_speed when free and pushes with exactly the force when stalled.
+  for (const int side : {+1, -1}) {
+    const char* joint = side > 0 ? kLeftJoint : kRightJoint;
+    x += fmt("        <body name=\"%s\" pos=\"%.9g 0 %.9g\">\n", joint, side * (half_open + 0.5 * g.plate_thickness_m),
+             z0 + 0.5 * g.plate_height_m);
+    x += fmt("          <joint name=\"%s\" type=\"slide\" axis=\"%d 0 0\" limited=\"true\" range=\"0 %.9g\" "
+             "damping=\"%.9g\"/>\n",
+             joint, -side, stroke, g.force_n / o.close_speed_mps);
+    x += fmt("          <geom type=\"box\" size=\"%.9g %.9g %.9g\" mass=\"%g\" friction=\"%g 0.005 0.0001\" "
+             "priority=\"2\"/>\n",
+             0.5 * g.plate_thickness_m, 0.5 * g.plate_length_m, 0.5 * g.plate_height_m, kJawMass, o.jaw_friction);
+    x += "        </body>\n";
+  }
+  x += "      </body>\n    </body>\n";
+  for (std::size_t k = 0; k < n; ++k) {
+    const model::SceneObject& obj = scene.object(objects[k]);
+    const model::ObjectShape& s = obj.shape();
+    const std::string name = object_body_name(k);
+    // body frame = object frame, on the table.
+    x += fmt("    <body name=\"%s\" pos=\"%.12g %.12g 0\" euler=\"0 0 %.12g\">\n      <freejoint/>\n", name.c_str(),
+             obj.pose().x, obj.pose().y, obj.pose().theta);
+    const std::string common =
+        fmt("density=\"%.9g\" friction=\"%.9g 0.005 0.0001\"", o.object_density_kg_m3, o.object_friction);
+    if (is_rectangle(s.footprint)) {
+      const geom::Vec2 a = s.footprint.vertex(0);
+      const geom::Vec2 b = s.footprint.vertex(1);
+      const geom::Vec2 c = s.footprint.vertex(2);
+      const geom::Vec2 mid = 0.5 * (a + c);
+      x += fmt("      <geom name=\"%s\" type=\"box\" pos=\"%.12g %.12g %.12g\" euler=\"0 0 %.12g\" size=\"%.12g %.12g "
+               "%.12g\" %s/>\n",
+               name.c_str(), mid.x, mid.y, 0.5 * s.height_m, std::atan2(b.y - a.y, b.x - a.x), 0.5 * geom::norm(b - a),
+               0.5 * geom::norm(c - b), 0.5 * s.height_m, common.c_str());
+    } else {
+      x += fmt("      <geom name=\"%s\" type=\"mesh\" mesh=\"%s\" %s/>\n", name.c_str(), name.c_str(), common.c_str());
+    }
+    x += "    </body>\n";
+  }
+  x += "  </worldbody>\n  <actuator>\n";
+  x += fmt("    <motor name=\"%s\" joint=\"%s\" gear=\"%.9g\" ctrllimited=\"true\" ctrlrange=\"0 1\"/>\n", kLeftMotor,
+           kLeftJoint, g.force_n);
+  x += fmt("    <motor name=\"%s\" joint=\"%s\" gear=\"%.9g\" ctrllimited=\"true\" ctrlrange=\"0 1\"/>\n", kRightMotor,
+           kRightJoint, g.force_n);
+  x += fmt("    <position name=\"%s\" joint=\"%s\" kp=\"%g\" ctrllimited=\"true\" ctrlrange=\"-1 1\"/>\n", kLiftServo,
+           kLiftJoint, kLiftStiffness);
+  x += "  </actuator>\n</mujoco>\n";
+  return x;
+}
+
+}  // namespace mog::physics::detail

@@ -1,0 +1,43 @@
+#pragma once
+// The MJCF text of a grasp scene: table, gripper (a mocap base carrying a lift joint and
+// two jaw slides), and one free body per object. No MuJoCo types here.
+
+#include <span>
+#include <string>
+
+#include "mog/model/scene.hpp"
+#include "mog/physics/grasp_simulator.hpp"
+
+namespace mog::physics::detail {
+
+/// Names used in the model, so the simulator can find its parts.
+inline constexpr const char* kBaseBody = "base";
+inline constexpr const char* kLiftJoint = "lift";
+inline constexpr const char* kLeftJoint = "jaw_left";
+inline constexpr const char* kRightJoint = "jaw_right";
+inline constexpr const char* kLeftMotor = "close_left";
+inline constexpr const char* kRightMotor = "close_right";
+inline constexpr const char* kLiftServo = "lift_servo";
+/// Body and geom of simulated object k: "obj<k>", where k indexes `objects` below.
+std::string object_body_name(std::size_t k);
+
+/// Gripper body mass and the jaws' (kg); the lift servo's stiffness (N/m).
+inline constexpr double kGripperMass = 1.0;
+inline constexpr double kJawMass = 1.0;
+inline constexpr double kLiftStiffness = 20000.0;
+
+/// Inner faces never get closer than this (m): the stroke limit of each jaw is
+/// opening/2 - kMinGap/2, so the jaws can neither cross nor pass the centre.
+inline constexpr double kMinGap = 1e-3;
+
+/// True when the footprint is a rectangle (simulated as a box, faster and more robust
+/// than a mesh).
+bool is_rectangle(const geom::ConvexPolygon& p);
+
+/// The model of the given scene objects (scene indices) and the scene's gripper.
+std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> objects, const PhysicsOptions& options);
+
+/// Height of the jaws' lower face above the table (m): below every object's top.
+double jaw_bottom(const model::Scene& scene, std::span<const std::size_t> objects);
+
+}  // namespace mog::physics::detail

@@ -1,0 +1,142 @@
+#include "mog/plan/grasp_planner.hpp"
+
+#include <chrono>
+#include <thread>
+
+#include "mog/model/rng.hpp"
+#include "mog/physics/mujoco_simulator.hpp"
+
+namespace mog::plan {
+
+std::string_view to_string(Method m) {
+  switch (m) {
+    case Method::gp: return "gp";
+    case Method::rand_phys: return "rand-phys";
+    case Method::rank_phys: return "rank-phys";
+    case Method::rand_fil_phys: return "rand-fil-phys";
+  }
+  return "unknown";
+}
+
+std::optional<Method> parse_method(std::string_view text) {
+  for (const auto m : {Method::gp, Method::rand_phys, Method::rank_phys, Method::rand_fil_phys}) {
+    if (to_string(m) == text) return m;
+  }
+  return std::nullopt;
+}
+
+bool ranks(Method m) { return m == Method::gp || m == Method::rank_phys; }
+bool filters(Method m) { return m == Method::gp || m == Method::rand_fil_phys; }
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// simulates the batch, the first in the calling thread and the rest in their own.
+std::vector<physics::SimulationResult> simulate_batch(const physics::GraspSimulator& sim,
+                                                      std::span<const grasp::Candidate* const> batch,
+                                                      std::span<const std::size_t> group) {
+  std::vector<physics::SimulationResult> results(batch.size());
+  std::vector<std::thread> workers;
+  workers.reserve(batch.size());
+  for (std::size_t i = 1; i < batch.size(); ++i) {
+    workers.emplace_back([&, i] { results[i] = sim.simulate(batch[i]->grasp, group); });
+  }
+  results[0] = sim.simulate(batch[0]->grasp, group);
+  for (std::thread& t : workers) t.join();
+  return results;
+}
+
+}  // namespace
+
+PlanResult plan_with(const grasp::GraspEvaluator& ev, const grasp::CandidateSet& set,
+                     const physics::GraspSimulator& sim, const PlannerOptions& options) {
+  const auto start = Clock::now();
+  PlanResult r;
+  r.method = options.method;
+  r.group.assign(ev.group().begin(), ev.group().end());
+  r.h_fmin = set.h_fmin;
+  r.generated = set.generated();
+  r.collision_free = set.ranked.size();
+
+  // the method's order over the collision-free candidates.
+  std::vector<const grasp::Candidate*> order;
+  order.reserve(set.ranked.size());
+  if (ranks(options.method)) {
+    for (const grasp::Candidate& c : set.ranked) order.push_back(&c);
+  } else {
+    // a random order independent of the ranking: shuffle the generation order.
+    std::vector<const grasp::Candidate*> by_index(set.generated(), nullptr);
+    for (const grasp::Candidate& c : set.ranked) by_index[c.index] = &c;
+    for (const grasp::Candidate* c : by_index) {
+      if (c != nullptr) order.push_back(c);
+    }
+    model::Rng rng(options.seed);
+    rng.shuffle(std::span<const grasp::Candidate*>(order));
+  }
+
+  const std::size_t threads = std::max<std::size_t>(1, options.threads);
+  std::vector<const grasp::Candidate*> batch;
+  std::vector<std::size_t> batch_rank;
+  std::size_t filtered_before = 0;
+  std::vector<std::size_t> filtered_at;  // filtered count before each batch member
+  for (std::size_t i = 0; i <= order.size(); ++i) {
+    if (i < order.size()) {
+      const grasp::Candidate* c = order[i];
+      if (filters(options.method) && c->conditions.reason != grasp::Reason::admissible) {
+        ++filtered_before;
+        continue;
+      }
+      batch.push_back(c);
+      batch_rank.push_back(i);
+      filtered_at.push_back(filtered_before);
+      if (batch.size() < threads) continue;
+    }
+    if (batch.empty()) break;
+    const std::vector<physics::SimulationResult> results = simulate_batch(sim, batch, ev.group());
+    for (std::size_t k = 0; k < results.size(); ++k) {
+      ++r.simulated;
+      if (results[k].verdict == physics::Verdict::inconclusive) ++r.inconclusive;
+      if (results[k].verdict == physics::Verdict::success) {
+        r.found = true;
+        r.grasp = batch[k]->grasp;
+        r.rank = batch_rank[k];
+        r.filtered = filtered_at[k];
+        r.simulation = results[k];
+        r.planning_time_s = seconds_since(start);
+        return r;
+      }
+    }
+    batch.clear();
+    batch_rank.clear();
+    filtered_at.clear();
+  }
+  r.filtered = filtered_before;
+  r.planning_time_s = seconds_since(start);
+  return r;
+}
+
+PlanResult plan_grasp(const model::Scene& scene, std::vector<std::size_t> group, const PlannerOptions& options,
+                      const physics::PhysicsOptions& physics_options) {
+  const auto start = Clock::now();
+  const grasp::GraspEvaluator ev(scene, std::move(group));
+  const grasp::CandidateSet set = grasp::generate_candidates(ev, options.candidates);
+  const double candidates_time = seconds_since(start);
+  std::vector<geom::Vec2> focus;
+  for (const std::size_t i : ev.group()) {
+    const auto v = scene.object(i).footprint().vertices();
+    focus.insert(focus.end(), v.begin(), v.end());
+  }
+  const auto setup_start = Clock::now();
+  const std::unique_ptr<physics::GraspSimulator> sim = physics::make_mujoco_simulator(scene, physics_options, focus);
+  const double setup_time = seconds_since(setup_start);
+  PlanResult r = plan_with(ev, set, *sim, options);
+  r.candidates_time_s = candidates_time;
+  r.simulator_setup_time_s = setup_time;
+  r.planning_time_s = seconds_since(start);
+  return r;
+}
+
+}  // namespace mog::plan

@@ -1,0 +1,219 @@
+// Sanity tests that would catch a wrong physics model: rest, grasps that must hold,
+// grasps that must fail, untouched bystanders, hostile parameters, threads.
+
+#include "mog/physics/mujoco_simulator.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <thread>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "mog/geom/antipodal.hpp"
+#include "mog/io/library_json.hpp"
+#include "mujoco_runtime.hpp"
+
+namespace mog::physics {
+namespace {
+
+using ::testing::HasSubstr;
+constexpr double kPi = std::numbers::pi;
+
+const model::ObjectShape& shape(const char* name) { return *io::builtin_library().find(name); }
+
+model::SceneObject obj(const char* id, const char* shape_name, double x, double y, double yaw) {
+  return {id, shape(shape_name), {x, y, yaw}};
+}
+
+std::vector<std::size_t> all(const model::Scene& s) {
+  std::vector<std::size_t> g(s.size());
+  for (std::size_t i = 0; i < g.size(); ++i) g[i] = i;
+  return g;
+}
+
+// every simulation of a sanity test must be sound: no MuJoCo warning, not inconclusive.
+class Physics : public ::testing::Test {
+ protected:
+  SimulationResult run(const model::Scene& scene, const grasp::Grasp& g, std::vector<std::size_t> group = {},
+                       PhysicsOptions options = {}) {
+    if (group.empty()) group = all(scene);
+    const auto sim = make_mujoco_simulator(scene, options);
+    const SimulationResult r = sim->simulate(g, group);
+    EXPECT_EQ(detail::thread_warnings().count, 0) << detail::thread_warnings().last;
+    EXPECT_NE(r.verdict, Verdict::inconclusive) << r.reason;
+    EXPECT_THAT(r.reason, ::testing::Not(HasSubstr("warning")));
+    for (const geom::Pose2& p : r.final_poses) {
+      EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta));
+    }
+    return r;
+  }
+};
+
+TEST_F(Physics, PrismsLeftAloneStayAtRestAndFlat) {
+  const model::Scene s = model::Scene::make({obj("pent", "blue_pentagon", 0, 0, 0.3), obj("tri", "red_triangle", 0.06, 0, 1.0),
+                                             obj("hex", "pink_hex", -0.06, 0, 0.2), obj("cube", "small_yellow_cube", 0, 0.06, 0.5),
+                                             obj("thin", "r_1", 0, -0.06, -0.4)});
+  const auto sim = make_mujoco_simulator(s);
+  const SimulationResult r = sim->rest(1.0);
+  ASSERT_EQ(r.verdict, Verdict::success) << r.reason;
+  EXPECT_EQ(detail::thread_warnings().count, 0);
+  EXPECT_NEAR(r.sim_time_s, 1.0, 1e-9);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const geom::Pose2& a = s.object(i).pose();
+    const geom::Pose2& b = r.final_poses[i];
+    EXPECT_LT(std::hypot(a.x - b.x, a.y - b.y), 1e-4) << s.object(i).id();  // 0.1 mm in 1 s
+    EXPECT_LT(std::abs(std::remainder(a.theta - b.theta, 2 * kPi)), 1e-3) << s.object(i).id();
+    EXPECT_LT(r.final_tilt_rad[i], 1e-3) << s.object(i).id();
+  }
+}
+
+TEST_F(Physics, SingleBoxCentredIsGraspedAndLifted) {
+  const model::Scene s = model::Scene::make({obj("cube", "small_yellow_cube", 0.1, -0.05, 0.0)});
+  const SimulationResult r = run(s, {0.1, -0.05, 0.0});
+  EXPECT_EQ(r.verdict, Verdict::success) << r.reason;
+  EXPECT_EQ(r.held, std::vector<std::size_t>{0});
+  EXPECT_NEAR(r.final_gap_m, 0.025, 5e-4);
+  EXPECT_TRUE(r.gap_criterion_met);
+  EXPECT_LT(r.wall_time_s, 5.0);
+  EXPECT_GT(r.steps, 50u);
+}
+
+TEST_F(Physics, OffCentreRotatedBoxTurnsIntoTheJaws) {
+  const model::Scene s = model::Scene::make({obj("cube", "small_yellow_cube", 0.005, 0.003, 0.17)});
+  const SimulationResult r = run(s, {0, 0, 0});
+  EXPECT_EQ(r.verdict, Verdict::success) << r.reason;
+  EXPECT_NEAR(r.final_gap_m, 0.025, 5e-4);
+  EXPECT_NEAR(std::remainder(r.final_poses[0].theta, kPi / 2), 0.0, 0.02);  // squared up
+}
+
+TEST_F(Physics, RowsAlongTheClosingAxisAreGrasped) {
+  // two and three 36 x 12 mm rectangles, 3-4 mm apart, closing along y.
+  const model::Scene two = model::Scene::make({obj("a", "rr_1", 0, -0.0075, 0), obj("b", "yy_1", 0, 0.0075, 0)});
+  SimulationResult r = run(two, {0, 0, kPi / 2});
+  EXPECT_EQ(r.verdict, Verdict::success) << r.reason;
+  EXPECT_NEAR(r.final_gap_m, 0.024, 5e-4);
+  EXPECT_EQ(r.held.size(), 2u);
+  const model::Scene three = model::Scene::make(
+      {obj("a", "rr_1", 0.002, -0.016, 0.05), obj("b", "yy_1", -0.002, 0, -0.05), obj("c", "grp_1", 0.001, 0.016, 0.0)});
+  r = run(three, {0, 0, kPi / 2});
+  EXPECT_EQ(r.verdict, Verdict::success) << r.reason;
+  EXPECT_NEAR(r.final_gap_m, 0.036, 5e-4);
+  EXPECT_EQ(r.held.size(), 3u);
+}
+
+TEST_F(Physics, SevenThinPlatesInARow) {
+  std::vector<model::SceneObject> plates;
+  const char* names[7] = {"r_1", "r_2", "r_3", "r_4", "r_5", "y_1", "y_2"};
+  for (int i = 0; i < 7; ++i) plates.push_back(obj(names[i], names[i], 0, (i - 3) * 0.009, 0));
+  const model::Scene s = model::Scene::make(std::move(plates));
+  const SimulationResult r = run(s, {0, 0, kPi / 2});
+  EXPECT_EQ(r.verdict, Verdict::success) << r.reason;
+  EXPECT_NEAR(r.final_gap_m, 0.049, 5e-4);
+  EXPECT_EQ(r.held.size(), 7u);
+}
+
+TEST_F(Physics, TriangleGraspedVertexToEdge) {
+  const model::Scene s = model::Scene::make({obj("tri", "red_triangle", 0, 0, 0)});
+  const SimulationResult r = run(s, {0, 0.004, kPi / 2});
+  EXPECT_EQ(r.verdict, Verdict::success) << r.reason;
+  EXPECT_NEAR(r.final_gap_m, geom::min_final_diameter(shape("red_triangle").footprint), 5e-4);
+  EXPECT_LT(r.final_tilt_rad[0], 0.01);
+}
+
+TEST_F(Physics, ObjectOutsideTheJawsIsNotTouched) {
+  const model::Scene s =
+      model::Scene::make({obj("in", "small_yellow_cube", 0, 0, 0), obj("out", "small_yellow_cube", 0, 0.03, 0)});
+  const SimulationResult r = run(s, {0, 0, 0}, {0});
+  EXPECT_EQ(r.verdict, Verdict::success) << r.reason;
+  const geom::Pose2& before = s.object(1).pose();
+  const geom::Pose2& after = r.final_poses[1];
+  EXPECT_LT(std::hypot(after.x - before.x, after.y - before.y), 1e-5);
+  EXPECT_LT(std::abs(after.theta - before.theta), 1e-4);
+  EXPECT_EQ(r.held, std::vector<std::size_t>{0});
+}
+
+TEST_F(Physics, DiameterConditionViolationFailsInSimulationToo) {
+  // a 25 mm cube turned 45 degrees with only its corner in S: h0 < h_fmin.
+  const model::Scene s = model::Scene::make({obj("d", "small_yellow_cube", 0.0, 0.0195, kPi / 4)});
+  const SimulationResult r = run(s, {0, 0, 0});
+  EXPECT_EQ(r.verdict, Verdict::failure);
+  EXPECT_FALSE(r.gap_criterion_met);
+}
+
+TEST_F(Physics, ObjectOutsideSIsNotGrasped) {
+  const model::Scene s =
+      model::Scene::make({obj("in", "small_yellow_cube", 0, 0, 0), obj("out", "small_yellow_cube", 0, 0.03, 0)});
+  const SimulationResult r = run(s, {0, 0, 0});
+  EXPECT_EQ(r.verdict, Verdict::failure);
+  EXPECT_THAT(r.reason, HasSubstr("out"));
+}
+
+TEST_F(Physics, NothingBetweenTheJaws) {
+  const model::Scene s = model::Scene::make({obj("c", "small_yellow_cube", 0, 0.05, 0)});
+  const SimulationResult r = run(s, {0, 0, 0});
+  EXPECT_EQ(r.verdict, Verdict::failure);
+  EXPECT_NEAR(r.final_gap_m, 0.001, 3e-4);  // the stroke limit
+}
+
+TEST_F(Physics, GapCriterionSkipsTheLift) {
+  const model::Scene s = model::Scene::make({obj("cube", "small_yellow_cube", 0, 0, 0)});
+  PhysicsOptions o;
+  o.criterion = SuccessCriterion::gap;
+  const SimulationResult r = run(s, {0, 0, 0}, {}, o);
+  EXPECT_EQ(r.verdict, Verdict::success);
+  EXPECT_TRUE(r.held.empty());
+  EXPECT_LT(r.sim_time_s, 0.1);
+}
+
+TEST(PhysicsFaults, AbsurdForceIsInconclusiveAndBounded) {
+  model::Gripper g;
+  g.force_n = 1e9;
+  const model::Scene s = model::Scene::make({obj("cube", "small_yellow_cube", 0, 0, 0)}, g);
+  const auto start = std::chrono::steady_clock::now();
+  const SimulationResult r = make_mujoco_simulator(s)->simulate({0, 0, 0}, all(s));
+  EXPECT_EQ(r.verdict, Verdict::inconclusive);
+  EXPECT_FALSE(r.reason.empty());
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 30.0);
+}
+
+TEST(PhysicsFaults, TinyMassIsInconclusive) {
+  const model::Scene s =
+      model::Scene::make({obj("cube", "small_yellow_cube", 0, 0, 0), obj("r", "rr_1", 0, 0.02, 0)});
+  PhysicsOptions o;
+  o.object_density_kg_m3 = 1e-6;
+  const SimulationResult r = make_mujoco_simulator(s, o)->simulate({0, 0, 0}, all(s));
+  EXPECT_EQ(r.verdict, Verdict::inconclusive) << r.reason;
+}
+
+TEST(PhysicsFaults, JawsStartingOnAnObjectFail) {
+  const model::Scene s = model::Scene::make({obj("cube", "small_yellow_cube", 0.035, 0, 0)});
+  const SimulationResult r = make_mujoco_simulator(s)->simulate({0, 0, 0}, all(s));
+  EXPECT_EQ(r.verdict, Verdict::failure);
+  EXPECT_THAT(r.reason, HasSubstr("land on object cube"));
+}
+
+TEST(PhysicsThreads, SharedModelGivesIdenticalResults) {
+  const model::Scene s = model::Scene::make(
+      {obj("a", "rr_1", 0.002, -0.016, 0.05), obj("b", "blue_pentagon", -0.002, 0.01, -0.05)});
+  const auto sim = make_mujoco_simulator(s);
+  const std::vector<grasp::Grasp> grasps{{0, 0, kPi / 2}, {0.003, -0.004, 1.3}, {0, 0.01, 2.0}, {0.002, 0, 1.8}};
+  std::vector<SimulationResult> serial;
+  for (const auto& g : grasps) serial.push_back(sim->simulate(g, all(s)));
+  std::vector<SimulationResult> parallel(grasps.size());
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < grasps.size(); ++i) {
+    threads.emplace_back([&, i] { parallel[i] = sim->simulate(grasps[i], all(s)); });
+  }
+  for (auto& t : threads) t.join();
+  for (std::size_t i = 0; i < grasps.size(); ++i) {
+    EXPECT_EQ(serial[i].verdict, parallel[i].verdict);
+    EXPECT_EQ(serial[i].steps, parallel[i].steps);
+    EXPECT_EQ(serial[i].final_gap_m, parallel[i].final_gap_m);
+    for (std::size_t k = 0; k < s.size(); ++k) EXPECT_EQ(serial[i].final_poses[k], parallel[i].final_poses[k]);
+  }
+}
+
+}  // namespace
+}  // namespace mog::physics
