@@ -48,8 +48,11 @@ mog_module(io DEPS mog::model mog::grasp mog::plan nlohmann_json::nlohmann_json 
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
 
-mog_module(experiments DEPS mog::plan SOURCES
-  experiments/protocol.cpp)
+mog_module(experiments DEPS mog::plan mog::io SOURCES
+  experiments/protocol.cpp
+  experiments/statistics.cpp
+  experiments/planning_experiment.cpp
+  experiments/report.cpp)
 
 # Debian's MuJoCo 2.2.2 package exports /usr/include/libqhull_r/, which exists only with
 # libqhull-dev; MuJoCo's public headers need none of it, so drop the dangling path.

@@ -60,5 +60,6 @@ void add_demo_command(CLI::App& app, Context& ctx, Action& action);
 void add_check_command(CLI::App& app, Context& ctx, Action& action);
 void add_candidates_command(CLI::App& app, Context& ctx, Action& action);
 void add_plan_command(CLI::App& app, Context& ctx, Action& action);
+void add_experiment_command(CLI::App& app, Context& ctx, Action& action);
 
 }  // namespace mog::cli

@@ -25,6 +25,30 @@ constexpr double kSolImp0 = 0.99;
 constexpr double kSolImp1 = 0.999;
 constexpr double kSolImpWidth = 0.001;
 
+// mean distance of the footprint's area from its centroid, ~ (2/3) sqrt(2 J / A) with J
+// the polar second moment about the centroid (exact for a disc).
+double mean_radius(const geom::ConvexPolygon& p) {
+  const geom::Vec2 c = p.centroid();
+  double j = 0.0;
+  const auto v = p.vertices();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const geom::Vec2 a = v[i] - c;
+    const geom::Vec2 b = v[(i + 1) % v.size()] - c;
+    const double cr = geom::cross(a, b);
+    j += cr * (a.x * a.x + a.x * b.x + b.x * b.x + a.y * a.y + a.y * b.y + b.y * b.y);
+  }
+  j /= 12.0;
+  return (2.0 / 3.0) * std::sqrt(2.0 * j / p.area());
+}
+
+// MuJoCo 2.2's box-box collider misjudges depth (by millimetres, at once) between boxes
+// whose top and bottom faces are exactly coplanar, as equal prisms on a table are. In
+// the planar world, where nothing rests on the faces, each object's geometry is raised
+// by a different 0-0.6 mm so no two are coplanar.
+double z_stagger(const PhysicsOptions& o, std::size_t k) {
+  return o.planar_objects ? 1e-4 * static_cast<double>(k % 7) : 0.0;
+}
+
 }  // namespace
 
 std::string object_body_name(std::size_t k) { return "obj" + std::to_string(k); }
@@ -72,7 +96,8 @@ std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> o
     const model::ObjectShape& s = scene.object(objects[k]).shape();
     if (is_rectangle(s.footprint)) continue;
     x += "    <mesh name=\"" + object_body_name(k) + "\" vertex=\"";
-    for (const double z : {0.0, s.height_m}) {
+    const double dz = z_stagger(o, k);
+    for (const double z : {dz, dz + s.height_m}) {
       for (const geom::Vec2& v : s.footprint.vertices()) x += fmt("%.9g %.9g %.9g  ", v.x, v.y, z);
     }
     x += "\"/>\n";
@@ -80,8 +105,9 @@ std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> o
   x += "  </asset>\n  <worldbody>\n";
   // priorities: jaw (2) and table (1) contacts use the jaw's and the table's friction,
   // object-object contacts the objects' own.
-  x += fmt("    <geom name=\"table\" type=\"plane\" size=\"5 5 0.1\" friction=\"%g 0.005 0.0001\" priority=\"1\"/>\n",
-           o.table_friction);
+  // a planar world's table is the objects' z limit: no contacts with it.
+  x += fmt("    <geom name=\"table\" type=\"plane\" size=\"5 5 0.1\" friction=\"%g 0.005 0.0001\" priority=\"1\"%s/>\n",
+           o.table_friction, o.planar_objects ? " contype=\"0\" conaffinity=\"0\"" : "");
   const double half_open = 0.5 * g.opening_m;
   const double stroke = half_open - 0.5 * kMinGap;
   const double z0 = jaw_bottom(scene, objects);
@@ -110,10 +136,23 @@ std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> o
     const model::ObjectShape& s = obj.shape();
     const std::string name = object_body_name(k);
     // body frame = object frame, on the table.
-    x += fmt("    <body name=\"%s\" pos=\"%.12g %.12g 0\" euler=\"0 0 %.12g\">\n      <freejoint/>\n", name.c_str(),
-             obj.pose().x, obj.pose().y, obj.pose().theta);
+    x += fmt("    <body name=\"%s\" pos=\"%.12g %.12g 0\" euler=\"0 0 %.12g\">\n", name.c_str(), obj.pose().x,
+             obj.pose().y, obj.pose().theta);
+    if (o.planar_objects) {
+      // dry table friction: mu m g on each planar axis, mu m g r_mean against turning.
+      const double weight = o.object_density_kg_m3 * s.footprint.area() * s.height_m * 9.81;
+      const double force = o.table_friction * weight;
+      const double torque = force * mean_radius(s.footprint);
+      x += fmt("      <joint type=\"slide\" axis=\"1 0 0\" frictionloss=\"%.9g\"/>\n", force);
+      x += fmt("      <joint type=\"slide\" axis=\"0 1 0\" frictionloss=\"%.9g\"/>\n", force);
+      x += "      <joint type=\"slide\" axis=\"0 0 1\" limited=\"true\" range=\"0 1\"/>\n";
+      x += fmt("      <joint type=\"hinge\" axis=\"0 0 1\" frictionloss=\"%.9g\"/>\n", torque);
+    } else {
+      x += "      <freejoint/>\n";
+    }
     const std::string common =
-        fmt("density=\"%.9g\" friction=\"%.9g 0.005 0.0001\"", o.object_density_kg_m3, o.object_friction);
+        fmt("density=\"%.9g\" friction=\"%.9g 0.005 0.0001\" condim=\"%d\"", o.object_density_kg_m3, o.object_friction,
+            o.object_friction > 0.0 ? 3 : 1);  // condim 1: exactly frictionless, and cheaper
     if (is_rectangle(s.footprint)) {
       const geom::Vec2 a = s.footprint.vertex(0);
       const geom::Vec2 b = s.footprint.vertex(1);
@@ -121,7 +160,8 @@ std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> o
       const geom::Vec2 mid = 0.5 * (a + c);
       x += fmt("      <geom name=\"%s\" type=\"box\" pos=\"%.12g %.12g %.12g\" euler=\"0 0 %.12g\" size=\"%.12g %.12g "
                "%.12g\" %s/>\n",
-               name.c_str(), mid.x, mid.y, 0.5 * s.height_m, std::atan2(b.y - a.y, b.x - a.x), 0.5 * geom::norm(b - a),
+               name.c_str(), mid.x, mid.y, z_stagger(o, k) + 0.5 * s.height_m, std::atan2(b.y - a.y, b.x - a.x),
+               0.5 * geom::norm(b - a),
                0.5 * geom::norm(c - b), 0.5 * s.height_m, common.c_str());
     } else {
       x += fmt("      <geom name=\"%s\" type=\"mesh\" mesh=\"%s\" %s/>\n", name.c_str(), name.c_str(), common.c_str());

@@ -50,7 +50,6 @@ using detail::ModelPtr;
 // a simulation is inconclusive past these: nothing in a grasp moves at metres per second.
 constexpr double kMaxSpeed = 3.0;        // m/s
 constexpr double kMaxSpin = 300.0;       // rad/s
-constexpr double kMaxPenetration = 2e-3; // m
 constexpr double kMinBaseHeight = -3e-3; // m: an object's origin below the table
 
 // the simulation cannot be trusted; the message says why.
@@ -82,6 +81,11 @@ class MujocoSimulator final : public GraspSimulator {
     close_model_ = detail::load_model(mjcf, load_error_);
     if (!close_model_) return;
     lift_model_.reset(mj_copyModel(nullptr, close_model_.get()));
+    // MuJoCo keeps every contact time constant >= 2 steps, so the coarser lift step
+    // softens contacts accordingly by itself.
+    lift_model_->opt.timestep = options_.lift_timestep_s;
+    frictionless_lift_model_.reset(mj_copyModel(nullptr, close_model_.get()));
+    frictionless_lift_model_->opt.timestep = options_.lift_timestep_s;
     find_parts();
   }
 
@@ -136,10 +140,9 @@ class MujocoSimulator final : public GraspSimulator {
       const std::string name = detail::object_body_name(k);
       const int b = mj_name2id(m, mjOBJ_BODY, name.c_str());
       body_.push_back(b);
-      qadr_.push_back(m->jnt_qposadr[m->body_jntadr[b]]);
-      vadr_.push_back(m->jnt_dofadr[m->body_jntadr[b]]);
       const int geom = mj_name2id(m, mjOBJ_GEOM, name.c_str());
       lift_model_->geom_friction[3 * geom] = options_.object_lift_friction;
+      lift_model_->geom_condim[geom] = 3;
     }
   }
 
@@ -172,17 +175,18 @@ class MujocoSimulator final : public GraspSimulator {
       if (!std::isfinite(d->qvel[i])) return "non-finite velocity";
     }
     for (std::size_t k = 0; k < simulated_.size(); ++k) {
-      const double* v = d->qvel + vadr_[k];
-      const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-      const double spin = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5]);
+      const double* v = d->cvel + 6 * body_[k];  // angular, then linear
+      const double spin = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      const double speed = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5]);
       const std::string& id = scene_.object(simulated_[k]).id();
       if (speed > kMaxSpeed) return "energy blow-up: object " + id + format(" moves at %.3g m/s", speed);
       if (spin > kMaxSpin) return "energy blow-up: object " + id + format(" spins at %.3g rad/s", spin);
-      if (d->qpos[qadr_[k] + 2] < kMinBaseHeight) return "object " + id + " fell through the table";
+      if (d->xpos[3 * body_[k] + 2] < kMinBaseHeight) return "object " + id + " fell through the table";
     }
     for (int c = 0; c < d->ncon; ++c) {
-      if (d->contact[c].dist < -kMaxPenetration) {
-        return format("contact penetration of %.2f mm (solver failed to separate bodies)", -1e3 * d->contact[c].dist);
+      if (d->contact[c].dist < -options_.max_penetration_m) {
+        return format("contact penetration of %.2f mm between %s and %s", -1e3 * d->contact[c].dist,
+                      body_label(m, d->contact[c].geom1).c_str(), body_label(m, d->contact[c].geom2).c_str());
       }
     }
     return {};
@@ -200,9 +204,19 @@ class MujocoSimulator final : public GraspSimulator {
     }
   }
 
+  // the object id, jaw or table a geom belongs to.
+  std::string body_label(const mjModel* m, int geom) const {
+    const int b = m->geom_bodyid[geom];
+    for (std::size_t k = 0; k < body_.size(); ++k) {
+      if (body_[k] == b) return "object " + scene_.object(simulated_[k]).id();
+    }
+    const char* name = mj_id2name(m, mjOBJ_BODY, b);
+    return name != nullptr ? name : "the table";
+  }
+
   geom::Pose2 pose_of(const mjData* d, std::size_t k) const {
-    const double* q = d->qpos + qadr_[k];
-    return {q[0], q[1], yaw_of(q + 3)};
+    const int b = body_[k];
+    return {d->xpos[3 * b], d->xpos[3 * b + 1], yaw_of(d->xquat + 4 * b)};
   }
 
   void record(const mjData* d, const char* phase, double lift0, std::vector<Frame>& frames) const {
@@ -212,7 +226,7 @@ class MujocoSimulator final : public GraspSimulator {
     for (std::size_t i = 0; i < scene_.size(); ++i) {
       const int k = model_index_[i];
       f.poses.push_back(k < 0 ? scene_.object(i).pose() : pose_of(d, static_cast<std::size_t>(k)));
-      f.heights_m.push_back(k < 0 ? 0.0 : d->qpos[qadr_[static_cast<std::size_t>(k)] + 2]);
+      f.heights_m.push_back(k < 0 ? 0.0 : d->xpos[3 * body_[static_cast<std::size_t>(k)] + 2]);
     }
     f.left_jaw_travel_m = d->qpos[q_left_];
     f.right_jaw_travel_m = d->qpos[q_right_];
@@ -226,11 +240,12 @@ class MujocoSimulator final : public GraspSimulator {
   std::vector<std::size_t> simulated_;  // scene indices, in model order
   std::vector<int> model_index_;        // scene index -> model order, or -1
   ModelPtr close_model_;
-  ModelPtr lift_model_;                 // the same with object_lift_friction
+  ModelPtr lift_model_;                 // the same with object_lift_friction and the lift step
+  ModelPtr frictionless_lift_model_;    // the lift step, closing friction
   std::string load_error_;
   int q_left_ = 0, q_right_ = 0, q_lift_ = 0, v_left_ = 0, v_right_ = 0, v_lift_ = 0;
   int a_left_ = 0, a_right_ = 0, a_lift_ = 0, mocap_ = 0;
-  std::vector<int> body_, qadr_, vadr_;
+  std::vector<int> body_;  // object bodies, model order
   mutable std::mutex pool_mutex_;
   mutable std::vector<DataPtr> pool_;
 };
@@ -344,16 +359,18 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
       std::vector<double> z0(n);
       for (std::size_t k = 0; k < n; ++k) z0[k] = d->xipos[3 * body_[k] + 2];
       const double start = d->time;
-      const auto steps = static_cast<std::size_t>(std::ceil((o.lift_duration_s + o.hold_duration_s) / o.timestep_s));
+      const double dt = lm->opt.timestep;
+      const auto steps = static_cast<std::size_t>(std::ceil((o.lift_duration_s + o.hold_duration_s) / dt));
+      const auto lift_frame_every = static_cast<std::size_t>(std::max(1.0, std::round(o.frame_interval_s / dt)));
       for (std::size_t k = 0; k < steps; ++k) {
-        const double tau = std::min(1.0, (d->time + o.timestep_s - start) / o.lift_duration_s);
+        const double tau = std::min(1.0, (d->time + dt - start) / o.lift_duration_s);
         d->ctrl[a_lift_] = lift0 + o.lift_height_m * tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
         const double t = d->time;
         mj_step(lm, d);
         ++r.steps;
         const std::string bad = health(lm, d, t);
         if (!bad.empty()) throw Inconclusive("while lifting: " + bad);
-        if (record_frames && r.steps % frame_every == 0) record(d, "lift", lift0, r.frames);
+        if (record_frames && (k + 1) % lift_frame_every == 0) record(d, "lift", lift0, r.frames);
       }
       const double rise = d->qpos[q_lift_] - lift0;
       if (rise < 0.8 * o.lift_height_m) throw Inconclusive(format("the gripper rose only %.2f mm", 1e3 * rise));
@@ -392,7 +409,7 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
         }
         break;
       case SuccessCriterion::lift_frictionless: {
-        const std::string dropped = lift(m);
+        const std::string dropped = lift(frictionless_lift_model_.get());
         verdict = dropped.empty() ? Verdict::success : Verdict::failure;
         if (!dropped.empty()) reason = "object " + dropped + " was not lifted";
         break;

@@ -98,6 +98,7 @@ PlanResult plan_with(const grasp::GraspEvaluator& ev, const grasp::CandidateSet&
     const std::vector<physics::SimulationResult> results = simulate_batch(sim, batch, ev.group());
     for (std::size_t k = 0; k < results.size(); ++k) {
       ++r.simulated;
+      r.simulation_times_s.push_back(results[k].wall_time_s);
       if (results[k].verdict == physics::Verdict::inconclusive) ++r.inconclusive;
       if (results[k].verdict == physics::Verdict::success) {
         r.found = true;

@@ -52,7 +52,17 @@ std::optional<SuccessCriterion> parse_criterion(std::string_view text);
 /// Physics parameters. Units on every field; defaults are documented in docs/physics.md.
 struct PhysicsOptions {
   SuccessCriterion criterion = SuccessCriterion::lift;
-  double timestep_s = 0.001;
+  /// Objects move in the plane (x, y, yaw) and may rise (z), but cannot tilt: the
+  /// paper's planar world. The table is then the z joint's lower limit and its friction
+  /// a dry friction on the planar joints (mu m g, and mu m g r_mean for turning), which
+  /// spares 4+ table contacts per object. Off: free 6-DOF bodies on a table plane.
+  bool planar_objects = true;
+  /// Time step while the jaws close. 1 ms leaves 18-30 % of the protocol's admissible
+  /// grasps with t1 prisms inconclusive (contacts 2+ mm deep after wedged objects are
+  /// ejected) and changes verdicts; 0.5 ms and 0.25 ms agree (docs/physics.md).
+  double timestep_s = 0.0005;
+  /// Time step while lifting and holding: the clamped objects move as one, gently.
+  double lift_timestep_s = 0.001;
   /// Free closing speed of each jaw; the Robotiq 2F-85 closes at 0.02-0.15 m/s.
   double close_speed_mps = 0.15;
   /// Object density. Heavier than the real 10-30 g objects so contacts under 100 N
@@ -60,24 +70,29 @@ struct PhysicsOptions {
   double object_density_kg_m3 = 10000.0;
   double jaw_friction = 0.5;           ///< rubber pads
   double table_friction = 0.3;         ///< plastic on a table
-  double object_friction = 0.01;       ///< between objects while closing: the paper's value
+  /// Between objects while closing. 0 (the default) is exactly frictionless, the paper's
+  /// assumption, simulated as frictionless contacts; the paper's simulations used 0.01.
+  double object_friction = 0.0;
   double object_lift_friction = 0.3;   ///< between objects while lifting (criterion lift)
-  double lift_height_m = 0.02;
-  double lift_duration_s = 0.08;       ///< minimum-jerk lift
-  double hold_duration_s = 0.03;       ///< held still after the lift
+  double lift_height_m = 0.01;
+  double lift_duration_s = 0.06;       ///< minimum-jerk lift: peak acceleration 16 m/s^2
+  double hold_duration_s = 0.02;       ///< held still after the lift
   double max_close_duration_s = 1.0;   ///< jaws not at rest by then: inconclusive
   /// The jaws are at rest when each moved less than rest_speed x rest_window over the
   /// last rest_window.
   double rest_speed_mps = 0.005;
-  double rest_window_s = 0.02;
+  double rest_window_s = 0.01;
   /// The jaws start this far before the first object in S: the free stroke before it
   /// changes nothing and costs steps.
   double preposition_clearance_m = 5e-4;
   double line_tolerance_m = 1e-3;      ///< criterion lift: closed gap >= h_fmin - this
-  double slip_tolerance_m = 5e-3;      ///< an object is held when it rose >= gripper rise - this
+  double slip_tolerance_m = 4e-3;      ///< an object is held when it rose >= gripper rise - this
   /// Objects farther than this from the region the gripper can reach are left out of the
   /// simulation (they cannot be touched in one grasp).
   double neighbourhood_m = 0.04;
+  /// A contact deeper than this (m) means the solver failed to separate two bodies: the
+  /// simulation is inconclusive.
+  double max_penetration_m = 2e-3;
   /// Record the state every this many seconds when frames are requested.
   double frame_interval_s = 0.01;
 };
@@ -97,6 +112,11 @@ struct Frame {
 struct SimulationResult {
   Verdict verdict = Verdict::inconclusive;
   SuccessCriterion criterion = SuccessCriterion::lift;
+  /// Objects move in the plane (x, y, yaw) and may rise (z), but cannot tilt: the
+  /// paper's planar world. The table is then the z joint's lower limit and its friction
+  /// a dry friction on the planar joints (mu m g, and mu m g r_mean for turning), which
+  /// spares 4+ table contacts per object. Off: free 6-DOF bodies on a table plane.
+  bool planar_objects = true;
   std::string reason;                  ///< why it failed or was inconclusive; empty on success
   std::vector<std::size_t> held;       ///< objects lifted with the gripper (lift criteria)
   double final_gap_m = 0.0;            ///< between the inner jaw faces once at rest

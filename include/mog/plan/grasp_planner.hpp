@@ -49,6 +49,8 @@ struct PlanResult {
   /// Position of the answer among the collision-free candidates in the method's order.
   std::optional<std::size_t> rank;
   std::optional<physics::SimulationResult> simulation;  ///< of the answer
+  /// Wall time of each simulation counted in `simulated`, in order.
+  std::vector<double> simulation_times_s;
   double candidates_time_s = 0.0;       ///< generating, checking and ranking
   double simulator_setup_time_s = 0.0;  ///< building the physics model
   double planning_time_s = 0.0;         ///< everything, including the above

@@ -1,0 +1,101 @@
+// mog experiment planning: the paper's Fig. 9 on freshly generated protocol scenes.
+
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "mog/experiments/report.hpp"
+#include "mog/io/file_io.hpp"
+#include "mog/io/json_write.hpp"
+#include "mog/io/parse_text.hpp"
+#include "mog/model/input_error.hpp"
+
+namespace mog::cli {
+
+namespace {
+
+struct ExperimentFlags {
+  std::string objects = "2,3,4,5,6,7";
+  std::size_t combinations = 20;
+  std::size_t scenes = 10;
+  std::string methods = "gp,rand-phys,rank-phys,rand-fil-phys";
+  std::string seed = "2022";
+  std::size_t threads = 1;
+  std::string out;
+  std::string csv;
+  bool quiet = false;
+  CandidateFlags candidates;
+  PhysicsFlags physics;
+};
+
+std::vector<std::size_t> parse_counts(const std::string& text) {
+  std::vector<std::size_t> counts;
+  for (const std::string& item : io::parse_id_list(text, "--objects")) {
+    const std::uint64_t n = io::parse_uint(item, "--objects");
+    if (n < 2 || n > 7) throw InputError("--objects", {}, "object counts must be 2 to 7, got " + item);
+    counts.push_back(static_cast<std::size_t>(n));
+  }
+  return counts;
+}
+
+std::vector<plan::Method> parse_methods(const std::string& text) {
+  std::vector<plan::Method> methods;
+  for (const std::string& item : io::parse_id_list(text, "--methods")) {
+    const auto m = plan::parse_method(item);
+    if (!m) throw InputError("--methods", {}, "unknown method \"" + item + "\" (gp, rand-phys, rank-phys, rand-fil-phys)");
+    methods.push_back(*m);
+  }
+  return methods;
+}
+
+}  // namespace
+
+void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
+  CLI::App* exp = app.add_subcommand("experiment", "The paper's experiments on freshly generated scenes");
+  exp->require_subcommand(1);
+  CLI::App* cmd = exp->add_subcommand(
+      "planning", "Fig. 9: planning time and simulations per plan of gp and the baselines on protocol scenes");
+  auto f = std::make_shared<ExperimentFlags>();
+  cmd->add_option("--objects", f->objects, "object counts (2-7)")->capture_default_str();
+  cmd->add_option("--combinations", f->combinations, "shape draws per object count (the paper: 20)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
+      ->capture_default_str();
+  cmd->add_option("--scenes", f->scenes, "placements per draw (the paper: 10)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
+      ->capture_default_str();
+  cmd->add_option("--methods", f->methods, "methods to compare")->capture_default_str();
+  cmd->add_option("--seed", f->seed, "seed of the scenes and random orders")->capture_default_str();
+  cmd->add_option("--threads", f->threads, "simulations at once within a plan")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
+      ->capture_default_str();
+  cmd->add_option("--out", f->out, "also write the summary with every plan as JSON")->type_name("FILE.json");
+  cmd->add_option("--csv", f->csv, "also write every plan as CSV")->type_name("FILE.csv");
+  cmd->add_flag("--quiet", f->quiet, "no progress on stderr");
+  add_physics_flags(*cmd, f->physics);
+  cmd->callback([&ctx, &action, f] {
+    action = [&ctx, f] {
+      experiments::PlanningExperimentOptions o;
+      o.object_counts = parse_counts(f->objects);
+      o.combinations = f->combinations;
+      o.scenes_per_combination = f->scenes;
+      o.methods = parse_methods(f->methods);
+      o.seed = io::parse_uint(f->seed, "--seed");
+      o.threads = f->threads;
+      o.physics = physics_options(f->physics);
+      // refuse unwritable outputs before hours of work.
+      if (!f->out.empty()) io::write_file_atomic(f->out, "{}\n");
+      if (!f->csv.empty()) io::write_file_atomic(f->csv, "\n");
+      const model::ObjectLibrary lib = ctx.library();
+      const auto progress = [f](std::size_t done, std::size_t total) {
+        if (!f->quiet && (done % 10 == 0 || done == total)) std::cerr << "experiment: " << done << "/" << total << " scenes\r" << std::flush;
+      };
+      const experiments::PlanningExperimentResult r = experiments::run_planning_experiment(o, lib, progress);
+      if (!f->quiet) std::cerr << '\n';
+      if (!f->out.empty()) io::write_file_atomic(f->out, io::to_pretty_json(experiments::planning_to_json(r, true)));
+      if (!f->csv.empty()) io::write_file_atomic(f->csv, experiments::planning_to_csv(r));
+      ctx.print(experiments::planning_to_json(r, false));
+    };
+  });
+}
+
+}  // namespace mog::cli

@@ -1,0 +1,71 @@
+#pragma once
+// The paper's grasp-planning experiment (sec. 7.3, Fig. 9): GP and its baselines on the
+// same protocol scenes, timed, with simulations per plan and how often each finds a grasp.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "mog/experiments/protocol.hpp"
+#include "mog/experiments/statistics.hpp"
+#include "mog/plan/grasp_planner.hpp"
+
+namespace mog::experiments {
+
+struct PlanningExperimentOptions {
+  std::vector<std::size_t> object_counts{2, 3, 4, 5, 6, 7};
+  std::size_t combinations = 20;            ///< shape draws per object count (the paper: 20)
+  std::size_t scenes_per_combination = 10;  ///< placements per draw (the paper: 10)
+  std::vector<plan::Method> methods{plan::Method::gp, plan::Method::rand_phys, plan::Method::rank_phys,
+                                    plan::Method::rand_fil_phys};
+  std::uint64_t seed = 2022;
+  std::size_t threads = 1;
+  grasp::CandidateOptions candidates;
+  physics::PhysicsOptions physics;
+  ProtocolOptions protocol;
+};
+
+/// One plan of one method on one scene.
+struct PlanRecord {
+  std::size_t objects = 0;
+  std::size_t scene = 0;  ///< index within its object count
+  plan::Method method = plan::Method::gp;
+  bool found = false;
+  std::size_t collision_free = 0;
+  std::size_t filtered = 0;
+  std::size_t simulated = 0;
+  std::size_t inconclusive = 0;
+  double planning_time_s = 0.0;
+  std::vector<double> simulation_times_s;
+};
+
+/// Per method (and per object count): planning time, simulations per plan, found rate.
+struct MethodSummary {
+  plan::Method method = plan::Method::gp;
+  std::size_t objects = 0;  ///< 0: every object count
+  std::size_t plans = 0;
+  std::size_t found = 0;
+  Summary planning_time_s;
+  Summary simulations;
+  Summary simulation_time_s;  ///< one simulation's wall time
+};
+
+struct PlanningExperimentResult {
+  PlanningExperimentOptions options;
+  std::vector<PlanRecord> records;
+  std::vector<MethodSummary> by_method;             ///< over every object count
+  std::vector<MethodSummary> by_method_and_objects;
+  /// Mean planning time of rand-phys over that of gp (when both ran): the paper's 19x.
+  double speedup_gp_over_rand_phys = 0.0;
+  /// Scenes where rand-phys found a grasp and gp did not (should be 0).
+  std::size_t missed_by_gp = 0;
+};
+
+/// Runs the experiment; `progress` (may be empty) is called after each scene with the
+/// number of scenes done and the total.
+PlanningExperimentResult run_planning_experiment(const PlanningExperimentOptions& options,
+                                                 const model::ObjectLibrary& library,
+                                                 const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+}  // namespace mog::experiments

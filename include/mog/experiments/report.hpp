@@ -1,0 +1,23 @@
+#pragma once
+// Experiment results as JSON and CSV.
+
+#include <string>
+
+#include "mog/experiments/planning_experiment.hpp"
+#include "mog/io/json_read.hpp"
+
+namespace mog::experiments {
+
+io::Json summary_to_json(const Summary& s);
+
+/// The summary: options, per method (overall and per object count): plans, found,
+/// planning time and simulations per plan (mean, median, 95 % CI), one simulation's wall
+/// time; the speed-up of gp over rand-phys; scenes rand-phys solved and gp missed. With
+/// `records`, every plan too.
+io::Json planning_to_json(const PlanningExperimentResult& r, bool records);
+
+/// One line per plan: objects,scene,method,found,collision_free,filtered,simulated,
+/// inconclusive,planning_time_s.
+std::string planning_to_csv(const PlanningExperimentResult& r);
+
+}  // namespace mog::experiments

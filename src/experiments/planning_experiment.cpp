@@ -1,0 +1,86 @@
+#include "mog/experiments/planning_experiment.hpp"
+
+#include <algorithm>
+
+namespace mog::experiments {
+
+namespace {
+
+MethodSummary summarize_records(plan::Method m, std::size_t objects, const std::vector<PlanRecord>& records) {
+  MethodSummary s;
+  s.method = m;
+  s.objects = objects;
+  std::vector<double> times, sims, sim_times;
+  for (const PlanRecord& r : records) {
+    if (r.method != m || (objects != 0 && r.objects != objects)) continue;
+    ++s.plans;
+    s.found += r.found ? 1 : 0;
+    times.push_back(r.planning_time_s);
+    sims.push_back(static_cast<double>(r.simulated));
+    sim_times.insert(sim_times.end(), r.simulation_times_s.begin(), r.simulation_times_s.end());
+  }
+  s.planning_time_s = summarize(times);
+  s.simulations = summarize(sims);
+  s.simulation_time_s = summarize(sim_times);
+  return s;
+}
+
+}  // namespace
+
+PlanningExperimentResult run_planning_experiment(const PlanningExperimentOptions& o, const model::ObjectLibrary& library,
+                                                 const std::function<void(std::size_t, std::size_t)>& progress) {
+  PlanningExperimentResult result;
+  result.options = o;
+  const std::size_t per_count = o.combinations * o.scenes_per_combination;
+  const std::size_t total = per_count * o.object_counts.size();
+  std::size_t done = 0;
+  for (const std::size_t n : o.object_counts) {
+    const std::vector<model::Scene> scenes =
+        protocol_scenes(n, o.combinations, o.scenes_per_combination, o.seed + n, library, o.protocol);
+    for (std::size_t k = 0; k < scenes.size(); ++k) {
+      const model::Scene& scene = scenes[k];
+      std::vector<std::size_t> group(scene.size());
+      for (std::size_t i = 0; i < group.size(); ++i) group[i] = i;
+      bool gp_found = false, rand_found = false, gp_ran = false, rand_ran = false;
+      for (const plan::Method m : o.methods) {
+        plan::PlannerOptions po;
+        po.method = m;
+        po.candidates = o.candidates;
+        po.seed = o.seed + 7919 * (k + 1) + n;  // the random order differs per scene
+        po.threads = o.threads;
+        const plan::PlanResult r = plan::plan_grasp(scene, group, po, o.physics);
+        result.records.push_back({n, k, m, r.found, r.collision_free, r.filtered, r.simulated, r.inconclusive,
+                                  r.planning_time_s, r.simulation_times_s});
+        if (m == plan::Method::gp) {
+          gp_ran = true;
+          gp_found = r.found;
+        }
+        if (m == plan::Method::rand_phys) {
+          rand_ran = true;
+          rand_found = r.found;
+        }
+      }
+      if (gp_ran && rand_ran && rand_found && !gp_found) ++result.missed_by_gp;
+      ++done;
+      if (progress) progress(done, total);
+    }
+  }
+  for (const plan::Method m : o.methods) {
+    result.by_method.push_back(summarize_records(m, 0, result.records));
+    for (const std::size_t n : o.object_counts) result.by_method_and_objects.push_back(summarize_records(m, n, result.records));
+  }
+  const auto find = [&](plan::Method m) -> const MethodSummary* {
+    for (const MethodSummary& s : result.by_method) {
+      if (s.method == m) return &s;
+    }
+    return nullptr;
+  };
+  const MethodSummary* gp = find(plan::Method::gp);
+  const MethodSummary* rp = find(plan::Method::rand_phys);
+  if (gp != nullptr && rp != nullptr && gp->planning_time_s.mean > 0.0) {
+    result.speedup_gp_over_rand_phys = rp->planning_time_s.mean / gp->planning_time_s.mean;
+  }
+  return result;
+}
+
+}  // namespace mog::experiments

@@ -1,0 +1,77 @@
+#include "mog/experiments/report.hpp"
+
+#include <cstdio>
+
+namespace mog::experiments {
+
+io::Json summary_to_json(const Summary& s) {
+  return io::Json{{"n", s.n}, {"mean", s.mean}, {"median", s.median}, {"ci95", s.ci95}, {"min", s.min}, {"max", s.max}};
+}
+
+namespace {
+
+io::Json method_to_json(const MethodSummary& m) {
+  io::Json j = io::Json::object();
+  j["method"] = std::string(plan::to_string(m.method));
+  if (m.objects != 0) j["objects"] = m.objects;
+  j["plans"] = m.plans;
+  j["found"] = m.found;
+  j["found_rate"] = m.plans > 0 ? static_cast<double>(m.found) / static_cast<double>(m.plans) : 0.0;
+  j["planning_time_s"] = summary_to_json(m.planning_time_s);
+  j["simulations_per_plan"] = summary_to_json(m.simulations);
+  j["simulation_wall_time_s"] = summary_to_json(m.simulation_time_s);
+  return j;
+}
+
+}  // namespace
+
+io::Json planning_to_json(const PlanningExperimentResult& r, bool records) {
+  const PlanningExperimentOptions& o = r.options;
+  io::Json opts = io::Json::object();
+  opts["object_counts"] = o.object_counts;
+  opts["combinations"] = o.combinations;
+  opts["scenes_per_combination"] = o.scenes_per_combination;
+  io::Json methods = io::Json::array();
+  for (const plan::Method m : o.methods) methods.push_back(std::string(plan::to_string(m)));
+  opts["methods"] = std::move(methods);
+  opts["seed"] = o.seed;
+  opts["criterion"] = std::string(physics::to_string(o.physics.criterion));
+  opts["positions"] = o.candidates.num_positions;
+  opts["orientations"] = o.candidates.num_orientations;
+  io::Json j = io::Json::object();
+  j["experiment"] = "planning";
+  j["options"] = std::move(opts);
+  io::Json overall = io::Json::array();
+  for (const MethodSummary& m : r.by_method) overall.push_back(method_to_json(m));
+  j["methods"] = std::move(overall);
+  j["speedup_gp_over_rand_phys"] = r.speedup_gp_over_rand_phys;
+  j["scenes_missed_by_gp"] = r.missed_by_gp;
+  io::Json per = io::Json::array();
+  for (const MethodSummary& m : r.by_method_and_objects) per.push_back(method_to_json(m));
+  j["by_objects"] = std::move(per);
+  if (records) {
+    io::Json list = io::Json::array();
+    for (const PlanRecord& p : r.records) {
+      list.push_back({{"objects", p.objects}, {"scene", p.scene}, {"method", std::string(plan::to_string(p.method))},
+                      {"found", p.found}, {"collision_free", p.collision_free}, {"filtered", p.filtered},
+                      {"simulated", p.simulated}, {"inconclusive", p.inconclusive},
+                      {"planning_time_s", p.planning_time_s}});
+    }
+    j["records"] = std::move(list);
+  }
+  return j;
+}
+
+std::string planning_to_csv(const PlanningExperimentResult& r) {
+  std::string csv = "objects,scene,method,found,collision_free,filtered,simulated,inconclusive,planning_time_s\n";
+  for (const PlanRecord& p : r.records) {
+    char line[256];
+    std::snprintf(line, sizeof line, "%zu,%zu,%s,%d,%zu,%zu,%zu,%zu,%.6f\n", p.objects, p.scene,
+                  std::string(plan::to_string(p.method)).c_str(), p.found ? 1 : 0, p.collision_free, p.filtered,
+                  p.simulated, p.inconclusive, p.planning_time_s);
+    csv += line;
+  }
+  return csv;
+}
+
+}  // namespace mog::experiments
