@@ -33,3 +33,4 @@ mog_test(grasp_candidates_test grasp/candidates_test.cpp DEPS mog::grasp mog::io
 mog_test(experiments_protocol_test experiments/protocol_test.cpp DEPS mog::experiments mog::io)
 mog_test(physics_mujoco_simulator_test physics/mujoco_simulator_test.cpp DEPS mog::physics mog::io mujoco::mujoco)
 target_include_directories(physics_mujoco_simulator_test PRIVATE ${PROJECT_SOURCE_DIR}/src/physics)
+mog_test(plan_grasp_planner_test plan/grasp_planner_test.cpp DEPS mog::plan mog::io)

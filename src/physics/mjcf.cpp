@@ -75,10 +75,12 @@ std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> o
   const model::Gripper& g = scene.gripper();
   const std::size_t n = objects.size();
   const double tc = 2.0 * o.timestep_s;
-  // contacts: a box pair has up to 8, mesh pairs with multiccd a few more; sized to the
-  // most observed (55 contacts, 176 rows for 7 objects) with a wide margin.
-  const std::size_t nconmax = 30 + 24 * n;
-  const std::size_t njmax = 4 * nconmax + 10;
+  // buffers: the most seen over the protocol's admissible grasps is 5n + 5 contacts and
+  // 19n + 15 constraint rows for n objects; twice that and more. MuJoCo clears them
+  // every reset and its constraint matrices grow with their square, so no larger. A
+  // full buffer is a MuJoCo warning: an inconclusive verdict, never a wrong one.
+  const std::size_t nconmax = 16 + 12 * n;
+  const std::size_t njmax = 40 + 40 * n;
   std::string x;
   x += "<mujoco model=\"mog_grasp\">\n";
   x += "  <compiler angle=\"radian\" inertiafromgeom=\"true\" exactmeshinertia=\"true\"/>\n";

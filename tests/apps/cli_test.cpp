@@ -84,7 +84,9 @@ TEST_F(Cli, ValidateNormalises) {
 TEST_F(Cli, ValidateDefaultSceneWithoutFile) {
   const Outcome r = mog({"scene", "validate"});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(io::Json::parse(r.out)["objects"].size(), 3u);
+  const io::Json j = io::Json::parse(r.out);
+  EXPECT_EQ(j["scene"]["objects"].size(), 3u);
+  EXPECT_TRUE(j["plan"]["found"].get<bool>());
 }
 
 TEST_F(Cli, BadSceneExitsTwoWithFileFieldAndValue) {
@@ -141,7 +143,9 @@ TEST_F(Cli, DemoRunsOnTheDefaultScene) {
   const Outcome r = mog({"demo", "--out", out});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(out));
-  EXPECT_EQ(io::Json::parse(r.out)["objects"].size(), 3u);
+  const io::Json j = io::Json::parse(r.out);
+  EXPECT_EQ(j["scene"]["objects"].size(), 3u);
+  EXPECT_TRUE(j["plan"]["found"].get<bool>());
 }
 
 }  // namespace
@@ -219,6 +223,73 @@ TEST_F(Cli, RenderCandidatesWritesALegend) {
   ASSERT_TRUE(x.ok);
   EXPECT_THAT(x.all_text, HasSubstr("admissible ("));
   EXPECT_THAT(x.all_text, HasSubstr("collision ("));
+}
+
+}  // namespace
+}  // namespace mog::cli
+
+namespace mog::cli {
+namespace {
+
+TEST_F(Cli, PlanPrintsTheIssueFields) {
+  const Outcome r = mog({"plan"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const io::Json j = io::Json::parse(r.out);
+  for (const char* key : {"method", "found", "grasp", "group", "candidates", "filtered", "simulated", "planning_time_s",
+                          "h_fmin", "criterion"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["method"], "gp");
+  EXPECT_TRUE(j["found"].get<bool>());
+  EXPECT_EQ(j["grasp"].size(), 3u);
+  EXPECT_EQ(j["criterion"], "lift");
+  EXPECT_GT(j["candidates"]["generated"].get<int>(), j["candidates"]["collision_free"].get<int>());
+  EXPECT_EQ(j["simulation"]["verdict"], "success");
+}
+
+TEST_F(Cli, PlanBaselinesAndFlags) {
+  for (const char* m : {"rand-phys", "rank-phys", "rand-fil-phys"}) {
+    const Outcome r = mog({"plan", "--method", m, "--seed", "3", "--criterion", "gap"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(io::Json::parse(r.out)["method"], m);
+  }
+  EXPECT_EQ(mog({"plan", "--method", "best"}).code, 2);
+  EXPECT_EQ(mog({"plan", "--threads", "0"}).code, 2);
+  EXPECT_EQ(mog({"plan", "--criterion", "wobble"}).code, 2);
+  EXPECT_EQ(mog({"plan", "--group", "ghost"}).code, 2);
+}
+
+TEST_F(Cli, PlanIsTheSameWithTwoThreads) {
+  const io::Json a = io::Json::parse(mog({"plan", "--threads", "1"}).out);
+  const io::Json b = io::Json::parse(mog({"plan", "--threads", "2"}).out);
+  EXPECT_EQ(a["grasp"], b["grasp"]);
+  EXPECT_EQ(a["simulated"], b["simulated"]);
+}
+
+TEST_F(Cli, CheckSimulate) {
+  const Outcome r = mog({"check", "--grasp", "0.003646,-0.009775,1.795196", "--simulate"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const io::Json j = io::Json::parse(r.out);
+  ASSERT_TRUE(j.contains("simulation"));
+  for (const char* key : {"verdict", "held", "sim_time_s", "wall_time_s"}) EXPECT_TRUE(j["simulation"].contains(key)) << key;
+  EXPECT_EQ(j["simulation"]["verdict"], "success");
+  EXPECT_EQ(j["simulation"]["held"].size(), 3u);
+}
+
+TEST_F(Cli, RenderSimulateWritesFrames) {
+  const std::string out = path("frames");
+  const Outcome r = mog({"render", "--grasp", "0.003646,-0.009775,1.795196", "--simulate", "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const io::Json j = io::Json::parse(r.out);
+  ASSERT_GT(j["frames"].size(), 5u);
+  for (const auto& f : j["frames"]) {
+    std::ifstream in(f.get<std::string>());
+    const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_TRUE(test::parse_xml(svg).ok) << f;
+  }
+  EXPECT_EQ(mog({"render", "--simulate", "--out", out}).code, 2);  // needs --grasp
+  const std::string blocker = file("not_a_dir", "x");
+  EXPECT_EQ(mog({"render", "--grasp", "0,0,0", "--simulate", "--out", blocker}).code, 2);
 }
 
 }  // namespace

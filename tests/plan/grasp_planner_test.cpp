@@ -1,0 +1,194 @@
+#include "mog/plan/grasp_planner.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <mutex>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "mog/io/library_json.hpp"
+#include "mog/io/scene_json.hpp"
+#include "mog/physics/mujoco_simulator.hpp"
+
+namespace mog::plan {
+namespace {
+
+// a simulator whose verdicts are a function of the grasp, recording what it simulated.
+class FakeSimulator final : public physics::GraspSimulator {
+ public:
+  explicit FakeSimulator(std::function<physics::Verdict(const grasp::Grasp&)> verdict) : verdict_(std::move(verdict)) {}
+  physics::SimulationResult simulate(const grasp::Grasp& g, std::span<const std::size_t>, bool) const override {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      calls_.push_back(g);
+    }
+    physics::SimulationResult r;
+    r.verdict = verdict_(g);
+    return r;
+  }
+  physics::SimulationResult rest(double) const override { return {}; }
+  const physics::PhysicsOptions& options() const override { return options_; }
+  std::vector<grasp::Grasp> calls() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return calls_;
+  }
+
+ private:
+  std::function<physics::Verdict(const grasp::Grasp&)> verdict_;
+  physics::PhysicsOptions options_;
+  mutable std::mutex mutex_;
+  mutable std::vector<grasp::Grasp> calls_;
+};
+
+class Planner : public ::testing::Test {
+ protected:
+  Planner()
+      : scene_(io::parse_scene(io::default_scene_text(), "default", io::builtin_library())),
+        ev_(scene_, {0, 1, 2}),
+        set_(grasp::generate_candidates(ev_)) {}
+
+  std::vector<grasp::Grasp> admissible_in_rank_order() const {
+    std::vector<grasp::Grasp> out;
+    for (const auto& c : set_.ranked) {
+      if (c.conditions.reason == grasp::Reason::admissible) out.push_back(c.grasp);
+    }
+    return out;
+  }
+
+  model::Scene scene_;
+  grasp::GraspEvaluator ev_;
+  grasp::CandidateSet set_;
+};
+
+TEST_F(Planner, GpSimulatesAdmissibleCandidatesInRankOrderAndReturnsTheFirstSuccess) {
+  const std::vector<grasp::Grasp> adm = admissible_in_rank_order();
+  ASSERT_GT(adm.size(), 5u);
+  const grasp::Grasp target = adm[3];
+  FakeSimulator sim([&](const grasp::Grasp& g) { return g == target ? physics::Verdict::success : physics::Verdict::failure; });
+  const PlanResult r = plan_with(ev_, set_, sim, {});
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(*r.grasp, target);
+  EXPECT_EQ(r.simulated, 4u);
+  EXPECT_EQ(sim.calls(), std::vector<grasp::Grasp>(adm.begin(), adm.begin() + 4));
+  // every candidate ranked above the answer was either simulated or filtered.
+  EXPECT_EQ(r.filtered + r.simulated, *r.rank + 1);
+  EXPECT_EQ(r.generated, set_.generated());
+  EXPECT_EQ(r.collision_free, set_.ranked.size());
+}
+
+TEST_F(Planner, InconclusiveIsNotASuccess) {
+  const std::vector<grasp::Grasp> adm = admissible_in_rank_order();
+  FakeSimulator sim([&](const grasp::Grasp& g) {
+    if (g == adm[0]) return physics::Verdict::inconclusive;
+    return g == adm[1] ? physics::Verdict::success : physics::Verdict::failure;
+  });
+  const PlanResult r = plan_with(ev_, set_, sim, {});
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(*r.grasp, adm[1]);
+  EXPECT_EQ(r.inconclusive, 1u);
+}
+
+TEST_F(Planner, NoSuccessMeansNotFoundAfterEveryAdmissibleCandidate) {
+  FakeSimulator sim([](const grasp::Grasp&) { return physics::Verdict::failure; });
+  const PlanResult r = plan_with(ev_, set_, sim, {});
+  EXPECT_FALSE(r.found);
+  EXPECT_FALSE(r.grasp.has_value());
+  EXPECT_EQ(r.simulated, admissible_in_rank_order().size());
+  EXPECT_EQ(r.simulated + r.filtered, set_.ranked.size());
+}
+
+TEST_F(Planner, RankPhysSimulatesEveryCandidateInRankOrder) {
+  FakeSimulator sim([](const grasp::Grasp&) { return physics::Verdict::failure; });
+  PlannerOptions o;
+  o.method = Method::rank_phys;
+  const PlanResult r = plan_with(ev_, set_, sim, o);
+  EXPECT_EQ(r.filtered, 0u);
+  const auto calls = sim.calls();
+  ASSERT_EQ(calls.size(), set_.ranked.size());
+  for (std::size_t i = 0; i < calls.size(); ++i) EXPECT_EQ(calls[i], set_.ranked[i].grasp);
+}
+
+TEST_F(Planner, RandomOrdersArePermutationsFixedBySeed) {
+  const auto order = [&](Method m, std::uint64_t seed) {
+    FakeSimulator sim([](const grasp::Grasp&) { return physics::Verdict::failure; });
+    PlannerOptions o;
+    o.method = m;
+    o.seed = seed;
+    (void)plan_with(ev_, set_, sim, o);
+    return sim.calls();
+  };
+  const auto a = order(Method::rand_phys, 1);
+  const auto b = order(Method::rand_phys, 1);
+  const auto c = order(Method::rand_phys, 2);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  ASSERT_EQ(a.size(), set_.ranked.size());  // no filter: every collision-free candidate
+  std::vector<grasp::Grasp> ranked;
+  for (const auto& k : set_.ranked) ranked.push_back(k.grasp);
+  EXPECT_NE(a, ranked);
+  const auto key = [](const grasp::Grasp& g) { return std::tuple(g.x, g.y, g.theta); };
+  std::set<std::tuple<double, double, double>> sa, sr;
+  for (const auto& g : a) sa.insert(key(g));
+  for (const auto& g : ranked) sr.insert(key(g));
+  EXPECT_EQ(sa, sr);
+  // rand-fil-phys: the same random order restricted to admissible candidates.
+  const auto f = order(Method::rand_fil_phys, 1);
+  std::vector<grasp::Grasp> expected;
+  const auto adm = admissible_in_rank_order();
+  for (const auto& g : a) {
+    if (std::find(adm.begin(), adm.end(), g) != adm.end()) expected.push_back(g);
+  }
+  EXPECT_EQ(f, expected);
+}
+
+TEST_F(Planner, AnswerDoesNotDependOnThreads) {
+  const std::vector<grasp::Grasp> adm = admissible_in_rank_order();
+  const auto verdict = [&](const grasp::Grasp& g) {
+    return (g == adm[2] || g == adm[4]) ? physics::Verdict::success : physics::Verdict::failure;
+  };
+  for (const std::size_t threads : {1u, 2u, 3u, 8u}) {
+    FakeSimulator sim(verdict);
+    PlannerOptions o;
+    o.threads = threads;
+    const PlanResult r = plan_with(ev_, set_, sim, o);
+    ASSERT_TRUE(r.found);
+    EXPECT_EQ(*r.grasp, adm[2]) << threads;
+    EXPECT_EQ(r.simulated, 3u) << threads;
+    EXPECT_EQ(r.rank, *plan_with(ev_, set_, sim, {}).rank);
+  }
+}
+
+TEST(PlannerMujoco, FindsAGraspOnTheDefaultSceneThatHoldsWhenSimulatedAgain) {
+  const model::Scene scene = io::parse_scene(io::default_scene_text(), "default", io::builtin_library());
+  const PlanResult r = plan_grasp(scene, {0, 1, 2}, {});
+  ASSERT_TRUE(r.found);
+  ASSERT_TRUE(r.simulation.has_value());
+  EXPECT_EQ(r.simulation->verdict, physics::Verdict::success);
+  EXPECT_EQ(r.simulation->held.size(), 3u);
+  const auto sim = physics::make_mujoco_simulator(scene);
+  const std::vector<std::size_t> group{0, 1, 2};
+  EXPECT_EQ(sim->simulate(*r.grasp, group).verdict, physics::Verdict::success);
+  EXPECT_GT(r.planning_time_s, 0.0);
+  EXPECT_LE(r.candidates_time_s + r.simulator_setup_time_s, r.planning_time_s);
+  // the same inputs give the same answer, with any thread count.
+  PlannerOptions two;
+  two.threads = 2;
+  const PlanResult again = plan_grasp(scene, {0, 1, 2}, two);
+  EXPECT_EQ(*again.grasp, *r.grasp);
+  EXPECT_EQ(again.simulated, r.simulated);
+}
+
+TEST(Methods, NamesRoundTrip) {
+  for (const auto m : {Method::gp, Method::rand_phys, Method::rank_phys, Method::rand_fil_phys}) {
+    EXPECT_EQ(parse_method(to_string(m)), m);
+  }
+  EXPECT_FALSE(parse_method("gp2").has_value());
+  EXPECT_TRUE(ranks(Method::gp) && filters(Method::gp));
+  EXPECT_TRUE(!ranks(Method::rand_phys) && !filters(Method::rand_phys));
+  EXPECT_TRUE(ranks(Method::rank_phys) && !filters(Method::rank_phys));
+  EXPECT_TRUE(!ranks(Method::rand_fil_phys) && filters(Method::rand_fil_phys));
+}
+
+}  // namespace
+}  // namespace mog::plan
