@@ -84,9 +84,7 @@ TEST_F(Cli, ValidateNormalises) {
 TEST_F(Cli, ValidateDefaultSceneWithoutFile) {
   const Outcome r = mog({"scene", "validate"});
   ASSERT_EQ(r.code, 0) << r.err;
-  const io::Json j = io::Json::parse(r.out);
-  EXPECT_EQ(j["scene"]["objects"].size(), 3u);
-  EXPECT_TRUE(j["plan"]["found"].get<bool>());
+  EXPECT_EQ(io::Json::parse(r.out)["objects"].size(), 3u);
 }
 
 TEST_F(Cli, BadSceneExitsTwoWithFileFieldAndValue) {
