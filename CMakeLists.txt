@@ -28,6 +28,12 @@ find_package(Threads REQUIRED)
 add_subdirectory(src)
 add_subdirectory(apps)
 
+# the body of the fuzz target, also replayed on every saved input by the tests.
+add_library(mog_fuzz_body STATIC fuzz/scene_fuzz_body.cpp)
+target_include_directories(mog_fuzz_body PUBLIC ${PROJECT_SOURCE_DIR}/fuzz)
+target_link_libraries(mog_fuzz_body PUBLIC mog::io mog::grasp)
+mog_warnings(mog_fuzz_body)
+
 if(MOG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

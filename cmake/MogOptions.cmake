@@ -4,7 +4,11 @@
 # bit-identical across builds and machines of the same architecture.
 add_compile_options(-ffp-contract=off)
 
-if(MOG_SANITIZE)
+if(MOG_FUZZ)
+  # coverage instrumentation everywhere; the fuzz target itself links libFuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+elseif(MOG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()

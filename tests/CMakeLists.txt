@@ -34,3 +34,6 @@ mog_test(experiments_protocol_test experiments/protocol_test.cpp DEPS mog::exper
 mog_test(physics_mujoco_simulator_test physics/mujoco_simulator_test.cpp DEPS mog::physics mog::io mujoco::mujoco)
 target_include_directories(physics_mujoco_simulator_test PRIVATE ${PROJECT_SOURCE_DIR}/src/physics)
 mog_test(plan_grasp_planner_test plan/grasp_planner_test.cpp DEPS mog::plan mog::io)
+mog_test(apps_hostile_input_test apps/hostile_input_test.cpp DEPS mog_cli_lib)
+mog_test(determinism_test determinism/determinism_test.cpp DEPS mog::plan mog::io)
+mog_test(fuzz_scene_regression_test fuzz/scene_fuzz_regression_test.cpp DEPS mog_fuzz_body)

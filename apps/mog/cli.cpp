@@ -102,6 +102,26 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       out << "mog 0.1.0\n";
       return kExitOk;
     } catch (const CLI::ParseError& e) {
+      // CLI11 says "A subcommand is required" for a misspelt command: name it instead.
+      for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--library") {
+          ++i;
+          continue;
+        }
+        if (a.empty() || a[0] == '-') continue;
+        std::string names;
+        bool known = false;
+        for (const CLI::App* sub : app.get_subcommands({})) {
+          names += (names.empty() ? "" : ", ") + sub->get_name();
+          known = known || sub->check_name(a);
+        }
+        if (!known) {
+          err << "mog: unknown command \"" << a << "\" (commands: " << names << ")\n";
+          return kExitInput;
+        }
+        break;
+      }
       err << "mog: " << e.what() << "\n";
       err << "Run with --help for usage.\n";
       return kExitInput;

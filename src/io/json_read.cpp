@@ -203,7 +203,10 @@ std::string path_key(const std::string& path, std::string_view key) {
 
 std::string brief(const Json& value) {
   std::string s = value.dump(-1, ' ', false, Json::error_handler_t::replace);
-  if (s.size() > 60) s = s.substr(0, 57) + "...";
+  if (s.size() > 60) {
+    s.resize(57);
+    s += "...";
+  }
   return s;
 }
 

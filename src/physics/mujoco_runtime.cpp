@@ -17,12 +17,12 @@ void on_warning(const char* message) {
 // the engine to the simulation's catch is what the engine's C++ build supports.
 void on_error(const char* message) { throw MujocoError(message); }
 
-std::mutex& parser_mutex() {
-  static std::mutex m;
+}  // namespace
+
+std::shared_mutex& engine_mutex() {
+  static std::shared_mutex m;
   return m;
 }
-
-}  // namespace
 
 WarningLog& thread_warnings() {
   thread_local WarningLog log;
@@ -39,9 +39,14 @@ void install_handlers() {
 
 ModelPtr load_model(const std::string& mjcf, std::string& error) {
   install_handlers();
-  const std::lock_guard<std::mutex> lock(parser_mutex());
+  const std::unique_lock<std::shared_mutex> lock(engine_mutex());
   auto vfs = std::make_unique<mjVFS>();  // about 2 MB: never on the stack
   mj_defaultVFS(vfs.get());
+  // the files are freed on every way out.
+  struct VfsGuard {
+    mjVFS* vfs;
+    ~VfsGuard() { mj_deleteVFS(vfs); }
+  } guard{vfs.get()};
   const char* name = "mog_grasp.xml";
   if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(mjcf.size())) != 0) {
     error = "the model does not fit MuJoCo's virtual file system";
@@ -56,7 +61,6 @@ ModelPtr load_model(const std::string& mjcf, std::string& error) {
   } catch (const MujocoError& e) {
     std::snprintf(buffer, sizeof buffer, "%s", e.what());
   }
-  mj_deleteVFS(vfs.get());
   if (!model) error = buffer[0] != '\0' ? buffer : "MuJoCo could not compile the model";
   return model;
 }

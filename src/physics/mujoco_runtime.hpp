@@ -5,6 +5,7 @@
 #include <mujoco/mujoco.h>
 
 #include <memory>
+#include <shared_mutex>
 #include <stdexcept>
 #include <string>
 
@@ -35,6 +36,11 @@ struct DataDeleter {
 };
 using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+
+/// Compiling a model may swap MuJoCo's global error handlers for its own while it runs;
+/// simulations hold this lock shared and compiles hold it exclusively, so no simulation
+/// ever runs under the compiler's handlers.
+std::shared_mutex& engine_mutex();
 
 /// Compiles MJCF text held in memory (through MuJoCo's virtual file system). Calls are
 /// serialised: MuJoCo 2.2's parser keeps global state. On failure returns null and sets

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 #include <mutex>
+#include <shared_mutex>
 #include <stdexcept>
 
 #include "mjcf.hpp"
@@ -75,7 +76,7 @@ double yaw_of(const double* q) {  // quaternion w x y z
 class MujocoSimulator final : public GraspSimulator {
  public:
   MujocoSimulator(const model::Scene& scene, const PhysicsOptions& options, std::span<const geom::Vec2> focus_W)
-      : scene_(scene), options_(options), all_objects_(scene_, every_index(scene_)) {
+      : scene_(scene), options_(checked(options)), all_objects_(scene_, every_index(scene_)) {
     select_objects(focus_W);
     const std::string mjcf = detail::build_mjcf(scene_, simulated_, options_);
     close_model_ = detail::load_model(mjcf, load_error_);
@@ -95,6 +96,24 @@ class MujocoSimulator final : public GraspSimulator {
   SimulationResult rest(double duration_s) const override;
 
  private:
+  // options that would make step counts or buffers meaningless are programming errors.
+  static const PhysicsOptions& checked(const PhysicsOptions& o) {
+    const auto positive = [](double v, double max) { return std::isfinite(v) && v > 0.0 && v <= max; };
+    const auto non_negative = [](double v, double max) { return std::isfinite(v) && v >= 0.0 && v <= max; };
+    const bool ok = positive(o.timestep_s, 0.01) && positive(o.lift_timestep_s, 0.01) &&
+                    positive(o.close_speed_mps, 10.0) && positive(o.object_density_kg_m3, 1e6) &&
+                    non_negative(o.jaw_friction, 10.0) && non_negative(o.table_friction, 10.0) &&
+                    non_negative(o.object_friction, 10.0) && non_negative(o.object_lift_friction, 10.0) &&
+                    positive(o.lift_height_m, 1.0) && positive(o.lift_duration_s, 10.0) &&
+                    non_negative(o.hold_duration_s, 10.0) && positive(o.max_close_duration_s, 100.0) &&
+                    positive(o.rest_speed_mps, 10.0) && positive(o.rest_window_s, 1.0) &&
+                    non_negative(o.preposition_clearance_m, 1.0) && non_negative(o.line_tolerance_m, 1.0) &&
+                    non_negative(o.slip_tolerance_m, 1.0) && non_negative(o.neighbourhood_m, 100.0) &&
+                    positive(o.max_penetration_m, 1.0) && positive(o.frame_interval_s, 10.0);
+    if (!ok) throw std::invalid_argument("PhysicsOptions: a duration, speed, size or friction is out of range");
+    return o;
+  }
+
   static std::vector<std::size_t> every_index(const model::Scene& s) {
     std::vector<std::size_t> all(s.size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
@@ -113,8 +132,15 @@ class MujocoSimulator final : public GraspSimulator {
       const auto poly = scene_.object(i).footprint().vertices();
       if (hull.size() >= 3) {
         keep = geom::distance(hull, poly) <= reach + options_.neighbourhood_m;
-      } else {
-        for (const geom::Vec2& p : focus_W) keep = keep || geom::distance(poly, p) <= reach + options_.neighbourhood_m;
+      } else if (!hull.empty()) {
+        // a point or a segment: sample it densely enough (every 1 mm).
+        const geom::Vec2 a = hull.front();
+        const geom::Vec2 b = hull.back();
+        const auto samples = static_cast<std::size_t>(std::ceil(geom::norm(b - a) / 1e-3)) + 1;
+        for (std::size_t k = 0; k <= samples && !keep; ++k) {
+          const geom::Vec2 p = a + (static_cast<double>(k) / static_cast<double>(samples)) * (b - a);
+          keep = geom::distance(poly, p) <= reach + options_.neighbourhood_m;
+        }
       }
       if (keep) {
         model_index_[i] = static_cast<int>(simulated_.size());
@@ -255,6 +281,10 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
   const auto wall_start = std::chrono::steady_clock::now();
   const PhysicsOptions& o = options_;
   const model::Gripper& gr = scene_.gripper();
+  if (group.empty()) throw std::invalid_argument("simulate: the group is empty");
+  for (const std::size_t i : group) {
+    if (i >= scene_.size()) throw std::invalid_argument("simulate: group index " + std::to_string(i) + " is not in the scene");
+  }
   SimulationResult r;
   r.criterion = o.criterion;
   for (const model::SceneObject& obj : scene_.objects()) r.final_poses.push_back(obj.pose());
@@ -280,15 +310,26 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
   for (const std::size_t i : group) {
     if (model_index_[i] < 0) return finish(Verdict::failure, "object " + scene_.object(i).id() + " is out of reach");
   }
+  // an object left out of the model but within the gripper's reach would be a ghost.
+  const double reach = std::hypot(0.5 * gr.opening_m + gr.plate_thickness_m, 0.5 * gr.plate_length_m);
+  for (std::size_t i = 0; i < scene_.size(); ++i) {
+    if (model_index_[i] < 0 && geom::distance(scene_.object(i).footprint().vertices(), geom::Vec2{g.x, g.y}) <= reach) {
+      return finish(Verdict::inconclusive, "object " + scene_.object(i).id() + " is in reach but was left out of the model");
+    }
+  }
 
-  DataPtr data = acquire();
-  mjData* d = data.get();
+  const std::shared_lock<std::shared_mutex> engine(detail::engine_mutex());
+  DataPtr data;
+  mjData* d = nullptr;
   const mjModel* m = close_model_.get();
   detail::WarningLog& log = detail::thread_warnings();
   log = {};
   Verdict verdict = Verdict::inconclusive;
   std::string reason;
   try {
+    data = acquire();
+    d = data.get();
+    if (d == nullptr) throw Inconclusive("MuJoCo could not allocate simulation data");
     mj_resetData(m, d);
     d->mocap_pos[3 * mocap_ + 0] = g.x;
     d->mocap_pos[3 * mocap_ + 1] = g.y;
@@ -337,6 +378,7 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
     if (reason.empty() && !at_rest) reason = format("the jaws did not come to rest within %.3g s", o.max_close_duration_s);
     r.final_gap_m = gr.opening_m - d->qpos[q_left_] - d->qpos[q_right_];
     if (!reason.empty()) throw Inconclusive(reason);
+    mj_kinematics(m, d);  // object poses at the end of the last step
 
     // which group objects still overlap the closed region between the inner faces.
     const double left_face = 0.5 * gr.opening_m - d->qpos[q_left_];
@@ -372,6 +414,7 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
         if (!bad.empty()) throw Inconclusive("while lifting: " + bad);
         if (record_frames && (k + 1) % lift_frame_every == 0) record(d, "lift", lift0, r.frames);
       }
+      mj_kinematics(lm, d);
       const double rise = d->qpos[q_lift_] - lift0;
       if (rise < 0.8 * o.lift_height_m) throw Inconclusive(format("the gripper rose only %.2f mm", 1e3 * rise));
       for (std::size_t k = 0; k < n; ++k) {
@@ -421,7 +464,12 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
   } catch (const detail::MujocoError& e) {
     verdict = Verdict::inconclusive;
     reason = std::string("MuJoCo error: ") + e.what();
+  } catch (const std::bad_alloc&) {
+    verdict = Verdict::inconclusive;
+    reason = "out of memory";
   }
+  if (d == nullptr) return finish(verdict, std::move(reason));
+  mj_kinematics(m, d);  // positions of the final state, not of the last step's start
   store_final_state(d, r);
   r.sim_time_s = d->time;
   release(std::move(data));
@@ -437,11 +485,15 @@ SimulationResult MujocoSimulator::rest(double duration_s) const {
     r.reason = "MuJoCo could not build the scene: " + load_error_;
     return r;
   }
-  DataPtr data = acquire();
-  mjData* d = data.get();
+  const std::shared_lock<std::shared_mutex> engine(detail::engine_mutex());
+  DataPtr data;
+  mjData* d = nullptr;
   const mjModel* m = close_model_.get();
   detail::thread_warnings() = {};
   try {
+    data = acquire();
+    d = data.get();
+    if (d == nullptr) throw detail::MujocoError("could not allocate simulation data");
     mj_resetData(m, d);
     d->mocap_pos[3 * mocap_ + 2] = 10.0;  // far above the table
     d->mocap_quat[4 * mocap_ + 0] = 1.0;
@@ -458,7 +510,11 @@ SimulationResult MujocoSimulator::rest(double duration_s) const {
     r.reason = bad;
   } catch (const detail::MujocoError& e) {
     r.reason = std::string("MuJoCo error: ") + e.what();
+  } catch (const std::bad_alloc&) {
+    r.reason = "out of memory";
   }
+  if (d == nullptr) return r;
+  mj_kinematics(m, d);
   store_final_state(d, r);
   r.sim_time_s = d->time;
   release(std::move(data));

@@ -1,6 +1,7 @@
 #include "mog/plan/grasp_planner.hpp"
 
 #include <chrono>
+#include <exception>
 #include <thread>
 
 #include "mog/model/rng.hpp"
@@ -39,13 +40,24 @@ std::vector<physics::SimulationResult> simulate_batch(const physics::GraspSimula
                                                       std::span<const grasp::Candidate* const> batch,
                                                       std::span<const std::size_t> group) {
   std::vector<physics::SimulationResult> results(batch.size());
-  std::vector<std::thread> workers;
-  workers.reserve(batch.size());
-  for (std::size_t i = 1; i < batch.size(); ++i) {
-    workers.emplace_back([&, i] { results[i] = sim.simulate(batch[i]->grasp, group); });
+  std::vector<std::exception_ptr> errors(batch.size());
+  const auto run = [&](std::size_t i) {
+    try {
+      results[i] = sim.simulate(batch[i]->grasp, group);
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+  };
+  {
+    // jthreads join on every way out of this block, exceptions included.
+    std::vector<std::jthread> workers;
+    workers.reserve(batch.size());
+    for (std::size_t i = 1; i < batch.size(); ++i) workers.emplace_back(run, i);
+    run(0);
   }
-  results[0] = sim.simulate(batch[0]->grasp, group);
-  for (std::thread& t : workers) t.join();
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
   return results;
 }
 

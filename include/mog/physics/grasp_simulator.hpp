@@ -39,9 +39,10 @@ enum class SuccessCriterion : std::uint8_t {
   /// diameter of the group, and every group object still overlaps the closed region.
   /// No lift.
   gap,
-  /// The paper's text taken literally: lift with mu = 0.01 between objects. Inner objects
-  /// of a row are then held by 2 x 0.01 x force only, so the verdict mostly measures
-  /// object mass. For comparison only.
+  /// The paper's text taken literally: lift with the closing phase's object friction
+  /// (object_friction: frictionless by default, the paper used 0.01). Inner objects of a
+  /// row are then held by 2 x object_friction x force at most, so the verdict mostly
+  /// measures object mass. For comparison only.
   lift_frictionless,
 };
 
@@ -112,11 +113,6 @@ struct Frame {
 struct SimulationResult {
   Verdict verdict = Verdict::inconclusive;
   SuccessCriterion criterion = SuccessCriterion::lift;
-  /// Objects move in the plane (x, y, yaw) and may rise (z), but cannot tilt: the
-  /// paper's planar world. The table is then the z joint's lower limit and its friction
-  /// a dry friction on the planar joints (mu m g, and mu m g r_mean for turning), which
-  /// spares 4+ table contacts per object. Off: free 6-DOF bodies on a table plane.
-  bool planar_objects = true;
   std::string reason;                  ///< why it failed or was inconclusive; empty on success
   std::vector<std::size_t> held;       ///< objects lifted with the gripper (lift criteria)
   double final_gap_m = 0.0;            ///< between the inner jaw faces once at rest
@@ -141,8 +137,10 @@ class GraspSimulator {
   virtual ~GraspSimulator() = default;
 
   /// Closes the jaws at `g`, then (by the criterion) lifts, and judges whether every
-  /// object of `group` (scene indices) was grasped. Never throws for a broken simulation:
-  /// that is an inconclusive verdict.
+  /// object of `group` (scene indices, not empty) was grasped. Objects outside the group
+  /// may be lifted too; `held` lists them. Never throws for a broken simulation or
+  /// exhausted resources: that is an inconclusive verdict. Throws std::invalid_argument
+  /// for an empty group or an index outside the scene.
   [[nodiscard]] virtual SimulationResult simulate(const grasp::Grasp& g, std::span<const std::size_t> group,
                                                   bool record_frames = false) const = 0;
 

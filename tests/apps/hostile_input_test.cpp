@@ -1,0 +1,130 @@
+// Bad scenes and bad flags on every command: exit code 2, a message naming what is
+// wrong, nothing on stdout, and nothing written.
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "cli.hpp"
+
+namespace mog::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+struct Case {
+  const char* name;
+  std::vector<std::string> args;  // "$D" stands for the case's folder
+  std::string expected;           // a substring of stderr
+};
+
+// input files every case can use, in its own folder.
+void write_inputs(const fs::path& d) {
+  const auto put = [&](const char* name, const std::string& text) { std::ofstream(d / name) << text; };
+  put("good.json", R"({"objects": [{"id": "a", "shape": "small_yellow_cube", "pose": [0, 0, 0]},
+                                    {"id": "b", "shape": "rr_1", "pose": [0, 0.03, 0]}]})");
+  put("truncated.json", R"({"objects": [{"id": "a", "shape": "r_1")");
+  put("notjson.json", "objects: [a, b]");
+  put("binary.json", std::string("\x7f\x45\x4c\x46\x02\x01\x01\xff\xfe", 9));
+  put("empty.json", "");
+  put("overlap.json", R"({"objects": [{"id": "a", "shape": "small_yellow_cube", "pose": [0, 0, 0]},
+                                       {"id": "b", "shape": "small_yellow_cube", "pose": [0.01, 0, 0]}]})");
+  put("nonconvex.json",
+      R"({"objects": [{"id": "a", "vertices": [[0,0],[0.02,0],[0.02,0.02],[0.01,0.005],[0,0.02]], "height": 0.02, "pose": [0,0,0]}]})");
+  put("badlib.json", R"({"objects": [{"name": "x", "vertices": [[0,0],[1,0]], "height": 0.01}]})");
+}
+
+class HostileInput : public ::testing::TestWithParam<Case> {};
+
+TEST_P(HostileInput, ExitsTwoWithAMessageAndWritesNothing) {
+  const Case& c = GetParam();
+  const fs::path d = fs::temp_directory_path() / ("mog_hostile_" + std::to_string(::getpid()) + "_" + c.name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  write_inputs(d);
+  const auto before = std::distance(fs::recursive_directory_iterator(d), {});
+  std::vector<std::string> args{"mog"};
+  for (std::string a : c.args) {
+    if (const auto p = a.find("$D"); p != std::string::npos) a.replace(p, 2, d.string());
+    args.push_back(a);
+  }
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int code = run(static_cast<int>(argv.size()), argv.data(), out, err);
+  EXPECT_EQ(code, 2) << "stderr: " << err.str();
+  EXPECT_THAT(err.str(), HasSubstr(c.expected));
+  EXPECT_TRUE(out.str().empty()) << out.str();
+  EXPECT_EQ(std::distance(fs::recursive_directory_iterator(d), {}), before) << "something was written";
+  fs::remove_all(d);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryCommand, HostileInput,
+    ::testing::Values(
+        // scene validate
+        Case{"validate_missing_file", {"scene", "validate", "$D/nope.json"}, "nope.json: cannot open"},
+        Case{"validate_folder", {"scene", "validate", "$D"}, "is a directory"},
+        Case{"validate_truncated", {"scene", "validate", "$D/truncated.json"}, "truncated JSON"},
+        Case{"validate_not_json", {"scene", "validate", "$D/notjson.json"}, "invalid JSON at line 1"},
+        Case{"validate_binary", {"scene", "validate", "$D/binary.json"}, "not valid UTF-8"},
+        Case{"validate_empty", {"scene", "validate", "$D/empty.json"}, "is empty"},
+        Case{"validate_overlap", {"scene", "validate", "$D/overlap.json"}, "\"b\" overlaps object \"a\""},
+        Case{"validate_nonconvex", {"scene", "validate", "$D/nonconvex.json"}, "objects[0].vertices: not convex"},
+        Case{"validate_two_files", {"scene", "validate", "$D/good.json", "$D/good.json"}, "mog:"},
+        Case{"validate_bad_library", {"--library", "$D/badlib.json", "scene", "validate", "$D/good.json"},
+             "badlib.json: objects[0].vertices: too few vertices"},
+        Case{"objects_missing_library", {"--library", "$D/none.json", "objects"}, "none.json: cannot open"},
+        // check
+        Case{"check_no_grasp", {"check", "--scene", "$D/good.json"}, "--grasp"},
+        Case{"check_two_values", {"check", "--scene", "$D/good.json", "--grasp", "0,0"}, "expected X,Y,THETA"},
+        Case{"check_malformed_number", {"check", "--scene", "$D/good.json", "--grasp", "0,1e,0"}, "Y must be a finite number"},
+        Case{"check_nan", {"check", "--scene", "$D/good.json", "--grasp", "nan,0,0"}, "X must be a finite number"},
+        Case{"check_far", {"check", "--scene", "$D/good.json", "--grasp", "0,500,0"}, "magnitude at most 100"},
+        Case{"check_unknown_id", {"check", "--scene", "$D/good.json", "--grasp", "0,0,0", "--group", "a,zz"},
+             "unknown object id \"zz\""},
+        Case{"check_empty_group", {"check", "--scene", "$D/good.json", "--grasp", "0,0,0", "--group", ","}, "empty id"},
+        Case{"check_bad_criterion", {"check", "--grasp", "0,0,0", "--simulate", "--criterion", "hold"}, "--criterion"},
+        Case{"check_bad_scene", {"check", "--scene", "$D/overlap.json", "--grasp", "0,0,0"}, "overlaps"},
+        // candidates
+        Case{"candidates_zero_positions", {"candidates", "--positions", "0"}, "--positions"},
+        Case{"candidates_negative_positions", {"candidates", "--positions", "-4"}, "--positions"},
+        Case{"candidates_huge_orientations", {"candidates", "--orientations", "99999999"}, "--orientations"},
+        Case{"candidates_text_count", {"candidates", "--orientations", "seven"}, "--orientations"},
+        Case{"candidates_bad_scheme", {"candidates", "--scheme", "hex"}, "--scheme"},
+        Case{"candidates_negative_seed", {"candidates", "--seed", "-1"}, "--seed: expected a non-negative integer"},
+        Case{"candidates_unknown_id", {"candidates", "--group", "ghost"}, "unknown object id \"ghost\""},
+        // plan
+        Case{"plan_zero_threads", {"plan", "--threads", "0"}, "--threads"},
+        Case{"plan_bad_method", {"plan", "--method", "fastest"}, "--method"},
+        Case{"plan_bad_seed", {"plan", "--seed", "1.5"}, "--seed"},
+        Case{"plan_missing_scene", {"plan", "--scene", "$D/missing.json"}, "cannot open"},
+        Case{"plan_bad_flag", {"plan", "--frobnicate"}, "frobnicate"},
+        // render
+        Case{"render_no_out", {"render"}, "--out"},
+        Case{"render_out_in_missing_folder", {"render", "--out", "$D/no/such/x.svg"}, "does not exist"},
+        Case{"render_out_is_folder", {"render", "--out", "$D"}, "it is a directory"},
+        Case{"render_bad_grasp", {"render", "--grasp", "1,2,3,4", "--out", "$D/x.svg"}, "got 4 value(s)"},
+        Case{"render_bad_width", {"render", "--width", "-3", "--out", "$D/x.svg"}, "--width"},
+        Case{"render_simulate_without_grasp", {"render", "--simulate", "--out", "$D/frames"}, "needs --grasp"},
+        Case{"render_frames_into_a_file", {"render", "--grasp", "0,0,0", "--simulate", "--out", "$D/good.json"},
+             "not a folder"},
+        Case{"render_bad_scene", {"render", "--scene", "$D/nonconvex.json", "--out", "$D/x.svg"}, "not convex"},
+        // experiment
+        Case{"experiment_bad_objects", {"experiment", "planning", "--objects", "1,9"}, "object counts must be 2 to 7"},
+        Case{"experiment_bad_method", {"experiment", "planning", "--methods", "gp,magic"}, "unknown method \"magic\""},
+        Case{"experiment_zero_scenes", {"experiment", "planning", "--scenes", "0"}, "--scenes"},
+        Case{"experiment_unwritable_out", {"experiment", "planning", "--out", "$D/no/such/r.json"}, "does not exist"},
+        // the tool itself
+        Case{"no_command", {}, "mog:"},
+        Case{"unknown_command", {"teleport"}, "teleport"}),
+    [](const ::testing::TestParamInfo<Case>& p) { return std::string(p.param.name); });
+
+}  // namespace
+}  // namespace mog::cli
