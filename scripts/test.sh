@@ -1,6 +1,16 @@
 #!/usr/bin/env bash
-# Runs mog's whole test suite: installs and builds first when needed (scripts/setup.sh).
+# Runs mog's whole test suite: installs and builds first when needed (scripts/setup.sh),
+# runs the tests, then builds and runs them again under AddressSanitizer and
+# UndefinedBehaviorSanitizer (build-asan/). MOG_SKIP_SANITIZE=1 skips the second pass.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+jobs=$(nproc)
 ./scripts/setup.sh
-ctest --test-dir "${MOG_BUILD_DIR:-build}" --output-on-failure -j"$(nproc)"
+ctest --test-dir "${MOG_BUILD_DIR:-build}" --output-on-failure -j"$jobs"
+if [ "${MOG_SKIP_SANITIZE:-0}" != "1" ]; then
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMOG_SANITIZE=ON -DMOG_BUILD_BENCH=OFF >/dev/null
+  cmake --build build-asan -j"$jobs"
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build-asan --output-on-failure -j"$jobs"
+fi
+echo "test: all passed"

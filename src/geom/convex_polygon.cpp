@@ -1,5 +1,6 @@
 #include "mog/geom/convex_polygon.hpp"
 
+#include <limits>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -53,7 +54,7 @@ PolygonResult ConvexPolygon::make(std::span<const Vec2> points, double min_area)
   // every input point must be a corner or lie on the boundary: a point strictly inside
   // the hull is a reflex corner (or a stray point) of a non-convex polygon.
   for (std::size_t i = 0; i < points.size(); ++i) {
-    double inside = INFINITY;
+    double inside = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < hull.size(); ++k) {
       inside = std::min(inside, left_distance(hull[k], hull[(k + 1) % hull.size()], points[i]));
     }

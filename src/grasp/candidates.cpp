@@ -1,5 +1,6 @@
 #include "mog/grasp/candidates.hpp"
 
+#include <limits>
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -34,7 +35,7 @@ std::vector<geom::Vec2> group_vertices(const GraspEvaluator& ev) {
 std::vector<geom::Vec2> position_samples(const GraspEvaluator& ev, const CandidateOptions& options) {
   const std::vector<geom::Vec2> pts = group_vertices(ev);
   const std::vector<geom::Vec2> hull = geom::convex_hull(pts);
-  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+  double xmin = std::numeric_limits<double>::infinity(), xmax = -std::numeric_limits<double>::infinity(), ymin = std::numeric_limits<double>::infinity(), ymax = -std::numeric_limits<double>::infinity();
   for (const geom::Vec2& p : pts) {
     xmin = std::min(xmin, p.x);
     xmax = std::max(xmax, p.x);

@@ -289,7 +289,7 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
   r.criterion = o.criterion;
   for (const model::SceneObject& obj : scene_.objects()) r.final_poses.push_back(obj.pose());
   r.final_tilt_rad.assign(scene_.size(), 0.0);
-  double smallest = INFINITY;
+  double smallest = std::numeric_limits<double>::infinity();
   for (const std::size_t i : group) {
     const double d = geom::min_final_diameter(scene_.object(i).shape().footprint);
     r.h_fmin_m += d;

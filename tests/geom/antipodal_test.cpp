@@ -1,5 +1,6 @@
 #include "mog/geom/antipodal.hpp"
 
+#include <limits>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -113,7 +114,7 @@ TEST(AntipodalOracle, AgreesWithSampledWidthFunction) {
     const ConvexPolygon p = test::random_convex(rng, {0, 0});
     const double exact = min_final_diameter(p);
     std::vector<double> w(kSamples);
-    double sampled = INFINITY;
+    double sampled = std::numeric_limits<double>::infinity();
     for (int i = 0; i < kSamples; ++i) {
       w[static_cast<std::size_t>(i)] = width_at(p, i * step);
       sampled = std::min(sampled, w[static_cast<std::size_t>(i)]);

@@ -1,5 +1,6 @@
 #include "mog/grasp/conditions.hpp"
 
+#include <limits>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -188,7 +189,7 @@ TEST(ConditionsOracle, AgreesWithBoostGeometry) {
           boost_collision = boost_collision || test::bg::area(hit) > 0.0;
         }
       }
-      double bl = INFINITY, br = INFINITY;
+      double bl = std::numeric_limits<double>::infinity(), br = std::numeric_limits<double>::infinity();
       bool all_reach = true;
       for (std::size_t k = 0; k < ev.group().size(); ++k) {
         const auto obj = test::to_boost(s.object(ev.group()[k]).footprint().vertices());

@@ -1,5 +1,6 @@
 #include "mog/model/scene.hpp"
 
+#include <limits>
 #include <cmath>
 #include <numbers>
 
@@ -48,8 +49,8 @@ TEST(Scene, RejectsOverlapNamingBoth) {
 }
 
 TEST(Scene, RejectsBadPoseAndGripper) {
-  EXPECT_THROW((void)Scene::make({SceneObject("a", box(0.02, 0.02), {NAN, 0, 0})}), InputError);
-  EXPECT_THROW((void)Scene::make({SceneObject("a", box(0.02, 0.02), {0, 0, INFINITY})}), InputError);
+  EXPECT_THROW((void)Scene::make({SceneObject("a", box(0.02, 0.02), {std::numeric_limits<double>::quiet_NaN(), 0, 0})}), InputError);
+  EXPECT_THROW((void)Scene::make({SceneObject("a", box(0.02, 0.02), {0, 0, std::numeric_limits<double>::infinity()})}), InputError);
   Gripper g;
   g.plate_length_m = 0.0;
   try {
