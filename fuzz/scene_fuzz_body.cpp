@@ -27,7 +27,7 @@ int run_scene_input(const std::uint8_t* data, std::size_t size) {
         if (!std::isfinite(r.h0) || !std::isfinite(r.total_area) || r.total_area < 0.0) __builtin_trap();
       }
     }
-    for (std::size_t k = 0; k + 3 * sizeof(float) <= size && k < 12 * 16; k += 3 * sizeof(float)) {
+    for (std::size_t k = 0; k + 3 * sizeof(float) <= size && k < std::size_t{192}; k += 3 * sizeof(float)) {
       float v[3];
       std::memcpy(v, data + k, sizeof v);
       if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) continue;

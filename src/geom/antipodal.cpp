@@ -30,13 +30,9 @@ std::vector<AntipodalConfig> antipodal_configurations(const ConvexPolygon& polyg
     }
     if (count == 2) {
       // two deepest vertices of a strictly convex ring are adjacent: an edge parallel to e.
-      std::size_t first = support[0];
-      if (support[1] == (support[0] + 1) % n) {
-        first = support[0];
-      } else {
-        assert(support[0] == (support[1] + 1) % n);
-        first = support[1];
-      }
+      // the parallel edge starts at whichever of the two comes first around the ring.
+      const std::size_t first = support[1] == (support[0] + 1) % n ? support[0] : support[1];
+      assert(first == support[0] || support[0] == (support[1] + 1) % n);
       if (first < i) continue;  // listed already from the lower-indexed edge
       const double t0 = dot(v[first] - a, along);
       const double t1 = dot(v[(first + 1) % n] - a, along);

@@ -59,9 +59,13 @@ std::vector<std::size_t> resolve_group(const model::Scene& scene, std::span<cons
   for (const std::string& id : ids) {
     const auto i = scene.find(id);
     if (!i) {
-      std::string known;
-      for (const model::SceneObject& o : scene.objects()) known += (known.empty() ? "" : ", ") + o.id();
-      throw InputError(flag, {}, "unknown object id \"" + id + "\" (the scene has: " + known + ")");
+      std::string message = "unknown object id \"" + id + "\" (the scene has: ";
+      for (std::size_t k = 0; k < scene.size(); ++k) {
+        if (k > 0) message += ", ";
+        message += scene.object(k).id();
+      }
+      message += ")";
+      throw InputError(flag, {}, message);
     }
     if (std::find(group.begin(), group.end(), *i) != group.end()) {
       throw InputError(flag, {}, "object id \"" + id + "\" is listed twice");

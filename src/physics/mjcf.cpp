@@ -1,23 +1,14 @@
 #include "mjcf.hpp"
 
+#include "strprintf.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 
 namespace mog::physics::detail {
 
 namespace {
-
-std::string fmt(const char* f, ...) __attribute__((format(printf, 1, 2)));
-std::string fmt(const char* f, ...) {
-  char buf[1024];
-  va_list ap;
-  va_start(ap, f);
-  std::vsnprintf(buf, sizeof buf, f, ap);
-  va_end(ap);
-  return buf;
-}
 
 // contact stiffness: the stiffest the time step allows (time constant 2 dt), nearly
 // hard impedance; penetration at 100 N stays at 0.01-0.05 mm.
@@ -84,15 +75,15 @@ std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> o
   std::string x;
   x += "<mujoco model=\"mog_grasp\">\n";
   x += "  <compiler angle=\"radian\" inertiafromgeom=\"true\" exactmeshinertia=\"true\"/>\n";
-  x += fmt("  <option timestep=\"%.9g\" gravity=\"0 0 -9.81\" integrator=\"Euler\" solver=\"Newton\" iterations=\"50\" "
+  x += strprintf("  <option timestep=\"%.9g\" gravity=\"0 0 -9.81\" integrator=\"Euler\" solver=\"Newton\" iterations=\"50\" "
            "tolerance=\"1e-8\" cone=\"elliptic\" noslip_iterations=\"0\" impratio=\"1\">\n"
            "    <flag multiccd=\"enable\"/>\n  </option>\n",
            o.timestep_s);
-  x += fmt("  <size nconmax=\"%zu\" njmax=\"%zu\"/>\n", nconmax, njmax);
+  x += strprintf("  <size nconmax=\"%zu\" njmax=\"%zu\"/>\n", nconmax, njmax);
   x += "  <default>\n";
-  x += fmt("    <geom condim=\"3\" solref=\"%.9g 1\" solimp=\"%g %g %g\" margin=\"0\"/>\n", tc, kSolImp0, kSolImp1,
+  x += strprintf("    <geom condim=\"3\" solref=\"%.9g 1\" solimp=\"%g %g %g\" margin=\"0\"/>\n", tc, kSolImp0, kSolImp1,
            kSolImpWidth);
-  x += fmt("    <joint solreflimit=\"%.9g 1\" solimplimit=\"%g %g %g\"/>\n", tc, kSolImp0, kSolImp1, kSolImpWidth);
+  x += strprintf("    <joint solreflimit=\"%.9g 1\" solimplimit=\"%g %g %g\"/>\n", tc, kSolImp0, kSolImp1, kSolImpWidth);
   x += "  </default>\n  <asset>\n";
   for (std::size_t k = 0; k < n; ++k) {
     const model::ObjectShape& s = scene.object(objects[k]).shape();
@@ -100,7 +91,7 @@ std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> o
     x += "    <mesh name=\"" + object_body_name(k) + "\" vertex=\"";
     const double dz = z_stagger(o, k);
     for (const double z : {dz, dz + s.height_m}) {
-      for (const geom::Vec2& v : s.footprint.vertices()) x += fmt("%.9g %.9g %.9g  ", v.x, v.y, z);
+      for (const geom::Vec2& v : s.footprint.vertices()) x += strprintf("%.9g %.9g %.9g  ", v.x, v.y, z);
     }
     x += "\"/>\n";
   }
@@ -108,26 +99,26 @@ std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> o
   // priorities: jaw (2) and table (1) contacts use the jaw's and the table's friction,
   // object-object contacts the objects' own.
   // a planar world's table is the objects' z limit: no contacts with it.
-  x += fmt("    <geom name=\"table\" type=\"plane\" size=\"5 5 0.1\" friction=\"%g 0.005 0.0001\" priority=\"1\"%s/>\n",
+  x += strprintf("    <geom name=\"table\" type=\"plane\" size=\"5 5 0.1\" friction=\"%g 0.005 0.0001\" priority=\"1\"%s/>\n",
            o.table_friction, o.planar_objects ? " contype=\"0\" conaffinity=\"0\"" : "");
   const double half_open = 0.5 * g.opening_m;
   const double stroke = half_open - 0.5 * kMinGap;
   const double z0 = jaw_bottom(scene, objects);
   const double lift_mass = kGripperMass + 2 * kJawMass;
-  x += fmt("    <body name=\"%s\" mocap=\"true\">\n      <body name=\"gripper\">\n", kBaseBody);
-  x += fmt("        <joint name=\"%s\" type=\"slide\" axis=\"0 0 1\" damping=\"%.9g\"/>\n", kLiftJoint,
+  x += strprintf("    <body name=\"%s\" mocap=\"true\">\n      <body name=\"gripper\">\n", kBaseBody);
+  x += strprintf("        <joint name=\"%s\" type=\"slide\" axis=\"0 0 1\" damping=\"%.9g\"/>\n", kLiftJoint,
            2.0 * std::sqrt(kLiftStiffness * lift_mass));
-  x += fmt("        <inertial pos=\"0 0 0.06\" mass=\"%g\" diaginertia=\"0.01 0.01 0.01\"/>\n", kGripperMass);
+  x += strprintf("        <inertial pos=\"0 0 0.06\" mass=\"%g\" diaginertia=\"0.01 0.01 0.01\"/>\n", kGripperMass);
   // each jaw: a motor of the gripper force against joint damping force/speed, so it
   // closes at close_speed when free and pushes with exactly the force when stalled.
   for (const int side : {+1, -1}) {
     const char* joint = side > 0 ? kLeftJoint : kRightJoint;
-    x += fmt("        <body name=\"%s\" pos=\"%.9g 0 %.9g\">\n", joint, side * (half_open + 0.5 * g.plate_thickness_m),
+    x += strprintf("        <body name=\"%s\" pos=\"%.9g 0 %.9g\">\n", joint, side * (half_open + 0.5 * g.plate_thickness_m),
              z0 + 0.5 * g.plate_height_m);
-    x += fmt("          <joint name=\"%s\" type=\"slide\" axis=\"%d 0 0\" limited=\"true\" range=\"0 %.9g\" "
+    x += strprintf("          <joint name=\"%s\" type=\"slide\" axis=\"%d 0 0\" limited=\"true\" range=\"0 %.9g\" "
              "damping=\"%.9g\"/>\n",
              joint, -side, stroke, g.force_n / o.close_speed_mps);
-    x += fmt("          <geom type=\"box\" size=\"%.9g %.9g %.9g\" mass=\"%g\" friction=\"%g 0.005 0.0001\" "
+    x += strprintf("          <geom type=\"box\" size=\"%.9g %.9g %.9g\" mass=\"%g\" friction=\"%g 0.005 0.0001\" "
              "priority=\"2\"/>\n",
              0.5 * g.plate_thickness_m, 0.5 * g.plate_length_m, 0.5 * g.plate_height_m, kJawMass, o.jaw_friction);
     x += "        </body>\n";
@@ -138,44 +129,44 @@ std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> o
     const model::ObjectShape& s = obj.shape();
     const std::string name = object_body_name(k);
     // body frame = object frame, on the table.
-    x += fmt("    <body name=\"%s\" pos=\"%.12g %.12g 0\" euler=\"0 0 %.12g\">\n", name.c_str(), obj.pose().x,
+    x += strprintf("    <body name=\"%s\" pos=\"%.12g %.12g 0\" euler=\"0 0 %.12g\">\n", name.c_str(), obj.pose().x,
              obj.pose().y, obj.pose().theta);
     if (o.planar_objects) {
       // dry table friction: mu m g on each planar axis, mu m g r_mean against turning.
       const double weight = o.object_density_kg_m3 * s.footprint.area() * s.height_m * 9.81;
       const double force = o.table_friction * weight;
       const double torque = force * mean_radius(s.footprint);
-      x += fmt("      <joint type=\"slide\" axis=\"1 0 0\" frictionloss=\"%.9g\"/>\n", force);
-      x += fmt("      <joint type=\"slide\" axis=\"0 1 0\" frictionloss=\"%.9g\"/>\n", force);
+      x += strprintf("      <joint type=\"slide\" axis=\"1 0 0\" frictionloss=\"%.9g\"/>\n", force);
+      x += strprintf("      <joint type=\"slide\" axis=\"0 1 0\" frictionloss=\"%.9g\"/>\n", force);
       x += "      <joint type=\"slide\" axis=\"0 0 1\" limited=\"true\" range=\"0 1\"/>\n";
-      x += fmt("      <joint type=\"hinge\" axis=\"0 0 1\" frictionloss=\"%.9g\"/>\n", torque);
+      x += strprintf("      <joint type=\"hinge\" axis=\"0 0 1\" frictionloss=\"%.9g\"/>\n", torque);
     } else {
       x += "      <freejoint/>\n";
     }
     const std::string common =
-        fmt("density=\"%.9g\" friction=\"%.9g 0.005 0.0001\" condim=\"%d\"", o.object_density_kg_m3, o.object_friction,
+        strprintf("density=\"%.9g\" friction=\"%.9g 0.005 0.0001\" condim=\"%d\"", o.object_density_kg_m3, o.object_friction,
             o.object_friction > 0.0 ? 3 : 1);  // condim 1: exactly frictionless, and cheaper
     if (is_rectangle(s.footprint)) {
       const geom::Vec2 a = s.footprint.vertex(0);
       const geom::Vec2 b = s.footprint.vertex(1);
       const geom::Vec2 c = s.footprint.vertex(2);
       const geom::Vec2 mid = 0.5 * (a + c);
-      x += fmt("      <geom name=\"%s\" type=\"box\" pos=\"%.12g %.12g %.12g\" euler=\"0 0 %.12g\" size=\"%.12g %.12g "
+      x += strprintf("      <geom name=\"%s\" type=\"box\" pos=\"%.12g %.12g %.12g\" euler=\"0 0 %.12g\" size=\"%.12g %.12g "
                "%.12g\" %s/>\n",
                name.c_str(), mid.x, mid.y, z_stagger(o, k) + 0.5 * s.height_m, std::atan2(b.y - a.y, b.x - a.x),
                0.5 * geom::norm(b - a),
                0.5 * geom::norm(c - b), 0.5 * s.height_m, common.c_str());
     } else {
-      x += fmt("      <geom name=\"%s\" type=\"mesh\" mesh=\"%s\" %s/>\n", name.c_str(), name.c_str(), common.c_str());
+      x += strprintf("      <geom name=\"%s\" type=\"mesh\" mesh=\"%s\" %s/>\n", name.c_str(), name.c_str(), common.c_str());
     }
     x += "    </body>\n";
   }
   x += "  </worldbody>\n  <actuator>\n";
-  x += fmt("    <motor name=\"%s\" joint=\"%s\" gear=\"%.9g\" ctrllimited=\"true\" ctrlrange=\"0 1\"/>\n", kLeftMotor,
+  x += strprintf("    <motor name=\"%s\" joint=\"%s\" gear=\"%.9g\" ctrllimited=\"true\" ctrlrange=\"0 1\"/>\n", kLeftMotor,
            kLeftJoint, g.force_n);
-  x += fmt("    <motor name=\"%s\" joint=\"%s\" gear=\"%.9g\" ctrllimited=\"true\" ctrlrange=\"0 1\"/>\n", kRightMotor,
+  x += strprintf("    <motor name=\"%s\" joint=\"%s\" gear=\"%.9g\" ctrllimited=\"true\" ctrlrange=\"0 1\"/>\n", kRightMotor,
            kRightJoint, g.force_n);
-  x += fmt("    <position name=\"%s\" joint=\"%s\" kp=\"%g\" ctrllimited=\"true\" ctrlrange=\"-1 1\"/>\n", kLiftServo,
+  x += strprintf("    <position name=\"%s\" joint=\"%s\" kp=\"%g\" ctrllimited=\"true\" ctrlrange=\"-1 1\"/>\n", kLiftServo,
            kLiftJoint, kLiftStiffness);
   x += "  </actuator>\n</mujoco>\n";
   return x;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <limits>
 #include <mutex>
@@ -15,6 +14,7 @@
 #include "mog/geom/polygon_ops.hpp"
 #include "mog/grasp/conditions.hpp"
 #include "mujoco_runtime.hpp"
+#include "strprintf.hpp"
 
 namespace mog::physics {
 
@@ -59,14 +59,11 @@ class Inconclusive : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-std::string format(const char* f, ...) __attribute__((format(printf, 1, 2)));
-std::string format(const char* f, ...) {
-  char buf[256];
-  va_list ap;
-  va_start(ap, f);
-  std::vsnprintf(buf, sizeof buf, f, ap);
-  va_end(ap);
-  return buf;
+using detail::strprintf;
+
+// element offsets into MuJoCo's per-body arrays, in the pointer type's width.
+constexpr std::ptrdiff_t at(int index, int stride, int offset = 0) {
+  return static_cast<std::ptrdiff_t>(index) * stride + offset;
 }
 
 double yaw_of(const double* q) {  // quaternion w x y z
@@ -167,7 +164,7 @@ class MujocoSimulator final : public GraspSimulator {
       const int b = mj_name2id(m, mjOBJ_BODY, name.c_str());
       body_.push_back(b);
       const int geom = mj_name2id(m, mjOBJ_GEOM, name.c_str());
-      lift_model_->geom_friction[3 * geom] = options_.object_lift_friction;
+      lift_model_->geom_friction[at(geom, 3)] = options_.object_lift_friction;
       lift_model_->geom_condim[geom] = 3;
     }
   }
@@ -201,17 +198,17 @@ class MujocoSimulator final : public GraspSimulator {
       if (!std::isfinite(d->qvel[i])) return "non-finite velocity";
     }
     for (std::size_t k = 0; k < simulated_.size(); ++k) {
-      const double* v = d->cvel + 6 * body_[k];  // angular, then linear
+      const double* v = d->cvel + at(body_[k], 6);  // angular, then linear
       const double spin = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
       const double speed = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5]);
       const std::string& id = scene_.object(simulated_[k]).id();
-      if (speed > kMaxSpeed) return "energy blow-up: object " + id + format(" moves at %.3g m/s", speed);
-      if (spin > kMaxSpin) return "energy blow-up: object " + id + format(" spins at %.3g rad/s", spin);
-      if (d->xpos[3 * body_[k] + 2] < kMinBaseHeight) return "object " + id + " fell through the table";
+      if (speed > kMaxSpeed) return "energy blow-up: object " + id + strprintf(" moves at %.3g m/s", speed);
+      if (spin > kMaxSpin) return "energy blow-up: object " + id + strprintf(" spins at %.3g rad/s", spin);
+      if (d->xpos[at(body_[k], 3, 2)] < kMinBaseHeight) return "object " + id + " fell through the table";
     }
     for (int c = 0; c < d->ncon; ++c) {
       if (d->contact[c].dist < -options_.max_penetration_m) {
-        return format("contact penetration of %.2f mm between %s and %s", -1e3 * d->contact[c].dist,
+        return strprintf("contact penetration of %.2f mm between %s and %s", -1e3 * d->contact[c].dist,
                       body_label(m, d->contact[c].geom1).c_str(), body_label(m, d->contact[c].geom2).c_str());
       }
     }
@@ -226,7 +223,7 @@ class MujocoSimulator final : public GraspSimulator {
       const int k = model_index_[i];
       r.final_poses.push_back(k < 0 ? scene_.object(i).pose() : pose_of(d, static_cast<std::size_t>(k)));
       // xmat row-major: element 8 is the z component of the body's z axis.
-      r.final_tilt_rad.push_back(k < 0 ? 0.0 : std::acos(std::clamp(d->xmat[9 * body_[static_cast<std::size_t>(k)] + 8], -1.0, 1.0)));
+      r.final_tilt_rad.push_back(k < 0 ? 0.0 : std::acos(std::clamp(d->xmat[at(body_[static_cast<std::size_t>(k)], 9, 8)], -1.0, 1.0)));
     }
   }
 
@@ -242,7 +239,7 @@ class MujocoSimulator final : public GraspSimulator {
 
   geom::Pose2 pose_of(const mjData* d, std::size_t k) const {
     const int b = body_[k];
-    return {d->xpos[3 * b], d->xpos[3 * b + 1], yaw_of(d->xquat + 4 * b)};
+    return {d->xpos[at(b, 3)], d->xpos[at(b, 3, 1)], yaw_of(d->xquat + at(b, 4))};
   }
 
   void record(const mjData* d, const char* phase, double lift0, std::vector<Frame>& frames) const {
@@ -252,7 +249,7 @@ class MujocoSimulator final : public GraspSimulator {
     for (std::size_t i = 0; i < scene_.size(); ++i) {
       const int k = model_index_[i];
       f.poses.push_back(k < 0 ? scene_.object(i).pose() : pose_of(d, static_cast<std::size_t>(k)));
-      f.heights_m.push_back(k < 0 ? 0.0 : d->xpos[3 * body_[static_cast<std::size_t>(k)] + 2]);
+      f.heights_m.push_back(k < 0 ? 0.0 : d->xpos[at(body_[static_cast<std::size_t>(k)], 3, 2)]);
     }
     f.left_jaw_travel_m = d->qpos[q_left_];
     f.right_jaw_travel_m = d->qpos[q_right_];
@@ -331,11 +328,11 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
     d = data.get();
     if (d == nullptr) throw Inconclusive("MuJoCo could not allocate simulation data");
     mj_resetData(m, d);
-    d->mocap_pos[3 * mocap_ + 0] = g.x;
-    d->mocap_pos[3 * mocap_ + 1] = g.y;
-    d->mocap_pos[3 * mocap_ + 2] = 0.0;
-    d->mocap_quat[4 * mocap_ + 0] = std::cos(0.5 * g.theta);
-    d->mocap_quat[4 * mocap_ + 3] = std::sin(0.5 * g.theta);
+    d->mocap_pos[at(mocap_, 3, 0)] = g.x;
+    d->mocap_pos[at(mocap_, 3, 1)] = g.y;
+    d->mocap_pos[at(mocap_, 3, 2)] = 0.0;
+    d->mocap_quat[at(mocap_, 4, 0)] = std::cos(0.5 * g.theta);
+    d->mocap_quat[at(mocap_, 4, 3)] = std::sin(0.5 * g.theta);
     // nothing lies between a jaw and the first object in S: start just before it.
     const double stroke = 0.5 * gr.opening_m - 0.5 * detail::kMinGap;
     d->qpos[q_left_] = std::clamp(open.b_left - o.preposition_clearance_m, 0.0, stroke);
@@ -375,7 +372,7 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
         }
       }
     }
-    if (reason.empty() && !at_rest) reason = format("the jaws did not come to rest within %.3g s", o.max_close_duration_s);
+    if (reason.empty() && !at_rest) reason = strprintf("the jaws did not come to rest within %.3g s", o.max_close_duration_s);
     r.final_gap_m = gr.opening_m - d->qpos[q_left_] - d->qpos[q_right_];
     if (!reason.empty()) throw Inconclusive(reason);
     mj_kinematics(m, d);  // object poses at the end of the last step
@@ -399,7 +396,7 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
     const auto lift = [&](const mjModel* lm) {
       const std::size_t n = simulated_.size();
       std::vector<double> z0(n);
-      for (std::size_t k = 0; k < n; ++k) z0[k] = d->xipos[3 * body_[k] + 2];
+      for (std::size_t k = 0; k < n; ++k) z0[k] = d->xipos[at(body_[k], 3, 2)];
       const double start = d->time;
       const double dt = lm->opt.timestep;
       const auto steps = static_cast<std::size_t>(std::ceil((o.lift_duration_s + o.hold_duration_s) / dt));
@@ -416,9 +413,9 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
       }
       mj_kinematics(lm, d);
       const double rise = d->qpos[q_lift_] - lift0;
-      if (rise < 0.8 * o.lift_height_m) throw Inconclusive(format("the gripper rose only %.2f mm", 1e3 * rise));
+      if (rise < 0.8 * o.lift_height_m) throw Inconclusive(strprintf("the gripper rose only %.2f mm", 1e3 * rise));
       for (std::size_t k = 0; k < n; ++k) {
-        if (d->xipos[3 * body_[k] + 2] - z0[k] >= rise - o.slip_tolerance_m) r.held.push_back(simulated_[k]);
+        if (d->xipos[at(body_[k], 3, 2)] - z0[k] >= rise - o.slip_tolerance_m) r.held.push_back(simulated_[k]);
       }
       std::string dropped;
       for (const std::size_t i : group) {
@@ -433,7 +430,7 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
         if (!escaped.empty()) {
           reason = "object " + escaped + " escaped the jaws";
         } else if (verdict == Verdict::failure) {
-          reason = format("the jaws closed to %.2f mm, below h_fmin - tolerance = %.2f mm", 1e3 * r.final_gap_m,
+          reason = strprintf("the jaws closed to %.2f mm, below h_fmin - tolerance = %.2f mm", 1e3 * r.final_gap_m,
                           1e3 * (r.h_fmin_m - 0.5 * smallest));
         }
         break;
@@ -443,7 +440,7 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
           reason = "object " + escaped + " escaped the jaws";
         } else if (r.final_gap_m < r.h_fmin_m - o.line_tolerance_m) {
           verdict = Verdict::failure;
-          reason = format("the jaws closed to %.2f mm < h_fmin = %.2f mm: the objects are not in a line", 1e3 * r.final_gap_m,
+          reason = strprintf("the jaws closed to %.2f mm < h_fmin = %.2f mm: the objects are not in a line", 1e3 * r.final_gap_m,
                           1e3 * r.h_fmin_m);
         } else {
           const std::string dropped = lift(lift_model_.get());
@@ -495,8 +492,8 @@ SimulationResult MujocoSimulator::rest(double duration_s) const {
     d = data.get();
     if (d == nullptr) throw detail::MujocoError("could not allocate simulation data");
     mj_resetData(m, d);
-    d->mocap_pos[3 * mocap_ + 2] = 10.0;  // far above the table
-    d->mocap_quat[4 * mocap_ + 0] = 1.0;
+    d->mocap_pos[at(mocap_, 3, 2)] = 10.0;  // far above the table
+    d->mocap_quat[at(mocap_, 4, 0)] = 1.0;
     d->qfrc_applied[v_lift_] = (detail::kGripperMass + 2 * detail::kJawMass) * 9.81;
     const auto steps = static_cast<std::size_t>(std::ceil(duration_s / options_.timestep_s));
     std::string bad;
