@@ -27,6 +27,14 @@ void Context::print(const io::Json& result) const {
   out->flush();
 }
 
+void add_scene_flag(CLI::App& cmd, std::string& path) {
+  cmd.add_option("--scene", path, "scene JSON file (default: the built-in default scene)")->type_name("FILE");
+}
+
+void add_group_flag(CLI::App& cmd, std::string& ids) {
+  cmd.add_option("--group", ids, "ids of the objects to grasp (default: every object)")->type_name("ID,ID,...");
+}
+
 std::vector<std::size_t> group_of(const model::Scene& scene, const std::string& group_flag) {
   if (group_flag.empty()) return io::resolve_group(scene, {}, "--group");
   return io::resolve_group(scene, io::parse_id_list(group_flag, "--group"), "--group");

@@ -22,8 +22,8 @@ void add_candidates_command(CLI::App& app, Context& ctx, Action& action) {
   CLI::App* cmd = app.add_subcommand(
       "candidates", "Generate grasp candidates over the group's hull, check them and rank them by total area");
   auto f = std::make_shared<CandidatesFlags>();
-  cmd->add_option("--scene", f->scene, "scene JSON file (default: the built-in default scene)")->type_name("FILE");
-  cmd->add_option("--group", f->group, "ids of the objects to grasp (default: every object)")->type_name("ID,ID,...");
+  add_scene_flag(*cmd, f->scene);
+  add_group_flag(*cmd, f->group);
   add_candidate_flags(*cmd, f->candidates);
   cmd->callback([&ctx, &action, f] {
     action = [&ctx, f] {

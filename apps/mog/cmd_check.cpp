@@ -26,11 +26,11 @@ struct CheckFlags {
 void add_check_command(CLI::App& app, Context& ctx, Action& action) {
   CLI::App* cmd = app.add_subcommand("check", "Check the two necessary conditions (and collisions) at a grasp");
   auto f = std::make_shared<CheckFlags>();
-  cmd->add_option("--scene", f->scene, "scene JSON file (default: the built-in default scene)")->type_name("FILE");
+  add_scene_flag(*cmd, f->scene);
   cmd->add_option("--grasp", f->grasp, "X,Y,THETA (m, m, rad); theta is the closing axis")
       ->required()
       ->type_name("X,Y,THETA");
-  cmd->add_option("--group", f->group, "ids of the objects to grasp (default: every object)")->type_name("ID,ID,...");
+  add_group_flag(*cmd, f->group);
   cmd->add_flag("--simulate", f->simulate, "also simulate the grasp in MuJoCo");
   add_physics_flags(*cmd, f->physics);
   cmd->callback([&ctx, &action, f] {

@@ -24,8 +24,8 @@ struct PlanFlags {
 void add_plan_command(CLI::App& app, Context& ctx, Action& action) {
   CLI::App* cmd = app.add_subcommand("plan", "Plan a push-grasp of a group: rank, filter, verify in MuJoCo");
   auto f = std::make_shared<PlanFlags>();
-  cmd->add_option("--scene", f->scene, "scene JSON file (default: the built-in default scene)")->type_name("FILE");
-  cmd->add_option("--group", f->group, "ids of the objects to grasp (default: every object)")->type_name("ID,ID,...");
+  add_scene_flag(*cmd, f->scene);
+  add_group_flag(*cmd, f->group);
   cmd->add_option("--method", f->method,
                   "gp (rank + filter + simulate, the paper's planner), rand-phys, rank-phys, rand-fil-phys")
       ->check(CLI::IsMember({"gp", "rand-phys", "rank-phys", "rand-fil-phys"}))

@@ -85,7 +85,7 @@ void render_simulation(const Context& ctx, const model::Scene& scene, const gras
 void add_render_command(CLI::App& app, Context& ctx, Action& action) {
   CLI::App* cmd = app.add_subcommand("render", "Draw a scene (and a grasp) as SVG");
   auto f = std::make_shared<RenderFlags>();
-  cmd->add_option("--scene", f->scene, "scene JSON file (default: the built-in default scene)")->type_name("FILE");
+  add_scene_flag(*cmd, f->scene);
   cmd->add_option("--grasp", f->grasp, "grasp to draw: X,Y,THETA (m, m, rad); theta is the closing axis")
       ->type_name("X,Y,THETA");
   cmd->add_option("--out", f->out, "output SVG file (a folder with --simulate)")->required()->type_name("FILE.svg");

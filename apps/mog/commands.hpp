@@ -32,6 +32,11 @@ struct Context {
 
 using Action = std::function<void()>;
 
+/// --scene FILE (optional: the built-in default scene without it).
+void add_scene_flag(CLI::App& cmd, std::string& path);
+/// --group ID,ID,... (optional: every object without it).
+void add_group_flag(CLI::App& cmd, std::string& ids);
+
 /// --group ID,ID,...: the scene indices of those ids, or every object without the flag.
 std::vector<std::size_t> group_of(const model::Scene& scene, const std::string& group_flag);
 
