@@ -52,6 +52,7 @@ mog_module(experiments DEPS mog::plan mog::io SOURCES
   experiments/protocol.cpp
   experiments/statistics.cpp
   experiments/planning_experiment.cpp
+  experiments/conditions_experiment.cpp
   experiments/report.cpp)
 
 # Debian's MuJoCo 2.2.2 package exports /usr/include/libqhull_r/, which exists only with
@@ -69,3 +70,4 @@ target_link_libraries(mog_physics PRIVATE mujoco::mujoco Threads::Threads)
 mog_module(plan DEPS mog::physics SOURCES
   plan/grasp_planner.cpp)
 target_link_libraries(mog_plan PRIVATE Threads::Threads)
+target_link_libraries(mog_experiments PRIVATE Threads::Threads)

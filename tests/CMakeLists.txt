@@ -37,3 +37,4 @@ mog_test(plan_grasp_planner_test plan/grasp_planner_test.cpp DEPS mog::plan mog:
 mog_test(apps_hostile_input_test apps/hostile_input_test.cpp DEPS mog_cli_lib)
 mog_test(determinism_test determinism/determinism_test.cpp DEPS mog::plan mog::io)
 mog_test(fuzz_scene_regression_test fuzz/scene_fuzz_regression_test.cpp DEPS mog_fuzz_body)
+mog_test(experiments_test experiments/experiments_test.cpp DEPS mog::experiments mog::io)

@@ -1,5 +1,6 @@
 // mog experiment planning: the paper's Fig. 9 on freshly generated protocol scenes.
 
+#include <functional>
 #include <iostream>
 #include <memory>
 
@@ -48,31 +49,43 @@ std::vector<plan::Method> parse_methods(const std::string& text) {
   return methods;
 }
 
+// the flags both experiments share.
+void add_common_flags(CLI::App& cmd, ExperimentFlags& f) {
+  cmd.add_option("--objects", f.objects, "object counts (2-7)")->capture_default_str();
+  cmd.add_option("--combinations", f.combinations, "shape draws per object count (the paper: 20)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
+      ->capture_default_str();
+  cmd.add_option("--scenes", f.scenes, "placements per draw (the paper: 10)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
+      ->capture_default_str();
+  cmd.add_option("--seed", f.seed, "seed of the scenes and random orders")->capture_default_str();
+  cmd.add_option("--threads", f.threads, "simulations at once")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
+      ->capture_default_str();
+  cmd.add_option("--out", f.out, "also write the results as JSON")->type_name("FILE.json");
+  cmd.add_flag("--quiet", f.quiet, "no progress on stderr");
+  add_physics_flags(cmd, f.physics);
+}
+
+std::function<void(std::size_t, std::size_t)> progress_of(const std::shared_ptr<ExperimentFlags>& f) {
+  return [f](std::size_t done, std::size_t total) {
+    if (!f->quiet && (done % 10 == 0 || done == total)) std::cerr << "experiment: " << done << "/" << total << " scenes\r" << std::flush;
+  };
+}
+
 }  // namespace
 
 void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
   CLI::App* exp = app.add_subcommand("experiment", "The paper's experiments on freshly generated scenes");
   exp->require_subcommand(1);
-  CLI::App* cmd = exp->add_subcommand(
+
+  CLI::App* planning = exp->add_subcommand(
       "planning", "Fig. 9: planning time and simulations per plan of gp and the baselines on protocol scenes");
   auto f = std::make_shared<ExperimentFlags>();
-  cmd->add_option("--objects", f->objects, "object counts (2-7)")->capture_default_str();
-  cmd->add_option("--combinations", f->combinations, "shape draws per object count (the paper: 20)")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
-      ->capture_default_str();
-  cmd->add_option("--scenes", f->scenes, "placements per draw (the paper: 10)")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
-      ->capture_default_str();
-  cmd->add_option("--methods", f->methods, "methods to compare")->capture_default_str();
-  cmd->add_option("--seed", f->seed, "seed of the scenes and random orders")->capture_default_str();
-  cmd->add_option("--threads", f->threads, "simulations at once within a plan")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
-      ->capture_default_str();
-  cmd->add_option("--out", f->out, "also write the summary with every plan as JSON")->type_name("FILE.json");
-  cmd->add_option("--csv", f->csv, "also write every plan as CSV")->type_name("FILE.csv");
-  cmd->add_flag("--quiet", f->quiet, "no progress on stderr");
-  add_physics_flags(*cmd, f->physics);
-  cmd->callback([&ctx, &action, f] {
+  add_common_flags(*planning, *f);
+  planning->add_option("--methods", f->methods, "methods to compare")->capture_default_str();
+  planning->add_option("--csv", f->csv, "also write every plan as CSV")->type_name("FILE.csv");
+  planning->callback([&ctx, &action, f] {
     action = [&ctx, f] {
       experiments::PlanningExperimentOptions o;
       o.object_counts = parse_counts(f->objects);
@@ -85,15 +98,36 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
       // refuse unwritable outputs before hours of work.
       if (!f->out.empty()) io::write_file_atomic(f->out, "{}\n");
       if (!f->csv.empty()) io::write_file_atomic(f->csv, "\n");
-      const model::ObjectLibrary lib = ctx.library();
-      const auto progress = [f](std::size_t done, std::size_t total) {
-        if (!f->quiet && (done % 10 == 0 || done == total)) std::cerr << "experiment: " << done << "/" << total << " scenes\r" << std::flush;
-      };
-      const experiments::PlanningExperimentResult r = experiments::run_planning_experiment(o, lib, progress);
+      const experiments::PlanningExperimentResult r =
+          experiments::run_planning_experiment(o, ctx.library(), progress_of(f));
       if (!f->quiet) std::cerr << '\n';
       if (!f->out.empty()) io::write_file_atomic(f->out, io::to_pretty_json(experiments::planning_to_json(r, true)));
       if (!f->csv.empty()) io::write_file_atomic(f->csv, experiments::planning_to_csv(r));
       ctx.print(experiments::planning_to_json(r, false));
+    };
+  });
+
+  CLI::App* conditions = exp->add_subcommand(
+      "conditions",
+      "Fig. 8: simulate every collision-free candidate; the share of failures each necessary condition predicts");
+  auto g = std::make_shared<ExperimentFlags>();
+  add_common_flags(*conditions, *g);
+  conditions->callback([&ctx, &action, g] {
+    action = [&ctx, g] {
+      experiments::ConditionsExperimentOptions o;
+      o.object_counts = parse_counts(g->objects);
+      o.combinations = g->combinations;
+      o.scenes_per_combination = g->scenes;
+      o.seed = io::parse_uint(g->seed, "--seed");
+      o.threads = g->threads;
+      o.physics = physics_options(g->physics);
+      if (!g->out.empty()) io::write_file_atomic(g->out, "{}\n");
+      const experiments::ConditionsExperimentResult r =
+          experiments::run_conditions_experiment(o, ctx.library(), progress_of(g));
+      if (!g->quiet) std::cerr << '\n';
+      const io::Json j = experiments::conditions_to_json(r);
+      if (!g->out.empty()) io::write_file_atomic(g->out, io::to_pretty_json(j));
+      ctx.print(j);
     };
   });
 }

@@ -74,4 +74,50 @@ std::string planning_to_csv(const PlanningExperimentResult& r) {
   return csv;
 }
 
+namespace {
+
+double share(std::size_t part, std::size_t whole) {
+  return whole > 0 ? static_cast<double>(part) / static_cast<double>(whole) : 0.0;
+}
+
+io::Json counts_to_json(const ConditionCounts& c) {
+  io::Json j = io::Json::object();
+  if (c.objects != 0) j["objects"] = c.objects;
+  j["scenes"] = c.scenes;
+  j["candidates"] = c.candidates;
+  j["candidates_per_scene"] = share(c.candidates, c.scenes);
+  j["successes"] = c.successes;
+  j["negatives"] = c.negatives;
+  j["inconclusive"] = c.inconclusive;
+  j["true_negatives_predicted"] = {{"area", share(c.area_predicted, c.negatives)},
+                                   {"diameter", share(c.diameter_predicted, c.negatives)},
+                                   {"diameter_only", share(c.either_predicted - c.area_predicted, c.negatives)},
+                                   {"either", share(c.either_predicted, c.negatives)},
+                                   {"both", share(c.both_predicted, c.negatives)}};
+  j["false_negatives"] = {{"either", c.false_negatives},
+                          {"area", c.area_false_negatives},
+                          {"diameter", c.diameter_false_negatives}};
+  return j;
+}
+
+}  // namespace
+
+io::Json conditions_to_json(const ConditionsExperimentResult& r) {
+  const ConditionsExperimentOptions& o = r.options;
+  io::Json j = io::Json::object();
+  j["experiment"] = "conditions";
+  j["options"] = {{"object_counts", o.object_counts},
+                  {"combinations", o.combinations},
+                  {"scenes_per_combination", o.scenes_per_combination},
+                  {"seed", o.seed},
+                  {"criterion", std::string(physics::to_string(o.physics.criterion))},
+                  {"positions", o.candidates.num_positions},
+                  {"orientations", o.candidates.num_orientations}};
+  j["overall"] = counts_to_json(r.overall);
+  io::Json per = io::Json::array();
+  for (const ConditionCounts& c : r.by_objects) per.push_back(counts_to_json(c));
+  j["by_objects"] = std::move(per);
+  return j;
+}
+
 }  // namespace mog::experiments

@@ -120,6 +120,8 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"experiment_bad_objects", {"experiment", "planning", "--objects", "1,9"}, "object counts must be 2 to 7"},
         Case{"experiment_bad_method", {"experiment", "planning", "--methods", "gp,magic"}, "unknown method \"magic\""},
         Case{"experiment_zero_scenes", {"experiment", "planning", "--scenes", "0"}, "--scenes"},
+        Case{"conditions_bad_objects", {"experiment", "conditions", "--objects", "8"}, "object counts must be 2 to 7"},
+        Case{"conditions_bad_threads", {"experiment", "conditions", "--threads", "0"}, "--threads"},
         Case{"experiment_unwritable_out", {"experiment", "planning", "--out", "$D/no/such/r.json"}, "does not exist"},
         // the tool itself
         Case{"no_command", {}, "mog:"},

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "mog/experiments/conditions_experiment.hpp"
 #include "mog/experiments/planning_experiment.hpp"
 #include "mog/io/json_read.hpp"
 
@@ -19,5 +20,11 @@ io::Json planning_to_json(const PlanningExperimentResult& r, bool records);
 /// One line per plan: objects,scene,method,found,collision_free,filtered,simulated,
 /// inconclusive,planning_time_s.
 std::string planning_to_csv(const PlanningExperimentResult& r);
+
+/// Fig. 8: per object count and overall, the share of simulated failures (negatives)
+/// that the area condition, the diameter condition, the diameter condition alone (the
+/// paper's split: area + diameter_only = either), either, and both predict; false
+/// negatives; candidates per scene.
+io::Json conditions_to_json(const ConditionsExperimentResult& r);
 
 }  // namespace mog::experiments

@@ -1,0 +1,55 @@
+#pragma once
+// The paper's evaluation of the necessary conditions (sec. 7.2, Fig. 8): every
+// collision-free candidate of protocol scenes checked by both conditions and simulated;
+// how many of the grasps that fail in simulation (negatives) each condition predicts,
+// and whether a condition ever rejects a grasp that succeeds (a false negative).
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "mog/experiments/protocol.hpp"
+#include "mog/grasp/candidates.hpp"
+#include "mog/physics/grasp_simulator.hpp"
+
+namespace mog::experiments {
+
+struct ConditionsExperimentOptions {
+  std::vector<std::size_t> object_counts{2, 3, 4, 5, 6, 7};
+  std::size_t combinations = 20;            ///< shape draws per object count (the paper: 20)
+  std::size_t scenes_per_combination = 10;  ///< placements per draw (the paper: 10)
+  std::uint64_t seed = 2022;
+  std::size_t threads = 1;                  ///< simulations at once
+  grasp::CandidateOptions candidates;
+  physics::PhysicsOptions physics;
+  ProtocolOptions protocol;
+};
+
+/// Counts over the collision-free candidates of one object count (or of all: objects 0).
+struct ConditionCounts {
+  std::size_t objects = 0;
+  std::size_t scenes = 0;
+  std::size_t candidates = 0;       ///< collision-free candidates simulated
+  std::size_t inconclusive = 0;     ///< left out of everything below
+  std::size_t successes = 0;
+  std::size_t negatives = 0;        ///< simulated failures
+  std::size_t area_predicted = 0;   ///< negatives that violate the area condition
+  std::size_t diameter_predicted = 0;  ///< negatives that violate the diameter condition
+  std::size_t either_predicted = 0;    ///< ... either (the filter's true negatives)
+  std::size_t both_predicted = 0;      ///< ... both (the overlap)
+  std::size_t false_negatives = 0;     ///< successes the filter rejects
+  std::size_t area_false_negatives = 0;
+  std::size_t diameter_false_negatives = 0;
+};
+
+struct ConditionsExperimentResult {
+  ConditionsExperimentOptions options;
+  std::vector<ConditionCounts> by_objects;
+  ConditionCounts overall;
+};
+
+ConditionsExperimentResult run_conditions_experiment(const ConditionsExperimentOptions& options,
+                                                     const model::ObjectLibrary& library,
+                                                     const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+}  // namespace mog::experiments
