@@ -1,5 +1,7 @@
 #include "mog/grasp/grasp.hpp"
 
+#include <cmath>
+
 namespace mog::grasp {
 
 Quad oriented_rectangle(geom::Vec2 center, geom::Vec2 axis, double half_along, double half_across) {
@@ -7,6 +9,10 @@ Quad oriented_rectangle(geom::Vec2 center, geom::Vec2 axis, double half_along, d
   const geom::Vec2 n = half_across * geom::perp(axis);
   // (axis, perp(axis)) is right-handed, so this order is counter-clockwise.
   return {center - a - n, center + a - n, center + a + n, center - a + n};
+}
+
+double gripper_reach(const model::Gripper& g) {
+  return std::hypot(0.5 * g.opening_m + g.plate_thickness_m, 0.5 * g.plate_length_m);
 }
 
 GraspGeometry grasp_geometry(const Grasp& grasp, const model::Gripper& gripper) {

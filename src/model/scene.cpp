@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <unordered_set>
 
 #include "mog/geom/polygon_ops.hpp"
@@ -37,10 +38,22 @@ Disc bounding_disc(const geom::ConvexPolygon& p) {
 
 }  // namespace
 
+namespace {
+
+// a non-finite pose would make the world footprint an invalid polygon.
+const geom::Pose2& finite_pose(const geom::Pose2& p) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta)) {
+    throw std::invalid_argument("SceneObject: the pose must be finite");
+  }
+  return p;
+}
+
+}  // namespace
+
 SceneObject::SceneObject(std::string id, ObjectShape shape, const geom::Pose2& X_WO)
     : id_(std::move(id)),
       shape_(std::move(shape)),
-      X_WO_(X_WO),
+      X_WO_(finite_pose(X_WO)),
       footprint_W_(shape_.footprint.transformed(X_WO)) {}
 
 Scene Scene::make(std::vector<SceneObject> objects, Gripper gripper) {

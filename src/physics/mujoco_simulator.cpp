@@ -120,8 +120,7 @@ class MujocoSimulator final : public GraspSimulator {
   // objects the gripper can reach from anywhere in the focus hull, plus a margin for
   // objects they can push.
   void select_objects(std::span<const geom::Vec2> focus_W) {
-    const model::Gripper& gr = scene_.gripper();
-    const double reach = std::hypot(0.5 * gr.opening_m + gr.plate_thickness_m, 0.5 * gr.plate_length_m);
+    const double reach = grasp::gripper_reach(scene_.gripper());
     std::vector<geom::Vec2> hull = geom::convex_hull(focus_W);
     model_index_.assign(scene_.size(), -1);
     for (std::size_t i = 0; i < scene_.size(); ++i) {
@@ -308,7 +307,7 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
     if (model_index_[i] < 0) return finish(Verdict::failure, "object " + scene_.object(i).id() + " is out of reach");
   }
   // an object left out of the model but within the gripper's reach would be a ghost.
-  const double reach = std::hypot(0.5 * gr.opening_m + gr.plate_thickness_m, 0.5 * gr.plate_length_m);
+  const double reach = grasp::gripper_reach(gr);
   for (std::size_t i = 0; i < scene_.size(); ++i) {
     if (model_index_[i] < 0 && geom::distance(scene_.object(i).footprint().vertices(), geom::Vec2{g.x, g.y}) <= reach) {
       return finish(Verdict::inconclusive, "object " + scene_.object(i).id() + " is in reach but was left out of the model");

@@ -49,8 +49,14 @@ TEST(Scene, RejectsOverlapNamingBoth) {
 }
 
 TEST(Scene, RejectsBadPoseAndGripper) {
-  EXPECT_THROW((void)Scene::make({SceneObject("a", box(0.02, 0.02), {std::numeric_limits<double>::quiet_NaN(), 0, 0})}), InputError);
-  EXPECT_THROW((void)Scene::make({SceneObject("a", box(0.02, 0.02), {0, 0, std::numeric_limits<double>::infinity()})}), InputError);
+  EXPECT_THROW(SceneObject("a", box(0.02, 0.02), {std::numeric_limits<double>::quiet_NaN(), 0, 0}), std::invalid_argument);
+  EXPECT_THROW(SceneObject("a", box(0.02, 0.02), {0, 0, std::numeric_limits<double>::infinity()}), std::invalid_argument);
+  try {
+    (void)Scene::make({SceneObject("a", box(0.02, 0.02), {0, 200.0, 0})});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), "objects[0].pose[1]");
+  }
   Gripper g;
   g.plate_length_m = 0.0;
   try {

@@ -36,6 +36,9 @@ struct GraspGeometry {
 /// along the closing axis, and S between their inner faces.
 GraspGeometry grasp_geometry(const Grasp& grasp, const model::Gripper& gripper);
 
+/// Distance (m) from a grasp's centre to the farthest corner of its open jaws.
+double gripper_reach(const model::Gripper& gripper);
+
 /// A rectangle centred at `center` with half sizes `half_along` (along `axis`) and
 /// `half_across`, counter-clockwise.
 Quad oriented_rectangle(geom::Vec2 center, geom::Vec2 axis, double half_along, double half_across);

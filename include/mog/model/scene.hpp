@@ -18,7 +18,8 @@ namespace mog::model {
 /// shape and pose at construction.
 class SceneObject {
  public:
-  /// `X_WO` is the object's pose in the world (table) frame.
+  /// `X_WO` is the object's pose in the world (table) frame; throws
+  /// std::invalid_argument when it is not finite (readers check that first, with paths).
   SceneObject(std::string id, ObjectShape shape, const geom::Pose2& X_WO);
 
   [[nodiscard]] const std::string& id() const { return id_; }
