@@ -44,6 +44,7 @@ mog_module(io DEPS mog::model mog::grasp mog::plan nlohmann_json::nlohmann_json 
   io/svg.cpp
   io/scene_render.cpp
   io/grasp_json.cpp
+  io/bar_chart.cpp
   io/plan_json.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)

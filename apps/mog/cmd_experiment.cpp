@@ -24,6 +24,7 @@ struct ExperimentFlags {
   std::size_t threads = 1;
   std::string out;
   std::string csv;
+  std::string plot;
   bool quiet = false;
   CandidateFlags candidates;
   PhysicsFlags physics;
@@ -63,6 +64,7 @@ void add_common_flags(CLI::App& cmd, ExperimentFlags& f) {
       ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
       ->capture_default_str();
   cmd.add_option("--out", f.out, "also write the results as JSON")->type_name("FILE.json");
+  cmd.add_option("--plot", f.plot, "also draw the paper's figure as SVG")->type_name("FILE.svg");
   cmd.add_flag("--quiet", f.quiet, "no progress on stderr");
   add_physics_flags(cmd, f.physics);
 }
@@ -95,14 +97,16 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
       o.seed = io::parse_uint(f->seed, "--seed");
       o.threads = f->threads;
       o.physics = physics_options(f->physics);
-      // refuse unwritable outputs before hours of work.
-      if (!f->out.empty()) io::write_file_atomic(f->out, "{}\n");
-      if (!f->csv.empty()) io::write_file_atomic(f->csv, "\n");
+      // refuse unwritable outputs before hours of work, without writing anything yet.
+      for (const std::string* file : {&f->out, &f->csv, &f->plot}) {
+        if (!file->empty()) io::ensure_writable_file(*file);
+      }
       const experiments::PlanningExperimentResult r =
           experiments::run_planning_experiment(o, ctx.library(), progress_of(f));
       if (!f->quiet) std::cerr << '\n';
       if (!f->out.empty()) io::write_file_atomic(f->out, io::to_pretty_json(experiments::planning_to_json(r, true)));
       if (!f->csv.empty()) io::write_file_atomic(f->csv, experiments::planning_to_csv(r));
+      if (!f->plot.empty()) io::write_file_atomic(f->plot, experiments::planning_plot_svg(r));
       ctx.print(experiments::planning_to_json(r, false));
     };
   });
@@ -121,12 +125,15 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
       o.seed = io::parse_uint(g->seed, "--seed");
       o.threads = g->threads;
       o.physics = physics_options(g->physics);
-      if (!g->out.empty()) io::write_file_atomic(g->out, "{}\n");
+      for (const std::string* file : {&g->out, &g->plot}) {
+        if (!file->empty()) io::ensure_writable_file(*file);
+      }
       const experiments::ConditionsExperimentResult r =
           experiments::run_conditions_experiment(o, ctx.library(), progress_of(g));
       if (!g->quiet) std::cerr << '\n';
       const io::Json j = experiments::conditions_to_json(r);
       if (!g->out.empty()) io::write_file_atomic(g->out, io::to_pretty_json(j));
+      if (!g->plot.empty()) io::write_file_atomic(g->plot, experiments::conditions_plot_svg(r));
       ctx.print(j);
     };
   });

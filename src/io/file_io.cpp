@@ -62,7 +62,7 @@ std::string read_text_file(const std::string& path) {
   }
 }
 
-void write_file_atomic(const std::string& path, std::string_view content) {
+void ensure_writable_file(const std::string& path) {
   if (path.empty()) throw InputError("(output file name)", {}, "is empty");
   namespace fs = std::filesystem;
   const fs::path target(path);
@@ -71,6 +71,15 @@ void write_file_atomic(const std::string& path, std::string_view content) {
   std::error_code ec;
   if (fs::is_directory(target, ec)) throw InputError(path, {}, "cannot write: it is a directory");
   if (!fs::is_directory(dir, ec)) throw InputError(path, {}, "cannot write: folder " + dir.string() + " does not exist");
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) throw InputError(path, {}, "cannot write: " + errno_text(errno));
+}
+
+void write_file_atomic(const std::string& path, std::string_view content) {
+  ensure_writable_file(path);
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  fs::path dir = target.parent_path();
+  if (dir.empty()) dir = ".";
   std::string base(".");
   base.append(target.filename().string()).append(".tmp.XXXXXX");
   const std::string tmpl = (dir / base).string();

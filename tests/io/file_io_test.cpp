@@ -48,6 +48,13 @@ TEST_F(FileIo, FailedWriteLeavesNothing) {
   EXPECT_EQ(entries(), 0u);
 }
 
+TEST_F(FileIo, EnsureWritableFileWritesNothing) {
+  EXPECT_NO_THROW(ensure_writable_file((dir_ / "later.json").string()));
+  EXPECT_THROW(ensure_writable_file((dir_ / "no" / "later.json").string()), InputError);
+  EXPECT_THROW(ensure_writable_file(dir_.string()), InputError);
+  EXPECT_EQ(entries(), 0u);
+}
+
 TEST_F(FileIo, ReadErrorsNameTheFile) {
   try {
     (void)read_text_file((dir_ / "nope.json").string());

@@ -18,6 +18,10 @@ std::string read_text_file(const std::string& path);
 /// InputError names the path and the reason.
 void write_file_atomic(const std::string& path, std::string_view content);
 
+/// Checks, without writing anything, that write_file_atomic(path) can succeed: the
+/// folder exists and is writable and the path is not a folder. Throws InputError.
+void ensure_writable_file(const std::string& path);
+
 /// Creates the folder (and its parents) if missing and checks it can be written.
 /// Throws InputError naming the path otherwise.
 void ensure_writable_directory(const std::string& path);
