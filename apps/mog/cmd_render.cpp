@@ -44,6 +44,40 @@ std::string reason_color(grasp::Reason r) {
   return "#000000";
 }
 
+// every candidate as a spoke coloured by its reason, the best admissible one in full,
+// a legend with the counts; the counts (and the best grasp) go into `result`.
+void add_candidate_marks(const model::Scene& scene, const RenderFlags& f, std::vector<io::GraspMark>& marks,
+                         io::RenderOptions& options, io::Json& result) {
+  const grasp::GraspEvaluator ev(scene, group_of(scene, f.group));
+  const grasp::CandidateSet set = grasp::generate_candidates(ev, candidate_options(f.candidate_flags));
+  constexpr std::array kReasons{grasp::Reason::admissible, grasp::Reason::area, grasp::Reason::diameter,
+                                grasp::Reason::too_wide, grasp::Reason::collision};
+  std::array<std::size_t, kReasons.size()> count{};
+  // collisions first so the collision-free candidates are drawn on top.
+  for (const auto* list : {&set.colliding, &set.ranked}) {
+    for (const grasp::Candidate& c : *list) {
+      marks.push_back({.grasp = c.grasp, .color = reason_color(c.conditions.reason),
+                       .style = io::GraspMark::Style::spoke, .opacity = 0.85});
+      const auto at = std::find(kReasons.begin(), kReasons.end(), c.conditions.reason) - kReasons.begin();
+      ++count[static_cast<std::size_t>(at)];
+    }
+  }
+  // the best-ranked admissible candidate in full: the planner simulates it first.
+  const auto best = std::find_if(set.ranked.begin(), set.ranked.end(),
+                                 [](const grasp::Candidate& c) { return c.conditions.reason == grasp::Reason::admissible; });
+  if (best != set.ranked.end()) {
+    marks.push_back({.grasp = best->grasp, .color = "#14532d", .style = io::GraspMark::Style::full, .opacity = 0.8});
+    result["best_admissible"] = io::grasp_to_json(best->grasp);
+  }
+  io::Json counts = io::Json::object();
+  for (std::size_t k = 0; k < kReasons.size(); ++k) {
+    const std::string name(grasp::to_string(kReasons[k]));
+    counts[name] = count[k];
+    options.legend.push_back({reason_color(kReasons[k]), name + " (" + std::to_string(count[k]) + ")"});
+  }
+  result["candidates"] = std::move(counts);
+}
+
 // frames of a simulated grasp into the folder `f.out`: frame_0000.svg, ... and their list.
 void render_simulation(const Context& ctx, const model::Scene& scene, const grasp::Grasp& g,
                        const std::vector<std::size_t>& group, const RenderFlags& f, io::Json& result) {
@@ -120,37 +154,7 @@ void add_render_command(CLI::App& app, Context& ctx, Action& action) {
         render_simulation(ctx, scene, marks.front().grasp, group_of(scene, f->group), *f, result);
         return;
       }
-      if (f->candidates) {
-        const grasp::GraspEvaluator ev(scene, group_of(scene, f->group));
-        const grasp::CandidateSet set = grasp::generate_candidates(ev, candidate_options(f->candidate_flags));
-        constexpr std::array kReasons{grasp::Reason::admissible, grasp::Reason::area, grasp::Reason::diameter,
-                                      grasp::Reason::too_wide, grasp::Reason::collision};
-        std::array<std::size_t, kReasons.size()> count{};
-        // collisions first so the collision-free candidates are drawn on top.
-        for (const auto* list : {&set.colliding, &set.ranked}) {
-          for (const grasp::Candidate& c : *list) {
-            marks.push_back({.grasp = c.grasp, .color = reason_color(c.conditions.reason),
-                             .style = io::GraspMark::Style::spoke, .opacity = 0.85});
-            const auto at = std::find(kReasons.begin(), kReasons.end(), c.conditions.reason) - kReasons.begin();
-            ++count[static_cast<std::size_t>(at)];
-          }
-        }
-        // the best-ranked admissible candidate in full: the planner simulates it first.
-        const auto best = std::find_if(set.ranked.begin(), set.ranked.end(), [](const grasp::Candidate& c) {
-          return c.conditions.reason == grasp::Reason::admissible;
-        });
-        if (best != set.ranked.end()) {
-          marks.push_back({.grasp = best->grasp, .color = "#14532d", .style = io::GraspMark::Style::full, .opacity = 0.8});
-          result["best_admissible"] = io::grasp_to_json(best->grasp);
-        }
-        io::Json counts = io::Json::object();
-        for (std::size_t k = 0; k < kReasons.size(); ++k) {
-          const std::string name(grasp::to_string(kReasons[k]));
-          counts[name] = count[k];
-          options.legend.push_back({reason_color(kReasons[k]), name + " (" + std::to_string(count[k]) + ")"});
-        }
-        result["candidates"] = std::move(counts);
-      }
+      if (f->candidates) add_candidate_marks(scene, *f, marks, options, result);
       io::write_file_atomic(f->out, io::render_scene_svg(scene, marks, options));
       result["out"] = f->out;
       result["objects"] = scene.size();
