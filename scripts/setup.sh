@@ -7,6 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake pkg-config      # toolchain
   libmujoco-dev                         # physics check (MuJoCo 2.2)
+  libgl-dev libglx-dev libopengl-dev    # OpenGL headers: MuJoCo's CMake package asks for them
   nlohmann-json3-dev libcli11-dev       # JSON, command line
   libgtest-dev libgmock-dev             # tests
   libbenchmark-dev                      # benchmarks
