@@ -10,7 +10,7 @@ add_library(mog_cli_lib STATIC
   mog/cmd_plan.cpp
   mog/cmd_experiment.cpp)
 target_include_directories(mog_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/mog)
-target_link_libraries(mog_cli_lib PUBLIC mog::io mog::plan mog::experiments CLI11::CLI11)
+target_link_libraries(mog_cli_lib PUBLIC mog::io mog::viz mog::plan mog::experiments CLI11::CLI11)
 mog_warnings(mog_cli_lib)
 
 add_executable(mog_cli mog/main.cpp)

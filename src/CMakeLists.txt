@@ -41,20 +41,23 @@ mog_module(io DEPS mog::model mog::grasp mog::plan nlohmann_json::nlohmann_json 
   io/scene_json.cpp
   io/file_io.cpp
   io/parse_text.cpp
-  io/svg.cpp
-  io/scene_render.cpp
   io/grasp_json.cpp
-  io/bar_chart.cpp
   io/plan_json.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
 
-mog_module(experiments DEPS mog::plan mog::io SOURCES
+mog_module(viz DEPS mog::model mog::grasp mog::io SOURCES
+  viz/svg.cpp
+  viz/scene_render.cpp
+  viz/bar_chart.cpp)
+
+mog_module(experiments DEPS mog::plan mog::io mog::viz SOURCES
   experiments/protocol.cpp
   experiments/statistics.cpp
   experiments/planning_experiment.cpp
   experiments/conditions_experiment.cpp
-  experiments/report.cpp)
+  experiments/report.cpp
+  experiments/figures.cpp)
 
 # Debian's MuJoCo 2.2.2 package exports /usr/include/libqhull_r/, which exists only with
 # libqhull-dev; MuJoCo's public headers need none of it, so drop the dangling path.

@@ -8,7 +8,7 @@
 #include "mog/io/grasp_json.hpp"
 #include "mog/io/plan_json.hpp"
 #include "mog/io/scene_json.hpp"
-#include "mog/io/scene_render.hpp"
+#include "mog/viz/scene_render.hpp"
 
 namespace mog::cli {
 
@@ -21,11 +21,11 @@ void add_demo_command(CLI::App& app, Context& ctx, Action& action) {
       const model::ObjectLibrary lib = ctx.library();
       const model::Scene scene = ctx.scene({}, lib);
       const plan::PlanResult r = plan::plan_grasp(scene, io::resolve_group(scene, {}, "--group"), {});
-      io::RenderOptions options;
+      viz::RenderOptions options;
       options.title = r.found ? "mog default scene: the planned push-grasp" : "mog default scene: no grasp found";
-      std::vector<io::GraspMark> marks;
+      std::vector<viz::GraspMark> marks;
       if (r.grasp) marks.push_back({.grasp = *r.grasp});
-      io::write_file_atomic(*out, io::render_scene_svg(scene, marks, options));
+      io::write_file_atomic(*out, viz::render_scene_svg(scene, marks, options));
       io::Json result = io::Json::object();
       result["scene"] = io::scene_to_json(scene);
       result["plan"] = io::plan_to_json(scene, r, physics::PhysicsOptions{}.criterion);

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "mog/experiments/figures.hpp"
 #include "mog/experiments/report.hpp"
 #include "mog/io/file_io.hpp"
 #include "mog/io/json_write.hpp"

@@ -13,7 +13,7 @@
 #include "mog/model/input_error.hpp"
 #include "mog/physics/mujoco_simulator.hpp"
 #include "mog/io/parse_text.hpp"
-#include "mog/io/scene_render.hpp"
+#include "mog/viz/scene_render.hpp"
 
 namespace mog::cli {
 
@@ -46,8 +46,8 @@ std::string reason_color(grasp::Reason r) {
 
 // every candidate as a spoke coloured by its reason, the best admissible one in full,
 // a legend with the counts; the counts (and the best grasp) go into `result`.
-void add_candidate_marks(const model::Scene& scene, const RenderFlags& f, std::vector<io::GraspMark>& marks,
-                         io::RenderOptions& options, io::Json& result) {
+void add_candidate_marks(const model::Scene& scene, const RenderFlags& f, std::vector<viz::GraspMark>& marks,
+                         viz::RenderOptions& options, io::Json& result) {
   const grasp::GraspEvaluator ev(scene, group_of(scene, f.group));
   const grasp::CandidateSet set = grasp::generate_candidates(ev, candidate_options(f.candidate_flags));
   constexpr std::array kReasons{grasp::Reason::admissible, grasp::Reason::area, grasp::Reason::diameter,
@@ -57,7 +57,7 @@ void add_candidate_marks(const model::Scene& scene, const RenderFlags& f, std::v
   for (const auto* list : {&set.colliding, &set.ranked}) {
     for (const grasp::Candidate& c : *list) {
       marks.push_back({.grasp = c.grasp, .color = reason_color(c.conditions.reason),
-                       .style = io::GraspMark::Style::spoke, .opacity = 0.85});
+                       .style = viz::GraspMark::Style::spoke, .opacity = 0.85});
       const auto at = std::find(kReasons.begin(), kReasons.end(), c.conditions.reason) - kReasons.begin();
       ++count[static_cast<std::size_t>(at)];
     }
@@ -66,7 +66,7 @@ void add_candidate_marks(const model::Scene& scene, const RenderFlags& f, std::v
   const auto best = std::find_if(set.ranked.begin(), set.ranked.end(),
                                  [](const grasp::Candidate& c) { return c.conditions.reason == grasp::Reason::admissible; });
   if (best != set.ranked.end()) {
-    marks.push_back({.grasp = best->grasp, .color = "#14532d", .style = io::GraspMark::Style::full, .opacity = 0.8});
+    marks.push_back({.grasp = best->grasp, .color = "#14532d", .style = viz::GraspMark::Style::full, .opacity = 0.8});
     result["best_admissible"] = io::grasp_to_json(best->grasp);
   }
   io::Json counts = io::Json::object();
@@ -85,11 +85,11 @@ void render_simulation(const Context& ctx, const model::Scene& scene, const gras
   const std::array<geom::Vec2, 1> focus{geom::Vec2{g.x, g.y}};
   const auto sim = physics::make_mujoco_simulator(scene, physics_options(f.physics), focus);
   const physics::SimulationResult r = sim->simulate(g, group, true);
-  io::RenderOptions options;
+  viz::RenderOptions options;
   options.width_px = f.width_px;
-  const std::vector<io::GraspMark> open{{.grasp = g}};
+  const std::vector<viz::GraspMark> open{{.grasp = g}};
   options.title = "t = 0.000 s";  // reserve room for the caption
-  options.view = io::fitted_view(scene, open, options);
+  options.view = viz::fitted_view(scene, open, options);
   io::Json files = io::Json::array();
   for (std::size_t k = 0; k < r.frames.size(); ++k) {
     const physics::Frame& fr = r.frames[k];
@@ -100,12 +100,12 @@ void render_simulation(const Context& ctx, const model::Scene& scene, const gras
     options.title = title;
     options.poses = fr.poses;
     options.heights_m = fr.heights_m;
-    const std::vector<io::GraspMark> mark{{.grasp = g, .left_travel_m = fr.left_jaw_travel_m,
+    const std::vector<viz::GraspMark> mark{{.grasp = g, .left_travel_m = fr.left_jaw_travel_m,
                                            .right_travel_m = fr.right_jaw_travel_m}};
     char name[32];
     std::snprintf(name, sizeof name, "frame_%04zu.svg", k);
     const std::string path = (std::filesystem::path(f.out) / name).string();
-    io::write_file_atomic(path, io::render_scene_svg(scene, mark, options));
+    io::write_file_atomic(path, viz::render_scene_svg(scene, mark, options));
     files.push_back(path);
   }
   result["simulation"] = io::simulation_to_json(scene, r);
@@ -138,14 +138,14 @@ void add_render_command(CLI::App& app, Context& ctx, Action& action) {
     action = [&ctx, f] {
       const model::ObjectLibrary lib = ctx.library();
       const model::Scene scene = ctx.scene(f->scene, lib);
-      std::vector<io::GraspMark> marks;
+      std::vector<viz::GraspMark> marks;
       io::Json result = io::Json::object();
       if (!f->grasp.empty()) {
         const grasp::Grasp g = io::parse_grasp(f->grasp, "--grasp");
         marks.push_back({.grasp = g});
         result["grasp"] = {g.x, g.y, g.theta};
       }
-      io::RenderOptions options;
+      viz::RenderOptions options;
       options.width_px = f->width_px;
       options.title = f->title;
       if (f->simulate) {
@@ -155,7 +155,7 @@ void add_render_command(CLI::App& app, Context& ctx, Action& action) {
         return;
       }
       if (f->candidates) add_candidate_marks(scene, *f, marks, options, result);
-      io::write_file_atomic(f->out, io::render_scene_svg(scene, marks, options));
+      io::write_file_atomic(f->out, viz::render_scene_svg(scene, marks, options));
       result["out"] = f->out;
       result["objects"] = scene.size();
       ctx.print(result);

@@ -6,6 +6,10 @@
 
 namespace mog::experiments {
 
+double share(std::size_t part, std::size_t whole) {
+  return whole > 0 ? static_cast<double>(part) / static_cast<double>(whole) : 0.0;
+}
+
 Summary summarize(std::span<const double> samples) {
   Summary s;
   s.n = samples.size();

@@ -27,12 +27,4 @@ std::string planning_to_csv(const PlanningExperimentResult& r);
 /// negatives; candidates per scene.
 io::Json conditions_to_json(const ConditionsExperimentResult& r);
 
-/// Fig. 9 as SVG: (a) mean planning time per method and object count, log scale, with
-/// 95 % confidence intervals; (b) mean simulations per plan.
-std::string planning_plot_svg(const PlanningExperimentResult& r);
-
-/// Fig. 8 as SVG: the share of simulated failures predicted by the area condition, the
-/// diameter condition alone and both together, per object count.
-std::string conditions_plot_svg(const ConditionsExperimentResult& r);
-
 }  // namespace mog::experiments

@@ -14,6 +14,9 @@ struct Summary {
   double max = 0.0;
 };
 
+/// part / whole, 0 when whole is 0.
+double share(std::size_t part, std::size_t whole);
+
 /// Summary of the samples; all zero when there are none.
 Summary summarize(std::span<const double> samples);
 

@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "mog/grasp/grasp.hpp"
-#include "mog/io/svg.hpp"
+#include "mog/viz/svg.hpp"
 #include "mog/model/scene.hpp"
 
-namespace mog::io {
+namespace mog::viz {
 
 /// How to draw one grasp over a scene.
 struct GraspMark {
@@ -52,4 +52,4 @@ std::string render_scene_svg(const model::Scene& scene, std::span<const GraspMar
 /// The view render_scene_svg fits to a scene and grasps (world frame, m).
 Box fitted_view(const model::Scene& scene, std::span<const GraspMark> grasps, const RenderOptions& options);
 
-}  // namespace mog::io
+}  // namespace mog::viz

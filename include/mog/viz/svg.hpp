@@ -7,7 +7,7 @@
 
 #include "mog/geom/vec2.hpp"
 
-namespace mog::io {
+namespace mog::viz {
 
 /// An axis-aligned box in the world frame (m).
 struct Box {
@@ -57,4 +57,4 @@ class SvgDocument {
 /// hold become U+FFFD.
 std::string xml_escape(std::string_view s);
 
-}  // namespace mog::io
+}  // namespace mog::viz

@@ -1,9 +1,9 @@
-#include "mog/io/svg.hpp"
+#include "mog/viz/svg.hpp"
 
 #include <algorithm>
 #include <cstdio>
 
-namespace mog::io {
+namespace mog::viz {
 
 namespace {
 
@@ -124,4 +124,4 @@ std::string xml_escape(std::string_view s) {
   return out;
 }
 
-}  // namespace mog::io
+}  // namespace mog::viz

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace mog::io {
+namespace mog::viz {
 
 /// One series of a grouped bar chart: a value (and optional error half-width) per group.
 struct BarSeries {
@@ -29,4 +29,4 @@ std::string render_bar_chart_svg(const BarChart& chart, double width_px = 640.0,
 std::string render_bar_charts_svg(const std::vector<BarChart>& charts, double width_px = 640.0,
                                   double height_px = 380.0);
 
-}  // namespace mog::io
+}  // namespace mog::viz

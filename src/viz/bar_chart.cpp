@@ -1,13 +1,13 @@
-#include "mog/io/bar_chart.hpp"
+#include "mog/viz/bar_chart.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
-#include "mog/io/svg.hpp"
+#include "mog/viz/svg.hpp"
 
-namespace mog::io {
+namespace mog::viz {
 
 namespace {
 
@@ -127,4 +127,4 @@ std::string render_bar_chart_svg(const BarChart& chart, double width_px, double 
   return render_bar_charts_svg({chart}, width_px, height_px);
 }
 
-}  // namespace mog::io
+}  // namespace mog::viz

@@ -1,12 +1,12 @@
-#include "mog/io/scene_render.hpp"
+#include "mog/viz/scene_render.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "mog/io/svg.hpp"
+#include "mog/viz/svg.hpp"
 #include "mog/model/color.hpp"
 
-namespace mog::io {
+namespace mog::viz {
 
 namespace {
 
@@ -125,4 +125,4 @@ std::string render_scene_svg(const model::Scene& scene, std::span<const GraspMar
   return svg.str();
 }
 
-}  // namespace mog::io
+}  // namespace mog::viz

@@ -1,11 +1,11 @@
-#include "mog/io/bar_chart.hpp"
+#include "mog/viz/bar_chart.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "xml_check.hpp"
 
-namespace mog::io {
+namespace mog::viz {
 namespace {
 
 using ::testing::HasSubstr;
@@ -32,4 +32,4 @@ TEST(BarChart, ParsesAsXmlWithLabelsAndOneRectPerBar) {
 TEST(BarChart, EmptyChartIsStillADocument) { EXPECT_TRUE(test::parse_xml(render_bar_chart_svg({})).ok); }
 
 }  // namespace
-}  // namespace mog::io
+}  // namespace mog::viz

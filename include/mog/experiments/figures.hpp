@@ -1,0 +1,19 @@
+#pragma once
+// The paper's figures of the experiments as SVG documents.
+
+#include <string>
+
+#include "mog/experiments/conditions_experiment.hpp"
+#include "mog/experiments/planning_experiment.hpp"
+
+namespace mog::experiments {
+
+/// Fig. 9 as SVG: (a) mean planning time per method and object count, log scale, with
+/// 95 % confidence intervals; (b) mean simulations per plan.
+std::string planning_plot_svg(const PlanningExperimentResult& r);
+
+/// Fig. 8 as SVG: the share of simulated failures predicted by the area condition, the
+/// diameter condition alone and both together, per object count.
+std::string conditions_plot_svg(const ConditionsExperimentResult& r);
+
+}  // namespace mog::experiments
