@@ -68,6 +68,7 @@ set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "$
 mog_module(physics DEPS mog::grasp SOURCES
   physics/mjcf.cpp
   physics/mujoco_runtime.cpp
+  physics/mujoco_world.cpp
   physics/mujoco_simulator.cpp)
 target_link_libraries(mog_physics PRIVATE mujoco::mujoco Threads::Threads)
 

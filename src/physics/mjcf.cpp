@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace mog::physics::detail {
 
@@ -62,7 +63,8 @@ double jaw_bottom(const model::Scene& scene, std::span<const std::size_t> object
   return 0.25 * lowest_top;  // 2 mm for every object of 8 mm or more
 }
 
-std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> objects, const PhysicsOptions& o) {
+std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> objects, const PhysicsOptions& o,
+                       bool carry_joints) {
   const model::Gripper& g = scene.gripper();
   const std::size_t n = objects.size();
   const double tc = 2.0 * o.timestep_s;
@@ -105,7 +107,17 @@ std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> o
   const double stroke = half_open - 0.5 * kMinGap;
   const double z0 = jaw_bottom(scene, objects);
   const double lift_mass = kGripperMass + 2 * kJawMass;
-  x += strprintf("    <body name=\"%s\" mocap=\"true\">\n      <body name=\"gripper\">\n", kBaseBody);
+  x += strprintf("    <body name=\"%s\" mocap=\"true\">\n", kBaseBody);
+  if (carry_joints) {
+    const double carried = kCarrierMass + lift_mass;
+    x += "      <body name=\"carrier\">\n";
+    for (const auto& [joint, axis] : {std::pair{kCarryXJoint, "1 0 0"}, std::pair{kCarryYJoint, "0 1 0"}}) {
+      x += strprintf("        <joint name=\"%s\" type=\"slide\" axis=\"%s\" damping=\"%.9g\"/>\n", joint, axis,
+                     2.0 * std::sqrt(kCarryStiffness * carried));
+    }
+    x += strprintf("        <inertial pos=\"0 0 0.06\" mass=\"%g\" diaginertia=\"0.01 0.01 0.01\"/>\n", kCarrierMass);
+  }
+  x += "      <body name=\"gripper\">\n";
   x += strprintf("        <joint name=\"%s\" type=\"slide\" axis=\"0 0 1\" damping=\"%.9g\"/>\n", kLiftJoint,
            2.0 * std::sqrt(kLiftStiffness * lift_mass));
   x += strprintf("        <inertial pos=\"0 0 0.06\" mass=\"%g\" diaginertia=\"0.01 0.01 0.01\"/>\n", kGripperMass);
@@ -123,7 +135,7 @@ std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> o
              0.5 * g.plate_thickness_m, 0.5 * g.plate_length_m, 0.5 * g.plate_height_m, kJawMass, o.jaw_friction);
     x += "        </body>\n";
   }
-  x += "      </body>\n    </body>\n";
+  x += carry_joints ? "      </body>\n      </body>\n    </body>\n" : "      </body>\n    </body>\n";
   for (std::size_t k = 0; k < n; ++k) {
     const model::SceneObject& obj = scene.object(objects[k]);
     const model::ObjectShape& s = obj.shape();
@@ -168,6 +180,12 @@ std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> o
            kRightJoint, g.force_n);
   x += strprintf("    <position name=\"%s\" joint=\"%s\" kp=\"%g\" ctrllimited=\"true\" ctrlrange=\"-1 1\"/>\n", kLiftServo,
            kLiftJoint, kLiftStiffness);
+  if (carry_joints) {
+    for (const auto& [servo, joint] : {std::pair{kCarryXServo, kCarryXJoint}, std::pair{kCarryYServo, kCarryYJoint}}) {
+      x += strprintf("    <position name=\"%s\" joint=\"%s\" kp=\"%g\" ctrllimited=\"true\" ctrlrange=\"-5 5\"/>\n", servo,
+                     joint, kCarryStiffness);
+    }
+  }
   x += "  </actuator>\n</mujoco>\n";
   return x;
 }

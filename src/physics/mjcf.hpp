@@ -18,6 +18,10 @@ inline constexpr const char* kRightJoint = "jaw_right";
 inline constexpr const char* kLeftMotor = "close_left";
 inline constexpr const char* kRightMotor = "close_right";
 inline constexpr const char* kLiftServo = "lift_servo";
+inline constexpr const char* kCarryXJoint = "carry_x";
+inline constexpr const char* kCarryYJoint = "carry_y";
+inline constexpr const char* kCarryXServo = "carry_x_servo";
+inline constexpr const char* kCarryYServo = "carry_y_servo";
 /// Body and geom of simulated object k: "obj<k>", where k indexes `objects` below.
 std::string object_body_name(std::size_t k);
 
@@ -25,6 +29,10 @@ std::string object_body_name(std::size_t k);
 inline constexpr double kGripperMass = 1.0;
 inline constexpr double kJawMass = 1.0;
 inline constexpr double kLiftStiffness = 20000.0;
+/// The carrier body's mass (kg) and its servos' stiffness (N/m), when the model has carry
+/// joints: a 4 kg gripper tracks a 0.5 m/s move within about 15 mm.
+inline constexpr double kCarrierMass = 1.0;
+inline constexpr double kCarryStiffness = 20000.0;
 
 /// Inner faces never get closer than this (m): the stroke limit of each jaw is
 /// opening/2 - kMinGap/2, so the jaws can neither cross nor pass the centre.
@@ -34,8 +42,11 @@ inline constexpr double kMinGap = 1e-3;
 /// than a mesh).
 bool is_rectangle(const geom::ConvexPolygon& p);
 
-/// The model of the given scene objects (scene indices) and the scene's gripper.
-std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> objects, const PhysicsOptions& options);
+/// The model of the given scene objects (scene indices) and the scene's gripper. With
+/// `carry_joints`, a carrier body with two horizontal slides (x and y of the base frame)
+/// and their position servos sits between the mocap base and the gripper.
+std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> objects, const PhysicsOptions& options,
+                       bool carry_joints = false);
 
 /// Height of the jaws' lower face above the table (m): below every object's top.
 double jaw_bottom(const model::Scene& scene, std::span<const std::size_t> objects);

@@ -107,6 +107,9 @@ struct Frame {
   double left_jaw_travel_m = 0.0;      ///< how far each jaw has moved in from the open position
   double right_jaw_travel_m = 0.0;
   double lift_m = 0.0;                 ///< gripper rise
+  /// How far the gripper has moved horizontally from the grasp (world frame, m): the
+  /// picking cell carries its load to the bin; zero in a grasp check.
+  geom::Vec2 gripper_offset_m;
 };
 
 /// What one simulation found. Indices are scene indices.

@@ -1,0 +1,146 @@
+#pragma once
+// One compiled MuJoCo world of a scene's objects near a focus and the gripper, and the
+// phases of a grasp played in it (close, lift, carry, settle). Both the grasp check
+// (GraspSimulator) and the picking cell's plant are built on it. Private to physics.
+
+#include <mujoco/mujoco.h>
+
+#include <mutex>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "mog/grasp/conditions.hpp"
+#include "mog/model/scene.hpp"
+#include "mog/physics/grasp_simulator.hpp"
+#include "mujoco_runtime.hpp"
+
+namespace mog::physics::detail {
+
+/// The simulation cannot be trusted; the message says why. Phases throw it; the caller
+/// turns it into an inconclusive verdict.
+class Inconclusive : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The state of one run of a world: its mjData and what the phases share.
+struct Run {
+  DataPtr data;
+  grasp::Grasp grasp;
+  double lift0 = 0.0;                 ///< the lift joint's position at the start (m)
+  geom::Vec2 carried_m;               ///< the carry servos' target offset, world frame (m)
+  bool record = false;
+  double next_frame_time_s = 0.0;
+  SimulationResult* result = nullptr; ///< steps and frames are counted here
+};
+
+/// Read-only after construction; runs may go on in several threads at once, each with
+/// its own Run. Not copyable.
+class MujocoWorld {
+ public:
+  /// `focus_W` as for make_mujoco_simulator. `carry_joints` adds two horizontal slides
+  /// with position servos between the mocap base and the gripper, so the gripper can
+  /// carry its load sideways (the picking cell); the grasp check's model has none.
+  MujocoWorld(const model::Scene& scene, const PhysicsOptions& options, std::span<const geom::Vec2> focus_W,
+              bool carry_joints = false);
+  MujocoWorld(const MujocoWorld&) = delete;
+  MujocoWorld& operator=(const MujocoWorld&) = delete;
+
+  [[nodiscard]] const model::Scene& scene() const { return scene_; }
+  [[nodiscard]] const PhysicsOptions& options() const { return options_; }
+  /// False when MuJoCo refused the model; load_error() says why.
+  [[nodiscard]] bool loaded() const { return close_model_ != nullptr; }
+  [[nodiscard]] const std::string& load_error() const { return load_error_; }
+  /// The scene's objects, all of them, for collision checks of the open jaws.
+  [[nodiscard]] const grasp::GraspEvaluator& all_objects() const { return all_objects_; }
+  /// Model order of a scene object, or -1 when it is left out of the model.
+  [[nodiscard]] int model_index(std::size_t scene_index) const { return model_index_[scene_index]; }
+  /// Scene indices of the simulated objects, in model order.
+  [[nodiscard]] std::span<const std::size_t> simulated() const { return simulated_; }
+
+  /// The model of the closing phase; of the lift with object_lift_friction (criterion
+  /// lift and the plant), and of the lift with the closing phase's friction.
+  [[nodiscard]] const mjModel* close_model() const { return close_model_.get(); }
+  [[nodiscard]] const mjModel* lift_model() const { return lift_model_.get(); }
+  [[nodiscard]] const mjModel* frictionless_lift_model() const { return frictionless_lift_model_.get(); }
+
+  /// A fresh run with the open gripper at `g` and each jaw just before the first object
+  /// in S (`open` are the conditions of all objects at g). Throws Inconclusive when no
+  /// data can be allocated.
+  void start(Run& run, const grasp::Grasp& g, const grasp::ConditionResult& open, bool record,
+             SimulationResult& result) const;
+  /// A fresh run with the open gripper far above the table, its motors off.
+  void start_away(Run& run, SimulationResult& result) const;
+  /// Closes until both jaws rest. Throws Inconclusive.
+  void close(Run& run) const;
+  /// The gap between the inner jaw faces now (m).
+  [[nodiscard]] double gap(const Run& run) const;
+  /// The first object of `group` that no longer overlaps the closed region between the
+  /// jaws, or empty.
+  [[nodiscard]] std::string escaped(const Run& run, std::span<const std::size_t> group) const;
+  /// Raises the gripper by `height_m` along a minimum-jerk profile of `duration_s`, holds
+  /// it for `hold_s`, all in model `m`. Returns the gripper's rise (m). Throws
+  /// Inconclusive, also when the gripper rose less than 80 % of the height.
+  double lift(Run& run, const mjModel* m, double height_m, double duration_s, double hold_s) const;
+  /// Scene indices of the simulated objects that rose at least `rise_m` - slip_tolerance
+  /// since the start.
+  [[nodiscard]] std::vector<std::size_t> risen(const Run& run, double rise_m, std::span<const double> z0) const;
+  /// Heights of the simulated objects' centres of mass now (m), model order.
+  [[nodiscard]] std::vector<double> heights(const Run& run) const;
+  /// Carries the gripper by `offset_W` (world frame) along a minimum-jerk profile of
+  /// `duration_s`, then holds for `hold_s`. Needs carry joints. Throws Inconclusive.
+  void carry(Run& run, const mjModel* m, geom::Vec2 offset_W, double duration_s, double hold_s) const;
+  /// Steps model `m` for `duration_s` with the controls as they are. Throws Inconclusive.
+  void wait(Run& run, const mjModel* m, double duration_s, const char* phase) const;
+  /// Poses of every scene object (unsimulated ones where the scene has them) and their
+  /// tilts, into the run's result; sim_time_s too.
+  void store_final_state(Run& run) const;
+  /// The world pose of simulated object k (model order) now.
+  [[nodiscard]] geom::Pose2 pose_of(const mjData* d, std::size_t k) const;
+  /// The world position of the gripper's centre between the jaws now.
+  [[nodiscard]] geom::Vec2 gripper_position(const Run& run) const;
+  /// Returns the run's data to the pool.
+  void finish(Run& run) const;
+
+ private:
+  void select_objects(std::span<const geom::Vec2> focus_W);
+  void find_parts(bool carry_joints);
+  [[nodiscard]] DataPtr acquire() const;
+  void release(DataPtr d) const;
+  [[nodiscard]] std::string health(const mjModel* m, const mjData* d, double previous_time) const;
+  [[nodiscard]] std::string body_label(const mjModel* m, int geom) const;
+  // one step of `m` with the health check and frame recording.
+  void step(Run& run, const mjModel* m, const char* phase) const;
+  void record(Run& run, const char* phase) const;
+
+  model::Scene scene_;
+  PhysicsOptions options_;
+  grasp::GraspEvaluator all_objects_;
+  std::vector<std::size_t> simulated_;  // scene indices, in model order
+  std::vector<int> model_index_;        // scene index -> model order, or -1
+  ModelPtr close_model_;
+  ModelPtr lift_model_;                 // object_lift_friction and the lift step
+  ModelPtr frictionless_lift_model_;    // the lift step, closing friction
+  std::string load_error_;
+  int q_left_ = 0, q_right_ = 0, q_lift_ = 0, v_left_ = 0, v_right_ = 0, v_lift_ = 0;
+  int a_left_ = 0, a_right_ = 0, a_lift_ = 0, mocap_ = 0;
+  int q_carry_x_ = -1, q_carry_y_ = -1, a_carry_x_ = -1, a_carry_y_ = -1;
+  std::vector<int> body_;  // object bodies, model order
+  mutable std::mutex pool_mutex_;
+  mutable std::vector<DataPtr> pool_;
+};
+
+/// PhysicsOptions whose values would make step counts or buffers meaningless are
+/// programming errors: throws std::invalid_argument.
+const PhysicsOptions& checked(const PhysicsOptions& o);
+
+/// Position of a minimum-jerk profile from 0 to 1 at phase tau in [0, 1].
+double minimum_jerk(double tau);
+
+/// The shortest duration (s) of a minimum-jerk move over `distance_m` whose peak speed
+/// and peak acceleration stay within the limits.
+double minimum_jerk_duration(double distance_m, double max_speed_mps, double max_acceleration_mps2);
+
+}  // namespace mog::physics::detail
