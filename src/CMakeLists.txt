@@ -22,7 +22,9 @@ mog_module(model DEPS mog::geom SOURCES
   model/color.cpp
   model/object_shape.cpp
   model/gripper.cpp
-  model/scene.cpp)
+  model/scene.cpp
+  model/pose_noise.cpp
+  model/observation.cpp)
 
 mog_module(grasp DEPS mog::model SOURCES
   grasp/grasp.cpp

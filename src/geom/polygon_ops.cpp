@@ -29,20 +29,27 @@ Interval project(std::span<const Vec2> ring, Vec2 axis) {
   return r;
 }
 
-// smallest overlap of projections on the unit normals of `edges_of`'s edges.
-double min_overlap_on_normals(std::span<const Vec2> edges_of, std::span<const Vec2> a,
-                              std::span<const Vec2> b) {
-  double best = kInf;
+// calls f(axis, projection of a, projection of b) for the unit outward normal of each
+// edge of `edges_of`.
+template <typename F>
+void for_each_edge_normal(std::span<const Vec2> edges_of, std::span<const Vec2> a, std::span<const Vec2> b, F&& f) {
   const std::size_t n = edges_of.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 e = edges_of[(i + 1) % n] - edges_of[i];
     const double len = norm(e);
     if (len <= 0.0) continue;
     const Vec2 axis{e.y / len, -e.x / len};
-    const Interval pa = project(a, axis);
-    const Interval pb = project(b, axis);
-    best = std::min(best, std::min(pa.hi, pb.hi) - std::max(pa.lo, pb.lo));
+    f(axis, project(a, axis), project(b, axis));
   }
+}
+
+// smallest overlap of projections on the unit normals of `edges_of`'s edges.
+double min_overlap_on_normals(std::span<const Vec2> edges_of, std::span<const Vec2> a,
+                              std::span<const Vec2> b) {
+  double best = kInf;
+  for_each_edge_normal(edges_of, a, b, [&](Vec2, Interval pa, Interval pb) {
+    best = std::min(best, std::min(pa.hi, pb.hi) - std::max(pa.lo, pb.lo));
+  });
   return best;
 }
 
@@ -152,6 +159,19 @@ bool intersects(std::span<const Vec2> a, std::span<const Vec2> b) {
 
 bool overlaps(std::span<const Vec2> a, std::span<const Vec2> b, double tolerance_m) {
   return penetration_depth(a, b) > tolerance_m;
+}
+
+MinimumTranslation minimum_translation(std::span<const Vec2> a, std::span<const Vec2> b) {
+  assert(!is_empty_ring(a) && !is_empty_ring(b));
+  MinimumTranslation best{kInf, {}};
+  // b moved along +axis clears a after pa.hi - pb.lo, along -axis after pb.hi - pa.lo.
+  const auto consider = [&](Vec2 axis, Interval pa, Interval pb) {
+    if (pa.hi - pb.lo < best.depth_m) best = {pa.hi - pb.lo, axis};
+    if (pb.hi - pa.lo < best.depth_m) best = {pb.hi - pa.lo, -axis};
+  };
+  for_each_edge_normal(a, a, b, consider);
+  for_each_edge_normal(b, a, b, consider);
+  return best;
 }
 
 double distance(std::span<const Vec2> a, std::span<const Vec2> b) {

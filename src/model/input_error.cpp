@@ -1,5 +1,7 @@
 #include "mog/model/input_error.hpp"
 
+#include <sstream>
+
 namespace mog {
 
 namespace {
@@ -18,6 +20,13 @@ InputError::InputError(std::string source, std::string path, std::string message
       source_(std::move(source)),
       path_(std::move(path)),
       message_(std::move(message)) {}
+
+std::string format_number(double value) {
+  std::ostringstream os;
+  os.precision(9);
+  os << value;
+  return os.str();
+}
 
 InputError InputError::with_source(std::string source) const { return {std::move(source), path_, message_}; }
 

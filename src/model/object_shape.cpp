@@ -11,12 +11,7 @@ namespace mog::model {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(9);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return format_number(v); }
 
 }  // namespace
 

@@ -9,6 +9,7 @@
 #include "mog/geom/polygon_ops.hpp"
 #include "mog/model/input_error.hpp"
 #include "mog/model/limits.hpp"
+#include "scene_checks.hpp"
 
 namespace mog::model {
 
@@ -16,12 +17,7 @@ namespace {
 
 std::string object_path(std::size_t i) { return "objects[" + std::to_string(i) + "]"; }
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(9);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return format_number(v); }
 
 // centre and radius of a disc around a polygon, for cheap pair rejection.
 struct Disc {
@@ -56,7 +52,7 @@ SceneObject::SceneObject(std::string id, ObjectShape shape, const geom::Pose2& X
       X_WO_(finite_pose(X_WO)),
       footprint_W_(shape_.footprint.transformed(X_WO)) {}
 
-Scene Scene::make(std::vector<SceneObject> objects, Gripper gripper) {
+void validate_scene_parts(std::span<const SceneObject> objects, const Gripper& gripper) {
   validate_gripper(gripper, "gripper");
   if (objects.size() > kMaxSceneObjects) {
     throw InputError({}, "objects",
@@ -83,22 +79,37 @@ Scene Scene::make(std::vector<SceneObject> objects, Gripper gripper) {
     }
     validate_shape(o.shape(), path);
   }
-  // pairwise overlap, with a disc test first.
+}
+
+std::vector<OverlappingPair> overlapping_pairs(std::span<const SceneObject> objects, double above_m) {
+  std::vector<OverlappingPair> pairs;
+  // a disc test first: most pairs are far apart.
   std::vector<Disc> discs;
   discs.reserve(objects.size());
   for (const SceneObject& o : objects) discs.push_back(bounding_disc(o.footprint()));
   for (std::size_t i = 0; i < objects.size(); ++i) {
     for (std::size_t j = i + 1; j < objects.size(); ++j) {
       if (geom::norm(discs[i].c - discs[j].c) >= discs[i].r + discs[j].r) continue;
-      const double depth =
-          geom::penetration_depth(objects[i].footprint().vertices(), objects[j].footprint().vertices());
-      if (depth > kOverlapTolerance) {
-        throw InputError({}, object_path(j),
-                         "object \"" + objects[j].id() + "\" overlaps object \"" + objects[i].id() +
-                             "\" (" + object_path(i) + ") by " + num(depth) + " m");
-      }
+      const geom::MinimumTranslation m =
+          geom::minimum_translation(objects[i].footprint().vertices(), objects[j].footprint().vertices());
+      if (m.depth_m > above_m) pairs.push_back({i, j, m});
     }
   }
+  return pairs;
+}
+
+InputError overlap_error(std::span<const SceneObject> objects, const OverlappingPair& pair, const std::string& limit) {
+  const std::size_t i = pair.first;
+  const std::size_t j = pair.second;
+  return InputError({}, object_path(j),
+                    "object \"" + objects[j].id() + "\" overlaps object \"" + objects[i].id() + "\" (" +
+                        object_path(i) + ") by " + num(pair.translation.depth_m) + " m" + limit);
+}
+
+Scene Scene::make(std::vector<SceneObject> objects, Gripper gripper) {
+  validate_scene_parts(objects, gripper);
+  const std::vector<OverlappingPair> pairs = overlapping_pairs(objects, kOverlapTolerance);
+  if (!pairs.empty()) throw overlap_error(objects, pairs.front(), {});
   return Scene(std::move(objects), std::move(gripper));
 }
 

@@ -146,5 +146,57 @@ TEST(PolygonOpsOracle, ContainsAgreesWithBoostWithin) {
   EXPECT_GT(inside, 500);
 }
 
+TEST(PolygonOps, MinimumTranslationOfContainedSquare) {
+  const ConvexPolygon big = rect(-1, -1, 1, 1);
+  const ConvexPolygon small = rect(0.25, -0.25, 0.75, 0.25);
+  // the projections on x overlap by 0.5 (penetration_depth), but b must move 0.75 to leave.
+  const MinimumTranslation m = minimum_translation(big.vertices(), small.vertices());
+  EXPECT_DOUBLE_EQ(m.depth_m, 0.75);
+  EXPECT_DOUBLE_EQ(m.normal.x, 1.0);
+  EXPECT_DOUBLE_EQ(m.normal.y, 0.0);
+  EXPECT_DOUBLE_EQ(penetration_depth(big.vertices(), small.vertices()), 0.5);
+  // apart: a negative depth, the gap along the normal.
+  const MinimumTranslation apart = minimum_translation(big.vertices(), rect(3, 0, 4, 1).vertices());
+  EXPECT_DOUBLE_EQ(apart.depth_m, -2.0);
+}
+
+double boost_overlap_area(const test::BPolygon& a, const std::vector<Vec2>& b) {
+  test::BMulti inter;
+  test::bg::intersection(a, test::to_boost(b), inter);
+  return test::bg::area(inter);
+}
+
+std::vector<Vec2> moved(const ConvexPolygon& p, Vec2 t) {
+  std::vector<Vec2> v(p.vertices().begin(), p.vertices().end());
+  for (Vec2& q : v) q += t;
+  return v;
+}
+
+// against Boost.Geometry: moved by the depth along the normal the two touch; moved a
+// little less along any direction they still overlap, so no shorter translation exists.
+TEST(PolygonOps, MinimumTranslationIsTheShortestSeparatingMove) {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(-0.02, 0.02);
+  int overlapping = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const ConvexPolygon a = test::random_convex(rng, {0, 0});
+    const ConvexPolygon b = test::random_convex(rng, {u(rng), u(rng)});
+    const MinimumTranslation m = minimum_translation(a.vertices(), b.vertices());
+    if (m.depth_m <= 1e-6) continue;
+    ++overlapping;
+    EXPECT_NEAR(norm(m.normal), 1.0, 1e-12);
+    const test::BPolygon ba = test::to_boost(a.vertices());
+    const auto after = moved(b, m.depth_m * m.normal);
+    EXPECT_LT(boost_overlap_area(ba, after), 1e-12);
+    EXPECT_NEAR(penetration_depth(a.vertices(), after), 0.0, 1e-12);
+    for (int k = 0; k < 36; ++k) {
+      const Vec2 dir = unit_from_angle(2.0 * std::numbers::pi * k / 36.0);
+      const auto short_move = moved(b, (m.depth_m - 1e-6) * dir);
+      EXPECT_GT(boost_overlap_area(ba, short_move), 0.0);
+    }
+  }
+  EXPECT_GT(overlapping, 100);
+}
+
 }  // namespace
 }  // namespace mog::geom

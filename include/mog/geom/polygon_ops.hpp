@@ -43,6 +43,20 @@ bool overlaps(std::span<const Vec2> a, std::span<const Vec2> b, double tolerance
 /// magnitude is a lower bound of the distance).
 double penetration_depth(std::span<const Vec2> a, std::span<const Vec2> b);
 
+/// The smallest translation of `b` that leaves it touching `a` without overlap: b moved
+/// by depth_m * normal touches a. depth_m <= 0 when they are already apart or touching
+/// (then moving b by depth_m * normal brings it into contact along that axis).
+struct MinimumTranslation {
+  double depth_m = 0.0;  ///< length of the translation (m); the true penetration depth when > 0
+  Vec2 normal{};         ///< unit direction to move b
+};
+
+/// The minimum translation vector of two convex rings (separating axis theorem over the
+/// edge normals of both, with both signs of each axis). Unlike penetration_depth, it
+/// accounts for one projection containing the other, so it is the exact penetration
+/// depth of convex sets. Both rings need at least 3 points.
+MinimumTranslation minimum_translation(std::span<const Vec2> a, std::span<const Vec2> b);
+
 /// Euclidean distance (m) between two convex polygons; 0 when they touch or overlap.
 double distance(std::span<const Vec2> a, std::span<const Vec2> b);
 

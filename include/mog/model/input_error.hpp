@@ -27,4 +27,7 @@ class InputError : public std::runtime_error {
   std::string message_;
 };
 
+/// A number as error messages show it: up to 9 significant digits ("0.005", "1e-06").
+std::string format_number(double value);
+
 }  // namespace mog
