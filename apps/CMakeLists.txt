@@ -3,6 +3,8 @@ add_library(mog_cli_lib STATIC
   mog/cli.cpp
   mog/cmd_objects.cpp
   mog/cmd_scene.cpp
+  mog/cmd_scene_generate.cpp
+  mog/cmd_pick.cpp
   mog/cmd_render.cpp
   mog/cmd_demo.cpp
   mog/cmd_check.cpp

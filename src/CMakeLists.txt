@@ -35,8 +35,10 @@ mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
   ${PROJECT_SOURCE_DIR}/data/objects/paper_objects.json mog::io builtin_library_text)
 mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp
   ${PROJECT_SOURCE_DIR}/data/scenes/default.json mog::io default_scene_text)
+mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/default_table.cpp
+  ${PROJECT_SOURCE_DIR}/data/scenes/paper_table.json mog::io default_table_text)
 
-mog_module(io DEPS mog::model mog::grasp mog::plan nlohmann_json::nlohmann_json SOURCES
+mog_module(io DEPS mog::model mog::grasp mog::plan mog::pick nlohmann_json::nlohmann_json SOURCES
   io/json_read.cpp
   io/json_write.cpp
   io/library_json.cpp
@@ -45,21 +47,26 @@ mog_module(io DEPS mog::model mog::grasp mog::plan nlohmann_json::nlohmann_json 
   io/parse_text.cpp
   io/grasp_json.cpp
   io/plan_json.cpp
+  io/pick_json.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
+  ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/default_table.cpp)
 
-mog_module(viz DEPS mog::model mog::grasp mog::io SOURCES
+mog_module(viz DEPS mog::model mog::grasp mog::pick mog::io SOURCES
   viz/svg.cpp
   viz/scene_render.cpp
-  viz/bar_chart.cpp)
+  viz/bar_chart.cpp
+  viz/picking_render.cpp)
 
-mog_module(experiments DEPS mog::plan mog::io mog::viz SOURCES
+mog_module(experiments DEPS mog::plan mog::pick mog::io mog::viz SOURCES
   experiments/protocol.cpp
   experiments/statistics.cpp
   experiments/planning_experiment.cpp
   experiments/conditions_experiment.cpp
   experiments/report.cpp
-  experiments/figures.cpp)
+  experiments/figures.cpp
+  experiments/paper_table.cpp
+  experiments/picking_experiment.cpp)
 
 # Debian's MuJoCo 2.2.2 package exports /usr/include/libqhull_r/, which exists only with
 # libqhull-dev; MuJoCo's public headers need none of it, so drop the dangling path.
@@ -71,10 +78,16 @@ mog_module(physics DEPS mog::grasp SOURCES
   physics/mjcf.cpp
   physics/mujoco_runtime.cpp
   physics/mujoco_world.cpp
-  physics/mujoco_simulator.cpp)
+  physics/mujoco_simulator.cpp
+  physics/mujoco_cell.cpp)
 target_link_libraries(mog_physics PRIVATE mujoco::mujoco Threads::Threads)
 
 mog_module(plan DEPS mog::physics SOURCES
   plan/grasp_planner.cpp)
 target_link_libraries(mog_plan PRIVATE Threads::Threads)
+
+mog_module(pick DEPS mog::plan SOURCES
+  pick/object_groups.cpp
+  pick/observation.cpp
+  pick/picking.cpp)
 target_link_libraries(mog_experiments PRIVATE Threads::Threads)

@@ -42,3 +42,7 @@ mog_test(fuzz_scene_regression_test fuzz/scene_fuzz_regression_test.cpp DEPS mog
 mog_test(experiments_test experiments/experiments_test.cpp DEPS mog::experiments mog::io)
 mog_test(experiments_observation_test experiments/observation_test.cpp DEPS mog::experiments mog::io)
 mog_test(viz_bar_chart_test viz/bar_chart_test.cpp DEPS mog::viz LibXml2::LibXml2)
+mog_test(pick_object_groups_test pick/object_groups_test.cpp DEPS mog::pick mog::io)
+mog_test(pick_picking_test pick/picking_test.cpp DEPS mog::pick mog::io)
+mog_test(physics_picking_cell_test physics/picking_cell_test.cpp DEPS mog::physics mog::io mujoco::mujoco)
+target_include_directories(physics_picking_cell_test PRIVATE ${PROJECT_SOURCE_DIR}/src/physics)

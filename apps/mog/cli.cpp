@@ -95,6 +95,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_check_command(app, ctx, action);
   add_candidates_command(app, ctx, action);
   add_plan_command(app, ctx, action);
+  add_pick_command(app, ctx, action);
   add_experiment_command(app, ctx, action);
   add_demo_command(app, ctx, action);
   try {

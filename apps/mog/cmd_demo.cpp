@@ -1,36 +1,55 @@
-// mog demo: the main job on the built-in default scene: plan a push-grasp of all its
-// objects with the paper's planner, draw it, print the plan.
+// mog demo: the main job on the built-in default table: clear it in the simulated
+// picking cell with the paper's picking system (Alg. 1), draw every attempt, print the
+// summary.
 
 #include <memory>
 
 #include "commands.hpp"
 #include "mog/io/file_io.hpp"
-#include "mog/io/grasp_json.hpp"
-#include "mog/io/plan_json.hpp"
+#include "mog/io/pick_json.hpp"
 #include "mog/io/scene_json.hpp"
-#include "mog/viz/scene_render.hpp"
 
 namespace mog::cli {
 
+namespace {
+
+struct DemoFlags {
+  std::string out = "mog-demo";
+  PickRunFlags run;
+  bool quiet = false;
+};
+
+}  // namespace
+
 void add_demo_command(CLI::App& app, Context& ctx, Action& action) {
-  CLI::App* cmd = app.add_subcommand("demo", "Plan a grasp on the built-in default scene, draw it and print the plan");
-  auto out = std::make_shared<std::string>("mog-demo.svg");
-  cmd->add_option("--out", *out, "where to draw the scene and the planned grasp")->capture_default_str()->type_name("FILE.svg");
-  cmd->callback([&ctx, &action, out] {
-    action = [&ctx, out] {
+  CLI::App* cmd = app.add_subcommand(
+      "demo", "Clear the built-in 33-object table with the paper's picking system, draw every attempt, print the summary");
+  auto f = std::make_shared<DemoFlags>();
+  cmd->add_option("--out", f->out, "folder for the pictures (one SVG per attempt, and the final table)")
+      ->capture_default_str()
+      ->type_name("DIR");
+  cmd->add_flag("--quiet", f->quiet, "no progress on stderr");
+  add_pick_run_flags(*cmd, f->run, true);
+  cmd->callback([&ctx, &action, f] {
+    action = [&ctx, f] {
       const model::ObjectLibrary lib = ctx.library();
-      const model::Scene scene = ctx.scene({}, lib);
-      const plan::PlanResult r = plan::plan_grasp(scene, io::resolve_group(scene, {}, "--group"), {});
-      viz::RenderOptions options;
-      options.title = r.found ? "mog default scene: the planned push-grasp" : "mog default scene: no grasp found";
-      std::vector<viz::GraspMark> marks;
-      if (r.grasp) marks.push_back({.grasp = *r.grasp});
-      io::write_file_atomic(*out, viz::render_scene_svg(scene, marks, options));
-      io::Json result = io::Json::object();
-      result["scene"] = io::scene_to_json(scene);
-      result["plan"] = io::plan_to_json(scene, r, physics::PhysicsOptions{}.criterion);
-      result["picture"] = *out;
-      ctx.print(result);
+      const model::Scene table = io::parse_scene(io::default_table_text(), "<default table>", lib);
+      io::ensure_writable_directory(f->out);
+      pick::PickingOptions options = picking_options(f->run);
+      options.record = true;
+      const physics::CellOptions cell = cell_options(f->run);
+      const pick::PickingResult r = run_pick(table, options, cell, f->quiet);
+      io::Json j = io::picking_to_json(r, false);
+      io::Json files = io::Json::array();
+      write_replay(f->out, r, cell.layout, files);
+      j["pictures"] = f->out;
+      io::Json log = io::Json::array();  // a line per attempt; `mog pick` prints the whole log
+      for (const pick::AttemptRecord& a : r.attempts) {
+        log.push_back(io::Json{{"attempt", a.index}, {"outcome", std::string(physics::to_string(a.execution.outcome))},
+                               {"picked", a.execution.picked}});
+      }
+      j["attempts_log"] = std::move(log);
+      ctx.print(j);
     };
   });
 }

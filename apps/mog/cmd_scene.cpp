@@ -12,6 +12,7 @@ void add_scene_command(CLI::App& app, Context& ctx, Action& action) {
       "validate", "Validate a scene and print it normalised (the built-in default scene without FILE)");
   auto file = std::make_shared<std::string>();
   validate->add_option("FILE", *file, "scene JSON file, or - for standard input");
+  add_scene_generate_command(*scene, ctx, action);
   validate->callback([&ctx, &action, file] {
     action = [&ctx, file] {
       const model::ObjectLibrary lib = ctx.library();

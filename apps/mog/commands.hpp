@@ -12,6 +12,8 @@
 #include "mog/grasp/candidates.hpp"
 #include "mog/io/json_read.hpp"
 #include "mog/physics/grasp_simulator.hpp"
+#include "mog/physics/picking_cell.hpp"
+#include "mog/pick/picking.hpp"
 #include "mog/model/object_shape.hpp"
 #include "mog/model/scene.hpp"
 
@@ -57,9 +59,41 @@ struct PhysicsFlags {
 void add_physics_flags(CLI::App& cmd, PhysicsFlags& flags);
 physics::PhysicsOptions physics_options(const PhysicsFlags& flags);
 
+/// Flags of a picking run, shared by pick, demo and experiment picking.
+struct PickRunFlags {
+  std::string mode = "multi";
+  std::string pose_noise = "0,0";
+  double motion_time_s = 10.5;
+  std::size_t max_attempts = 100;
+  double time_limit_s = 0.0;
+  std::size_t threads = 1;
+  double object_friction = 0.3;
+  double table_friction = 0.3;
+  double jaw_friction = 0.8;
+  double arm_speed_mps = 0.5;
+  CandidateFlags candidates;
+  PhysicsFlags physics;
+};
+/// The flags of `flags`; --mode and --threads only for `one_run` (mog pick): an
+/// experiment runs both modes, and its --threads runs tables at once.
+void add_pick_run_flags(CLI::App& cmd, PickRunFlags& flags, bool one_run);
+/// The run's options; throws InputError for a bad --pose-noise or --seed.
+pick::PickingOptions picking_options(const PickRunFlags& flags);
+physics::CellOptions cell_options(const PickRunFlags& flags);
+/// Runs the picking loop on `table` in a fresh MuJoCo cell, with progress on stderr
+/// unless quiet.
+pick::PickingResult run_pick(const model::Scene& table, const pick::PickingOptions& options,
+                             const physics::CellOptions& cell, bool quiet);
+/// attempt_NNN.svg per attempt and final.svg into `dir` (a recorded run); their paths
+/// are appended to `files`.
+void write_replay(const std::string& dir, const pick::PickingResult& r, const physics::CellLayout& layout, io::Json& files);
+
 /// Each registers a subcommand on `app`; `action` is set to run it.
 void add_objects_command(CLI::App& app, Context& ctx, Action& action);
 void add_scene_command(CLI::App& app, Context& ctx, Action& action);
+/// `scene generate`, registered on the `scene` subcommand.
+void add_scene_generate_command(CLI::App& scene, Context& ctx, Action& action);
+void add_pick_command(CLI::App& app, Context& ctx, Action& action);
 void add_render_command(CLI::App& app, Context& ctx, Action& action);
 void add_demo_command(CLI::App& app, Context& ctx, Action& action);
 void add_check_command(CLI::App& app, Context& ctx, Action& action);

@@ -52,4 +52,34 @@ std::string conditions_plot_svg(const ConditionsExperimentResult& r) {
   return viz::render_bar_chart_svg(c, 720.0);
 }
 
+std::string picking_plot_svg(const PickingExperimentResult& r) {
+  // the paper's Table 1 (physical robot, 20 tables): success %, picked %, PPH.
+  struct Paper {
+    pick::PickMode mode;
+    double success, success_ci, picked, picked_ci, pph, pph_ci;
+  };
+  constexpr Paper kPaper[] = {{pick::PickMode::multi, 83.33, 4.29, 99.52, 0.48, 340.08, 27.09},
+                              {pick::PickMode::single, 73.31, 4.84, 97.77, 1.42, 212.59, 19.03}};
+  viz::BarChart rates{.title = "(a) success rate and percent picked", .y_label = "%"};
+  viz::BarChart pph{.title = "(b) picks per hour", .y_label = "PPH"};
+  rates.groups = {"success rate", "picked"};
+  pph.groups = {"PPH"};
+  for (const PickingModeSummary& s : r.by_mode) {
+    const bool multi = s.mode == pick::PickMode::multi;
+    const std::string name = std::string(pick::to_string(s.mode)) + " (mog)";
+    const std::string color = multi ? "#15803d" : "#2563eb";
+    rates.series.push_back({.name = name, .color = color, .values = {s.success_rate_percent.mean, s.picked_percent.mean},
+                            .errors = {s.success_rate_percent.ci95, s.picked_percent.ci95}});
+    pph.series.push_back({.name = name, .color = color, .values = {s.pph.mean}, .errors = {s.pph.ci95}});
+    for (const Paper& p : kPaper) {
+      if (p.mode != s.mode) continue;
+      const std::string paper = std::string(pick::to_string(s.mode)) + " (paper)";
+      const std::string light = multi ? "#86efac" : "#93c5fd";
+      rates.series.push_back({.name = paper, .color = light, .values = {p.success, p.picked}, .errors = {p.success_ci, p.picked_ci}});
+      pph.series.push_back({.name = paper, .color = light, .values = {p.pph}, .errors = {p.pph_ci}});
+    }
+  }
+  return viz::render_bar_charts_svg({rates, pph});
+}
+
 }  // namespace mog::experiments

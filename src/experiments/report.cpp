@@ -117,4 +117,96 @@ io::Json conditions_to_json(const ConditionsExperimentResult& r) {
   return j;
 }
 
+namespace {
+
+io::Json failures_to_json(const std::map<std::string, std::size_t>& failures) {
+  io::Json j = io::Json::object();
+  for (const auto& [kind, n] : failures) j[kind] = n;
+  return j;
+}
+
+io::Json picking_metrics_json(const pick::PickingMetrics& m) {
+  return io::Json{{"attempts", m.attempts},
+                  {"successful_attempts", m.successful_attempts},
+                  {"success_rate_percent", m.success_rate_percent},
+                  {"objects_picked", m.objects_picked},
+                  {"objects_total", m.objects_total},
+                  {"picked_percent", m.picked_percent},
+                  {"pph", m.pph},
+                  {"objects_per_successful_attempt", m.objects_per_successful_attempt},
+                  {"planning_time_mean_s", m.planning_time_mean_s},
+                  {"planning_time_max_s", m.planning_time_max_s}};
+}
+
+}  // namespace
+
+io::Json picking_to_json(const PickingExperimentResult& r, bool records) {
+  const PickingExperimentOptions& o = r.options;
+  io::Json j = io::Json::object();
+  j["experiment"] = "picking";
+  io::Json modes = io::Json::array();
+  for (const pick::PickMode m : o.modes) modes.push_back(std::string(pick::to_string(m)));
+  j["options"] = {{"tables", o.tables},
+                  {"seed", o.seed},
+                  {"modes", std::move(modes)},
+                  {"objects", o.table.objects},
+                  {"motion_time_s", o.picking.motion_time_s},
+                  {"max_attempts", o.picking.max_attempts},
+                  {"pose_noise", {o.picking.camera.noise.xy_m, o.picking.camera.noise.theta_rad}},
+                  {"criterion", std::string(physics::to_string(o.picking.planner_physics.criterion))},
+                  {"plant_object_friction", o.cell.physics.object_friction},
+                  {"plant_table_friction", o.cell.physics.table_friction},
+                  {"plant_jaw_friction", o.cell.physics.jaw_friction},
+                  {"arm_speed_mps", o.cell.arm_speed_mps}};
+  for (const PickingModeSummary& s : r.by_mode) {
+    io::Json m = io::Json::object();
+    m["tables"] = s.tables;
+    m["success_rate_percent"] = summary_to_json(s.success_rate_percent);
+    m["picked_percent"] = summary_to_json(s.picked_percent);
+    m["pph"] = summary_to_json(s.pph);
+    m["objects_per_successful_attempt"] = s.objects_per_successful_attempt;
+    m["attempts"] = s.attempts_total;
+    m["attempts_per_table"] = summary_to_json(s.attempts);
+    m["successful_attempts"] = s.successful_attempts;
+    m["objects_picked"] = s.objects_picked;
+    m["planning_time_per_attempt_s"] = summary_to_json(s.planning_time_s);
+    m["tables_cleared"] = s.tables_cleared;
+    m["failed_attempts"] = failures_to_json(s.failures);
+    j[std::string(pick::to_string(s.mode))] = std::move(m);
+  }
+  j["pph_ratio"] = r.pph_ratio;
+  j["wall_time_s"] = r.wall_time_s;
+  if (records) {
+    io::Json list = io::Json::array();
+    for (const PickingRunRecord& p : r.records) {
+      io::Json rec = picking_metrics_json(p.metrics);
+      rec["table"] = p.table;
+      rec["mode"] = std::string(pick::to_string(p.mode));
+      rec["stop"] = std::string(pick::to_string(p.stop));
+      rec["objects_left"] = p.objects_left;
+      rec["fell_off"] = p.fell_off;
+      rec["failed_attempts"] = failures_to_json(p.failures);
+      rec["wall_time_s"] = p.wall_time_s;
+      list.push_back(std::move(rec));
+    }
+    j["records"] = std::move(list);
+  }
+  return j;
+}
+
+std::string picking_to_csv(const PickingExperimentResult& r) {
+  std::string csv =
+      "table,mode,attempts,successful_attempts,success_rate_percent,objects_picked,picked_percent,pph,planning_time_mean_s,"
+      "stop\n";
+  for (const PickingRunRecord& p : r.records) {
+    char line[256];
+    std::snprintf(line, sizeof line, "%zu,%s,%zu,%zu,%.4f,%zu,%.4f,%.4f,%.6f,%s\n", p.table,
+                  std::string(pick::to_string(p.mode)).c_str(), p.metrics.attempts, p.metrics.successful_attempts,
+                  p.metrics.success_rate_percent, p.metrics.objects_picked, p.metrics.picked_percent, p.metrics.pph,
+                  p.metrics.planning_time_mean_s, std::string(pick::to_string(p.stop)).c_str());
+    csv += line;
+  }
+  return csv;
+}
+
 }  // namespace mog::experiments

@@ -87,6 +87,32 @@ grasp::Grasp parse_grasp(std::string_view text, const std::string& flag) {
   return {v[0], v[1], v[2]};
 }
 
+std::vector<double> parse_numbers(std::string_view text, const std::string& flag, std::initializer_list<const char*> names,
+                                  std::string_view units) {
+  const std::vector<std::string_view> parts = split(text, ',');
+  std::string pattern;
+  for (const char* n : names) {
+    if (!pattern.empty()) pattern += ',';
+    pattern += n;
+  }
+  if (parts.size() != names.size()) {
+    throw InputError(flag, {},
+                     "expected " + pattern + " (" + std::string(units) + "), got " + std::to_string(parts.size()) +
+                         " value(s) in " + quoted(text));
+  }
+  std::vector<double> v;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    try {
+      v.push_back(parse_double(parts[i], flag));
+    } catch (const InputError&) {
+      std::string message = names.begin()[i];
+      message += " must be a finite number, got " + quoted(parts[i]) + " in " + quoted(text);
+      throw InputError(flag, {}, message);
+    }
+  }
+  return v;
+}
+
 std::vector<std::string> parse_id_list(std::string_view text, const std::string& flag) {
   std::vector<std::string> ids;
   for (const std::string_view part : split(text, ',')) {

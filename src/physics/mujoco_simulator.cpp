@@ -189,7 +189,7 @@ SimulationResult MujocoSimulator::rest(double duration_s) const {
   detail::Run run;
   try {
     world_.start_away(run, r);
-    world_.wait(run, world_.close_model(), duration_s, "resting");
+    world_.wait(run, world_.close_model(), duration_s, detail::kRestPhase);
     r.verdict = Verdict::success;
   } catch (const Inconclusive& e) {
     r.reason = e.what();

@@ -219,14 +219,14 @@ void MujocoWorld::record(Run& run, const char* phase) const {
   run.next_frame_time_s = d->time + options_.frame_interval_s - 1e-9;
 }
 
-void MujocoWorld::step(Run& run, const mjModel* m, const char* phase) const {
+void MujocoWorld::step(Run& run, const mjModel* m, const Phase& phase) const {
   mjData* d = run.data.get();
   const double t = d->time;
   mj_step(m, d);
   ++run.result->steps;
   const std::string bad = health(m, d, t);
-  if (!bad.empty()) throw Inconclusive(std::string("while ") + phase + ": " + bad);
-  if (run.record && d->time >= run.next_frame_time_s) record(run, phase);
+  if (!bad.empty()) throw Inconclusive(std::string("while ") + phase.doing + ": " + bad);
+  if (run.record && d->time >= run.next_frame_time_s) record(run, phase.name);
 }
 
 void MujocoWorld::start(Run& run, const grasp::Grasp& g, const grasp::ConditionResult& open, bool record,
@@ -260,7 +260,7 @@ void MujocoWorld::start(Run& run, const grasp::Grasp& g, const grasp::ConditionR
   run.lift0 = d->qpos[q_lift_];
   run.carried_m = {};
   run.next_frame_time_s = 0.0;
-  if (record) MujocoWorld::record(run, "close");
+  if (record) MujocoWorld::record(run, kClosePhase.name);
 }
 
 void MujocoWorld::start_away(Run& run, SimulationResult& result) const {
@@ -290,7 +290,7 @@ void MujocoWorld::close(Run& run) const {
   history.emplace_back(d->qpos[q_left_], d->qpos[q_right_]);
   const double limit = o.rest_speed_mps * o.rest_window_s;
   for (std::size_t k = 0; k < max_steps; ++k) {
-    step(run, m, "closing");
+    step(run, m, kClosePhase);
     history.emplace_back(d->qpos[q_left_], d->qpos[q_right_]);
     if (history.size() > window) {
       const auto& now = history.back();
@@ -343,7 +343,7 @@ double MujocoWorld::lift(Run& run, const mjModel* lm, double height_m, double du
     // (written out rather than minimum_jerk(tau): the same rounding as ever, so verdicts
     // stay bit-identical.)
     d->ctrl[a_lift_] = run.lift0 + height_m * tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
-    step(run, lm, "lifting");
+    step(run, lm, kLiftPhase);
   }
   mj_kinematics(lm, d);
   const double rise = d->qpos[q_lift_] - run.lift0;
@@ -374,13 +374,13 @@ void MujocoWorld::carry(Run& run, const mjModel* m, geom::Vec2 offset_W, double 
     const geom::Vec2 target = from + s * (to - from);
     d->ctrl[a_carry_x_] = target.x;
     d->ctrl[a_carry_y_] = target.y;
-    step(run, m, "carrying");
+    step(run, m, kCarryPhase);
   }
   run.carried_m = run.carried_m + offset_W;
   mj_kinematics(m, d);
 }
 
-void MujocoWorld::wait(Run& run, const mjModel* m, double duration_s, const char* phase) const {
+void MujocoWorld::wait(Run& run, const mjModel* m, double duration_s, const Phase& phase) const {
   const auto steps = static_cast<std::size_t>(std::ceil(duration_s / m->opt.timestep));
   for (std::size_t k = 0; k < steps; ++k) step(run, m, phase);
   mj_kinematics(m, run.data.get());

@@ -25,6 +25,17 @@ class Inconclusive : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A phase of a run: its name in frames ("close") and in messages ("closing").
+struct Phase {
+  const char* name;
+  const char* doing;
+};
+inline constexpr Phase kClosePhase{"close", "closing"};
+inline constexpr Phase kLiftPhase{"lift", "lifting"};
+inline constexpr Phase kCarryPhase{"carry", "carrying"};
+inline constexpr Phase kSettlePhase{"settle", "settling"};
+inline constexpr Phase kRestPhase{"rest", "resting"};
+
 /// The state of one run of a world: its mjData and what the phases share.
 struct Run {
   DataPtr data;
@@ -93,7 +104,7 @@ class MujocoWorld {
   /// `duration_s`, then holds for `hold_s`. Needs carry joints. Throws Inconclusive.
   void carry(Run& run, const mjModel* m, geom::Vec2 offset_W, double duration_s, double hold_s) const;
   /// Steps model `m` for `duration_s` with the controls as they are. Throws Inconclusive.
-  void wait(Run& run, const mjModel* m, double duration_s, const char* phase) const;
+  void wait(Run& run, const mjModel* m, double duration_s, const Phase& phase) const;
   /// Poses of every scene object (unsimulated ones where the scene has them) and their
   /// tilts, into the run's result; sim_time_s too.
   void store_final_state(Run& run) const;
@@ -112,7 +123,7 @@ class MujocoWorld {
   [[nodiscard]] std::string health(const mjModel* m, const mjData* d, double previous_time) const;
   [[nodiscard]] std::string body_label(const mjModel* m, int geom) const;
   // one step of `m` with the health check and frame recording.
-  void step(Run& run, const mjModel* m, const char* phase) const;
+  void step(Run& run, const mjModel* m, const Phase& phase) const;
   void record(Run& run, const char* phase) const;
 
   model::Scene scene_;

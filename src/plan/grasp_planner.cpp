@@ -1,7 +1,9 @@
 #include "mog/plan/grasp_planner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
+#include <stdexcept>
 #include <thread>
 
 #include "mog/model/rng.hpp"
@@ -60,6 +62,22 @@ std::vector<physics::SimulationResult> simulate_batch(const physics::GraspSimula
   }
   return results;
 }
+
+// stands in where plan_with will simulate nothing.
+class NoSimulator final : public physics::GraspSimulator {
+ public:
+  explicit NoSimulator(const physics::PhysicsOptions& options) : options_(options) {}
+  physics::SimulationResult simulate(const grasp::Grasp&, std::span<const std::size_t>, bool) const override {
+    throw std::logic_error("plan_grasp: a candidate was simulated without a simulator");
+  }
+  physics::SimulationResult rest(double) const override {
+    throw std::logic_error("plan_grasp: no simulator was built");
+  }
+  const physics::PhysicsOptions& options() const override { return options_; }
+
+ private:
+  physics::PhysicsOptions options_;
+};
 
 }  // namespace
 
@@ -142,8 +160,16 @@ PlanResult plan_grasp(const model::Scene& scene, std::vector<std::size_t> group,
     const auto v = scene.object(i).footprint().vertices();
     focus.insert(focus.end(), v.begin(), v.end());
   }
+  // no candidate passes the filter: nothing to simulate, so no simulator to build (the
+  // picking system plans many groups that are too wide for the gripper).
+  const bool nothing_to_simulate =
+      set.ranked.empty() || (filters(options.method) && std::none_of(set.ranked.begin(), set.ranked.end(), [](const grasp::Candidate& c) {
+        return c.conditions.reason == grasp::Reason::admissible;
+      }));
   const auto setup_start = Clock::now();
-  const std::unique_ptr<physics::GraspSimulator> sim = physics::make_mujoco_simulator(scene, physics_options, focus);
+  const std::unique_ptr<physics::GraspSimulator> sim =
+      nothing_to_simulate ? std::make_unique<NoSimulator>(physics_options)
+                          : physics::make_mujoco_simulator(scene, physics_options, focus);
   const double setup_time = seconds_since(setup_start);
   PlanResult r = plan_with(ev, set, *sim, options);
   r.candidates_time_s = candidates_time;

@@ -69,6 +69,7 @@ void draw_grasp(SvgDocument& svg, const GraspMark& mark, const model::Gripper& g
 Box fitted_view(const model::Scene& scene, std::span<const GraspMark> grasps, const RenderOptions& options) {
   Box box;
   for (const model::SceneObject& o : scene.objects()) box.add(o.footprint().vertices());
+  for (const RenderOptions::Area& a : options.areas) box.add(a.ring_W);
   for (const GraspMark& m : grasps) {
     const grasp::GraspGeometry g = grasp::grasp_geometry(m.grasp, scene.gripper());
     if (m.style == GraspMark::Style::spoke) {
@@ -91,6 +92,15 @@ std::string render_scene_svg(const model::Scene& scene, std::span<const GraspMar
   const double span = std::max(box.xmax - box.xmin, box.ymax - box.ymin) / 1.3;
   SvgDocument svg(box, options.width_px);
 
+  for (const RenderOptions::Area& a : options.areas) {
+    svg.polygon(a.ring_W, a.fill, "#9ca3af", 1.0, 1.0);
+    if (!a.label.empty() && !a.ring_W.empty()) {
+      Box corner;
+      corner.add(a.ring_W);
+      svg.text({corner.xmin + 0.1 * (corner.xmax - corner.xmin), corner.ymax - 0.04 * (corner.ymax - corner.ymin)}, a.label,
+               12.0, "#4b5563");
+    }
+  }
   std::vector<geom::ConvexPolygon> footprints;
   for (std::size_t i = 0; i < scene.size(); ++i) {
     const model::SceneObject& o = scene.object(i);
@@ -98,8 +108,10 @@ std::string render_scene_svg(const model::Scene& scene, std::span<const GraspMar
   }
   for (std::size_t i = 0; i < scene.size(); ++i) {
     const bool lifted = i < options.heights_m.size() && options.heights_m[i] > 0.002;
-    svg.polygon(footprints[i].vertices(), model::to_hex(scene.object(i).shape().color), lifted ? "#111111" : "#333333",
-                lifted ? 0.55 : 0.85, lifted ? 2.5 : 1.2);
+    const bool outlined = i < options.outlines.size() && !options.outlines[i].empty();
+    svg.polygon(footprints[i].vertices(), model::to_hex(scene.object(i).shape().color),
+                outlined ? options.outlines[i] : (lifted ? "#111111" : "#333333"), lifted ? 0.55 : 0.85,
+                outlined ? 3.0 : (lifted ? 2.5 : 1.2));
   }
   for (const GraspMark& m : grasps) draw_grasp(svg, m, scene.gripper());
   if (options.labels) {

@@ -136,14 +136,23 @@ TEST_F(Cli, RenderOfBadSceneWritesNothing) {
   EXPECT_THAT(r2.err, HasSubstr("does not exist"));
 }
 
-TEST_F(Cli, DemoRunsOnTheDefaultScene) {
-  const std::string out = path("demo.svg");
-  const Outcome r = mog({"demo", "--out", out});
+TEST_F(Cli, DemoPicksFromTheDefaultTableAndDrawsEveryAttempt) {
+  const std::string out = path("demo");
+  const Outcome r = mog({"demo", "--out", out, "--max-attempts", "2", "--quiet"});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_TRUE(fs::exists(out));
   const io::Json j = io::Json::parse(r.out);
-  EXPECT_EQ(j["scene"]["objects"].size(), 3u);
-  EXPECT_TRUE(j["plan"]["found"].get<bool>());
+  EXPECT_EQ(j["mode"], "multi");
+  EXPECT_EQ(j["objects_total"], 33);
+  EXPECT_EQ(j["attempts"], 2);
+  EXPECT_GT(j["objects_picked"].get<int>(), 0);
+  EXPECT_EQ(j["stop"]["reason"], "attempt_limit");
+  for (const char* f : {"attempt_001.svg", "attempt_002.svg", "final.svg"}) {
+    const fs::path svg = fs::path(out) / f;
+    ASSERT_TRUE(fs::exists(svg)) << svg;
+    std::ifstream in(svg);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_TRUE(test::parse_xml(text).ok) << svg;
+  }
 }
 
 }  // namespace

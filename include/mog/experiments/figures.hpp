@@ -4,6 +4,7 @@
 #include <string>
 
 #include "mog/experiments/conditions_experiment.hpp"
+#include "mog/experiments/picking_experiment.hpp"
 #include "mog/experiments/planning_experiment.hpp"
 
 namespace mog::experiments {
@@ -15,5 +16,9 @@ std::string planning_plot_svg(const PlanningExperimentResult& r);
 /// Fig. 8 as SVG: the share of simulated failures predicted by the area condition, the
 /// diameter condition alone and both together, per object count.
 std::string conditions_plot_svg(const ConditionsExperimentResult& r);
+
+/// Table 1 as SVG: success rate, percent picked and PPH of each mode, means over the
+/// tables with 95 % confidence intervals, beside the paper's physical results.
+std::string picking_plot_svg(const PickingExperimentResult& r);
 
 }  // namespace mog::experiments

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "mog/experiments/conditions_experiment.hpp"
+#include "mog/experiments/picking_experiment.hpp"
 #include "mog/experiments/planning_experiment.hpp"
 #include "mog/io/json_read.hpp"
 
@@ -26,5 +27,15 @@ std::string planning_to_csv(const PlanningExperimentResult& r);
 /// paper's split: area + diameter_only = either), either, and both predict; false
 /// negatives; candidates per scene.
 io::Json conditions_to_json(const ConditionsExperimentResult& r);
+
+/// Table 1: options; per mode (`multi`, `single`) success_rate_percent, picked_percent,
+/// pph (each {mean, ci95, ...} over tables), objects_per_successful_attempt, attempts
+/// (total, and per table), planning time per attempt, tables cleared, failed attempts by
+/// kind; pph_ratio (multi over single); with `records`, every run.
+io::Json picking_to_json(const PickingExperimentResult& r, bool records);
+
+/// One line per run: table,mode,attempts,successful_attempts,success_rate_percent,
+/// objects_picked,picked_percent,pph,planning_time_mean_s,stop.
+std::string picking_to_csv(const PickingExperimentResult& r);
 
 }  // namespace mog::experiments

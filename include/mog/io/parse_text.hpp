@@ -2,6 +2,7 @@
 // Parsing command-line values strictly: the whole text must be the number(s).
 
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,6 +19,11 @@ std::uint64_t parse_uint(std::string_view text, const std::string& flag);
 
 /// "X,Y,THETA" (m, m, rad), each finite and within the model's sanity bounds.
 grasp::Grasp parse_grasp(std::string_view text, const std::string& flag);
+
+/// "A,B,...": exactly one finite number per name, e.g. names {"SXY", "STH"} for
+/// "0.001,0.017"; `units` is said in the message ("metres, radians").
+std::vector<double> parse_numbers(std::string_view text, const std::string& flag, std::initializer_list<const char*> names,
+                                  std::string_view units);
 
 /// "a,b,c": non-empty items, no duplicates.
 std::vector<std::string> parse_id_list(std::string_view text, const std::string& flag);

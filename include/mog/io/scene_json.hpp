@@ -40,4 +40,8 @@ Json gripper_to_json(const model::Gripper& gripper);
 /// class lined up as in its protocol.
 std::string_view default_scene_text();
 
+/// The built-in default table of `mog pick` and `mog demo` (data/scenes/paper_table.json):
+/// the paper's 33 objects in clusters on the picking cell's table.
+std::string_view default_table_text();
+
 }  // namespace mog::io

@@ -40,7 +40,17 @@ struct RenderOptions {
   std::vector<geom::Pose2> poses;
   /// When not empty: each object's rise above the table (m); lifted objects are marked.
   std::vector<double> heights_m;
-  /// The world box to show; fitted to the scene and grasps when empty.
+  /// When not empty: each object's outline colour; an empty entry keeps the default.
+  std::vector<std::string> outlines;
+  /// Regions of the table drawn beneath the objects (world frame), each with a label at
+  /// its top left corner: the table itself, a bin.
+  struct Area {
+    std::vector<geom::Vec2> ring_W;
+    std::string fill;
+    std::string label;
+  };
+  std::vector<Area> areas;
+  /// The world box to show; fitted to the scene, grasps and areas when empty.
   Box view;
 };
 

@@ -1,0 +1,151 @@
+// mog pick: clear a table in the simulated picking cell with the paper's picking system
+// (Alg. 1) or the single-object baseline, and report the paper's metrics.
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "mog/io/file_io.hpp"
+#include "mog/io/json_write.hpp"
+#include "mog/io/parse_text.hpp"
+#include "mog/io/pick_json.hpp"
+#include "mog/io/scene_json.hpp"
+#include "mog/model/input_error.hpp"
+#include "mog/viz/picking_render.hpp"
+
+namespace mog::cli {
+
+namespace {
+
+struct PickFlags {
+  std::string scene;
+  PickRunFlags run;
+  std::string replay;
+  bool quiet = false;
+};
+
+}  // namespace
+
+void add_pick_run_flags(CLI::App& cmd, PickRunFlags& f, bool one_run) {
+  if (one_run) {
+    cmd.add_option("--mode", f.mode, "multi: the paper's picking system (largest groups first); single: one random object per attempt")
+        ->check(CLI::IsMember({"multi", "single"}))
+        ->capture_default_str();
+    cmd.add_option("--threads", f.threads, "simulations at once in the planner (the run does not change)")
+        ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
+        ->capture_default_str();
+  }
+  cmd.add_option("--pose-noise", f.pose_noise,
+                 "the camera's pose error in the cell: standard deviations of x and y (m) and of the yaw (rad)")
+      ->type_name("SXY,STH")
+      ->capture_default_str();
+  cmd.add_option("--motion-time", f.motion_time_s, "the arm's motion time per attempt (s), added to planning time for PPH")
+      ->check(CLI::Range(0.0, 3600.0))
+      ->capture_default_str();
+  cmd.add_option("--max-attempts", f.max_attempts, "stop after this many attempts")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
+      ->capture_default_str();
+  cmd.add_option("--time-limit", f.time_limit_s, "stop once the attempts' planning + motion time reaches this (s); 0: none")
+      ->check(CLI::Range(0.0, 1e7))
+      ->capture_default_str();
+  cmd.add_option("--plant-object-friction", f.object_friction, "the cell's friction between objects")
+      ->check(CLI::Range(0.0, 5.0))
+      ->capture_default_str();
+  cmd.add_option("--plant-table-friction", f.table_friction, "the cell's friction between objects and the table")
+      ->check(CLI::Range(0.0, 5.0))
+      ->capture_default_str();
+  cmd.add_option("--plant-jaw-friction", f.jaw_friction, "the cell's friction between the jaw pads and objects")
+      ->check(CLI::Range(0.0, 5.0))
+      ->capture_default_str();
+  cmd.add_option("--arm-speed", f.arm_speed_mps, "the cell's arm: peak speed of the lift and carry (m/s)")
+      ->check(CLI::Range(0.01, 5.0))
+      ->capture_default_str();
+  add_candidate_flags(cmd, f.candidates);
+  add_physics_flags(cmd, f.physics);
+}
+
+pick::PickingOptions picking_options(const PickRunFlags& f) {
+  pick::PickingOptions o;
+  o.mode = *pick::parse_pick_mode(f.mode);
+  o.planner.candidates = candidate_options(f.candidates);
+  o.planner.seed = o.planner.candidates.seed;
+  o.planner.threads = f.threads;
+  o.planner_physics = physics_options(f.physics);
+  o.seed = o.planner.candidates.seed;
+  const std::vector<double> noise = io::parse_numbers(f.pose_noise, "--pose-noise", {"SXY", "STH"}, "metres, radians");
+  o.camera.noise = {noise[0], noise[1]};
+  model::validate_pose_sigma(o.camera.noise, "--pose-noise");
+  o.camera.resolve = pick::camera_observation_options(o.camera.noise);
+  o.motion_time_s = f.motion_time_s;
+  o.max_attempts = f.max_attempts;
+  o.time_limit_s = f.time_limit_s;
+  return o;
+}
+
+physics::CellOptions cell_options(const PickRunFlags& f) {
+  physics::CellOptions c = physics::default_cell_options();
+  c.physics.object_friction = f.object_friction;
+  c.physics.object_lift_friction = f.object_friction;
+  c.physics.table_friction = f.table_friction;
+  c.physics.jaw_friction = f.jaw_friction;
+  c.arm_speed_mps = f.arm_speed_mps;
+  return c;
+}
+
+void write_replay(const std::string& dir, const pick::PickingResult& r, const physics::CellLayout& layout, io::Json& files) {
+  for (const pick::AttemptRecord& a : r.attempts) {
+    char name[32];
+    std::snprintf(name, sizeof name, "attempt_%03zu.svg", a.index);
+    const std::string path = (std::filesystem::path(dir) / name).string();
+    io::write_file_atomic(path, viz::render_attempt_svg(*a.table, a, layout));
+    files.push_back(path);
+  }
+  const std::string path = (std::filesystem::path(dir) / "final.svg").string();
+  io::write_file_atomic(path, viz::render_final_table_svg(*r.final_table, r, layout));
+  files.push_back(path);
+}
+
+pick::PickingResult run_pick(const model::Scene& table, const pick::PickingOptions& options, const physics::CellOptions& cell,
+                             bool quiet) {
+  const std::unique_ptr<physics::PickingCell> plant = physics::make_mujoco_cell(table, cell);
+  const auto progress = [quiet](const pick::AttemptRecord& a, std::size_t left) {
+    if (quiet) return;
+    std::cerr << "pick: attempt " << a.index << ": " << physics::to_string(a.execution.outcome) << ", "
+              << a.execution.picked.size() << " picked, " << left << " objects left\n";
+  };
+  return pick::run_picking(*plant, options, progress);
+}
+
+void add_pick_command(CLI::App& app, Context& ctx, Action& action) {
+  CLI::App* cmd = app.add_subcommand(
+      "pick", "Clear a table in the simulated picking cell (Alg. 1) and report success rate, percent picked and PPH");
+  auto f = std::make_shared<PickFlags>();
+  cmd->add_option("--scene", f->scene, "the table (default: the built-in 33-object paper table)")->type_name("FILE");
+  add_pick_run_flags(*cmd, f->run, true);
+  cmd->add_option("--replay", f->replay, "write an SVG of the table before each attempt into this folder")->type_name("DIR");
+  cmd->add_flag("--quiet", f->quiet, "no progress on stderr");
+  cmd->callback([&ctx, &action, f] {
+    action = [&ctx, f] {
+      const model::ObjectLibrary lib = ctx.library();
+      const model::Scene table = f->scene.empty() ? io::parse_scene(io::default_table_text(), "<default table>", lib)
+                                                  : io::load_scene(f->scene, lib);
+      pick::PickingOptions options = picking_options(f->run);
+      options.record = !f->replay.empty();
+      const physics::CellOptions cell = cell_options(f->run);
+      if (!f->replay.empty()) io::ensure_writable_directory(f->replay);
+      const pick::PickingResult r = run_pick(table, options, cell, f->quiet);
+      io::Json j = io::picking_to_json(r);
+      j["options"] = io::picking_options_to_json(options);
+      if (!f->replay.empty()) {
+        io::Json files = io::Json::array();
+        write_replay(f->replay, r, cell.layout, files);
+        j["replay"] = std::move(files);
+      }
+      ctx.print(j);
+    };
+  });
+}
+
+}  // namespace mog::cli

@@ -1,0 +1,77 @@
+#pragma once
+// The paper's picking experiment (sec. 7.4, Table 1) in the simulated cell: generated
+// 33-object tables, each cleared once by the multi-object picking system and once by the
+// single-object baseline, compared in success rate, percent picked and picks per hour.
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mog/experiments/paper_table.hpp"
+#include "mog/experiments/statistics.hpp"
+#include "mog/physics/picking_cell.hpp"
+#include "mog/pick/picking.hpp"
+
+namespace mog::experiments {
+
+struct PickingExperimentOptions {
+  std::size_t tables = 20;                  ///< the paper: 20 scenes
+  std::uint64_t seed = 2022;                ///< table k is paper_table(seed + k); its runs use seed + k too
+  std::vector<pick::PickMode> modes{pick::PickMode::multi, pick::PickMode::single};
+  pick::PickingOptions picking;             ///< everything but mode and seed, shared by both modes
+  physics::CellOptions cell = physics::default_cell_options();
+  PaperTableOptions table;
+  std::size_t threads = 1;                  ///< runs (table and mode) at once; the results do not change
+};
+
+/// One run: one mode on one table.
+struct PickingRunRecord {
+  std::size_t table = 0;
+  pick::PickMode mode = pick::PickMode::multi;
+  pick::PickingMetrics metrics;
+  pick::StopReason stop = pick::StopReason::table_clear;
+  std::size_t objects_left = 0;
+  std::size_t fell_off = 0;
+  /// Failed attempts by "outcome: reason" (object ids left out of the reason).
+  std::map<std::string, std::size_t> failures;
+  double wall_time_s = 0.0;
+};
+
+/// Per mode, over the tables.
+struct PickingModeSummary {
+  pick::PickMode mode = pick::PickMode::multi;
+  std::size_t tables = 0;
+  Summary success_rate_percent;   ///< per table
+  Summary picked_percent;
+  Summary pph;
+  Summary attempts;
+  Summary planning_time_s;        ///< each table's mean planning time per attempt
+  std::size_t attempts_total = 0;
+  std::size_t successful_attempts = 0;
+  std::size_t objects_picked = 0;
+  double objects_per_successful_attempt = 0.0;  ///< over every table
+  std::map<std::string, std::size_t> failures;  ///< summed over the tables
+  std::size_t tables_cleared = 0;
+};
+
+struct PickingExperimentResult {
+  PickingExperimentOptions options;
+  std::vector<PickingRunRecord> records;        ///< by table, then mode
+  std::vector<PickingModeSummary> by_mode;
+  /// Mean PPH of multi over that of single (when both ran): the paper's 340.08 / 212.59.
+  double pph_ratio = 0.0;
+  double wall_time_s = 0.0;
+};
+
+/// "outcome: reason" of a failed attempt, with object ids replaced by "X", so that
+/// failures of the same kind count together.
+std::string failure_kind(const physics::Execution& e);
+
+/// Runs the experiment; `progress` (may be empty) is called after each run with runs
+/// done and the total.
+PickingExperimentResult run_picking_experiment(const PickingExperimentOptions& options, const model::ObjectLibrary& library,
+                                               const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+}  // namespace mog::experiments

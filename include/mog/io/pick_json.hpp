@@ -1,0 +1,34 @@
+#pragma once
+// JSON forms of picking runs: executions in the cell, attempts, metrics, whole runs.
+
+#include "mog/io/json_read.hpp"
+#include "mog/pick/picking.hpp"
+
+namespace mog::io {
+
+/// outcome, reason, picked, dropped, fell_off, moved (ids), adjusted, max_adjustment,
+/// simulated_objects, steps, sim_time_s, wall_time_s.
+Json execution_to_json(const physics::Execution& e);
+
+/// attempt, group, grasp, objects_picked (count), picked (ids), outcome, reason,
+/// planning_time_s, motion_time_s, groups_planned, simulations, objects_before,
+/// objects_after, observation_adjustment, execution.
+Json attempt_to_json(const pick::AttemptRecord& a);
+
+/// The metrics under the names of the paper and of `mog pick`: attempts,
+/// successful_attempts, success_rate_percent, objects_total, objects_picked,
+/// picked_percent, pph, objects_per_successful_attempt, attempt_time_s, planning_time_s
+/// {mean, max, total}.
+Json metrics_to_json(const pick::PickingMetrics& m);
+
+/// A run: mode, the metrics (flat, as metrics_to_json), objects_left, fell_off, stop
+/// {reason, detail}, final_planning_time_s, wall_time_s, and with `attempts_log` every
+/// attempt.
+Json picking_to_json(const pick::PickingResult& r, bool attempts_log = true);
+
+/// The options a run was made with (for experiment files): mode, seed, motion_time_s,
+/// max_attempts, time_limit_s, pose_noise [xy, theta], overlap_tolerance, planner
+/// {method, positions, orientations, criterion}.
+Json picking_options_to_json(const pick::PickingOptions& o);
+
+}  // namespace mog::io

@@ -1,0 +1,35 @@
+#pragma once
+// GetCurrentState (paper, Alg. 1, line 2): what the overhead camera reports of the cell's
+// table: the true poses plus seeded Gaussian pose error, resolved into a valid scene.
+
+#include "mog/model/observation.hpp"
+#include "mog/model/pose_noise.hpp"
+#include "mog/model/rng.hpp"
+#include "mog/model/scene.hpp"
+
+namespace mog::pick {
+
+/// How the camera sees the table.
+struct CameraOptions {
+  /// The error added to each true pose: x, y and yaw each get an independent normal
+  /// draw of these standard deviations. Zero: exact poses.
+  model::PoseSigma noise;
+  /// How the noisy poses become a scene (overlap tolerance and separation). The
+  /// tolerance follows from `noise` where that is larger (camera_observation_options).
+  model::ObservationOptions resolve;
+  /// Draws of the noise before an observation is given up, when every draw overlaps
+  /// beyond the tolerance.
+  std::size_t max_draws = 20;
+};
+
+/// The observation options for a camera of error `noise`: the default tolerance, or the
+/// one that follows from the noise when that is larger.
+model::ObservationOptions camera_observation_options(const model::PoseSigma& noise);
+
+/// One observation of `truth`: every pose perturbed (x, y, theta draws of `rng` in
+/// object order), then resolved. Exact poses (zero noise) are resolved too: objects a
+/// simulation left touching may interpenetrate by micrometres. Redraws when a draw
+/// overlaps beyond the tolerance; throws the last InputError after max_draws draws.
+model::ResolvedObservation observe(const model::Scene& truth, const CameraOptions& camera, model::Rng& rng);
+
+}  // namespace mog::pick

@@ -1,0 +1,123 @@
+#pragma once
+// The picking algorithm (paper, Alg. 1) and its single-object baseline (sec. 7.4), run
+// against a picking cell: observe the table, choose what to grasp, plan it with the grasp
+// planner (Alg. 2), execute it in the cell, observe again, until the table is clear.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mog/physics/picking_cell.hpp"
+#include "mog/pick/observation.hpp"
+#include "mog/plan/grasp_planner.hpp"
+
+namespace mog::pick {
+
+/// multi: the paper's picking system (the largest groups first). single: the baseline,
+/// each attempt on one object drawn at random among those on the table.
+enum class PickMode : std::uint8_t { multi, single };
+
+/// "multi", "single".
+std::string_view to_string(PickMode m);
+std::optional<PickMode> parse_pick_mode(std::string_view text);
+
+/// Why a run stopped.
+enum class StopReason : std::uint8_t {
+  table_clear,     ///< nothing left on the table
+  no_grasp,        ///< the planner found no grasp for any group (or object) on the table
+  attempt_limit,   ///< max_attempts reached
+  time_limit,      ///< the attempts' time reached time_limit_s
+  observation,     ///< the camera's observations kept overlapping beyond the tolerance
+};
+
+/// "table_clear", "no_grasp", "attempt_limit", "time_limit", "observation".
+std::string_view to_string(StopReason r);
+
+struct PickingOptions {
+  PickMode mode = PickMode::multi;
+  /// The grasp planner and its own physics model (the paper's GP by default); its
+  /// `threads` simulate candidates at once without changing any answer.
+  plan::PlannerOptions planner;
+  physics::PhysicsOptions planner_physics;
+  CameraOptions camera;
+  /// The arm's motion time per attempt (s), added to its planning time: the paper's
+  /// single-object row (212.59 PPH at 73.31 % success, one object per success) gives
+  /// 12.4 s per attempt, of which the released data show about 1.9 s of planning.
+  double motion_time_s = 10.5;
+  std::size_t max_attempts = 100;
+  /// Stop once the attempts' time (planning + motion) reaches this (s); 0: no limit.
+  /// Planning time is measured, so where a limited run stops depends on the machine.
+  double time_limit_s = 0.0;
+  /// Seeds the camera's noise and the single mode's draws.
+  std::uint64_t seed = 0;
+  /// Keep each attempt's table and the cell's frames (for replays).
+  bool record = false;
+};
+
+/// One attempt: a planned grasp executed in the cell.
+struct AttemptRecord {
+  std::size_t index = 0;                 ///< 1-based
+  std::vector<std::string> group;        ///< ids of the group the grasp was planned for
+  grasp::Grasp grasp;
+  std::size_t groups_planned = 0;        ///< groups (or objects) the planner tried in this attempt
+  std::size_t simulations = 0;           ///< planner simulations over those
+  double planning_time_s = 0.0;          ///< planning of every group tried in this attempt
+  double motion_time_s = 0.0;
+  std::size_t objects_before = 0;        ///< on the table when the attempt was planned
+  std::size_t objects_after = 0;
+  double observation_adjustment_m = 0.0; ///< largest pose change resolving the observation
+  physics::Execution execution;          ///< what the cell did
+  /// With record: the true table and the observation the attempt was planned on.
+  std::optional<model::Scene> table;
+  std::optional<model::Scene> observed;
+};
+
+/// A whole run.
+struct PickingResult {
+  PickMode mode = PickMode::multi;
+  std::vector<AttemptRecord> attempts;
+  std::size_t objects_total = 0;
+  std::vector<std::string> picked;      ///< ids, in the order they reached the bin
+  std::vector<std::string> fell_off;    ///< lost off the table
+  std::vector<std::string> objects_left;///< still on the table at the end
+  StopReason stop = StopReason::table_clear;
+  std::string stop_detail;              ///< in words, with the objects left and why
+  /// Planning after the last attempt that found nothing to grasp (not part of any
+  /// attempt's time).
+  double final_planning_time_s = 0.0;
+  double wall_time_s = 0.0;
+  std::optional<model::Scene> final_table;  ///< with record
+};
+
+/// The paper's metrics (sec. 7.4) of a run.
+struct PickingMetrics {
+  std::size_t attempts = 0;
+  std::size_t successful_attempts = 0;    ///< moved at least one object into the bin
+  double success_rate_percent = 0.0;      ///< successful / attempts
+  std::size_t objects_total = 0;
+  std::size_t objects_picked = 0;
+  double picked_percent = 0.0;            ///< picked / on the table at the start
+  double attempt_time_s = 0.0;            ///< sum of planning + motion over the attempts
+  double pph = 0.0;                       ///< picks per hour: picked / attempt time
+  double objects_per_successful_attempt = 0.0;
+  double planning_time_mean_s = 0.0;      ///< per attempt
+  double planning_time_max_s = 0.0;
+  double planning_time_total_s = 0.0;     ///< over the attempts and the final planning
+};
+
+PickingMetrics compute_metrics(const PickingResult& r);
+
+/// Called after each attempt with the record and the objects left on the table.
+using AttemptCallback = std::function<void(const AttemptRecord&, std::size_t objects_left)>;
+
+/// Runs Alg. 1 (or the baseline) until the table is clear or a limit is reached. The
+/// planner sees only the camera's observations of the cell, never its true state.
+/// Deterministic for a seed (timings aside), whatever planner.threads is. Throws
+/// std::invalid_argument for options out of range.
+PickingResult run_picking(physics::PickingCell& cell, const PickingOptions& options,
+                          const AttemptCallback& on_attempt = {});
+
+}  // namespace mog::pick

@@ -1,0 +1,140 @@
+#include "mog/experiments/picking_experiment.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <string_view>
+#include <thread>
+
+namespace mog::experiments {
+
+std::string failure_kind(const physics::Execution& e) {
+  // "... object r_3 escaped" -> "... object X escaped": ids are the words after "object ".
+  const std::string_view reason = e.reason;
+  const std::string_view key = "object ";
+  std::string kind(physics::to_string(e.outcome));
+  if (!reason.empty()) kind.append(": ");
+  std::size_t i = 0;
+  while (i < reason.size()) {
+    if (reason.substr(i, key.size()) == key) {
+      kind.append(key).push_back('X');
+      i += key.size();
+      while (i < reason.size() && reason[i] != ' ' && reason[i] != ',' && reason[i] != ':') ++i;
+    } else {
+      kind.push_back(reason[i++]);
+    }
+  }
+  return kind;
+}
+
+namespace {
+
+PickingRunRecord run_one(const PickingExperimentOptions& o, const model::ObjectLibrary& library, std::size_t table,
+                         pick::PickMode mode) {
+  const auto start = std::chrono::steady_clock::now();
+  const model::Scene scene = paper_table(library, o.seed + table, o.table);
+  pick::PickingOptions po = o.picking;
+  po.mode = mode;
+  po.seed = o.seed + table;
+  po.record = false;
+  const std::unique_ptr<physics::PickingCell> cell = physics::make_mujoco_cell(scene, o.cell);
+  const pick::PickingResult r = pick::run_picking(*cell, po);
+  PickingRunRecord rec;
+  rec.table = table;
+  rec.mode = mode;
+  rec.metrics = pick::compute_metrics(r);
+  rec.stop = r.stop;
+  rec.objects_left = r.objects_left.size();
+  rec.fell_off = r.fell_off.size();
+  for (const pick::AttemptRecord& a : r.attempts) {
+    if (a.execution.outcome != physics::AttemptOutcome::picked) ++rec.failures[failure_kind(a.execution)];
+  }
+  rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return rec;
+}
+
+PickingModeSummary summarize_mode(pick::PickMode mode, const std::vector<PickingRunRecord>& records,
+                                  const std::vector<double>& planning_times) {
+  PickingModeSummary s;
+  s.mode = mode;
+  std::vector<double> success, picked, pph, attempts;
+  for (const PickingRunRecord& r : records) {
+    if (r.mode != mode) continue;
+    ++s.tables;
+    success.push_back(r.metrics.success_rate_percent);
+    picked.push_back(r.metrics.picked_percent);
+    pph.push_back(r.metrics.pph);
+    attempts.push_back(static_cast<double>(r.metrics.attempts));
+    s.attempts_total += r.metrics.attempts;
+    s.successful_attempts += r.metrics.successful_attempts;
+    s.objects_picked += r.metrics.objects_picked;
+    if (r.stop == pick::StopReason::table_clear) ++s.tables_cleared;
+    for (const auto& [kind, n] : r.failures) s.failures[kind] += n;
+  }
+  s.success_rate_percent = summarize(success);
+  s.picked_percent = summarize(picked);
+  s.pph = summarize(pph);
+  s.attempts = summarize(attempts);
+  s.planning_time_s = summarize(planning_times);
+  s.objects_per_successful_attempt =
+      s.successful_attempts > 0 ? static_cast<double>(s.objects_picked) / static_cast<double>(s.successful_attempts) : 0.0;
+  return s;
+}
+
+}  // namespace
+
+PickingExperimentResult run_picking_experiment(const PickingExperimentOptions& o, const model::ObjectLibrary& library,
+                                               const std::function<void(std::size_t, std::size_t)>& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  PickingExperimentResult result;
+  result.options = o;
+  const std::size_t total = o.tables * o.modes.size();
+  result.records.resize(total);
+  std::atomic<std::size_t> next{0};
+  std::size_t done = 0;
+  std::mutex progress_mutex;
+  std::vector<std::exception_ptr> errors(std::max<std::size_t>(1, o.threads));
+  const auto work = [&](std::size_t worker) {
+    try {
+      for (std::size_t k = next++; k < total; k = next++) {
+        result.records[k] = run_one(o, library, k / o.modes.size(), o.modes[k % o.modes.size()]);
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        ++done;
+        if (progress) progress(done, total);
+      }
+    } catch (...) {
+      errors[worker] = std::current_exception();
+      next = total;  // the others stop after their current run
+    }
+  };
+  {
+    std::vector<std::jthread> workers;
+    for (std::size_t w = 1; w < errors.size(); ++w) workers.emplace_back(work, w);
+    work(0);
+  }
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  for (const pick::PickMode m : o.modes) {
+    std::vector<double> times;
+    for (const PickingRunRecord& r : result.records) {
+      if (r.mode == m && r.metrics.attempts > 0) times.push_back(r.metrics.planning_time_mean_s);
+    }
+    result.by_mode.push_back(summarize_mode(m, result.records, times));
+  }
+  const auto find = [&](pick::PickMode m) -> const PickingModeSummary* {
+    for (const PickingModeSummary& s : result.by_mode) {
+      if (s.mode == m) return &s;
+    }
+    return nullptr;
+  };
+  const PickingModeSummary* multi = find(pick::PickMode::multi);
+  const PickingModeSummary* single = find(pick::PickMode::single);
+  if (multi != nullptr && single != nullptr && single->pph.mean > 0.0) result.pph_ratio = multi->pph.mean / single->pph.mean;
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace mog::experiments

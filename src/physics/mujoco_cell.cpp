@@ -1,0 +1,227 @@
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <shared_mutex>
+
+#include "mog/model/input_error.hpp"
+#include "mog/model/observation.hpp"
+#include "mog/physics/picking_cell.hpp"
+#include "mujoco_world.hpp"
+#include "strprintf.hpp"
+
+namespace mog::physics {
+
+bool Rect::contains(geom::Vec2 p) const {
+  return std::abs(p.x - center.x) <= 0.5 * size_x_m && std::abs(p.y - center.y) <= 0.5 * size_y_m;
+}
+
+PhysicsOptions default_plant_physics() {
+  PhysicsOptions o;
+  o.object_friction = 0.3;       // plastic on plastic, while the jaws close
+  o.object_lift_friction = 0.3;  // ... and while carrying
+  o.jaw_friction = 0.8;          // rubber pads on plastic
+  return o;
+}
+
+CellOptions default_cell_options() {
+  CellOptions o;
+  o.physics = default_plant_physics();
+  return o;
+}
+
+std::string_view to_string(AttemptOutcome o) {
+  switch (o) {
+    case AttemptOutcome::picked: return "picked";
+    case AttemptOutcome::missed: return "missed";
+    case AttemptOutcome::jaws_landed: return "jaws_landed";
+    case AttemptOutcome::inconclusive: return "inconclusive";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using detail::strprintf;
+
+// an object on the table moved when it shifted more than 1 mm or turned more than 1 degree.
+constexpr double kMovedDistance = 1e-3;
+constexpr double kMovedAngle = std::numbers::pi / 180.0;
+// objects left overlapping by the simulation (solver penetration, or one dropped onto
+// another) are separated; beyond this the plant's state is broken.
+constexpr double kMaxSeparation = 0.2;
+
+const CellOptions& checked(const CellOptions& o) {
+  const auto positive = [](double v, double max) { return std::isfinite(v) && v > 0.0 && v <= max; };
+  const auto rect_ok = [&](const Rect& r) {
+    return std::isfinite(r.center.x) && std::isfinite(r.center.y) && positive(r.size_x_m, 100.0) && positive(r.size_y_m, 100.0);
+  };
+  const bool ok = rect_ok(o.layout.table) && rect_ok(o.layout.bin) && positive(o.lift_height_m, 2.0) &&
+                  positive(o.arm_speed_mps, 10.0) && positive(o.arm_acceleration_mps2, 100.0) &&
+                  std::isfinite(o.hold_s) && o.hold_s >= 0.0 && o.hold_s <= 10.0 && std::isfinite(o.settle_s) &&
+                  o.settle_s >= 0.0 && o.settle_s <= 10.0 && std::isfinite(o.neighbourhood_m) && o.neighbourhood_m >= 0.0 &&
+                  o.neighbourhood_m <= 100.0;
+  if (!ok) throw std::invalid_argument("CellOptions: a size, speed or duration is out of range");
+  detail::checked(o.physics);
+  return o;
+}
+
+class MujocoCell final : public PickingCell {
+ public:
+  MujocoCell(const model::Scene& table, const CellOptions& options) : options_(checked(options)), table_(table) {
+    for (std::size_t i = 0; i < table_.size(); ++i) {
+      const geom::Vec2 c = table_.object(i).footprint().centroid();
+      if (!options_.layout.table.contains(c)) {
+        throw InputError({}, "objects[" + std::to_string(i) + "].pose",
+                         "object \"" + table_.object(i).id() + "\" lies off the table (" +
+                             strprintf("%.3g x %.3g m centred on (%.3g, %.3g)", options_.layout.table.size_x_m,
+                                       options_.layout.table.size_y_m, options_.layout.table.center.x,
+                                       options_.layout.table.center.y) +
+                             ")");
+      }
+    }
+  }
+
+  const model::Scene& table() const override { return table_; }
+  const CellOptions& options() const override { return options_; }
+  Execution execute(const grasp::Grasp& g, bool record_frames) override;
+
+ private:
+  // the table after an attempt from the final poses of its objects; fills `e`.
+  void update_table(const SimulationResult& r, const std::vector<bool>& held, const std::vector<bool>& lifted, Execution& e);
+
+  CellOptions options_;
+  model::Scene table_;
+};
+
+Execution MujocoCell::execute(const grasp::Grasp& g, bool record_frames) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  Execution e;
+  const auto done = [&]() -> Execution {
+    e.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return std::move(e);
+  };
+  if (!std::isfinite(g.x) || !std::isfinite(g.y) || !std::isfinite(g.theta)) {
+    throw std::invalid_argument("execute: the grasp must be finite");
+  }
+  if (table_.size() == 0) {
+    e.outcome = AttemptOutcome::missed;
+    e.reason = "the table is empty";
+    return done();
+  }
+  PhysicsOptions physics = options_.physics;
+  physics.neighbourhood_m = options_.neighbourhood_m;
+  const std::array<geom::Vec2, 1> focus{geom::Vec2{g.x, g.y}};
+  const detail::MujocoWorld world(table_, physics, focus, true);
+  e.simulated_objects = world.simulated().size();
+  if (!world.loaded()) {
+    e.outcome = AttemptOutcome::inconclusive;
+    e.reason = "MuJoCo could not build the cell: " + world.load_error();
+    return done();
+  }
+  const grasp::ConditionResult open = world.all_objects().evaluate(g);
+  if (open.collision) {
+    e.outcome = AttemptOutcome::jaws_landed;
+    e.reason = "the open jaws land on object " + table_.object(world.all_objects().colliding_objects(g).front()).id();
+    return done();
+  }
+
+  SimulationResult r;
+  std::vector<bool> held(table_.size(), false);
+  std::vector<bool> lifted(table_.size(), false);
+  const std::shared_lock<std::shared_mutex> engine(detail::engine_mutex());
+  detail::thread_warnings() = {};
+  detail::Run run;
+  std::string broken;
+  try {
+    world.start(run, g, open, record_frames, r);
+    world.close(run);
+    const mjModel* m = world.lift_model();
+    const std::vector<double> z0 = world.heights(run);
+    const CellOptions& o = options_;
+    const double lift_time = detail::minimum_jerk_duration(o.lift_height_m, o.arm_speed_mps, o.arm_acceleration_mps2);
+    const double rise = world.lift(run, m, o.lift_height_m, lift_time, o.hold_s);
+    for (const std::size_t i : world.risen(run, rise, z0)) lifted[i] = true;
+    const geom::Vec2 to_bin = o.layout.bin.center - geom::Vec2{g.x, g.y};
+    const double carry_time = detail::minimum_jerk_duration(geom::norm(to_bin), o.arm_speed_mps, o.arm_acceleration_mps2);
+    world.carry(run, m, to_bin, carry_time, o.hold_s);
+    // objects dropped on the way come to rest before the jaws open over the bin.
+    world.wait(run, m, o.settle_s, detail::kSettlePhase);
+    for (const std::size_t i : world.risen(run, rise, z0)) held[i] = true;
+  } catch (const detail::Inconclusive& ex) {
+    broken = ex.what();
+  } catch (const detail::MujocoError& ex) {
+    broken = std::string("MuJoCo error: ") + ex.what();
+  } catch (const std::bad_alloc&) {
+    broken = "out of memory";
+  }
+  if (run.data) {
+    world.store_final_state(run);
+    world.finish(run);
+  }
+  e.steps = r.steps;
+  e.sim_time_s = r.sim_time_s;
+  e.frames = std::move(r.frames);
+  if (!broken.empty()) {
+    // the real cell never breaks; a broken simulation says nothing, so nothing moves.
+    e.outcome = AttemptOutcome::inconclusive;
+    e.reason = broken;
+    return done();
+  }
+  update_table(r, held, lifted, e);
+  if (!e.picked.empty()) {
+    e.outcome = AttemptOutcome::picked;
+  } else {
+    e.outcome = AttemptOutcome::missed;
+    bool any_lifted = false;
+    for (const bool l : lifted) any_lifted = any_lifted || l;
+    e.reason = any_lifted ? "every object lifted fell before the bin" : "no object was lifted";
+  }
+  return done();
+}
+
+void MujocoCell::update_table(const SimulationResult& r, const std::vector<bool>& held, const std::vector<bool>& lifted,
+                              Execution& e) {
+  const CellLayout& layout = options_.layout;
+  std::vector<model::SceneObject> left;
+  for (std::size_t i = 0; i < table_.size(); ++i) {
+    const model::SceneObject& before = table_.object(i);
+    const std::string& id = before.id();
+    if (held[i]) {
+      e.picked.push_back(id);
+      continue;
+    }
+    const geom::Pose2 p{r.final_poses[i].x, r.final_poses[i].y, model::wrap_angle(r.final_poses[i].theta)};
+    model::SceneObject now(id, before.shape(), p);
+    const geom::Vec2 c = now.footprint().centroid();
+    if (layout.bin.contains(c)) {
+      e.picked.push_back(id);
+      continue;
+    }
+    if (!layout.table.contains(c)) {
+      e.fell_off.push_back(id);
+      continue;
+    }
+    if (lifted[i]) e.dropped.push_back(id);
+    const geom::Pose2& q = before.pose();
+    if (std::hypot(p.x - q.x, p.y - q.y) > kMovedDistance || std::abs(model::wrap_angle(p.theta - q.theta)) > kMovedAngle) {
+      e.moved.push_back(id);
+    }
+    left.push_back(std::move(now));
+  }
+  model::ObservationOptions separate;
+  separate.overlap_tolerance_m = kMaxSeparation;
+  model::ResolvedObservation resolved = model::resolve_observation(std::move(left), table_.gripper(), separate);
+  for (const model::PoseAdjustment& a : resolved.adjustments) e.adjusted.push_back(resolved.scene.object(a.index).id());
+  e.max_adjustment_m = resolved.max_adjustment_m;
+  table_ = std::move(resolved.scene);
+}
+
+}  // namespace
+
+std::unique_ptr<PickingCell> make_mujoco_cell(const model::Scene& table, const CellOptions& options) {
+  return std::make_unique<MujocoCell>(table, options);
+}
+
+}  // namespace mog::physics

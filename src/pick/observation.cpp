@@ -1,0 +1,32 @@
+#include "mog/pick/observation.hpp"
+
+#include <algorithm>
+#include <optional>
+
+#include "mog/model/input_error.hpp"
+
+namespace mog::pick {
+
+model::ObservationOptions camera_observation_options(const model::PoseSigma& noise) {
+  model::ObservationOptions o;
+  o.overlap_tolerance_m = std::max(o.overlap_tolerance_m, model::overlap_tolerance_for(noise));
+  return o;
+}
+
+model::ResolvedObservation observe(const model::Scene& truth, const CameraOptions& camera, model::Rng& rng) {
+  const std::size_t draws = camera.noise.exact() ? 1 : std::max<std::size_t>(1, camera.max_draws);
+  std::optional<InputError> last;
+  for (std::size_t k = 0; k < draws; ++k) {
+    std::vector<model::SceneObject> seen = camera.noise.exact()
+                                               ? std::vector<model::SceneObject>(truth.objects().begin(), truth.objects().end())
+                                               : model::perturb_objects(truth.objects(), camera.noise, rng);
+    try {
+      return model::resolve_observation(std::move(seen), truth.gripper(), camera.resolve);
+    } catch (const InputError& e) {
+      last = e;
+    }
+  }
+  throw *last;
+}
+
+}  // namespace mog::pick
