@@ -15,6 +15,17 @@ option(MOG_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(MOG_WERROR "Treat warnings in mog's own code as errors" ON)
 option(MOG_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MOG_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+# A sanitized extension cannot be loaded by an uninstrumented interpreter.
+if(MOG_SANITIZE OR MOG_FUZZ)
+  set(_mog_python_default OFF)
+else()
+  set(_mog_python_default ON)
+endif()
+option(MOG_PYTHON "Build the Python module mog (pybind11, numpy)" ${_mog_python_default})
+# Debian's interpreter is the one that sees Debian's numpy, pytest and matplotlib.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the module and the tests")
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(MogOptions)
@@ -23,10 +34,21 @@ include(MogEmbed)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(mujoco 2.2 REQUIRED)
+include(MogMujocoTarget)
 find_package(Threads REQUIRED)
 
+# the Python module and any installed consumer link these static libraries into shared
+# objects.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+if(MOG_BUILD_TESTS)
+  enable_testing()  # before python/, which adds its pytest tests
+endif()
 add_subdirectory(src)
 add_subdirectory(apps)
+if(MOG_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # the body of the fuzz target, also replayed on every saved input by the tests.
 add_library(mog_fuzz_body STATIC fuzz/scene_fuzz_body.cpp)
@@ -35,7 +57,6 @@ target_link_libraries(mog_fuzz_body PUBLIC mog::io mog::grasp)
 mog_warnings(mog_fuzz_body)
 
 if(MOG_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(MOG_BUILD_BENCH)
@@ -45,6 +66,4 @@ if(MOG_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-include(GNUInstallDirs)
-install(TARGETS mog_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY data/objects DESTINATION ${CMAKE_INSTALL_DATADIR}/mog)
+include(MogInstall)

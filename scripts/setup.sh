@@ -1,6 +1,12 @@
 #!/usr/bin/env bash
-# Installs mog's dependencies from Debian packages (when any is missing) and builds mog
-# in Release into ./build. Run as root on Debian 12. Safe to run again: it only rebuilds.
+# Installs mog's dependencies from Debian packages (when any is missing), builds mog in
+# Release into ./build (the CLI, the libraries and the Python module) and installs it into
+# /usr/local: the mog command, headers, libraries and CMake package, and the Python module
+# into /usr/local/lib/python3.X/dist-packages, where Debian's python3 finds it. Run as root
+# on Debian 12. Safe to run again: it only rebuilds and reinstalls.
+#
+# env: MOG_BUILD_DIR (default build), MOG_INSTALL_PREFIX (default /usr/local; "none" skips
+# installing). Extra arguments go to CMake's configure step.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -12,6 +18,10 @@ packages=(
   libgtest-dev libgmock-dev             # tests
   libbenchmark-dev                      # benchmarks
   libboost-dev libxml2-dev              # test oracles: Boost.Geometry, an XML parser
+  pybind11-dev python3-dev python3-numpy  # the Python module
+  python3-pytest python3-matplotlib     # its tests, the example's drawing
+  python3-pil                           # reading the browser test's screenshots
+  chromium fonts-dejavu-core            # the replay page's test in a headless browser
 )
 
 missing=()
@@ -29,3 +39,13 @@ build_dir=${MOG_BUILD_DIR:-build}
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "$@"
 cmake --build "$build_dir" -j"$(nproc)"
 echo "setup: built $build_dir/mog"
+
+prefix=${MOG_INSTALL_PREFIX:-/usr/local}
+if [ "$prefix" = none ]; then
+  echo "setup: not installing (MOG_INSTALL_PREFIX=none); PYTHONPATH=$build_dir/python imports the build"
+elif mkdir -p "$prefix" 2>/dev/null && [ -w "$prefix" ]; then
+  cmake --install "$build_dir" --prefix "$prefix" >/dev/null
+  echo "setup: installed into $prefix (mog, headers, libraries, CMake package, Python module)"
+else
+  echo "setup: $prefix is not writable, not installing; run as root, or set MOG_INSTALL_PREFIX"
+fi

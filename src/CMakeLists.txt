@@ -9,6 +9,9 @@ function(mog_module name)
     $<INSTALL_INTERFACE:include>)
   target_link_libraries(mog_${name} PUBLIC ${M_DEPS})
   target_compile_features(mog_${name} PUBLIC cxx_std_20)
+  # installed and exported as mog::<name> (cmake/MogInstall.cmake).
+  set_target_properties(mog_${name} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY MOG_MODULES mog_${name})
   mog_warnings(mog_${name})
 endfunction()
 
@@ -46,10 +49,15 @@ mog_module(io DEPS mog::model mog::grasp mog::plan nlohmann_json::nlohmann_json 
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
 
-mog_module(viz DEPS mog::model mog::grasp mog::io SOURCES
+mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/replay_page_template.cpp
+  ${PROJECT_SOURCE_DIR}/src/viz/replay_page.html mog::viz replay_page_template)
+
+mog_module(viz DEPS mog::model mog::grasp mog::physics mog::io SOURCES
   viz/svg.cpp
   viz/scene_render.cpp
-  viz/bar_chart.cpp)
+  viz/bar_chart.cpp
+  viz/replay_page.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/replay_page_template.cpp)
 
 mog_module(experiments DEPS mog::plan mog::io mog::viz SOURCES
   experiments/protocol.cpp
@@ -58,12 +66,6 @@ mog_module(experiments DEPS mog::plan mog::io mog::viz SOURCES
   experiments/conditions_experiment.cpp
   experiments/report.cpp
   experiments/figures.cpp)
-
-# Debian's MuJoCo 2.2.2 package exports /usr/include/libqhull_r/, which exists only with
-# libqhull-dev; MuJoCo's public headers need none of it, so drop the dangling path.
-get_target_property(_mog_mujoco_inc mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
-list(FILTER _mog_mujoco_inc EXCLUDE REGEX "libqhull")
-set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mog_mujoco_inc}")
 
 mog_module(physics DEPS mog::grasp SOURCES
   physics/mjcf.cpp

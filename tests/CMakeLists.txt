@@ -39,3 +39,26 @@ mog_test(determinism_test determinism/determinism_test.cpp DEPS mog::plan mog::i
 mog_test(fuzz_scene_regression_test fuzz/scene_fuzz_regression_test.cpp DEPS mog_fuzz_body)
 mog_test(experiments_test experiments/experiments_test.cpp DEPS mog::experiments mog::io)
 mog_test(viz_bar_chart_test viz/bar_chart_test.cpp DEPS mog::viz LibXml2::LibXml2)
+mog_test(viz_replay_page_test viz/replay_page_test.cpp DEPS mog::viz)
+
+# Tests outside GoogleTest, run with Debian's interpreter (Python3_EXECUTABLE).
+find_package(Python3 3.9 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  # the replay page in headless Chromium: screenshots and the page's own error report.
+  add_test(NAME viz_replay_page_browser_test
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1
+                   MOG_CLI=$<TARGET_FILE:mog_cli> MOG_PYTHON=${MOG_PYTHON}
+                   ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/viz/replay_page_browser_test.py
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(viz_replay_page_browser_test PROPERTIES LABELS browser TIMEOUT 300)
+endif()
+
+# cmake --install into a temporary prefix, then build and run examples/cpp against it (and
+# import the installed Python module). A sanitized build cannot be linked by a plain consumer.
+if(NOT MOG_SANITIZE AND NOT MOG_FUZZ)
+  add_test(NAME install_consumer_test
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                   "${Python3_EXECUTABLE}" "$<$<BOOL:${MOG_PYTHON}>:${MOG_PYTHON_INSTALL_DIR}>")
+  set_tests_properties(install_consumer_test PROPERTIES LABELS install TIMEOUT 600)
+endif()

@@ -34,25 +34,7 @@ void add_candidates_command(CLI::App& app, Context& ctx, Action& action) {
       const grasp::GraspEvaluator ev(scene, group_of(scene, f->group));
       const grasp::CandidateSet set = grasp::generate_candidates(ev, options);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      io::Json list = io::Json::array();
-      std::size_t admissible = 0;
-      for (const grasp::Candidate& c : set.ranked) {
-        list.push_back(io::candidate_to_json(ev, set, c));
-        admissible += c.conditions.reason == grasp::Reason::admissible ? 1 : 0;
-      }
-      for (const grasp::Candidate& c : set.colliding) list.push_back(io::candidate_to_json(ev, set, c));
-      io::Json j = io::Json::object();
-      j["group"] = io::ids_to_json(scene, ev.group());
-      j["h_fmin"] = set.h_fmin;
-      j["time_s"] = seconds;
-      j["scheme"] = std::string(grasp::to_string(options.scheme));
-      j["positions"] = set.positions;
-      j["orientations"] = options.num_orientations;
-      j["generated"] = set.generated();
-      j["collision_free"] = set.ranked.size();
-      j["admissible"] = admissible;
-      j["candidates"] = std::move(list);
-      ctx.print(j);
+      ctx.print(io::candidates_to_json(ev, set, options, seconds));
     };
   });
 }

@@ -13,6 +13,7 @@
 #include "mog/model/input_error.hpp"
 #include "mog/physics/mujoco_simulator.hpp"
 #include "mog/io/parse_text.hpp"
+#include "mog/viz/replay_page.hpp"
 #include "mog/viz/scene_render.hpp"
 
 namespace mog::cli {
@@ -23,6 +24,7 @@ struct RenderFlags {
   std::string scene;
   std::string grasp;
   std::string out;
+  std::string html;
   double width_px = 900.0;
   std::string title;
   bool candidates = false;
@@ -78,13 +80,39 @@ void add_candidate_marks(const model::Scene& scene, const RenderFlags& f, std::v
   result["candidates"] = std::move(counts);
 }
 
-// frames of a simulated grasp into the folder `f.out`: frame_0000.svg, ... and their list.
+// the replay page of one simulated grasp: one episode.
+std::string replay_page(const model::Scene& scene, const grasp::Grasp& g, const std::vector<std::size_t>& group,
+                        const physics::SimulationResult& r, const RenderFlags& f) {
+  viz::Replay replay;
+  char title[160];
+  std::snprintf(title, sizeof title, "grasp at x %.1f mm, y %.1f mm, theta %.1f deg on %s", 1e3 * g.x, 1e3 * g.y,
+                g.theta * 180.0 / 3.141592653589793, f.scene.empty() ? "the default scene" : f.scene.c_str());
+  replay.title = f.title.empty() ? title : f.title;
+  replay.gripper = scene.gripper();
+  replay.objects = viz::replay_objects(scene);
+  replay.fates = viz::grasp_fates();
+  replay.episodes.push_back(viz::simulation_episode(scene, g, group, r, "simulated grasp"));
+  return viz::render_replay_html(replay);
+}
+
+// a simulated grasp: frames into the folder `f.out` (frame_0000.svg, ... and their list)
+// and/or the replay page `f.html`.
 void render_simulation(const Context& ctx, const model::Scene& scene, const grasp::Grasp& g,
                        const std::vector<std::size_t>& group, const RenderFlags& f, io::Json& result) {
-  io::ensure_writable_directory(f.out);
+  if (!f.out.empty()) io::ensure_writable_directory(f.out);
+  if (!f.html.empty()) io::ensure_writable_file(f.html);
   const std::array<geom::Vec2, 1> focus{geom::Vec2{g.x, g.y}};
   const auto sim = physics::make_mujoco_simulator(scene, physics_options(f.physics), focus);
   const physics::SimulationResult r = sim->simulate(g, group, true);
+  result["simulation"] = io::simulation_to_json(scene, r);
+  if (!f.html.empty()) {
+    io::write_file_atomic(f.html, replay_page(scene, g, group, r, f));
+    result["html"] = f.html;
+  }
+  if (f.out.empty()) {
+    ctx.print(result);
+    return;
+  }
   viz::RenderOptions options;
   options.width_px = f.width_px;
   const std::vector<viz::GraspMark> open{{.grasp = g}};
@@ -108,7 +136,6 @@ void render_simulation(const Context& ctx, const model::Scene& scene, const gras
     io::write_file_atomic(path, viz::render_scene_svg(scene, mark, options));
     files.push_back(path);
   }
-  result["simulation"] = io::simulation_to_json(scene, r);
   result["frames"] = std::move(files);
   result["out"] = f.out;
   ctx.print(result);
@@ -122,7 +149,10 @@ void add_render_command(CLI::App& app, Context& ctx, Action& action) {
   add_scene_flag(*cmd, f->scene);
   cmd->add_option("--grasp", f->grasp, "grasp to draw: X,Y,THETA (m, m, rad); theta is the closing axis")
       ->type_name("X,Y,THETA");
-  cmd->add_option("--out", f->out, "output SVG file (a folder with --simulate)")->required()->type_name("FILE.svg");
+  cmd->add_option("--out", f->out, "output SVG file (a folder of frames with --simulate)")->type_name("FILE.svg");
+  cmd->add_option("--html", f->html,
+                  "with --simulate: a replay page (one HTML file, no network needed) playing the simulated grasp")
+      ->type_name("FILE.html");
   cmd->add_option("--width", f->width_px, "picture width in pixels")->check(CLI::Range(100.0, 10000.0));
   cmd->add_option("--title", f->title, "caption at the top");
   cmd->add_flag("--candidates", f->candidates,
@@ -148,6 +178,8 @@ void add_render_command(CLI::App& app, Context& ctx, Action& action) {
       viz::RenderOptions options;
       options.width_px = f->width_px;
       options.title = f->title;
+      if (!f->html.empty() && !f->simulate) throw InputError("--html", {}, "needs --simulate (and --grasp)");
+      if (f->out.empty() && f->html.empty()) throw InputError("--out", {}, "is required (or --html with --simulate)");
       if (f->simulate) {
         if (f->grasp.empty()) throw InputError("--simulate", {}, "needs --grasp X,Y,THETA");
         if (f->candidates) throw InputError("--simulate", {}, "cannot be combined with --candidates");

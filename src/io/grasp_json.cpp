@@ -49,6 +49,29 @@ Json candidate_to_json(const grasp::GraspEvaluator& ev, const grasp::CandidateSe
   return j;
 }
 
+Json candidates_to_json(const grasp::GraspEvaluator& ev, const grasp::CandidateSet& set,
+                        const grasp::CandidateOptions& options, double time_s) {
+  Json list = Json::array();
+  std::size_t admissible = 0;
+  for (const grasp::Candidate& c : set.ranked) {
+    list.push_back(candidate_to_json(ev, set, c));
+    admissible += c.conditions.reason == grasp::Reason::admissible ? 1 : 0;
+  }
+  for (const grasp::Candidate& c : set.colliding) list.push_back(candidate_to_json(ev, set, c));
+  Json j = Json::object();
+  j["group"] = ids_to_json(ev.scene(), ev.group());
+  j["h_fmin"] = set.h_fmin;
+  j["time_s"] = time_s;
+  j["scheme"] = std::string(grasp::to_string(options.scheme));
+  j["positions"] = set.positions;
+  j["orientations"] = options.num_orientations;
+  j["generated"] = set.generated();
+  j["collision_free"] = set.ranked.size();
+  j["admissible"] = admissible;
+  j["candidates"] = std::move(list);
+  return j;
+}
+
 std::vector<std::size_t> resolve_group(const model::Scene& scene, std::span<const std::string> ids,
                                        const std::string& flag) {
   std::vector<std::size_t> group;

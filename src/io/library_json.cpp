@@ -44,14 +44,9 @@ geom::ConvexPolygon read_footprint(const Json& vertices, const std::string& path
   return std::move(*r.polygon);
 }
 
-namespace {
-
-model::ObjectShape read_shape(const Json& j, const std::string& path) {
-  require_object(j, path);
-  reject_unknown_keys(j, {"name", "class", "color", "vertices", "height", "scene_spacing_width"}, path);
-  const std::string name = require_string(require_field(j, "name", path), path_key(path, "name"));
+model::ObjectShape read_inline_shape(const Json& j, const std::string& path) {
   model::ObjectShape shape{
-      .name = name,
+      .name = {},
       .object_class = {},
       .footprint = read_footprint(require_field(j, "vertices", path), path_key(path, "vertices")),
       .height_m = require_number(require_field(j, "height", path), path_key(path, "height")),
@@ -59,7 +54,6 @@ model::ObjectShape read_shape(const Json& j, const std::string& path) {
       .color = model::kDefaultObjectColor,
       .spacing_width_m = 0.0,
   };
-  if (const Json* c = optional_field(j, "class")) shape.object_class = require_string(*c, path_key(path, "class"));
   if (const Json* c = optional_field(j, "color")) {
     shape.color_name = require_string(*c, path_key(path, "color"));
     const auto rgb = model::parse_color(shape.color_name);
@@ -69,6 +63,18 @@ model::ObjectShape read_shape(const Json& j, const std::string& path) {
     }
     shape.color = *rgb;
   }
+  return shape;
+}
+
+namespace {
+
+model::ObjectShape read_shape(const Json& j, const std::string& path) {
+  require_object(j, path);
+  reject_unknown_keys(j, {"name", "class", "color", "vertices", "height", "scene_spacing_width"}, path);
+  const std::string name = require_string(require_field(j, "name", path), path_key(path, "name"));
+  model::ObjectShape shape = read_inline_shape(j, path);
+  shape.name = name;
+  if (const Json* c = optional_field(j, "class")) shape.object_class = require_string(*c, path_key(path, "class"));
   if (const Json* w = optional_field(j, "scene_spacing_width")) {
     shape.spacing_width_m = require_number(*w, path_key(path, "scene_spacing_width"));
     if (shape.spacing_width_m < 0.0 || shape.spacing_width_m > model::kMaxLength) {

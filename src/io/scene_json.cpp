@@ -48,26 +48,10 @@ model::SceneObject read_object(const Json& j, const std::string& path, const mod
     }
     return {id, *shape, pose};
   }
-  model::ObjectShape shape{
-      .name = {},
-      .object_class = {},
-      .footprint = read_footprint(*vertices, path_key(path, "vertices")),
-      .height_m = require_number(require_field(j, "height", path), path_key(path, "height")),
-      .color_name = {},
-      .color = model::kDefaultObjectColor,
-      .spacing_width_m = 0.0,
-  };
-  if (const Json* c = optional_field(j, "color")) {
-    shape.color_name = require_string(*c, path_key(path, "color"));
-    const auto rgb = model::parse_color(shape.color_name);
-    if (!rgb) {
-      throw InputError({}, path_key(path, "color"),
-                       "unknown colour \"" + shape.color_name + "\" (use " + std::string(model::color_names()) + ")");
-    }
-    shape.color = *rgb;
-  }
-  return {id, std::move(shape), pose};
+  return {id, read_inline_shape(j, path), pose};
 }
+
+}  // namespace
 
 model::Gripper read_gripper(const Json& j, const std::string& path) {
   require_object(j, path);
@@ -95,11 +79,12 @@ model::Gripper read_gripper(const Json& j, const std::string& path) {
   return g;
 }
 
-}  // namespace
-
 model::Scene parse_scene(std::string_view text, const std::string& source, const model::ObjectLibrary& library) {
+  return scene_from_json(parse_json(text, source), source, library);
+}
+
+model::Scene scene_from_json(const Json& doc, const std::string& source, const model::ObjectLibrary& library) {
   try {
-    const Json doc = parse_json(text, source);
     require_object(doc, "(document)");
     reject_unknown_keys(doc, {"objects", "gripper", "name", "description"}, "");
     for (const char* key : {"name", "description"}) {

@@ -286,6 +286,22 @@ TEST_F(Cli, RenderSimulateWritesFrames) {
     ASSERT_TRUE(test::parse_xml(svg).ok) << f;
   }
   EXPECT_EQ(mog({"render", "--simulate", "--out", out}).code, 2);  // needs --grasp
+  // the replay page, alone or with the frames
+  const std::string html = path("replay.html");
+  const Outcome page = mog({"render", "--grasp", "0.003646,-0.009775,1.795196", "--simulate", "--html", html});
+  ASSERT_EQ(page.code, 0) << page.err;
+  const io::Json pj = io::Json::parse(page.out);
+  EXPECT_EQ(pj["html"], html);
+  EXPECT_FALSE(pj.contains("frames"));
+  EXPECT_EQ(pj["simulation"]["verdict"], "success");
+  std::ifstream in(html);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(text, HasSubstr("\"format\":\"mog-replay\""));
+  const Outcome both = mog({"render", "--grasp", "0.003646,-0.009775,1.795196", "--simulate", "--html",
+                            path("both.html"), "--out", path("both")});
+  ASSERT_EQ(both.code, 0) << both.err;
+  EXPECT_GT(io::Json::parse(both.out)["frames"].size(), 5u);
+  EXPECT_TRUE(fs::exists(path("both.html")));
   const std::string blocker = file("not_a_dir", "x");
   EXPECT_EQ(mog({"render", "--grasp", "0,0,0", "--simulate", "--out", blocker}).code, 2);
 }

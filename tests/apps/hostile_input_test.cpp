@@ -116,6 +116,10 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"render_frames_into_a_file", {"render", "--grasp", "0,0,0", "--simulate", "--out", "$D/good.json"},
              "not a folder"},
         Case{"render_bad_scene", {"render", "--scene", "$D/nonconvex.json", "--out", "$D/x.svg"}, "not convex"},
+        Case{"render_html_without_simulate", {"render", "--grasp", "0,0,0", "--html", "$D/x.html"}, "needs --simulate"},
+        Case{"render_html_in_missing_folder",
+             {"render", "--grasp", "0,0,0", "--simulate", "--html", "$D/no/such/x.html"}, "does not exist"},
+        Case{"render_html_is_folder", {"render", "--grasp", "0,0,0", "--simulate", "--html", "$D"}, "it is a directory"},
         // experiment
         Case{"experiment_bad_objects", {"experiment", "planning", "--objects", "1,9"}, "object counts must be 2 to 7"},
         Case{"experiment_bad_method", {"experiment", "planning", "--methods", "gp,magic"}, "unknown method \"magic\""},

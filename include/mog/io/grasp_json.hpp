@@ -26,6 +26,13 @@ Json check_to_json(const grasp::GraspEvaluator& evaluator, const grasp::Grasp& g
 Json candidate_to_json(const grasp::GraspEvaluator& evaluator, const grasp::CandidateSet& set,
                        const grasp::Candidate& c);
 
+/// The result of `mog candidates`: group, h_fmin, time_s, scheme, positions,
+/// orientations, generated, collision_free, admissible, and candidates (the ranked
+/// collision-free ones, then the colliding ones in generation order). `time_s` is what
+/// generating them took (s).
+Json candidates_to_json(const grasp::GraspEvaluator& evaluator, const grasp::CandidateSet& set,
+                        const grasp::CandidateOptions& options, double time_s);
+
 /// Scene indices of the ids in `ids`; the whole scene when `ids` is empty. Throws
 /// InputError(source = flag) naming an unknown id and listing the scene's ids.
 std::vector<std::size_t> resolve_group(const model::Scene& scene, std::span<const std::string> ids,

@@ -24,6 +24,12 @@ model::ObjectLibrary load_library(std::span<const std::string> extra_files);
 /// Reads a shape's "vertices" array (object frame, any order, convex) at `path`.
 geom::ConvexPolygon read_footprint(const Json& vertices, const std::string& path);
 
+/// The shape described by the object `j` at `path` (a scene's inline object, a library
+/// entry): its "vertices" (object frame, any order, convex), "height" and optional
+/// "color". Other fields are not looked at. Throws InputError naming the path and the
+/// value; model::validate_shape checks the dimensions.
+model::ObjectShape read_inline_shape(const Json& j, const std::string& path);
+
 /// One shape as JSON: name, class, color, vertices, height, area, min_diameter,
 /// scene_spacing_width.
 Json shape_to_json(const model::ObjectShape& shape);

@@ -26,6 +26,14 @@ namespace mog::io {
 /// path and the offending value.
 model::Scene parse_scene(std::string_view text, const std::string& source, const model::ObjectLibrary& library);
 
+/// The same validation on a document already parsed (e.g. built from a Python dict); it
+/// must respect parse_json's limits (kMaxJsonDepth). Throws InputError naming `source`.
+model::Scene scene_from_json(const Json& doc, const std::string& source, const model::ObjectLibrary& library);
+
+/// A "gripper" block at `path`: the preset (default robotiq-2f85) with the fields given
+/// overriding it, validated. Throws InputError naming the path and the value.
+model::Gripper read_gripper(const Json& j, const std::string& path);
+
 /// read_text_file + parse_scene.
 model::Scene load_scene(const std::string& path, const model::ObjectLibrary& library);
 

@@ -1,0 +1,58 @@
+"""mog: multi-object push-grasp planning for convex objects in the plane.
+
+A Python face of the mog C++ library (the system of "Multi-Object Grasping in the Plane",
+Agboh, Ichnowski, Goldberg, Dogar, ISRR 2022). Scenes come from files, JSON text or dicts;
+check, candidates, plan and simulate return typed results whose attributes are the fields
+of the mog CLI's JSON, and whose to_dict() is that JSON. Bad input raises mog.InputError,
+a ValueError with the CLI's message. Units are SI: metres, radians, newtons, seconds.
+
+    import mog
+    scene = mog.Scene.load("data/scenes/default.json")
+    p = mog.plan(scene, method="gp", seed=0)
+    if p.found:
+        x, y, theta = p.grasp
+"""
+
+from mog._mog import (
+    Candidate,
+    Candidates,
+    Check,
+    Frame,
+    Gripper,
+    InputError,
+    Library,
+    Plan,
+    Scene,
+    SceneObject,
+    Shape,
+    Simulation,
+    __version__,
+    candidates,
+    check,
+    library,
+    plan,
+    replay_html,
+    simulate,
+)
+
+__all__ = [
+    "Candidate",
+    "Candidates",
+    "Check",
+    "Frame",
+    "Gripper",
+    "InputError",
+    "Library",
+    "Plan",
+    "Scene",
+    "SceneObject",
+    "Shape",
+    "Simulation",
+    "__version__",
+    "candidates",
+    "check",
+    "library",
+    "plan",
+    "replay_html",
+    "simulate",
+]

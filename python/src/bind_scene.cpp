@@ -1,0 +1,286 @@
+// Object shapes, the object library, the gripper, scene objects and scenes.
+
+#include <cmath>
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "mog/geom/antipodal.hpp"
+#include "mog/io/file_io.hpp"
+#include "mog/io/json_write.hpp"
+#include "mog/io/library_json.hpp"
+#include "mog/io/scene_json.hpp"
+#include "mog/model/color.hpp"
+#include "mog/model/input_error.hpp"
+
+namespace mog::python {
+
+namespace {
+
+using LibraryPtr = std::shared_ptr<model::ObjectLibrary>;
+
+const model::ObjectLibrary& library_or_builtin(const LibraryPtr& library) {
+  return library ? *library : io::builtin_library();
+}
+
+py::array_t<double> points_array(std::span<const geom::Vec2> points) {
+  py::array_t<double> a({static_cast<py::ssize_t>(points.size()), py::ssize_t{2}});
+  auto w = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    w(static_cast<py::ssize_t>(i), 0) = points[i].x;
+    w(static_cast<py::ssize_t>(i), 1) = points[i].y;
+  }
+  return a;
+}
+
+geom::Pose2 pose_arg(const py::handle& pose) {
+  if (PyUnicode_Check(pose.ptr()) || !PySequence_Check(pose.ptr()) || py::len(pose) != 3) {
+    throw InputError("pose", {}, "expected (x, y, theta) in metres, metres, radians, got " + py::repr(pose).cast<std::string>());
+  }
+  const py::sequence s = py::reinterpret_borrow<py::sequence>(pose);
+  double v[3] = {};
+  for (std::size_t k = 0; k < 3; ++k) {
+    v[k] = PyFloat_AsDouble(py::object(s[k]).ptr());
+    if (PyErr_Occurred() != nullptr) {
+      PyErr_Clear();
+      throw InputError("pose", {}, "expected numbers (x, y, theta), got " + py::repr(pose).cast<std::string>());
+    }
+    if (!std::isfinite(v[k])) {
+      throw InputError("pose", {}, "must be finite numbers (x, y, theta), got " + py::repr(pose).cast<std::string>());
+    }
+  }
+  return {v[0], v[1], v[2]};
+}
+
+// runs f, naming `source` in the InputError it throws when the error names none.
+template <class F>
+auto attributed(const char* source, F f) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    throw e.source().empty() ? e.with_source(source) : e;
+  }
+}
+
+std::shared_ptr<model::Scene> make_scene(model::Scene scene) { return std::make_shared<model::Scene>(std::move(scene)); }
+
+}  // namespace
+
+void bind_scene(py::module_& m) {
+  py::class_<model::ObjectShape>(m, "Shape",
+                                 "An extruded convex polygon: the footprint in its own frame (m) and a height.\n"
+                                 "Library shapes have a name; Shape.from_vertices makes an inline one.")
+      .def_static(
+          "from_vertices",
+          [](const py::object& vertices, const py::object& height, const py::object& color) {
+            return attributed("Shape.from_vertices", [&] {
+              py::dict d;
+              d["vertices"] = vertices;
+              d["height"] = height;
+              if (!color.is_none()) d["color"] = color;
+              const io::Json j = to_json(d, "Shape.from_vertices", "shape");
+              model::ObjectShape shape = io::read_inline_shape(j, "shape");
+              model::validate_shape(shape, "shape");
+              return shape;
+            });
+          },
+          py::arg("vertices"), py::arg("height"), py::arg("color") = py::none(),
+          "An inline shape. vertices: (N, 2) array or list of [x, y] in the object frame (m), any\n"
+          "order, convex; height (m); color: a CSS colour name or '#rrggbb'. Checked as a scene\n"
+          "file's inline object is (ValueError naming the field).")
+      .def_property_readonly("name", [](const model::ObjectShape& s) { return s.name; },
+                             "Library name; '' for an inline shape.")
+      .def_property_readonly("object_class", [](const model::ObjectShape& s) { return s.object_class; },
+                             "'t1', 't2', 't3' for the paper's objects; may be ''.")
+      .def_property_readonly("vertices", [](const model::ObjectShape& s) { return points_array(s.footprint.vertices()); },
+                             "(N, 2) footprint corners in the object frame (m), counter-clockwise.")
+      .def_property_readonly("height", [](const model::ObjectShape& s) { return s.height_m; }, "Extrusion height (m).")
+      .def_property_readonly("color", [](const model::ObjectShape& s) { return model::to_hex(s.color); },
+                             "Display colour, '#rrggbb'.")
+      .def_property_readonly("area", [](const model::ObjectShape& s) { return s.footprint.area(); },
+                             "Footprint area (m^2).")
+      .def_property_readonly("min_diameter",
+                             [](const model::ObjectShape& s) { return geom::min_final_diameter(s.footprint); },
+                             "Minimum width of the footprint: its smallest stable diameter (m).")
+      .def("to_dict", [](const model::ObjectShape& s) { return to_python(io::shape_to_json(s)); },
+           "As `mog objects` lists it: name, class, color, vertices, height, area, min_diameter,\n"
+           "scene_spacing_width.")
+      .def("__repr__", [](const model::ObjectShape& s) {
+        return "<mog.Shape " + (s.name.empty() ? std::string("(inline)") : s.name) + ", " +
+               std::to_string(s.footprint.size()) + " vertices>";
+      });
+
+  py::class_<model::ObjectLibrary, std::shared_ptr<model::ObjectLibrary>>(
+      m, "Library", "Object shapes by name: the paper's 34 (built in) and any loaded from library files.")
+      .def_static(
+          "load",
+          [](const std::vector<std::string>& files) {
+            return std::make_shared<model::ObjectLibrary>(io::load_library(files));
+          },
+          py::arg("files"),
+          "The built-in library plus the shapes of each file (as the CLI's --library; same format\n"
+          "as data/objects/paper_objects.json).")
+      .def("names",
+           [](const model::ObjectLibrary& l) {
+             std::vector<std::string> names;
+             for (const model::ObjectShape& s : l.shapes()) names.push_back(s.name);
+             return names;
+           },
+           "Shape names in library order.")
+      .def("__getitem__",
+           [](const model::ObjectLibrary& l, const std::string& name) {
+             const model::ObjectShape* s = l.find(name);
+             if (s == nullptr) throw py::key_error("unknown shape \"" + name + "\"");
+             return *s;
+           })
+      .def("__contains__", [](const model::ObjectLibrary& l, const std::string& name) { return l.find(name) != nullptr; })
+      .def("__len__", &model::ObjectLibrary::size)
+      .def("__iter__",
+           [](const model::ObjectLibrary& l) {
+             py::list shapes;
+             for (const model::ObjectShape& s : l.shapes()) shapes.append(s);
+             return py::iter(shapes);
+           })
+      .def("__repr__", [](const model::ObjectLibrary& l) { return "<mog.Library of " + std::to_string(l.size()) + " shapes>"; });
+
+  m.def(
+      "library", [] { return std::make_shared<model::ObjectLibrary>(io::builtin_library()); },
+      "The built-in object library: the paper's 34 shapes (`mog objects`).");
+
+  py::class_<model::Gripper>(m, "Gripper",
+                             "A parallel-jaw gripper: a preset with optional overrides, as a scene file's\n"
+                             "'gripper' block (m and N).")
+      .def(py::init([](const std::string& preset, const py::kwargs& overrides) {
+             py::dict block;
+             block["preset"] = preset;
+             for (const auto& [k, v] : overrides) block[k] = v;
+             return attributed("Gripper", [&] { return io::read_gripper(to_json(block, "Gripper", "gripper"), "gripper"); });
+           }),
+           py::arg("preset") = "robotiq-2f85",
+           "Gripper(preset='robotiq-2f85', *, opening=..., plate_thickness=..., plate_length=...,\n"
+           "plate_height=..., force=...): the preset with any field given overriding it (m, N).\n"
+           "Unknown presets and fields and bad values raise ValueError as in a scene file.")
+      .def_property_readonly("preset", [](const model::Gripper& g) { return g.preset; },
+                             "The preset the values started from.")
+      .def_property_readonly("opening", [](const model::Gripper& g) { return g.opening_m; },
+                             "Distance between the inner plate faces, open (m).")
+      .def_property_readonly("plate_thickness", [](const model::Gripper& g) { return g.plate_thickness_m; },
+                             "Plate size along the closing axis (m).")
+      .def_property_readonly("plate_length", [](const model::Gripper& g) { return g.plate_length_m; },
+                             "Plate size across the closing axis (m).")
+      .def_property_readonly("plate_height", [](const model::Gripper& g) { return g.plate_height_m; },
+                             "Plate size in z (m).")
+      .def_property_readonly("force", [](const model::Gripper& g) { return g.force_n; },
+                             "Closing force of each plate (N).")
+      .def_static("presets",
+                  [] {
+                    std::vector<std::string> names;
+                    for (const std::string_view n : model::gripper_preset_names()) names.emplace_back(n);
+                    return names;
+                  },
+                  "Names of the gripper presets.")
+      .def("to_dict", [](const model::Gripper& g) { return to_python(io::gripper_to_json(g)); },
+           "The gripper block with every field, as in a normalised scene.")
+      .def("__eq__", [](const model::Gripper& a, const model::Gripper& b) { return a == b; })
+      .def("__repr__", [](const model::Gripper& g) { return "<mog.Gripper " + g.preset + ">"; });
+
+  py::class_<model::SceneObject>(m, "SceneObject", "One object on the table: an id, a shape and a pose.")
+      .def(py::init([](const std::string& id, const py::object& shape, const py::handle& pose,
+                       const LibraryPtr& library) {
+             if (!PyUnicode_Check(shape.ptr())) return model::SceneObject(id, shape.cast<model::ObjectShape>(), pose_arg(pose));
+             const std::string name = shape.cast<std::string>();
+             const model::ObjectShape* found = library_or_builtin(library).find(name);
+             if (found == nullptr) {
+               throw InputError("shape", {}, "unknown shape \"" + name + "\" (mog.library().names() lists the library)");
+             }
+             return model::SceneObject(id, *found, pose_arg(pose));
+           }),
+           py::arg("id"), py::arg("shape"), py::arg("pose"), py::arg("library") = py::none(),
+           "SceneObject(id, shape, pose): shape is a Shape or the name of a library shape\n"
+           "(library: a mog.Library, default the built-in one); pose is (x, y, theta) of the object\n"
+           "frame in the table frame (m, m, rad).")
+      .def_property_readonly("id", &model::SceneObject::id, "Unique within its scene.")
+      .def_property_readonly("shape", &model::SceneObject::shape, "The object's Shape (its own frame).")
+      .def_property_readonly("pose", [](const model::SceneObject& o) { return py::make_tuple(o.pose().x, o.pose().y, o.pose().theta); },
+                             "(x, y, theta) in the table frame (m, m, rad).")
+      .def_property_readonly("vertices", [](const model::SceneObject& o) { return points_array(o.footprint().vertices()); },
+                             "(N, 2) footprint corners in the table frame (m), counter-clockwise.")
+      .def("__repr__", [](const model::SceneObject& o) { return "<mog.SceneObject " + o.id() + ">"; });
+
+  py::class_<model::Scene, std::shared_ptr<model::Scene>>(
+      m, "Scene",
+      "Objects on the table and the gripper, validated: unique ids, sane poses, no two objects\n"
+      "overlapping. Immutable, so results and threads can share it.")
+      .def(py::init([](const std::vector<model::SceneObject>& objects, const std::optional<model::Gripper>& gripper) {
+             return attributed("Scene", [&] { return make_scene(model::Scene::make(objects, gripper.value_or(model::Gripper{}))); });
+           }),
+           py::arg("objects"), py::arg("gripper") = py::none(),
+           "Scene(objects, gripper=None): from SceneObjects; gripper defaults to the robotiq-2f85.")
+      .def_static(
+          "load",
+          [](const std::string& path, const LibraryPtr& library) {
+            return make_scene(io::load_scene(path, library_or_builtin(library)));
+          },
+          py::arg("path"), py::arg("library") = py::none(),
+          "A scene file, as the CLI's --scene reads it (errors name the file).")
+      .def_static(
+          "from_json",
+          [](const std::string& text, const LibraryPtr& library, const std::string& source) {
+            return make_scene(io::parse_scene(text, source, library_or_builtin(library)));
+          },
+          py::arg("text"), py::arg("library") = py::none(), py::arg("source") = "<string>",
+          "A scene document as text; errors name `source`.")
+      .def_static(
+          "from_dict",
+          [](const py::object& doc, const LibraryPtr& library, const std::string& source) {
+            return make_scene(io::scene_from_json(to_json(doc, source), source, library_or_builtin(library)));
+          },
+          py::arg("d"), py::arg("library") = py::none(), py::arg("source") = "<dict>",
+          "A scene document as a dict (numpy arrays allowed for poses and vertices); checked\n"
+          "exactly as a scene file. Errors name `source`.")
+      .def_static(
+          "default",
+          [] { return make_scene(io::parse_scene(io::default_scene_text(), "<default scene>", io::builtin_library())); },
+          "The built-in default scene (data/scenes/default.json), as the CLI uses without --scene.")
+      .def("to_dict", [](const model::Scene& s) { return to_python(io::scene_to_json(s)); },
+           "The normalised scene document (`mog scene validate`): itself a valid scene.")
+      .def("to_json", [](const model::Scene& s) { return io::to_pretty_json(io::scene_to_json(s)); },
+           "to_dict() as pretty JSON text, as `mog scene validate` prints it.")
+      .def("save",
+           [](const model::Scene& s, const std::string& path) {
+             io::write_file_atomic(path, io::to_pretty_json(io::scene_to_json(s)));
+           },
+           py::arg("path"), "Writes to_json() to `path` atomically (nothing half-written on failure).")
+      .def_property_readonly("objects",
+                             [](const model::Scene& s) {
+                               return std::vector<model::SceneObject>(s.objects().begin(), s.objects().end());
+                             },
+                             "The objects, in scene order.")
+      .def_property_readonly("ids",
+                             [](const model::Scene& s) {
+                               std::vector<std::string> v;
+                               for (const model::SceneObject& o : s.objects()) v.push_back(o.id());
+                               return v;
+                             },
+                             "Object ids in scene order.")
+      .def_property_readonly("gripper", &model::Scene::gripper, "The Gripper that grasps in this scene.")
+      .def("__len__", &model::Scene::size)
+      .def("__getitem__",
+           [](const model::Scene& s, const py::object& key) {
+             if (PyUnicode_Check(key.ptr())) {
+               const auto i = s.find(key.cast<std::string>());
+               if (!i) throw py::key_error("no object \"" + key.cast<std::string>() + "\" in the scene");
+               return s.object(*i);
+             }
+             auto i = key.cast<std::int64_t>();
+             const auto n = static_cast<std::int64_t>(s.size());
+             if (i < 0) i += n;
+             if (i < 0 || i >= n) throw py::index_error("scene index out of range");
+             return s.object(static_cast<std::size_t>(i));
+           },
+           "scene['id'] or scene[i]: a SceneObject.")
+      .def("__repr__", [](const model::Scene& s) { return "<mog.Scene of " + std::to_string(s.size()) + " objects>"; });
+}
+
+}  // namespace mog::python

@@ -1,0 +1,106 @@
+#pragma once
+// What the binding files share: the Python <-> JSON conversion, argument checking with
+// the CLI's messages, and the result types held by Python objects. The logic stays in
+// the C++ library; these files only translate.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <pybind11/pybind11.h>
+
+#include "mog/grasp/candidates.hpp"
+#include "mog/io/json_read.hpp"
+#include "mog/model/scene.hpp"
+#include "mog/physics/grasp_simulator.hpp"
+#include "mog/plan/grasp_planner.hpp"
+
+namespace mog::python {
+
+namespace py = pybind11;
+
+/// Scenes are immutable once made, so Python objects and results share them.
+using ScenePtr = std::shared_ptr<const model::Scene>;
+
+/// A Python value (dict, list, tuple, str, int, float, bool, None, numpy arrays and
+/// scalars) as JSON. Throws InputError naming `source`, the JSON path and the value for
+/// anything JSON cannot hold (a NaN, a non-string key, another type, nesting deeper than
+/// io::kMaxJsonDepth). `path` is the value's JSON path in messages ("" for a document).
+io::Json to_json(py::handle value, const std::string& source, const std::string& path = {});
+
+/// JSON as plain Python values: dict (in field order), list, str, int, float, bool, None.
+py::object to_python(const io::Json& value);
+
+/// `group=`: None (every object), "a,b" (as the CLI's --group) or a sequence of ids.
+/// Errors name "group" where the CLI names "--group".
+std::vector<std::size_t> group_arg(const model::Scene& scene, const py::object& group);
+
+/// `grasp=`: (x, y, theta) in m, m, rad, checked as the CLI checks --grasp.
+grasp::Grasp grasp_arg(const py::handle& grasp);
+
+/// `criterion=`: "lift", "gap" or "lift-frictionless".
+physics::SuccessCriterion criterion_arg(const std::string& criterion);
+
+/// `seed=`: a non-negative integer below 2^64.
+std::uint64_t seed_arg(const py::handle& seed);
+
+/// Candidate options from the keyword arguments, checked.
+grasp::CandidateOptions candidate_options_arg(std::int64_t positions, std::int64_t orientations,
+                                              const std::string& scheme, const py::handle& seed);
+
+/// (x, y, theta) as a Python tuple.
+py::tuple grasp_tuple(const grasp::Grasp& g);
+
+/// Ids of scene objects by index, as a list.
+py::list ids(const model::Scene& scene, const std::vector<std::size_t>& indices);
+
+/// One simulated grasp: the scene, what was simulated, what came of it.
+struct Simulation {
+  ScenePtr scene;
+  grasp::Grasp grasp;
+  std::vector<std::size_t> group;
+  physics::SimulationResult result;
+};
+
+/// The conditions at one grasp, and its simulation when asked for.
+struct Check {
+  ScenePtr scene;
+  grasp::Grasp grasp;
+  std::vector<std::size_t> group;
+  grasp::ConditionResult conditions;
+  std::vector<double> areas;           ///< A_i, group order (m^2)
+  std::vector<std::size_t> colliding;  ///< scene indices
+  double h_fmin = 0.0;
+  std::optional<Simulation> simulation;
+};
+
+/// Generated candidates in the CLI's order (ranked collision-free ones, then colliding
+/// ones), with flat arrays for numpy views.
+struct Candidates {
+  ScenePtr scene;
+  std::unique_ptr<grasp::GraspEvaluator> evaluator;  // refers to *scene
+  grasp::CandidateSet set;
+  grasp::CandidateOptions options;
+  double time_s = 0.0;
+  std::vector<const grasp::Candidate*> order;
+  std::vector<double> grasps;      ///< N x 3
+  std::vector<double> total_area;  ///< N
+  std::vector<double> h0;          ///< N
+  std::vector<double> areas;       ///< N x group size
+};
+
+/// A plan and the criterion its simulations used.
+struct Plan {
+  ScenePtr scene;
+  plan::PlanResult result;
+  physics::SuccessCriterion criterion = physics::SuccessCriterion::lift;
+};
+
+void bind_errors(py::module_& m);
+void bind_scene(py::module_& m);
+void bind_results(py::module_& m);
+void bind_planning(py::module_& m);
+
+}  // namespace mog::python

@@ -1,0 +1,16 @@
+// The Python module mog._mog, re-exported by the package mog (python/mog/__init__.py).
+
+#include "bindings.hpp"
+
+PYBIND11_MODULE(_mog, m) {
+  m.doc() =
+      "mog: multi-object push-grasp planning for convex objects in the plane (Agboh et al., ISRR\n"
+      "2022). Scenes, the necessary conditions, candidates, the planner and MuJoCo simulations;\n"
+      "results carry the fields of the mog CLI's JSON and to_dict() gives that JSON. Units are SI:\n"
+      "metres, radians, newtons, seconds.";
+  m.attr("__version__") = MOG_VERSION;
+  mog::python::bind_errors(m);
+  mog::python::bind_scene(m);
+  mog::python::bind_results(m);
+  mog::python::bind_planning(m);
+}
