@@ -56,3 +56,10 @@ __all__ = [
     "replay_html",
     "simulate",
 ]
+
+# the classes live in the extension mog._mog; they belong to the package.
+for _name in __all__:
+    _obj = globals()[_name]
+    if isinstance(_obj, type):
+        _obj.__module__ = __name__
+del _name, _obj

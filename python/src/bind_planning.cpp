@@ -31,7 +31,7 @@ struct GraspArgs {
   physics::SuccessCriterion criterion;
 };
 
-GraspArgs grasp_args(const SceneArg& scene_arg, const py::handle& grasp_value, const py::object& group_value,
+GraspArgs grasp_args(const SceneArg& scene_arg, const py::object& grasp_value, const py::object& group_value,
                      const std::string& criterion_name) {
   const ScenePtr scene = shared(scene_arg);
   const grasp::Grasp g = grasp_arg(grasp_value);
@@ -65,7 +65,7 @@ std::size_t replay_object(viz::Replay& replay, const viz::ReplayObject& o) {
 void bind_planning(py::module_& m) {
   m.def(
       "check",
-      [](const SceneArg& scene_arg, const py::handle& grasp_value, const py::object& group_value, bool simulate,
+      [](const SceneArg& scene_arg, const py::object& grasp_value, const py::object& group_value, bool simulate,
          const std::string& criterion_name) {
         const GraspArgs a = grasp_args(scene_arg, grasp_value, group_value, criterion_name);
         Check c{.scene = a.scene, .grasp = a.grasp, .group = a.group};
@@ -89,7 +89,7 @@ void bind_planning(py::module_& m) {
   m.def(
       "candidates",
       [](const SceneArg& scene_arg, const py::object& group_value, std::int64_t positions, std::int64_t orientations,
-         const std::string& scheme, const py::handle& seed) {
+         const std::string& scheme, const py::object& seed) {
         const ScenePtr scene = shared(scene_arg);
         const std::vector<std::size_t> group = group_arg(*scene, group_value);
         auto c = std::make_shared<Candidates>();
@@ -121,7 +121,7 @@ void bind_planning(py::module_& m) {
 
   m.def(
       "plan",
-      [](const SceneArg& scene_arg, const py::object& group_value, const std::string& method, const py::handle& seed,
+      [](const SceneArg& scene_arg, const py::object& group_value, const std::string& method, const py::object& seed,
          std::int64_t threads, std::int64_t positions, std::int64_t orientations, const std::string& scheme,
          const std::string& criterion_name) {
         const ScenePtr scene = shared(scene_arg);
@@ -156,7 +156,7 @@ void bind_planning(py::module_& m) {
 
   m.def(
       "simulate",
-      [](const SceneArg& scene_arg, const py::handle& grasp_value, const py::object& group_value, bool frames,
+      [](const SceneArg& scene_arg, const py::object& grasp_value, const py::object& group_value, bool frames,
          const std::string& criterion_name) {
         const GraspArgs a = grasp_args(scene_arg, grasp_value, group_value, criterion_name);
         py::gil_scoped_release release;

@@ -186,7 +186,7 @@ void bind_scene(py::module_& m) {
       .def("__repr__", [](const model::Gripper& g) { return "<mog.Gripper " + g.preset + ">"; });
 
   py::class_<model::SceneObject>(m, "SceneObject", "One object on the table: an id, a shape and a pose.")
-      .def(py::init([](const std::string& id, const py::object& shape, const py::handle& pose,
+      .def(py::init([](const std::string& id, const py::object& shape, const py::object& pose,
                        const LibraryPtr& library) {
              if (!PyUnicode_Check(shape.ptr())) return model::SceneObject(id, shape.cast<model::ObjectShape>(), pose_arg(pose));
              const std::string name = shape.cast<std::string>();
