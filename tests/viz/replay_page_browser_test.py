@@ -39,11 +39,13 @@ def chromium():
     pytest.fail("chromium is not installed (scripts/setup.sh installs it)")
 
 
-def load(page, fragment="", tmp_path=None):
-    """(dom, screenshot) of `page` opened at `fragment` (e.g. '#frame=last')."""
+def load(page, fragment="", tmp_path=None, virtual_ms=None):
+    """(dom, screenshot) of `page` opened at `fragment` (e.g. '#frame=last'); with
+    `virtual_ms`, after that much virtual time has passed (timers run, no waiting)."""
     shot = Path(tmp_path) / f"shot{abs(hash(fragment))}.png"
+    budget = [f"--virtual-time-budget={virtual_ms}"] if virtual_ms else []
     with tempfile.TemporaryDirectory(prefix="mog-chromium-") as profile:
-        r = subprocess.run([chromium(), *FLAGS, f"--user-data-dir={profile}", "--dump-dom",
+        r = subprocess.run([chromium(), *FLAGS, *budget, f"--user-data-dir={profile}", "--dump-dom",
                             f"--screenshot={shot}", page.resolve().as_uri() + fragment],
                            capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr[-2000:]
@@ -122,6 +124,21 @@ def test_last_frame_shows_the_lifted_objects(page, tmp_path):
     probes = assert_drawn(dom, shot, ["picked", "picked", "picked"])
     assert probes["frame"] > 5
     assert "lift" in element_text(dom, "now") or "+" in dom
+
+
+def test_play_runs_through_the_frames_and_stops(page, tmp_path):
+    data = re.search(r'id="replay-data">(.*?)</script>', page.read_text(), re.S).group(1)
+    last = len(json.loads(data)["episodes"][0]["frames"]) - 1
+    assert last > 5
+    # 0.1x real time: a frame every 100 ms of page time
+    dom, _ = load(page, "#play", tmp_path, virtual_ms=500)
+    assert status(dom) == "ready", element_text(dom, "errors")
+    playing = json.loads(element_text(dom, "probes"))["frame"]
+    assert 1 <= playing < last
+    assert "pause" in element_text(dom, "play")
+    dom, shot = load(page, "#play", tmp_path, virtual_ms=1000 + 200 * last)
+    probes = assert_drawn(dom, shot, ["picked", "picked", "picked"])
+    assert probes["frame"] == last and "play" in element_text(dom, "play")  # stopped at the end
 
 
 def test_several_episodes_step_by_attempt(tmp_path):
