@@ -136,8 +136,12 @@ void validate_replay(const Replay& replay) {
     for (const std::size_t k : ep.group) require(k < n, where + "group position out of range");
     require(ep.fates.size() == n, where + "needs one fate per object");
     for (const std::string& fate : ep.fates) {
-      require(std::any_of(replay.fates.begin(), replay.fates.end(), [&](const ReplayFate& f) { return f.name == fate; }),
-              where + "unknown fate \"" + fate + "\"");
+      const bool known =
+          std::any_of(replay.fates.begin(), replay.fates.end(), [&](const ReplayFate& f) { return f.name == fate; });
+      if (known) continue;
+      std::string what = where;
+      what.append("unknown fate \"").append(fate).append("\"");
+      require(false, what);
     }
     require(!ep.frames.empty(), where + "no frames");
     require(std::isfinite(ep.grasp.x) && std::isfinite(ep.grasp.y) && std::isfinite(ep.grasp.theta),
