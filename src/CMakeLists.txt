@@ -9,6 +9,9 @@ function(mog_module name)
     $<INSTALL_INTERFACE:include>)
   target_link_libraries(mog_${name} PUBLIC ${M_DEPS})
   target_compile_features(mog_${name} PUBLIC cxx_std_20)
+  # installed and exported as mog::<name> (cmake/MogInstall.cmake).
+  set_target_properties(mog_${name} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY MOG_MODULES mog_${name})
   mog_warnings(mog_${name})
 endfunction()
 
@@ -52,11 +55,16 @@ mog_module(io DEPS mog::model mog::grasp mog::plan mog::pick nlohmann_json::nloh
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_table.cpp)
 
-mog_module(viz DEPS mog::model mog::grasp mog::pick mog::io SOURCES
+mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/replay_page_template.cpp
+  ${PROJECT_SOURCE_DIR}/src/viz/replay_page.html mog::viz replay_page_template)
+
+mog_module(viz DEPS mog::model mog::grasp mog::physics mog::pick mog::io SOURCES
   viz/svg.cpp
   viz/scene_render.cpp
   viz/bar_chart.cpp
-  viz/picking_render.cpp)
+  viz/picking_render.cpp
+  viz/replay_page.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/replay_page_template.cpp)
 
 mog_module(experiments DEPS mog::plan mog::pick mog::io mog::viz SOURCES
   experiments/protocol.cpp
@@ -67,12 +75,6 @@ mog_module(experiments DEPS mog::plan mog::pick mog::io mog::viz SOURCES
   experiments/figures.cpp
   experiments/paper_table.cpp
   experiments/picking_experiment.cpp)
-
-# Debian's MuJoCo 2.2.2 package exports /usr/include/libqhull_r/, which exists only with
-# libqhull-dev; MuJoCo's public headers need none of it, so drop the dangling path.
-get_target_property(_mog_mujoco_inc mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
-list(FILTER _mog_mujoco_inc EXCLUDE REGEX "libqhull")
-set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mog_mujoco_inc}")
 
 mog_module(physics DEPS mog::grasp SOURCES
   physics/mjcf.cpp

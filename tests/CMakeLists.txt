@@ -46,3 +46,26 @@ mog_test(pick_object_groups_test pick/object_groups_test.cpp DEPS mog::pick mog:
 mog_test(pick_picking_test pick/picking_test.cpp DEPS mog::pick mog::io)
 mog_test(physics_picking_cell_test physics/picking_cell_test.cpp DEPS mog::physics mog::io mujoco::mujoco)
 target_include_directories(physics_picking_cell_test PRIVATE ${PROJECT_SOURCE_DIR}/src/physics)
+mog_test(viz_replay_page_test viz/replay_page_test.cpp DEPS mog::viz)
+
+# Tests outside GoogleTest, run with Debian's interpreter (Python3_EXECUTABLE).
+find_package(Python3 3.9 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  # the replay page in headless Chromium: screenshots and the page's own error report.
+  add_test(NAME viz_replay_page_browser_test
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1
+                   MOG_CLI=$<TARGET_FILE:mog_cli> MOG_PYTHON=${MOG_PYTHON}
+                   ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/viz/replay_page_browser_test.py
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(viz_replay_page_browser_test PROPERTIES LABELS browser TIMEOUT 300)
+endif()
+
+# cmake --install into a temporary prefix, then build and run examples/cpp against it (and
+# import the installed Python module). A sanitized build cannot be linked by a plain consumer.
+if(NOT MOG_SANITIZE AND NOT MOG_FUZZ)
+  add_test(NAME install_consumer_test
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                   "${Python3_EXECUTABLE}" "$<$<BOOL:${MOG_PYTHON}>:${MOG_PYTHON_INSTALL_DIR}>")
+  set_tests_properties(install_consumer_test PROPERTIES LABELS install TIMEOUT 600)
+endif()
