@@ -1,6 +1,7 @@
 // One physics check (CheckGraspSuccess) on scenes of the paper's protocol, 2-7 objects:
 // the candidates GP would simulate (admissible, best ranked first). Reports the median
-// wall time per simulation besides Google Benchmark's mean, and steps per simulation.
+// wall time per simulation besides Google Benchmark's mean (also of successes and of
+// failures alone), steps per simulation and wall time per step.
 
 #include <algorithm>
 
@@ -52,7 +53,7 @@ void BM_Simulate(benchmark::State& state) {
     state.SkipWithError("no admissible candidates");
     return;
   }
-  std::vector<double> wall;
+  std::vector<double> wall, success_wall, failure_wall;
   double steps = 0;
   std::size_t success = 0, inconclusive = 0, i = 0;
   for (auto _ : state) {
@@ -62,10 +63,18 @@ void BM_Simulate(benchmark::State& state) {
     steps += static_cast<double>(r.steps);
     success += r.verdict == physics::Verdict::success ? 1 : 0;
     inconclusive += r.verdict == physics::Verdict::inconclusive ? 1 : 0;
+    (r.verdict == physics::Verdict::success ? success_wall : failure_wall).push_back(r.wall_time_s);
   }
-  std::sort(wall.begin(), wall.end());
+  const auto median_ms = [](std::vector<double>& v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return 1e3 * v[v.size() / 2];
+  };
   const auto count = static_cast<double>(wall.size());
-  state.counters["median_ms"] = 1e3 * wall[wall.size() / 2];
+  state.counters["median_ms"] = median_ms(wall);
+  // a success lifts (about 80 more steps at the 1 ms lift step); a failure stops after closing.
+  state.counters["success_ms"] = median_ms(success_wall);
+  state.counters["failure_ms"] = median_ms(failure_wall);
   state.counters["steps"] = steps / count;
   state.counters["us_per_step"] = 1e6 * [&] { double s = 0; for (double w : wall) s += w; return s; }() / steps;
   state.counters["success"] = static_cast<double>(success) / count;

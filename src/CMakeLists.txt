@@ -56,6 +56,7 @@ mog_module(experiments DEPS mog::plan mog::io mog::viz SOURCES
   experiments/statistics.cpp
   experiments/planning_experiment.cpp
   experiments/conditions_experiment.cpp
+  experiments/verdict_reference.cpp
   experiments/report.cpp
   experiments/figures.cpp)
 

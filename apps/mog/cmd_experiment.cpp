@@ -1,4 +1,6 @@
-// mog experiment planning: the paper's Fig. 9 on freshly generated protocol scenes.
+// mog experiment: the paper's Fig. 9 (planning) and Fig. 8 (conditions) on freshly
+// generated protocol scenes; the reference set of physics verdicts (verdicts); protocol
+// scenes as files (scenes).
 
 #include <functional>
 #include <iostream>
@@ -7,9 +9,11 @@
 #include "commands.hpp"
 #include "mog/experiments/figures.hpp"
 #include "mog/experiments/report.hpp"
+#include "mog/experiments/verdict_reference.hpp"
 #include "mog/io/file_io.hpp"
 #include "mog/io/json_write.hpp"
 #include "mog/io/parse_text.hpp"
+#include "mog/io/scene_json.hpp"
 #include "mog/model/input_error.hpp"
 
 namespace mog::cli {
@@ -70,10 +74,125 @@ void add_common_flags(CLI::App& cmd, ExperimentFlags& f) {
   add_physics_flags(cmd, f.physics);
 }
 
-std::function<void(std::size_t, std::size_t)> progress_of(const std::shared_ptr<ExperimentFlags>& f) {
-  return [f](std::size_t done, std::size_t total) {
-    if (!f->quiet && (done % 10 == 0 || done == total)) std::cerr << "experiment: " << done << "/" << total << " scenes\r" << std::flush;
+// the options every experiment shares, from its flags.
+template <class Options>
+void fill_common_options(Options& o, const ExperimentFlags& f) {
+  o.object_counts = parse_counts(f.objects);
+  o.combinations = f.combinations;
+  o.scenes_per_combination = f.scenes;
+  o.seed = io::parse_uint(f.seed, "--seed");
+  o.threads = f.threads;
+  o.physics = physics_options(f.physics);
+}
+
+std::function<void(std::size_t, std::size_t)> progress_of(const std::shared_ptr<ExperimentFlags>& f,
+                                                          const char* unit = "scenes") {
+  return [f, unit](std::size_t done, std::size_t total) {
+    if (!f->quiet && (done % 10 == 0 || done == total)) {
+      std::cerr << "experiment: " << done << "/" << total << " " << unit << "\r" << std::flush;
+    }
   };
+}
+
+struct VerdictFlags {
+  std::string record;
+  std::string compare;
+  std::size_t every = 1;
+};
+
+// mog experiment verdicts: record the reference set, or re-simulate it and compare.
+void add_verdicts_command(CLI::App& exp, Context& ctx, Action& action) {
+  CLI::App* cmd = exp.add_subcommand(
+      "verdicts",
+      "The reference set of physics verdicts: --record simulates protocol checks and writes them (JSON lines); "
+      "--compare re-simulates a recorded set and prints the agreement");
+  auto f = std::make_shared<ExperimentFlags>();
+  f->combinations = 10;
+  f->scenes = 4;
+  auto v = std::make_shared<VerdictFlags>();
+  CLI::Option* record = cmd->add_option("--record", v->record, "simulate the checks and write the set")->type_name("FILE.jsonl");
+  CLI::Option* compare =
+      cmd->add_option("--compare", v->compare, "re-simulate a recorded set and compare")->type_name("FILE.jsonl");
+  record->excludes(compare);
+  cmd->add_option("--every", v->every, "--compare: only the checks of every K-th scene of each object count")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}))
+      ->capture_default_str();
+  add_common_flags(*cmd, *f);
+  cmd->callback([&ctx, &action, f, v] {
+    action = [&ctx, f, v] {
+      if (v->record.empty() == v->compare.empty()) throw InputError("--record", {}, "give one of --record FILE and --compare FILE");
+      if (!f->plot.empty()) throw InputError("--plot", {}, "verdicts draws no figure");
+      if (!f->out.empty()) io::ensure_writable_file(f->out);
+      const model::ObjectLibrary lib = ctx.library();
+      io::Json j;
+      if (!v->record.empty()) {
+        io::ensure_writable_file(v->record);
+        experiments::VerdictReferenceOptions o;
+        fill_common_options(o, *f);
+        const experiments::VerdictReference ref = experiments::record_verdict_reference(o, lib, progress_of(f, "checks"));
+        if (!f->quiet) std::cerr << '\n';
+        io::write_file_atomic(v->record, experiments::verdict_reference_to_jsonl(ref));
+        j = experiments::verdict_reference_summary_to_json(ref);
+        j["recorded"] = v->record;
+      } else {
+        const experiments::VerdictReference ref =
+            experiments::parse_verdict_reference(io::read_text_file(v->compare), v->compare, lib);
+        const std::vector<std::size_t> subset = experiments::verdict_subset(ref, v->every);
+        // the recorded criterion applies; the other physics options are the defaults.
+        const std::vector<experiments::CheckOutcome> now =
+            experiments::replay_verdicts(ref, subset, physics::PhysicsOptions{}, f->threads, progress_of(f, "checks"));
+        if (!f->quiet) std::cerr << '\n';
+        j = io::Json::object();
+        j["compared"] = v->compare;
+        j["every"] = v->every;
+        j.update(experiments::verdict_comparison_to_json(ref, experiments::compare_verdicts(ref, subset, now)));
+      }
+      if (!f->out.empty()) io::write_file_atomic(f->out, io::to_pretty_json(j));
+      ctx.print(j);
+    };
+  });
+}
+
+struct SceneFlags {
+  std::string objects = "2,3,4,5,6,7";
+  std::size_t combinations = 20;
+  std::size_t scenes = 10;
+  std::string seed = "2022";
+  std::string out;
+};
+
+// mog experiment scenes: the protocol scenes the experiments use, one scene file each.
+void add_scenes_command(CLI::App& exp, Context& ctx, Action& action) {
+  CLI::App* cmd = exp.add_subcommand(
+      "scenes", "Write the protocol scenes of the experiments (sec. 7.2) as scene files, DIR/n<N>_<index>.json");
+  auto f = std::make_shared<SceneFlags>();
+  cmd->add_option("--out", f->out, "folder to write into (created if missing)")->required()->type_name("DIR");
+  cmd->add_option("--objects", f->objects, "object counts (2-7)")->capture_default_str();
+  cmd->add_option("--combinations", f->combinations, "shape draws per object count (the paper: 20)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
+      ->capture_default_str();
+  cmd->add_option("--scenes", f->scenes, "placements per draw (the paper: 10)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
+      ->capture_default_str();
+  cmd->add_option("--seed", f->seed, "seed of the scenes: count N uses seed + N, as the experiments")->capture_default_str();
+  cmd->callback([&ctx, &action, f] {
+    action = [&ctx, f] {
+      const std::vector<std::size_t> counts = parse_counts(f->objects);
+      const std::uint64_t seed = io::parse_uint(f->seed, "--seed");
+      const model::ObjectLibrary lib = ctx.library();
+      io::ensure_writable_directory(f->out);
+      io::Json files = io::Json::array();
+      for (const std::size_t n : counts) {
+        const std::vector<model::Scene> scenes = experiments::protocol_scenes(n, f->combinations, f->scenes, seed + n, lib);
+        for (std::size_t k = 0; k < scenes.size(); ++k) {
+          const std::string path = f->out + "/n" + std::to_string(n) + "_" + std::to_string(k) + ".json";
+          io::write_file_atomic(path, io::to_pretty_json(io::scene_to_json(scenes[k])));
+          files.push_back({{"objects", n}, {"scene", k}, {"file", path}});
+        }
+      }
+      ctx.print(io::Json{{"directory", f->out}, {"files", std::move(files)}});
+    };
+  });
 }
 
 }  // namespace
@@ -91,13 +210,8 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
   planning->callback([&ctx, &action, f] {
     action = [&ctx, f] {
       experiments::PlanningExperimentOptions o;
-      o.object_counts = parse_counts(f->objects);
-      o.combinations = f->combinations;
-      o.scenes_per_combination = f->scenes;
+      fill_common_options(o, *f);
       o.methods = parse_methods(f->methods);
-      o.seed = io::parse_uint(f->seed, "--seed");
-      o.threads = f->threads;
-      o.physics = physics_options(f->physics);
       // refuse unwritable outputs before hours of work, without writing anything yet.
       for (const std::string* file : {&f->out, &f->csv, &f->plot}) {
         if (!file->empty()) io::ensure_writable_file(*file);
@@ -120,12 +234,7 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
   conditions->callback([&ctx, &action, g] {
     action = [&ctx, g] {
       experiments::ConditionsExperimentOptions o;
-      o.object_counts = parse_counts(g->objects);
-      o.combinations = g->combinations;
-      o.scenes_per_combination = g->scenes;
-      o.seed = io::parse_uint(g->seed, "--seed");
-      o.threads = g->threads;
-      o.physics = physics_options(g->physics);
+      fill_common_options(o, *g);
       for (const std::string* file : {&g->out, &g->plot}) {
         if (!file->empty()) io::ensure_writable_file(*file);
       }
@@ -138,6 +247,9 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
       ctx.print(j);
     };
   });
+
+  add_verdicts_command(*exp, ctx, action);
+  add_scenes_command(*exp, ctx, action);
 }
 
 }  // namespace mog::cli

@@ -290,5 +290,42 @@ TEST_F(Cli, RenderSimulateWritesFrames) {
   EXPECT_EQ(mog({"render", "--grasp", "0,0,0", "--simulate", "--out", blocker}).code, 2);
 }
 
+TEST_F(Cli, ExperimentVerdictsRecordsAndAgreesWithItself) {
+  const std::string set = path("v.jsonl");
+  const Outcome r = mog({"experiment", "verdicts", "--record", set, "--objects", "3", "--combinations", "1", "--scenes",
+                         "1", "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const io::Json rec = io::Json::parse(r.out);
+  EXPECT_EQ(rec["scenes"], 1);
+  EXPECT_GE(rec["checks"].get<int>(), 5);
+  const Outcome c = mog({"experiment", "verdicts", "--compare", set, "--threads", "2", "--quiet", "--out", path("c.json")});
+  ASSERT_EQ(c.code, 0) << c.err;
+  const io::Json cmp = io::Json::parse(c.out);
+  EXPECT_EQ(cmp["checks"], rec["checks"]);
+  EXPECT_EQ(cmp["agreement"], 1.0);
+  EXPECT_TRUE(cmp["differences"].empty());
+  EXPECT_TRUE(fs::exists(path("c.json")));
+  // one of --record and --compare; a broken set names the file and the line.
+  EXPECT_EQ(mog({"experiment", "verdicts"}).code, 2);
+  EXPECT_EQ(mog({"experiment", "verdicts", "--record", set, "--compare", set}).code, 2);
+  const Outcome bad = mog({"experiment", "verdicts", "--compare", file("bad.jsonl", "{\"mog_verdicts\": 3}\n")});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("bad.jsonl: line 1.mog_verdicts: must be 1"));
+}
+
+TEST_F(Cli, ExperimentScenesWritesValidSceneFiles) {
+  const std::string out = path("scenes");
+  const Outcome r = mog({"experiment", "scenes", "--objects", "2,7", "--combinations", "1", "--scenes", "2", "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const io::Json j = io::Json::parse(r.out);
+  ASSERT_EQ(j["files"].size(), 4u);
+  for (const auto& f : j["files"]) {
+    const Outcome v = mog({"scene", "validate", f["file"].get<std::string>()});
+    ASSERT_EQ(v.code, 0) << v.err;
+    EXPECT_EQ(io::Json::parse(v.out)["objects"].size(), f["objects"].get<std::size_t>());
+  }
+  EXPECT_EQ(mog({"experiment", "scenes", "--objects", "8", "--out", out}).code, 2);
+}
+
 }  // namespace
 }  // namespace mog::cli
