@@ -17,3 +17,14 @@ add_executable(bench_setup_parts setup_parts_bench.cpp)
 target_include_directories(bench_setup_parts PRIVATE ${PROJECT_SOURCE_DIR}/src/physics)
 target_link_libraries(bench_setup_parts PRIVATE mog::physics mog::io mog::experiments mujoco::mujoco benchmark::benchmark)
 mog_warnings(bench_setup_parts)
+
+# where a check's steps go and how early failures are visible (docs/physics.md).
+add_executable(check_phases check_phases.cpp)
+target_link_libraries(check_phases PRIVATE mog::experiments mog::io)
+target_compile_definitions(check_phases PRIVATE MOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+mog_warnings(check_phases)
+
+# the reference verdicts under other physics options: agreement and cost (docs/physics.md).
+add_executable(physics_whatif physics_whatif.cpp)
+target_link_libraries(physics_whatif PRIVATE mog::experiments mog::io)
+mog_warnings(physics_whatif)

@@ -3,7 +3,9 @@
 //
 //   BM_SetupOneShot/n   building the simulator in a fresh process: each iteration forks a
 //                       child that builds one simulator and reports the time, so nothing a
-//                       previous build left behind (compiled models, assets) can be reused
+//                       previous build left behind (compiled models, assets, memory pages)
+//                       can be reused, as long as the parent itself builds nothing: run it
+//                       alone (--benchmark_filter=SetupOneShot) once builds share state
 //   BM_SetupRepeated/n  building simulators one after another in one process, as the
 //                       experiments, the picking loop and the Python module do
 //   BM_Plan/n           GP's whole plan (plan_grasp) in-process: medians of the plan, its
@@ -11,11 +13,15 @@
 //   BM_PlanNoGrasp/n    GP on the scenes of that set where no grasp exists: it simulates
 //                       every admissible candidate
 //
-// Targets (docs/physics.md, "Speed"): setup under 2 ms one-shot for 7 objects and under
-// 0.3 ms amortised; a plan under 8 ms one-shot including setup.
+// Setup benchmarks report the median wall and CPU time (cpu_ms) of a build; the machine
+// is shared, and wall times of short runs grow with its load. Targets (docs/physics.md,
+// "Speed"): setup under 2 ms one-shot for 7 objects and under 0.3 ms amortised; a plan
+// under 8 ms one-shot including setup.
 
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <ctime>
 
 #include <algorithm>
 #include <chrono>
@@ -60,66 +66,75 @@ double median(std::vector<double> v) {
   return v.size() % 2 == 1 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
-double build_seconds(const SceneCase& c) {
+// wall and CPU time of one build (s): on a shared machine the CPU time (user and
+// system, page faults included) is the steadier figure.
+struct BuildTime {
+  double wall_s = -1.0;
+  double cpu_s = -1.0;
+};
+
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+BuildTime build_time(const SceneCase& c) {
+  const double cpu0 = thread_cpu_seconds();
   const auto start = Clock::now();
   const auto sim = physics::make_mujoco_simulator(c.scene, {}, c.focus);
   benchmark::DoNotOptimize(sim.get());
-  return std::chrono::duration<double>(Clock::now() - start).count();
+  return {std::chrono::duration<double>(Clock::now() - start).count(), thread_cpu_seconds() - cpu0};
 }
 
-// the build in a child process; its time in seconds, or a negative value when the child failed.
-double build_seconds_in_child(const SceneCase& c) {
+// the build in a child process; negative times when the child failed.
+BuildTime build_time_in_child(const SceneCase& c) {
   int fds[2];
-  if (pipe(fds) != 0) return -1.0;
+  if (pipe(fds) != 0) return {};
   const pid_t pid = fork();
   if (pid < 0) {
     close(fds[0]);
     close(fds[1]);
-    return -1.0;
+    return {};
   }
   if (pid == 0) {
     close(fds[0]);
-    const double t = build_seconds(c);
+    const BuildTime t = build_time(c);
     const ssize_t written = write(fds[1], &t, sizeof t);
     _exit(written == static_cast<ssize_t>(sizeof t) ? 0 : 1);
   }
   close(fds[1]);
-  double t = -1.0;
-  if (read(fds[0], &t, sizeof t) != static_cast<ssize_t>(sizeof t)) t = -1.0;
+  BuildTime t;
+  if (read(fds[0], &t, sizeof t) != static_cast<ssize_t>(sizeof t)) t = {};
   close(fds[0]);
   int status = 0;
   waitpid(pid, &status, 0);
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? t : -1.0;
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? t : BuildTime{};
 }
 
-void BM_SetupOneShot(benchmark::State& state) {
+template <class Build>
+void run_builds(benchmark::State& state, Build build) {
   const std::vector<SceneCase> cases = protocol_cases(static_cast<std::size_t>(state.range(0)));
-  std::vector<double> times;
+  std::vector<double> wall, cpu;
   std::size_t i = 0;
   for (auto _ : state) {
-    const double t = build_seconds_in_child(cases[i++ % cases.size()]);
-    if (t < 0.0) {
+    const BuildTime t = build(cases[i++ % cases.size()]);
+    if (t.wall_s < 0.0) {
       state.SkipWithError("the child process failed");
       return;
     }
-    state.SetIterationTime(t);
-    times.push_back(t);
+    state.SetIterationTime(t.wall_s);
+    wall.push_back(t.wall_s);
+    cpu.push_back(t.cpu_s);
   }
-  state.counters["median_ms"] = 1e3 * median(times);
+  state.counters["median_ms"] = 1e3 * median(wall);
+  state.counters["cpu_ms"] = 1e3 * median(cpu);
 }
+
+void BM_SetupOneShot(benchmark::State& state) { run_builds(state, build_time_in_child); }
 BENCHMARK(BM_SetupOneShot)->DenseRange(2, 7)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
-void BM_SetupRepeated(benchmark::State& state) {
-  const std::vector<SceneCase> cases = protocol_cases(static_cast<std::size_t>(state.range(0)));
-  std::vector<double> times;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const double t = build_seconds(cases[i++ % cases.size()]);
-    state.SetIterationTime(t);
-    times.push_back(t);
-  }
-  state.counters["median_ms"] = 1e3 * median(times);
-}
+void BM_SetupRepeated(benchmark::State& state) { run_builds(state, build_time); }
 BENCHMARK(BM_SetupRepeated)->DenseRange(2, 7)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
 // plans on `cases` in turn; counters from the plans' own timers.

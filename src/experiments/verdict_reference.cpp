@@ -106,17 +106,6 @@ void draw_checks(const ReferenceScene& rs, const VerdictReferenceOptions& o, std
   }
 }
 
-CheckOutcome outcome_of(const physics::SimulationResult& r) {
-  CheckOutcome o;
-  o.verdict = r.verdict;
-  o.outcome = classify_outcome(r);
-  o.reason = r.reason;
-  o.final_gap_m = r.final_gap_m;
-  o.held = r.held;
-  std::sort(o.held.begin(), o.held.end());
-  return o;
-}
-
 double round_gap_mm(double gap_m) { return std::round(gap_m * 1e7) / 1e4; }
 
 std::string line_path(std::size_t line) { return "line " + std::to_string(line); }
@@ -248,6 +237,29 @@ OutcomeClass classify_outcome(const physics::SimulationResult& r) {
   return OutcomeClass::other;
 }
 
+CheckOutcome check_outcome(const physics::SimulationResult& r) {
+  CheckOutcome o;
+  o.verdict = r.verdict;
+  o.outcome = classify_outcome(r);
+  o.reason = r.reason;
+  o.final_gap_m = r.final_gap_m;
+  o.held = r.held;
+  std::sort(o.held.begin(), o.held.end());
+  return o;
+}
+
+std::unique_ptr<physics::GraspSimulator> make_check_simulator(const VerdictReference& ref, const ReferenceCheck& check,
+                                                              const physics::PhysicsOptions& physics) {
+  const ReferenceScene* rs = ref.find_scene(check.objects, check.scene);
+  if (rs == nullptr) throw std::invalid_argument("make_check_simulator: the check names a scene the set does not have");
+  std::vector<geom::Vec2> focus;
+  for (const std::size_t i : check.group) {
+    const auto v = rs->scene.object(i).footprint().vertices();
+    focus.insert(focus.end(), v.begin(), v.end());
+  }
+  return physics::make_mujoco_simulator(rs->scene, physics, focus);
+}
+
 const ReferenceScene* VerdictReference::find_scene(std::size_t objects, std::size_t index) const {
   for (const ReferenceScene& s : scenes) {
     if (s.objects == objects && s.index == index) return &s;
@@ -310,19 +322,11 @@ std::vector<CheckOutcome> replay_verdicts(const VerdictReference& ref, std::span
   const std::size_t workers = std::max<std::size_t>(1, threads);
   std::size_t done = 0;
   for (const std::vector<std::size_t>& slot : slots) {
-    const ReferenceCheck& first = ref.checks[indices[slot.front()]];
-    const ReferenceScene* rs = ref.find_scene(first.objects, first.scene);
-    if (rs == nullptr) throw std::invalid_argument("replay_verdicts: a check names a scene the set does not have");
-    std::vector<geom::Vec2> focus;
-    for (const std::size_t i : first.group) {
-      const auto v = rs->scene.object(i).footprint().vertices();
-      focus.insert(focus.end(), v.begin(), v.end());
-    }
-    const auto sim = physics::make_mujoco_simulator(rs->scene, po, focus);
+    const auto sim = make_check_simulator(ref, ref.checks[indices[slot.front()]], po);
     const auto work = [&](std::size_t from) {
       for (std::size_t k = from; k < slot.size(); k += workers) {
         const ReferenceCheck& c = ref.checks[indices[slot[k]]];
-        out[slot[k]] = outcome_of(sim->simulate(c.grasp, c.group));
+        out[slot[k]] = check_outcome(sim->simulate(c.grasp, c.group));
       }
     };
     {

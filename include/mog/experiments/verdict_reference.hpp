@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -136,6 +137,15 @@ using VerdictProgress = std::function<void(std::size_t, std::size_t)>;
 /// thread count.
 VerdictReference record_verdict_reference(const VerdictReferenceOptions& options, const model::ObjectLibrary& library,
                                           const VerdictProgress& progress = {});
+
+/// What a simulation gave, as a check's outcome (held objects ascending).
+CheckOutcome check_outcome(const physics::SimulationResult& r);
+
+/// A simulator of the check's scene focused on the check's group, built as the planner
+/// builds it. The criterion of `physics` is used as given.
+std::unique_ptr<physics::GraspSimulator> make_check_simulator(const VerdictReference& reference,
+                                                              const ReferenceCheck& check,
+                                                              const physics::PhysicsOptions& physics);
 
 /// Indices of the checks whose scene index is a multiple of `scene_stride` (1: all).
 std::vector<std::size_t> verdict_subset(const VerdictReference& reference, std::size_t scene_stride);
