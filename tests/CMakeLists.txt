@@ -41,6 +41,7 @@ mog_test(determinism_test determinism/determinism_test.cpp DEPS mog::plan mog::i
 mog_test(fuzz_scene_regression_test fuzz/scene_fuzz_regression_test.cpp DEPS mog_fuzz_body)
 mog_test(experiments_test experiments/experiments_test.cpp DEPS mog::experiments mog::io)
 mog_test(experiments_observation_test experiments/observation_test.cpp DEPS mog::experiments mog::io)
+mog_test(experiments_verdict_reference_test experiments/verdict_reference_test.cpp DEPS mog::experiments mog::io)
 mog_test(viz_bar_chart_test viz/bar_chart_test.cpp DEPS mog::viz LibXml2::LibXml2)
 mog_test(pick_object_groups_test pick/object_groups_test.cpp DEPS mog::pick mog::io)
 mog_test(pick_picking_test pick/picking_test.cpp DEPS mog::pick mog::io)

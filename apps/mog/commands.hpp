@@ -100,5 +100,7 @@ void add_check_command(CLI::App& app, Context& ctx, Action& action);
 void add_candidates_command(CLI::App& app, Context& ctx, Action& action);
 void add_plan_command(CLI::App& app, Context& ctx, Action& action);
 void add_experiment_command(CLI::App& app, Context& ctx, Action& action);
+/// `experiment picking`, registered on the `experiment` subcommand.
+void add_picking_experiment_command(CLI::App& experiment, Context& ctx, Action& action);
 
 }  // namespace mog::cli
