@@ -10,21 +10,23 @@
 
 namespace mog::experiments {
 
-std::string failure_kind(const physics::Execution& e) {
-  // "... object r_3 escaped" -> "... object X escaped": ids are the words after "object ".
-  const std::string_view reason = e.reason;
-  const std::string_view key = "object ";
+std::string failure_kind(const physics::Execution& e, const model::Scene& table) {
+  // ids in the reason become "X": split into words at spaces, commas and colons.
   std::string kind(physics::to_string(e.outcome));
-  if (!reason.empty()) kind.append(": ");
+  if (!e.reason.empty()) kind.append(": ");
+  const std::string_view reason = e.reason;
   std::size_t i = 0;
   while (i < reason.size()) {
-    if (reason.substr(i, key.size()) == key) {
-      kind.append(key).push_back('X');
-      i += key.size();
-      while (i < reason.size() && reason[i] != ' ' && reason[i] != ',' && reason[i] != ':') ++i;
+    std::size_t end = i;
+    while (end < reason.size() && reason[end] != ' ' && reason[end] != ',' && reason[end] != ':') ++end;
+    const std::string_view word = reason.substr(i, end - i);
+    if (!word.empty() && table.find(word)) {
+      kind.push_back('X');
     } else {
-      kind.push_back(reason[i++]);
+      kind.append(word);
     }
+    if (end < reason.size()) kind.push_back(reason[end++]);
+    i = end;
   }
   return kind;
 }
@@ -49,7 +51,7 @@ PickingRunRecord run_one(const PickingExperimentOptions& o, const model::ObjectL
   rec.objects_left = r.objects_left.size();
   rec.fell_off = r.fell_off.size();
   for (const pick::AttemptRecord& a : r.attempts) {
-    if (a.execution.outcome != physics::AttemptOutcome::picked) ++rec.failures[failure_kind(a.execution)];
+    if (a.execution.outcome != physics::AttemptOutcome::picked) ++rec.failures[failure_kind(a.execution, scene)];
   }
   rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return rec;

@@ -22,6 +22,9 @@ PhysicsOptions default_plant_physics() {
   o.object_friction = 0.3;       // plastic on plastic, while the jaws close
   o.object_lift_friction = 0.3;  // ... and while carrying
   o.jaw_friction = 0.8;          // rubber pads on plastic
+  // rows squeezed with friction leave contacts 2 mm deep at the 1 ms lift step (3 of 313
+  // attempts on 20 tables); the closing step keeps them sound.
+  o.lift_timestep_s = o.timestep_s;
   return o;
 }
 
@@ -176,7 +179,7 @@ Execution MujocoCell::execute(const grasp::Grasp& g, bool record_frames) {
     e.outcome = AttemptOutcome::missed;
     bool any_lifted = false;
     for (const bool l : lifted) any_lifted = any_lifted || l;
-    e.reason = any_lifted ? "every object lifted fell before the bin" : "no object was lifted";
+    e.reason = any_lifted ? "everything lifted fell before the bin" : "nothing was lifted";
   }
   return done();
 }

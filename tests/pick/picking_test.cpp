@@ -43,7 +43,7 @@ class ScriptedCell final : public physics::PickingCell {
       }
     }
     e.outcome = e.picked.empty() ? physics::AttemptOutcome::missed : physics::AttemptOutcome::picked;
-    if (e.picked.empty()) e.reason = "no object was lifted";
+    if (e.picked.empty()) e.reason = "nothing was lifted";
     table_ = model::Scene::make(std::move(left), table_.gripper());
     return e;
   }

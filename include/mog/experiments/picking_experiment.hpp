@@ -65,9 +65,9 @@ struct PickingExperimentResult {
   double wall_time_s = 0.0;
 };
 
-/// "outcome: reason" of a failed attempt, with object ids replaced by "X", so that
-/// failures of the same kind count together.
-std::string failure_kind(const physics::Execution& e);
+/// "outcome: reason" of a failed attempt, with the ids of `table`'s objects replaced by
+/// "X", so that failures of the same kind count together.
+std::string failure_kind(const physics::Execution& e, const model::Scene& table);
 
 /// Runs the experiment; `progress` (may be empty) is called after each run with runs
 /// done and the total.
