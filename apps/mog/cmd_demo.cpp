@@ -38,7 +38,7 @@ void add_demo_command(CLI::App& app, Context& ctx, Action& action) {
       pick::PickingOptions options = picking_options(f->run);
       options.record = true;
       const physics::CellOptions cell = cell_options(f->run);
-      const pick::PickingResult r = run_pick(table, options, cell, f->quiet);
+      const pick::PickingResult r = run_pick(table, options, cell, f->quiet ? nullptr : ctx.err);
       io::Json j = io::picking_to_json(r, false);
       io::Json files = io::Json::array();
       write_replay(f->out, r, cell.layout, files);

@@ -3,7 +3,7 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
+#include <ostream>
 #include <memory>
 
 #include "commands.hpp"
@@ -108,14 +108,15 @@ void write_replay(const std::string& dir, const pick::PickingResult& r, const ph
 }
 
 pick::PickingResult run_pick(const model::Scene& table, const pick::PickingOptions& options, const physics::CellOptions& cell,
-                             bool quiet) {
+                             std::ostream* progress) {
   const std::unique_ptr<physics::PickingCell> plant = physics::make_mujoco_cell(table, cell);
-  const auto progress = [quiet](const pick::AttemptRecord& a, std::size_t left) {
-    if (quiet) return;
-    std::cerr << "pick: attempt " << a.index << ": " << physics::to_string(a.execution.outcome) << ", "
+  const auto report = [progress](const pick::AttemptRecord& a, std::size_t left) {
+    if (progress == nullptr) return;
+    *progress << "pick: attempt " << a.index << ": " << physics::to_string(a.execution.outcome) << ", "
               << a.execution.picked.size() << " picked, " << left << " objects left\n";
+    progress->flush();
   };
-  return pick::run_picking(*plant, options, progress);
+  return pick::run_picking(*plant, options, report);
 }
 
 void add_pick_command(CLI::App& app, Context& ctx, Action& action) {
@@ -135,7 +136,7 @@ void add_pick_command(CLI::App& app, Context& ctx, Action& action) {
       options.record = !f->replay.empty();
       const physics::CellOptions cell = cell_options(f->run);
       if (!f->replay.empty()) io::ensure_writable_directory(f->replay);
-      const pick::PickingResult r = run_pick(table, options, cell, f->quiet);
+      const pick::PickingResult r = run_pick(table, options, cell, f->quiet ? nullptr : ctx.err);
       io::Json j = io::picking_to_json(r);
       j["options"] = io::picking_options_to_json(options);
       if (!f->replay.empty()) {

@@ -23,6 +23,7 @@ namespace mog::cli {
 struct Context {
   std::vector<std::string> library_files;
   std::ostream* out = nullptr;
+  std::ostream* err = nullptr;  ///< progress and notes
 
   /// The built-in library plus --library files.
   [[nodiscard]] model::ObjectLibrary library() const;
@@ -80,10 +81,10 @@ void add_pick_run_flags(CLI::App& cmd, PickRunFlags& flags, bool one_run);
 /// The run's options; throws InputError for a bad --pose-noise or --seed.
 pick::PickingOptions picking_options(const PickRunFlags& flags);
 physics::CellOptions cell_options(const PickRunFlags& flags);
-/// Runs the picking loop on `table` in a fresh MuJoCo cell, with progress on stderr
-/// unless quiet.
+/// Runs the picking loop on `table` in a fresh MuJoCo cell, with a line of progress per
+/// attempt on `progress` (none when null).
 pick::PickingResult run_pick(const model::Scene& table, const pick::PickingOptions& options,
-                             const physics::CellOptions& cell, bool quiet);
+                             const physics::CellOptions& cell, std::ostream* progress);
 /// attempt_NNN.svg per attempt and final.svg into `dir` (a recorded run); their paths
 /// are appended to `files`.
 void write_replay(const std::string& dir, const pick::PickingResult& r, const physics::CellLayout& layout, io::Json& files);

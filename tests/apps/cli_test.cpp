@@ -136,6 +136,65 @@ TEST_F(Cli, RenderOfBadSceneWritesNothing) {
   EXPECT_THAT(r2.err, HasSubstr("does not exist"));
 }
 
+TEST_F(Cli, PickClearsASmallTableAndPrintsThePapersMetrics) {
+  const std::string table = file("table.json", R"({"objects": [
+      {"id": "a", "shape": "rr_1", "pose": [0, -0.0065, 0.02]}, {"id": "b", "shape": "yy_1", "pose": [0, 0.0065, -0.02]},
+      {"id": "c", "shape": "blue_pentagon", "pose": [0.12, 0.05, 0.4]}]})");
+  const std::string replay = path("replay");
+  const Outcome r = mog({"pick", "--scene", table, "--replay", replay, "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;  // --quiet
+  const io::Json j = io::Json::parse(r.out);
+  for (const char* k : {"mode", "attempts", "successful_attempts", "success_rate_percent", "objects_total", "objects_picked",
+                        "picked_percent", "pph", "planning_time_s", "objects_left", "attempts_log"}) {
+    EXPECT_TRUE(j.contains(k)) << k;
+  }
+  EXPECT_EQ(j["objects_total"], 3);
+  EXPECT_EQ(j["objects_picked"], 3);
+  EXPECT_EQ(j["stop"]["reason"], "table_clear");
+  ASSERT_FALSE(j["attempts_log"].empty());
+  for (const char* k : {"group", "grasp", "objects_picked", "planning_time_s", "outcome", "reason"}) {
+    EXPECT_TRUE(j["attempts_log"][0].contains(k)) << k;
+  }
+  EXPECT_EQ(j["replay"].size(), j["attempts"].get<std::size_t>() + 1);
+  // progress on stderr without --quiet.
+  const Outcome loud = mog({"pick", "--scene", table, "--mode", "single"});
+  ASSERT_EQ(loud.code, 0) << loud.err;
+  EXPECT_THAT(loud.err, ::testing::HasSubstr("pick: attempt 1:"));
+  EXPECT_EQ(io::Json::parse(loud.out)["mode"], "single");
+}
+
+TEST_F(Cli, SceneGenerateWritesTablesThatPickReads) {
+  const std::string out = path("t.json");
+  const Outcome r = mog({"scene", "generate", "--preset", "paper-table", "--seed", "4", "--objects", "12", "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Outcome v = mog({"scene", "validate", out});
+  ASSERT_EQ(v.code, 0) << v.err;
+  EXPECT_EQ(io::Json::parse(v.out)["objects"].size(), 12u);
+  const Outcome g = mog({"scene", "generate", "--preset", "paper-group", "--objects", "5", "--seed", "4"});
+  ASSERT_EQ(g.code, 0) << g.err;
+  EXPECT_EQ(io::Json::parse(g.out)["objects"].size(), 5u);
+  // the same seed, the same table.
+  EXPECT_EQ(mog({"scene", "generate", "--preset", "paper-table", "--seed", "4"}).out,
+            mog({"scene", "generate", "--preset", "paper-table", "--seed", "4"}).out);
+}
+
+TEST_F(Cli, ExperimentPickingRerunGivesTheSameCounts) {
+  const auto counts = [&] {
+    const Outcome r = mog({"experiment", "picking", "--tables", "1", "--objects", "6", "--quiet"});
+    EXPECT_EQ(r.code, 0) << r.err;
+    io::Json j = io::Json::parse(r.out);
+    io::Json c = io::Json::object();
+    for (const char* m : {"multi", "single"}) {
+      c[m] = {j[m]["attempts"], j[m]["successful_attempts"], j[m]["objects_picked"], j[m]["failed_attempts"]};
+    }
+    return c;
+  };
+  const io::Json a = counts();
+  EXPECT_GT(a["multi"][2].get<int>(), 0);
+  EXPECT_EQ(counts(), a);
+}
+
 TEST_F(Cli, DemoPicksFromTheDefaultTableAndDrawsEveryAttempt) {
   const std::string out = path("demo");
   const Outcome r = mog({"demo", "--out", out, "--max-attempts", "2", "--quiet"});

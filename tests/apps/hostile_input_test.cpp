@@ -37,6 +37,7 @@ void write_inputs(const fs::path& d) {
                                        {"id": "b", "shape": "small_yellow_cube", "pose": [0.01, 0, 0]}]})");
   put("nonconvex.json",
       R"({"objects": [{"id": "a", "vertices": [[0,0],[0.02,0],[0.02,0.02],[0.01,0.005],[0,0.02]], "height": 0.02, "pose": [0,0,0]}]})");
+  put("offtable.json", R"({"objects": [{"id": "a", "shape": "small_yellow_cube", "pose": [0.5, 0, 0]}]})");
   put("badlib.json", R"({"objects": [{"name": "x", "vertices": [[0,0],[1,0]], "height": 0.01}]})");
 }
 
@@ -128,6 +129,21 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"conditions_bad_threads", {"experiment", "conditions", "--threads", "0"}, "--threads"},
         Case{"experiment_unwritable_out", {"experiment", "planning", "--out", "$D/no/such/r.json"}, "does not exist"},
         // the tool itself
+        Case{"pick_bad_mode", {"pick", "--mode", "both"}, "--mode"},
+        Case{"pick_bad_noise", {"pick", "--pose-noise", "0.001"}, "expected SXY,STH"},
+        Case{"pick_noise_not_a_number", {"pick", "--pose-noise", "0.001,abc"}, "STH must be a finite number"},
+        Case{"pick_negative_noise", {"pick", "--pose-noise", "-0.001,0"}, "--pose-noise"},
+        Case{"pick_zero_attempts", {"pick", "--max-attempts", "0"}, "--max-attempts"},
+        Case{"pick_bad_friction", {"pick", "--plant-object-friction", "-1"}, "--plant-object-friction"},
+        Case{"pick_off_the_table", {"pick", "--scene", "$D/offtable.json"}, "lies off the table"},
+        Case{"pick_overlapping_table", {"pick", "--scene", "$D/overlap.json"}, "overlaps"},
+        Case{"pick_replay_into_a_file", {"pick", "--scene", "$D/good.json", "--replay", "$D/good.json"}, "good.json"},
+        Case{"generate_unknown_preset", {"scene", "generate", "--preset", "paper-bin"}, "--preset"},
+        Case{"generate_too_many", {"scene", "generate", "--preset", "paper-table", "--objects", "34"}, "1 to 33 objects"},
+        Case{"generate_group_too_big", {"scene", "generate", "--preset", "paper-group", "--objects", "8"}, "2 to 7 objects"},
+        Case{"generate_bad_seed", {"scene", "generate", "--preset", "paper-table", "--seed", "-1"}, "--seed"},
+        Case{"picking_zero_tables", {"experiment", "picking", "--tables", "0"}, "--tables"},
+        Case{"picking_unwritable_plot", {"experiment", "picking", "--plot", "$D/no/such/t.svg"}, "does not exist"},
         Case{"no_command", {}, "mog:"},
         Case{"unknown_command", {"teleport"}, "teleport"}),
     [](const ::testing::TestParamInfo<Case>& p) { return std::string(p.param.name); });
