@@ -43,6 +43,9 @@ mog_module(io DEPS mog::model mog::grasp mog::plan nlohmann_json::nlohmann_json 
   io/parse_text.cpp
   io/grasp_json.cpp
   io/plan_json.cpp
+  io/json_lines.cpp
+  io/results_folder.cpp
+  io/options_json.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
 
@@ -57,7 +60,10 @@ mog_module(experiments DEPS mog::plan mog::io mog::viz SOURCES
   experiments/planning_experiment.cpp
   experiments/conditions_experiment.cpp
   experiments/report.cpp
-  experiments/figures.cpp)
+  experiments/figures.cpp
+  experiments/scene_runner.cpp
+  experiments/records.cpp
+  experiments/registry.cpp)
 
 # Debian's MuJoCo 2.2.2 package exports /usr/include/libqhull_r/, which exists only with
 # libqhull-dev; MuJoCo's public headers need none of it, so drop the dangling path.

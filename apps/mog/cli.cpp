@@ -85,6 +85,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   app.set_version_flag("--version", "mog 0.1.0");
   Context ctx;
   ctx.out = &out;
+  ctx.err = &err;
   app.add_option("--library", ctx.library_files,
                  "extra object library file(s) (JSON, same format as data/objects/paper_objects.json)")
       ->type_name("FILE");

@@ -1,12 +1,15 @@
-// mog experiment planning: the paper's Fig. 9 on freshly generated protocol scenes.
+// mog experiment planning | conditions: the paper's Fig. 9 and Fig. 8 on freshly
+// generated protocol scenes, whole or one shard at a time (--shard, --results);
+// mog experiment merge: the outputs of the whole run from its shards' results folders.
 
 #include <functional>
-#include <iostream>
+#include <ostream>
 #include <memory>
 
 #include "commands.hpp"
-#include "mog/experiments/figures.hpp"
-#include "mog/experiments/report.hpp"
+#include "mog/experiments/conditions_experiment.hpp"
+#include "mog/experiments/planning_experiment.hpp"
+#include "mog/experiments/registry.hpp"
 #include "mog/io/file_io.hpp"
 #include "mog/io/json_write.hpp"
 #include "mog/io/parse_text.hpp"
@@ -16,6 +19,14 @@ namespace mog::cli {
 
 namespace {
 
+// where the outputs go, for runs and merges alike.
+struct OutputFlags {
+  std::string out;
+  std::string csv;
+  std::string plot;
+  bool quiet = false;
+};
+
 struct ExperimentFlags {
   std::string objects = "2,3,4,5,6,7";
   std::size_t combinations = 20;
@@ -23,12 +34,16 @@ struct ExperimentFlags {
   std::string methods = "gp,rand-phys,rank-phys,rand-fil-phys";
   std::string seed = "2022";
   std::size_t threads = 1;
-  std::string out;
-  std::string csv;
-  std::string plot;
-  bool quiet = false;
-  CandidateFlags candidates;
+  std::string shard = "0/1";
+  std::string results;
+  OutputFlags outputs;
   PhysicsFlags physics;
+};
+
+struct MergeFlags {
+  std::vector<std::string> dirs;
+  bool partial = false;
+  OutputFlags outputs;
 };
 
 std::vector<std::size_t> parse_counts(const std::string& text) {
@@ -51,6 +66,13 @@ std::vector<plan::Method> parse_methods(const std::string& text) {
   return methods;
 }
 
+void add_output_flags(CLI::App& cmd, OutputFlags& f) {
+  cmd.add_option("--out", f.out, "also write the results as JSON")->type_name("FILE.json");
+  cmd.add_option("--csv", f.csv, "also write every record as CSV")->type_name("FILE.csv");
+  cmd.add_option("--plot", f.plot, "also draw the paper's figure as SVG")->type_name("FILE.svg");
+  cmd.add_flag("--quiet", f.quiet, "no progress on stderr");
+}
+
 // the flags both experiments share.
 void add_common_flags(CLI::App& cmd, ExperimentFlags& f) {
   cmd.add_option("--objects", f.objects, "object counts (2-7)")->capture_default_str();
@@ -64,16 +86,99 @@ void add_common_flags(CLI::App& cmd, ExperimentFlags& f) {
   cmd.add_option("--threads", f.threads, "simulations at once")
       ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
       ->capture_default_str();
-  cmd.add_option("--out", f.out, "also write the results as JSON")->type_name("FILE.json");
-  cmd.add_option("--plot", f.plot, "also draw the paper's figure as SVG")->type_name("FILE.svg");
-  cmd.add_flag("--quiet", f.quiet, "no progress on stderr");
+  cmd.add_option("--shard", f.shard,
+                 "run only shard I of N (0-based): the scenes whose index is I modulo N; needs --results when N > 1")
+      ->type_name("I/N")
+      ->capture_default_str();
+  cmd.add_option("--results", f.results,
+                 "append each finished scene's records to this folder and skip the scenes already there (resume)")
+      ->type_name("DIR");
+  add_output_flags(cmd, f.outputs);
   add_physics_flags(cmd, f.physics);
 }
 
-std::function<void(std::size_t, std::size_t)> progress_of(const std::shared_ptr<ExperimentFlags>& f) {
-  return [f](std::size_t done, std::size_t total) {
-    if (!f->quiet && (done % 10 == 0 || done == total)) std::cerr << "experiment: " << done << "/" << total << " scenes\r" << std::flush;
+std::function<void(std::size_t, std::size_t)> progress_of(const Context& ctx, bool quiet) {
+  if (quiet) return {};
+  return [err = ctx.err](std::size_t done, std::size_t total) {
+    if (done % 10 == 0 || done == total) *err << "experiment: " << done << "/" << total << " scenes\r" << std::flush;
   };
+}
+
+// refuse unwritable outputs before hours of work, without writing anything yet.
+void check_outputs(const OutputFlags& f) {
+  for (const std::string* file : {&f.out, &f.csv, &f.plot}) {
+    if (!file->empty()) io::ensure_writable_file(*file);
+  }
+}
+
+void write_outputs(const Context& ctx, const OutputFlags& f, const experiments::ExperimentOutputs& o) {
+  if (!f.out.empty()) io::write_file_atomic(f.out, io::to_pretty_json(o.document));
+  if (!f.csv.empty()) io::write_file_atomic(f.csv, o.csv);
+  if (!f.plot.empty()) io::write_file_atomic(f.plot, o.plot_svg);
+  ctx.print(o.summary);
+}
+
+// one run of a scene-indexed experiment: the whole of it, or one shard into a folder.
+void run_experiment(const Context& ctx, const ExperimentFlags& f, const experiments::SceneExperiment& e) {
+  const experiments::Shard shard = experiments::parse_shard(f.shard, "--shard");
+  if (shard.count > 1) {
+    if (f.results.empty()) {
+      throw InputError("--shard", {}, "a shard's records are kept for the merge: add --results DIR (one folder per shard)");
+    }
+    const std::pair<const std::string*, const char*> outputs[] = {
+        {&f.outputs.out, "--out"}, {&f.outputs.csv, "--csv"}, {&f.outputs.plot, "--plot"}};
+    for (const auto& [file, flag] : outputs) {
+      if (!file->empty()) {
+        throw InputError(flag, {}, "a shard has no outputs of its own: run `mog experiment merge DIR... " +
+                                       std::string(flag) + " FILE` on the shards' folders");
+      }
+    }
+  }
+  check_outputs(f.outputs);
+  const experiments::SceneRun run = experiments::run_scenes(e, {shard, f.results, progress_of(ctx, f.outputs.quiet)});
+  if (!f.outputs.quiet) {
+    *ctx.err << '\n';
+    if (run.resumed > 0) *ctx.err << "experiment: " << run.resumed << " scene(s) were already in " << f.results << '\n';
+  }
+  if (shard.count > 1) {
+    io::Json status = io::Json::object();
+    status["experiment"] = e.name;
+    status["shard"] = experiments::to_string(shard);
+    status["results"] = f.results;
+    status["scenes"] = run.scenes.size();
+    status["resumed"] = run.resumed;
+    status["run"] = run.scenes.size() - run.resumed;
+    ctx.print(status);
+    return;
+  }
+  write_outputs(ctx, f.outputs, experiments::find_experiment_kind(e.name)->outputs(e.options, run.scenes));
+}
+
+void merge(const Context& ctx, const MergeFlags& f) {
+  check_outputs(f.outputs);
+  const experiments::MergedResults m = experiments::merge_results(f.dirs);
+  if (!m.missing.empty()) {
+    const std::string what = std::to_string(m.missing.size()) + " of the " + std::to_string(m.header.scenes) +
+                             " scenes are in no folder: " + experiments::scene_ranges(m.missing);
+    if (!f.partial) {
+      throw InputError("merge", {}, what + "; run (or resume) the shards that hold them, or merge with --partial");
+    }
+    if (!f.outputs.quiet) *ctx.err << "merge: " << what << " (left out: --partial)\n";
+  }
+  const experiments::ExperimentKind* kind = experiments::find_experiment_kind(m.header.experiment);
+  if (kind == nullptr) {
+    std::string known;
+    for (const experiments::ExperimentKind& k : experiments::experiment_kinds()) {
+      known += (known.empty() ? "" : ", ") + std::string(k.name);
+    }
+    throw InputError(f.dirs.front(), "experiment",
+                     "unknown experiment \"" + m.header.experiment + "\" (this mog knows " + known + ")");
+  }
+  try {
+    write_outputs(ctx, f.outputs, kind->outputs(m.header.options, m.scenes));
+  } catch (const InputError& e) {
+    throw e.source().empty() ? e.with_source("results of " + m.header.experiment) : e;
+  }
 }
 
 }  // namespace
@@ -87,7 +192,6 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
   auto f = std::make_shared<ExperimentFlags>();
   add_common_flags(*planning, *f);
   planning->add_option("--methods", f->methods, "methods to compare")->capture_default_str();
-  planning->add_option("--csv", f->csv, "also write every plan as CSV")->type_name("FILE.csv");
   planning->callback([&ctx, &action, f] {
     action = [&ctx, f] {
       experiments::PlanningExperimentOptions o;
@@ -98,17 +202,7 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
       o.seed = io::parse_uint(f->seed, "--seed");
       o.threads = f->threads;
       o.physics = physics_options(f->physics);
-      // refuse unwritable outputs before hours of work, without writing anything yet.
-      for (const std::string* file : {&f->out, &f->csv, &f->plot}) {
-        if (!file->empty()) io::ensure_writable_file(*file);
-      }
-      const experiments::PlanningExperimentResult r =
-          experiments::run_planning_experiment(o, ctx.library(), progress_of(f));
-      if (!f->quiet) std::cerr << '\n';
-      if (!f->out.empty()) io::write_file_atomic(f->out, io::to_pretty_json(experiments::planning_to_json(r, true)));
-      if (!f->csv.empty()) io::write_file_atomic(f->csv, experiments::planning_to_csv(r));
-      if (!f->plot.empty()) io::write_file_atomic(f->plot, experiments::planning_plot_svg(r));
-      ctx.print(experiments::planning_to_json(r, false));
+      run_experiment(ctx, *f, experiments::planning_scene_experiment(o, ctx.library()));
     };
   });
 
@@ -126,18 +220,17 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
       o.seed = io::parse_uint(g->seed, "--seed");
       o.threads = g->threads;
       o.physics = physics_options(g->physics);
-      for (const std::string* file : {&g->out, &g->plot}) {
-        if (!file->empty()) io::ensure_writable_file(*file);
-      }
-      const experiments::ConditionsExperimentResult r =
-          experiments::run_conditions_experiment(o, ctx.library(), progress_of(g));
-      if (!g->quiet) std::cerr << '\n';
-      const io::Json j = experiments::conditions_to_json(r);
-      if (!g->out.empty()) io::write_file_atomic(g->out, io::to_pretty_json(j));
-      if (!g->plot.empty()) io::write_file_atomic(g->plot, experiments::conditions_plot_svg(r));
-      ctx.print(j);
+      run_experiment(ctx, *g, experiments::conditions_scene_experiment(o, ctx.library()));
     };
   });
+
+  CLI::App* merge_cmd = exp->add_subcommand(
+      "merge", "The outputs of a whole run from the results folders of its shards (--shard I/N --results DIR)");
+  auto m = std::make_shared<MergeFlags>();
+  merge_cmd->add_option("dirs", m->dirs, "the shards' results folders")->required()->type_name("DIR...");
+  merge_cmd->add_flag("--partial", m->partial, "merge even when some scenes are in no folder (outputs of those present)");
+  add_output_flags(*merge_cmd, m->outputs);
+  merge_cmd->callback([&ctx, &action, m] { action = [&ctx, m] { merge(ctx, *m); }; });
 }
 
 }  // namespace mog::cli

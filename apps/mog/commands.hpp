@@ -21,6 +21,7 @@ namespace mog::cli {
 struct Context {
   std::vector<std::string> library_files;
   std::ostream* out = nullptr;
+  std::ostream* err = nullptr;  ///< progress and warnings
 
   /// The built-in library plus --library files.
   [[nodiscard]] model::ObjectLibrary library() const;

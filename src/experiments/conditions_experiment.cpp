@@ -1,7 +1,9 @@
 #include "mog/experiments/conditions_experiment.hpp"
 
+#include <memory>
 #include <thread>
 
+#include "mog/experiments/records.hpp"
 #include "mog/physics/mujoco_simulator.hpp"
 
 namespace mog::experiments {
@@ -10,17 +12,7 @@ namespace {
 
 void add(ConditionCounts& to, const ConditionCounts& c) {
   to.scenes += c.scenes;
-  to.candidates += c.candidates;
-  to.inconclusive += c.inconclusive;
-  to.successes += c.successes;
-  to.negatives += c.negatives;
-  to.area_predicted += c.area_predicted;
-  to.diameter_predicted += c.diameter_predicted;
-  to.either_predicted += c.either_predicted;
-  to.both_predicted += c.both_predicted;
-  to.false_negatives += c.false_negatives;
-  to.area_false_negatives += c.area_false_negatives;
-  to.diameter_false_negatives += c.diameter_false_negatives;
+  for (const ConditionCounter& k : kConditionCounters) to.*k.member += c.*k.member;
 }
 
 // simulates candidates [0, n) with `threads` workers taking every threads-th one.
@@ -36,60 +28,78 @@ std::vector<physics::Verdict> simulate_all(const physics::GraspSimulator& sim, c
   return verdicts;
 }
 
+// every collision-free candidate of one scene, simulated and checked by both conditions.
+ConditionCounts count_scene(const model::Scene& scene, const ConditionsExperimentOptions& o) {
+  ConditionCounts counts;
+  std::vector<std::size_t> group(scene.size());
+  for (std::size_t i = 0; i < group.size(); ++i) group[i] = i;
+  const grasp::GraspEvaluator ev(scene, group);
+  const grasp::CandidateSet set = grasp::generate_candidates(ev, o.candidates);
+  std::vector<geom::Vec2> focus;
+  for (const model::SceneObject& obj : scene.objects()) {
+    focus.insert(focus.end(), obj.footprint().vertices().begin(), obj.footprint().vertices().end());
+  }
+  const auto sim = physics::make_mujoco_simulator(scene, o.physics, focus);
+  const std::vector<physics::Verdict> verdicts = simulate_all(*sim, set.ranked, group, std::max<std::size_t>(1, o.threads));
+  counts.scenes = 1;
+  for (std::size_t i = 0; i < set.ranked.size(); ++i) {
+    const grasp::ConditionResult& c = set.ranked[i].conditions;
+    ++counts.candidates;
+    const bool area_fails = !c.area_ok;
+    const bool diameter_fails = !c.diameter_ok;  // too_wide groups fail it everywhere
+    if (verdicts[i] == physics::Verdict::inconclusive) {
+      ++counts.inconclusive;
+    } else if (verdicts[i] == physics::Verdict::success) {
+      ++counts.successes;
+      counts.false_negatives += (area_fails || diameter_fails) ? 1 : 0;
+      counts.area_false_negatives += area_fails ? 1 : 0;
+      counts.diameter_false_negatives += diameter_fails ? 1 : 0;
+    } else {
+      ++counts.negatives;
+      counts.area_predicted += area_fails ? 1 : 0;
+      counts.diameter_predicted += diameter_fails ? 1 : 0;
+      counts.either_predicted += (area_fails || diameter_fails) ? 1 : 0;
+      counts.both_predicted += (area_fails && diameter_fails) ? 1 : 0;
+    }
+  }
+  return counts;
+}
+
 }  // namespace
+
+SceneExperiment conditions_scene_experiment(const ConditionsExperimentOptions& o, const model::ObjectLibrary& library) {
+  return protocol_scene_experiment(
+      "conditions", conditions_options_to_json(o, library),
+      std::make_shared<ProtocolSceneSet>(o.object_counts, o.combinations, o.scenes_per_combination, o.seed, library,
+                                         o.protocol),
+      [o](const model::Scene& scene, std::size_t objects, std::size_t position) {
+        SceneConditionCounts c{.objects = objects, .scene = position, .counts = count_scene(scene, o)};
+        c.counts.objects = objects;
+        return scene_conditions_to_json(c);
+      });
+}
+
+ConditionsExperimentResult conditions_from_records(const ConditionsExperimentOptions& o,
+                                                   std::span<const SceneRecords> scenes) {
+  ConditionsExperimentResult result;
+  result.options = o;
+  for (const std::size_t n : o.object_counts) result.by_objects.push_back(ConditionCounts{.objects = n});
+  for (const SceneRecords& s : scenes) {
+    SceneConditionCounts c = scene_conditions_from_json(s.records, "scene " + std::to_string(s.scene) + ".records");
+    for (ConditionCounts& k : result.by_objects) {
+      if (k.objects == c.objects) add(k, c.counts);
+    }
+    add(result.overall, c.counts);
+    result.scenes.push_back(std::move(c));
+  }
+  return result;
+}
 
 ConditionsExperimentResult run_conditions_experiment(const ConditionsExperimentOptions& o,
                                                      const model::ObjectLibrary& library,
                                                      const std::function<void(std::size_t, std::size_t)>& progress) {
-  ConditionsExperimentResult result;
-  result.options = o;
-  const std::size_t total = o.combinations * o.scenes_per_combination * o.object_counts.size();
-  std::size_t done = 0;
-  const std::size_t threads = std::max<std::size_t>(1, o.threads);
-  for (const std::size_t n : o.object_counts) {
-    ConditionCounts counts;
-    counts.objects = n;
-    const std::vector<model::Scene> scenes =
-        protocol_scenes(n, o.combinations, o.scenes_per_combination, o.seed + n, library, o.protocol);
-    for (const model::Scene& scene : scenes) {
-      std::vector<std::size_t> group(scene.size());
-      for (std::size_t i = 0; i < group.size(); ++i) group[i] = i;
-      const grasp::GraspEvaluator ev(scene, group);
-      const grasp::CandidateSet set = grasp::generate_candidates(ev, o.candidates);
-      std::vector<geom::Vec2> focus;
-      for (const model::SceneObject& obj : scene.objects()) {
-        focus.insert(focus.end(), obj.footprint().vertices().begin(), obj.footprint().vertices().end());
-      }
-      const auto sim = physics::make_mujoco_simulator(scene, o.physics, focus);
-      const std::vector<physics::Verdict> verdicts = simulate_all(*sim, set.ranked, group, threads);
-      ++counts.scenes;
-      for (std::size_t i = 0; i < set.ranked.size(); ++i) {
-        const grasp::ConditionResult& c = set.ranked[i].conditions;
-        ++counts.candidates;
-        const bool area_fails = !c.area_ok;
-        const bool diameter_fails = !c.diameter_ok;  // too_wide groups fail it everywhere
-        if (verdicts[i] == physics::Verdict::inconclusive) {
-          ++counts.inconclusive;
-        } else if (verdicts[i] == physics::Verdict::success) {
-          ++counts.successes;
-          counts.false_negatives += (area_fails || diameter_fails) ? 1 : 0;
-          counts.area_false_negatives += area_fails ? 1 : 0;
-          counts.diameter_false_negatives += diameter_fails ? 1 : 0;
-        } else {
-          ++counts.negatives;
-          counts.area_predicted += area_fails ? 1 : 0;
-          counts.diameter_predicted += diameter_fails ? 1 : 0;
-          counts.either_predicted += (area_fails || diameter_fails) ? 1 : 0;
-          counts.both_predicted += (area_fails && diameter_fails) ? 1 : 0;
-        }
-      }
-      ++done;
-      if (progress) progress(done, total);
-    }
-    add(result.overall, counts);
-    result.by_objects.push_back(counts);
-  }
-  return result;
+  const SceneExperiment e = conditions_scene_experiment(o, library);
+  return conditions_from_records(o, run_scenes(e, {.progress = progress}).scenes);
 }
 
 }  // namespace mog::experiments

@@ -1,6 +1,9 @@
 #include "mog/experiments/planning_experiment.hpp"
 
 #include <algorithm>
+#include <memory>
+
+#include "mog/experiments/records.hpp"
 
 namespace mog::experiments {
 
@@ -25,45 +28,56 @@ MethodSummary summarize_records(plan::Method m, std::size_t objects, const std::
   return s;
 }
 
+// every method on one scene, in the order of o.methods.
+io::Json plan_scene(const model::Scene& scene, std::size_t n, std::size_t k, const PlanningExperimentOptions& o) {
+  std::vector<std::size_t> group(scene.size());
+  for (std::size_t i = 0; i < group.size(); ++i) group[i] = i;
+  io::Json plans = io::Json::array();
+  for (const plan::Method m : o.methods) {
+    plan::PlannerOptions po;
+    po.method = m;
+    po.candidates = o.candidates;
+    po.seed = o.seed + 7919 * (k + 1) + n;  // the random order differs per scene
+    po.threads = o.threads;
+    const plan::PlanResult r = plan::plan_grasp(scene, group, po, o.physics);
+    plans.push_back(plan_record_to_json({n, k, m, r.found, r.collision_free, r.filtered, r.simulated, r.inconclusive,
+                                         r.planning_time_s, r.simulation_times_s}));
+  }
+  return plans;
+}
+
 }  // namespace
 
-PlanningExperimentResult run_planning_experiment(const PlanningExperimentOptions& o, const model::ObjectLibrary& library,
-                                                 const std::function<void(std::size_t, std::size_t)>& progress) {
+SceneExperiment planning_scene_experiment(const PlanningExperimentOptions& o, const model::ObjectLibrary& library) {
+  return protocol_scene_experiment(
+      "planning", planning_options_to_json(o, library),
+      std::make_shared<ProtocolSceneSet>(o.object_counts, o.combinations, o.scenes_per_combination, o.seed, library,
+                                         o.protocol),
+      [o](const model::Scene& scene, std::size_t objects, std::size_t position) {
+        return plan_scene(scene, objects, position, o);
+      });
+}
+
+PlanningExperimentResult planning_from_records(const PlanningExperimentOptions& o, std::span<const SceneRecords> scenes) {
   PlanningExperimentResult result;
   result.options = o;
-  const std::size_t per_count = o.combinations * o.scenes_per_combination;
-  const std::size_t total = per_count * o.object_counts.size();
-  std::size_t done = 0;
-  for (const std::size_t n : o.object_counts) {
-    const std::vector<model::Scene> scenes =
-        protocol_scenes(n, o.combinations, o.scenes_per_combination, o.seed + n, library, o.protocol);
-    for (std::size_t k = 0; k < scenes.size(); ++k) {
-      const model::Scene& scene = scenes[k];
-      std::vector<std::size_t> group(scene.size());
-      for (std::size_t i = 0; i < group.size(); ++i) group[i] = i;
-      bool gp_found = false, rand_found = false, gp_ran = false, rand_ran = false;
-      for (const plan::Method m : o.methods) {
-        plan::PlannerOptions po;
-        po.method = m;
-        po.candidates = o.candidates;
-        po.seed = o.seed + 7919 * (k + 1) + n;  // the random order differs per scene
-        po.threads = o.threads;
-        const plan::PlanResult r = plan::plan_grasp(scene, group, po, o.physics);
-        result.records.push_back({n, k, m, r.found, r.collision_free, r.filtered, r.simulated, r.inconclusive,
-                                  r.planning_time_s, r.simulation_times_s});
-        if (m == plan::Method::gp) {
-          gp_ran = true;
-          gp_found = r.found;
-        }
-        if (m == plan::Method::rand_phys) {
-          rand_ran = true;
-          rand_found = r.found;
-        }
+  for (const SceneRecords& s : scenes) {
+    const std::string path = "scene " + std::to_string(s.scene) + ".records";
+    const io::Json& plans = io::require_array(s.records, path);
+    bool gp_found = false, rand_found = false, gp_ran = false, rand_ran = false;
+    for (std::size_t i = 0; i < plans.size(); ++i) {
+      PlanRecord r = plan_record_from_json(plans[i], io::path_index(path, i));
+      if (r.method == plan::Method::gp) {
+        gp_ran = true;
+        gp_found = r.found;
       }
-      if (gp_ran && rand_ran && rand_found && !gp_found) ++result.missed_by_gp;
-      ++done;
-      if (progress) progress(done, total);
+      if (r.method == plan::Method::rand_phys) {
+        rand_ran = true;
+        rand_found = r.found;
+      }
+      result.records.push_back(std::move(r));
     }
+    if (gp_ran && rand_ran && rand_found && !gp_found) ++result.missed_by_gp;
   }
   for (const plan::Method m : o.methods) {
     result.by_method.push_back(summarize_records(m, 0, result.records));
@@ -81,6 +95,12 @@ PlanningExperimentResult run_planning_experiment(const PlanningExperimentOptions
     result.speedup_gp_over_rand_phys = rp->planning_time_s.mean / gp->planning_time_s.mean;
   }
   return result;
+}
+
+PlanningExperimentResult run_planning_experiment(const PlanningExperimentOptions& o, const model::ObjectLibrary& library,
+                                                 const std::function<void(std::size_t, std::size_t)>& progress) {
+  const SceneExperiment e = planning_scene_experiment(o, library);
+  return planning_from_records(o, run_scenes(e, {.progress = progress}).scenes);
 }
 
 }  // namespace mog::experiments

@@ -83,4 +83,38 @@ std::vector<model::Scene> protocol_scenes(std::size_t n, std::size_t combination
   return scenes;
 }
 
+ProtocolSceneSet::ProtocolSceneSet(std::vector<std::size_t> object_counts, std::size_t combinations,
+                                   std::size_t scenes_per_combination, std::uint64_t seed, model::ObjectLibrary library,
+                                   ProtocolOptions options)
+    : object_counts_(std::move(object_counts)),
+      combinations_(combinations),
+      per_combination_(scenes_per_combination),
+      per_count_(combinations * scenes_per_combination),
+      seed_(seed),
+      library_(std::move(library)),
+      options_(options) {}
+
+const model::Scene& ProtocolSceneSet::scene(std::size_t index) {
+  const std::size_t count = index / per_count_;
+  if (cached_.empty() || cached_count_ != count) {
+    const std::size_t n = object_counts_[count];
+    cached_ = protocol_scenes(n, combinations_, per_combination_, seed_ + n, library_, options_);
+    cached_count_ = count;
+  }
+  return cached_[index % per_count_];
+}
+
+SceneExperiment protocol_scene_experiment(
+    std::string name, io::Json options, std::shared_ptr<ProtocolSceneSet> scenes,
+    std::function<io::Json(const model::Scene& scene, std::size_t objects, std::size_t position)> run) {
+  SceneExperiment e;
+  e.name = std::move(name);
+  e.options = std::move(options);
+  e.scenes = scenes->size();
+  e.run_scene = [scenes = std::move(scenes), run = std::move(run)](std::size_t g) {
+    return run(scenes->scene(g), scenes->objects(g), scenes->position(g));
+  };
+  return e;
+}
+
 }  // namespace mog::experiments

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "mog/experiments/records.hpp"
+
 namespace mog::experiments {
 
 io::Json summary_to_json(const Summary& s) {
@@ -115,6 +117,18 @@ io::Json conditions_to_json(const ConditionsExperimentResult& r) {
   for (const ConditionCounts& c : r.by_objects) per.push_back(counts_to_json(c));
   j["by_objects"] = std::move(per);
   return j;
+}
+
+std::string conditions_to_csv(const ConditionsExperimentResult& r) {
+  std::string csv = "objects,scene";
+  for (const ConditionCounter& k : kConditionCounters) csv.append(",").append(k.name);
+  csv += '\n';
+  for (const SceneConditionCounts& c : r.scenes) {
+    csv.append(std::to_string(c.objects)).append(",").append(std::to_string(c.scene));
+    for (const ConditionCounter& k : kConditionCounters) csv.append(",").append(std::to_string(c.counts.*k.member));
+    csv += '\n';
+  }
+  return csv;
 }
 
 }  // namespace mog::experiments

@@ -13,13 +13,13 @@
 
 namespace mog::io {
 
-namespace {
-
 // strerror_r, GNU flavour: thread-safe, returns the message.
 std::string errno_text(int err) {
   char buf[256];
   return ::strerror_r(err, buf, sizeof buf);
 }
+
+namespace {
 
 // reads all of fd, failing past the size limit.
 std::string read_all(int fd, const std::string& name) {

@@ -260,6 +260,18 @@ std::string require_string(const Json& v, const std::string& path) {
   return v.get<std::string>();
 }
 
+std::uint64_t require_uint(const Json& v, const std::string& path) {
+  if (v.is_number_unsigned()) return v.get<std::uint64_t>();
+  if (v.is_number_integer() && v.get<std::int64_t>() >= 0) return static_cast<std::uint64_t>(v.get<std::int64_t>());
+  if (v.is_number()) throw InputError({}, path, "must be a non-negative integer, got " + brief(v));
+  wrong_type(v, path, "a non-negative integer");
+}
+
+bool require_bool(const Json& v, const std::string& path) {
+  if (!v.is_boolean()) wrong_type(v, path, "a boolean");
+  return v.get<bool>();
+}
+
 void reject_unknown_keys(const Json& obj, std::initializer_list<std::string_view> allowed,
                          const std::string& path) {
   for (const auto& [key, value] : obj.items()) {

@@ -1,5 +1,7 @@
 #include "mog/io/library_json.hpp"
 
+#include <cstdint>
+#include <cstdio>
 #include <vector>
 
 #include "mog/geom/antipodal.hpp"
@@ -131,6 +133,19 @@ Json shape_to_json(const model::ObjectShape& shape) {
   j["min_diameter"] = geom::min_final_diameter(shape.footprint);
   j["scene_spacing_width"] = shape.spacing_width_m;
   return j;
+}
+
+std::string library_fingerprint(const model::ObjectLibrary& library) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const model::ObjectShape& shape : library.shapes()) {
+    for (const char c : shape_to_json(shape).dump()) {
+      h ^= static_cast<unsigned char>(c);
+      h *= 1099511628211ull;
+    }
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
 }
 
 }  // namespace mog::io

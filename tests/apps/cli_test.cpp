@@ -1,6 +1,6 @@
 // The mog CLI run in-process: outputs, exit codes and error messages.
 
-#include "cli.hpp"
+#include "run_mog.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -20,20 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-struct Outcome {
-  int code;
-  std::string out;
-  std::string err;
-};
-
-Outcome mog(std::vector<std::string> args) {
-  args.insert(args.begin(), "mog");
-  std::vector<const char*> argv;
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int code = run(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {code, out.str(), err.str()};
-}
+using mog::test::mog;
+using mog::test::Outcome;
 
 class Cli : public ::testing::Test {
  protected:

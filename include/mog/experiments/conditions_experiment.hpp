@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mog/experiments/protocol.hpp"
+#include "mog/experiments/scene_runner.hpp"
 #include "mog/grasp/candidates.hpp"
 #include "mog/physics/grasp_simulator.hpp"
 
@@ -42,14 +43,36 @@ struct ConditionCounts {
   std::size_t diameter_false_negatives = 0;
 };
 
+/// The counts of one scene: a scene's records in a results folder.
+struct SceneConditionCounts {
+  std::size_t objects = 0;
+  std::size_t scene = 0;  ///< index among the scenes of its object count
+  ConditionCounts counts;
+};
+
 struct ConditionsExperimentResult {
   ConditionsExperimentOptions options;
+  std::vector<SceneConditionCounts> scenes;  ///< every scene, by object count, then index
   std::vector<ConditionCounts> by_objects;
   ConditionCounts overall;
 };
 
+/// Runs the experiment; `progress` (may be empty) is called after each scene with the
+/// number of scenes done and the total.
 ConditionsExperimentResult run_conditions_experiment(const ConditionsExperimentOptions& options,
                                                      const model::ObjectLibrary& library,
                                                      const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+/// The experiment for the scene runner (shards, resume, merge): scene g is scene
+/// g mod P of object count object_counts[g / P] (P = combinations x scenes per
+/// combination); its records are its SceneConditionCounts (experiments/records.hpp).
+SceneExperiment conditions_scene_experiment(const ConditionsExperimentOptions& options,
+                                            const model::ObjectLibrary& library);
+
+/// The result from the records of scenes of conditions_scene_experiment(options): all of
+/// them, or any part (then the counts are of that part). Throws InputError naming the
+/// record when one is malformed.
+ConditionsExperimentResult conditions_from_records(const ConditionsExperimentOptions& options,
+                                                   std::span<const SceneRecords> scenes);
 
 }  // namespace mog::experiments

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "mog/experiments/protocol.hpp"
+#include "mog/experiments/scene_runner.hpp"
 #include "mog/experiments/statistics.hpp"
 #include "mog/plan/grasp_planner.hpp"
 
@@ -67,5 +68,17 @@ struct PlanningExperimentResult {
 PlanningExperimentResult run_planning_experiment(const PlanningExperimentOptions& options,
                                                  const model::ObjectLibrary& library,
                                                  const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+/// The experiment for the scene runner (shards, resume, merge): scene g is scene
+/// g mod P of object count object_counts[g / P] (P = combinations x scenes per
+/// combination); its records are an array of its plans, one per method in order
+/// (experiments/records.hpp).
+SceneExperiment planning_scene_experiment(const PlanningExperimentOptions& options, const model::ObjectLibrary& library);
+
+/// The result from the records of scenes of planning_scene_experiment(options): all of
+/// them, or any part (then the summaries are of that part). Throws InputError naming the
+/// record when one is malformed.
+PlanningExperimentResult planning_from_records(const PlanningExperimentOptions& options,
+                                               std::span<const SceneRecords> scenes);
 
 }  // namespace mog::experiments

@@ -3,6 +3,8 @@
 // it): N objects of given classes lined up along y with small gaps, jittered across.
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -10,6 +12,7 @@
 #include "mog/model/object_shape.hpp"
 #include "mog/model/rng.hpp"
 #include "mog/model/scene.hpp"
+#include "mog/experiments/scene_runner.hpp"
 
 namespace mog::experiments {
 
@@ -47,5 +50,43 @@ model::Scene place_in_a_row(const std::vector<const model::ObjectShape*>& shapes
 std::vector<model::Scene> protocol_scenes(std::size_t num_objects, std::size_t combinations,
                                           std::size_t scenes_per_combination, std::uint64_t seed,
                                           const model::ObjectLibrary& library, const ProtocolOptions& options = {});
+
+/// The scenes of an experiment over several object counts under one index: scenes
+/// [i x P, (i+1) x P) are object_counts[i]'s, P = combinations x scenes_per_combination,
+/// drawn by protocol_scenes from seed + N (N the object count). A scene depends on the
+/// seed and its index only, never on which others are asked for: an object count's
+/// scenes, which come from one generator in sequence, are all generated the first time
+/// one of them is needed, and kept until another count's are. Not thread-safe.
+class ProtocolSceneSet {
+ public:
+  ProtocolSceneSet(std::vector<std::size_t> object_counts, std::size_t combinations, std::size_t scenes_per_combination,
+                   std::uint64_t seed, model::ObjectLibrary library, ProtocolOptions options = {});
+
+  /// Number of scenes: object counts x combinations x scenes per combination.
+  [[nodiscard]] std::size_t size() const { return object_counts_.size() * per_count_; }
+  /// The object count N of scene `index`.
+  [[nodiscard]] std::size_t objects(std::size_t index) const { return object_counts_[index / per_count_]; }
+  /// The scene's index among the scenes of its object count.
+  [[nodiscard]] std::size_t position(std::size_t index) const { return index % per_count_; }
+  /// The scene; the reference holds until a scene of another object count is asked for.
+  const model::Scene& scene(std::size_t index);
+
+ private:
+  std::vector<std::size_t> object_counts_;
+  std::size_t combinations_;
+  std::size_t per_combination_;
+  std::size_t per_count_;
+  std::uint64_t seed_;
+  model::ObjectLibrary library_;
+  ProtocolOptions options_;
+  std::size_t cached_count_ = 0;  ///< index into object_counts_ of `cached_`
+  std::vector<model::Scene> cached_;
+};
+
+/// A scene-indexed experiment over the scenes of a ProtocolSceneSet: scene g's records
+/// are run(scene, its object count, its position among that count's scenes).
+SceneExperiment protocol_scene_experiment(
+    std::string name, io::Json options, std::shared_ptr<ProtocolSceneSet> scenes,
+    std::function<io::Json(const model::Scene& scene, std::size_t objects, std::size_t position)> run);
 
 }  // namespace mog::experiments

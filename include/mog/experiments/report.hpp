@@ -27,4 +27,7 @@ std::string planning_to_csv(const PlanningExperimentResult& r);
 /// negatives; candidates per scene.
 io::Json conditions_to_json(const ConditionsExperimentResult& r);
 
+/// One line per scene: objects,scene and every counter (kConditionCounters).
+std::string conditions_to_csv(const ConditionsExperimentResult& r);
+
 }  // namespace mog::experiments

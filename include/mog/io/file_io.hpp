@@ -6,6 +6,9 @@
 
 namespace mog::io {
 
+/// The message of an errno value (thread-safe strerror).
+std::string errno_text(int err);
+
 /// Largest input file read: 64 MiB. A scene of 4096 objects is well under 1 MiB.
 inline constexpr std::size_t kMaxInputBytes = 64u << 20;
 

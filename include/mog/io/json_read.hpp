@@ -2,6 +2,7 @@
 // Strict JSON reading with error messages that name the source, the JSON path and the
 // value. Everything here throws mog::InputError.
 
+#include <cstdint>
 #include <initializer_list>
 #include <string>
 #include <string_view>
@@ -38,6 +39,9 @@ const Json* optional_field(const Json& obj, std::string_view key);
 /// A finite number (booleans are not numbers).
 double require_number(const Json& v, const std::string& path);
 std::string require_string(const Json& v, const std::string& path);
+/// A non-negative integer (written without a fraction or exponent).
+std::uint64_t require_uint(const Json& v, const std::string& path);
+bool require_bool(const Json& v, const std::string& path);
 /// Rejects keys outside `allowed`, listing the allowed ones.
 void reject_unknown_keys(const Json& obj, std::initializer_list<std::string_view> allowed,
                          const std::string& path);

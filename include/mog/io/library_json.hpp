@@ -28,4 +28,8 @@ geom::ConvexPolygon read_footprint(const Json& vertices, const std::string& path
 /// scene_spacing_width.
 Json shape_to_json(const model::ObjectShape& shape);
 
+/// A fingerprint of every shape of the library, in order (64-bit FNV-1a of their JSON, as
+/// 16 hex digits): results folders record it, so runs on different libraries never merge.
+std::string library_fingerprint(const model::ObjectLibrary& library);
+
 }  // namespace mog::io

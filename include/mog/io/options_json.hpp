@@ -1,0 +1,24 @@
+#pragma once
+// Options of candidate generation and of the physics check as JSON, both ways: what a
+// results folder records of them (io/results_folder.hpp). Every field is written, so two
+// runs whose options differ in anything that decides a result never compare equal.
+
+#include <string>
+
+#include "mog/grasp/candidates.hpp"
+#include "mog/io/json_read.hpp"
+#include "mog/physics/grasp_simulator.hpp"
+
+namespace mog::io {
+
+/// {"scheme": "grid", "positions": 70, "orientations": 7, "seed": 0}.
+Json candidate_options_to_json(const grasp::CandidateOptions& o);
+/// The inverse; absent fields keep their defaults. Throws InputError at `path`.
+grasp::CandidateOptions candidate_options_from_json(const Json& j, const std::string& path);
+
+/// Every field of PhysicsOptions under its member's name, the criterion as text.
+Json physics_options_to_json(const physics::PhysicsOptions& o);
+/// The inverse; absent fields keep their defaults. Throws InputError at `path`.
+physics::PhysicsOptions physics_options_from_json(const Json& j, const std::string& path);
+
+}  // namespace mog::io

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Rebuilds every figure docs/ shows, from full-size runs of the paper's experiments:
+#   docs/figures/fig8_conditions.svg  mog experiment conditions  (Fig. 8: 1200 scenes,
+#                                     172 671 simulations; about 70 core-minutes)
+#   docs/figures/fig9_planning.svg    mog experiment planning    (Fig. 9: 1200 scenes x
+#                                     4 methods; about 13 core-minutes)
+# Each runs in 8 shards on every core with GNU parallel (scripts/parallel-experiment.sh).
+# The results folders (build/figures/RUN/) are kept: run the script again after an
+# interruption and it resumes where it stopped; delete them to start over.
+#
+#   scripts/figures.sh [--small] [--out DIR] [-j JOBS]
+#
+#   --small   a few scenes per experiment, to check the script in a minute; writes to
+#             build/figures-small/ (not to docs/figures/) unless --out is given.
+#             MOG_FIGURES_SMALL=1 does the same.
+#   --out     where the figures go (default docs/figures)
+#   -j        shards at once (default: the number of cores)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+usage() {
+  sed -n '2,/^set -euo/p' "$0" | grep '^#' | sed 's/^# \{0,1\}//' >&2
+  exit 2
+}
+
+small=${MOG_FIGURES_SMALL:-0}
+out=""
+jobs=$(nproc)
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --small) small=1 ;;
+    --out) out=${2:?--out needs a folder}; shift ;;
+    -j) jobs=${2:?-j needs a number}; shift ;;
+    *) usage ;;
+  esac
+  shift
+done
+mog=${MOG_BINARY:-build/mog}
+[ -x "$mog" ] || { echo "figures: no $mog: build first (scripts/setup.sh)" >&2; exit 2; }
+
+if [ "$small" = 1 ]; then
+  size=(--objects 2,5 --combinations 1 --scenes 2)
+  runs=build/figures-small
+  out=${out:-build/figures-small}
+else
+  size=()  # the paper's: objects 2-7, 20 shape draws x 10 placements
+  runs=build/figures
+  out=${out:-docs/figures}
+fi
+mkdir -p "$out" "$runs"
+
+# figure file, experiment, flags: the commands docs/experiments.md shows.
+figure() {
+  local file=$1 experiment=$2
+  shift 2
+  echo "figures: $file from mog experiment $experiment ${size[*]} $*" >&2
+  scripts/parallel-experiment.sh -n 8 -j "$jobs" -m "$mog" "$runs/$experiment" "$experiment" "${size[@]}" "$@" \
+    >"$runs/$experiment.summary.json"
+  cp "$runs/$experiment/$experiment.svg" "$out/$file"
+}
+
+figure fig8_conditions.svg conditions
+figure fig9_planning.svg planning
+echo "figures: wrote $out/fig8_conditions.svg and $out/fig9_planning.svg (runs and their JSON in $runs)" >&2

@@ -1,0 +1,191 @@
+#include "mog/experiments/records.hpp"
+
+#include <algorithm>
+
+#include "mog/io/library_json.hpp"
+#include "mog/io/options_json.hpp"
+#include "mog/model/input_error.hpp"
+
+namespace mog::experiments {
+
+namespace {
+
+using io::path_index;
+using io::path_key;
+
+std::size_t read_size(const io::Json& obj, std::string_view key, const std::string& path) {
+  return static_cast<std::size_t>(io::require_uint(io::require_field(obj, key, path), path_key(path, key)));
+}
+
+// the fields both experiments share.
+struct CommonOptions {
+  std::vector<std::size_t> object_counts;
+  std::size_t combinations = 0;
+  std::size_t scenes_per_combination = 0;
+  std::uint64_t seed = 0;
+  grasp::CandidateOptions candidates;
+  physics::PhysicsOptions physics;
+  ProtocolOptions protocol;
+};
+
+template <class Options>
+io::Json common_to_json(const Options& o, const model::ObjectLibrary& library) {
+  return io::Json{{"object_counts", o.object_counts},
+                  {"combinations", o.combinations},
+                  {"scenes_per_combination", o.scenes_per_combination},
+                  {"seed", o.seed},
+                  {"candidates", io::candidate_options_to_json(o.candidates)},
+                  {"physics", io::physics_options_to_json(o.physics)},
+                  {"protocol", protocol_options_to_json(o.protocol)},
+                  {"library", io::library_fingerprint(library)}};
+}
+
+CommonOptions common_from_json(const io::Json& j, const std::string& path) {
+  CommonOptions o;
+  const std::string counts_path = path_key(path, "object_counts");
+  const io::Json& counts = io::require_array(io::require_field(j, "object_counts", path), counts_path);
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    const std::uint64_t n = io::require_uint(counts[i], path_index(counts_path, i));
+    if (n < 2 || n > 7) throw InputError({}, path_index(counts_path, i), "object counts must be 2 to 7, got " + io::brief(counts[i]));
+    o.object_counts.push_back(static_cast<std::size_t>(n));
+  }
+  o.combinations = read_size(j, "combinations", path);
+  o.scenes_per_combination = read_size(j, "scenes_per_combination", path);
+  o.seed = io::require_uint(io::require_field(j, "seed", path), path_key(path, "seed"));
+  o.candidates = io::candidate_options_from_json(io::require_field(j, "candidates", path), path_key(path, "candidates"));
+  o.physics = io::physics_options_from_json(io::require_field(j, "physics", path), path_key(path, "physics"));
+  o.protocol = protocol_options_from_json(io::require_field(j, "protocol", path), path_key(path, "protocol"));
+  if (const io::Json* lib = io::optional_field(j, "library")) io::require_string(*lib, path_key(path, "library"));
+  return o;
+}
+
+template <class Options>
+void assign_common(Options& to, CommonOptions&& from) {
+  to.object_counts = std::move(from.object_counts);
+  to.combinations = from.combinations;
+  to.scenes_per_combination = from.scenes_per_combination;
+  to.seed = from.seed;
+  to.candidates = from.candidates;
+  to.physics = from.physics;
+  to.protocol = from.protocol;
+}
+
+}  // namespace
+
+io::Json protocol_options_to_json(const ProtocolOptions& o) {
+  return io::Json{{"gap_m", o.gap_m}, {"jitter_m", o.jitter_m}, {"yaw_rad", o.yaw_rad}, {"max_attempts", o.max_attempts}};
+}
+
+ProtocolOptions protocol_options_from_json(const io::Json& j, const std::string& path) {
+  io::require_object(j, path);
+  io::reject_unknown_keys(j, {"gap_m", "jitter_m", "yaw_rad", "max_attempts"}, path);
+  ProtocolOptions o;
+  if (const io::Json* v = io::optional_field(j, "gap_m")) o.gap_m = io::require_number(*v, path_key(path, "gap_m"));
+  if (const io::Json* v = io::optional_field(j, "jitter_m")) o.jitter_m = io::require_number(*v, path_key(path, "jitter_m"));
+  if (const io::Json* v = io::optional_field(j, "yaw_rad")) o.yaw_rad = io::require_number(*v, path_key(path, "yaw_rad"));
+  if (io::optional_field(j, "max_attempts") != nullptr) o.max_attempts = read_size(j, "max_attempts", path);
+  return o;
+}
+
+io::Json conditions_options_to_json(const ConditionsExperimentOptions& o, const model::ObjectLibrary& library) {
+  return common_to_json(o, library);
+}
+
+ConditionsExperimentOptions conditions_options_from_json(const io::Json& j, const std::string& path) {
+  io::require_object(j, path);
+  io::reject_unknown_keys(j, {"object_counts", "combinations", "scenes_per_combination", "seed", "candidates", "physics",
+                              "protocol", "library"},
+                          path);
+  ConditionsExperimentOptions o;
+  assign_common(o, common_from_json(j, path));
+  return o;
+}
+
+io::Json planning_options_to_json(const PlanningExperimentOptions& o, const model::ObjectLibrary& library) {
+  io::Json j = common_to_json(o, library);
+  io::Json methods = io::Json::array();
+  for (const plan::Method m : o.methods) methods.push_back(std::string(plan::to_string(m)));
+  j["methods"] = std::move(methods);
+  return j;
+}
+
+PlanningExperimentOptions planning_options_from_json(const io::Json& j, const std::string& path) {
+  io::require_object(j, path);
+  io::reject_unknown_keys(j, {"object_counts", "combinations", "scenes_per_combination", "seed", "candidates", "physics",
+                              "protocol", "library", "methods"},
+                          path);
+  PlanningExperimentOptions o;
+  assign_common(o, common_from_json(j, path));
+  const std::string methods_path = path_key(path, "methods");
+  const io::Json& methods = io::require_array(io::require_field(j, "methods", path), methods_path);
+  o.methods.clear();
+  for (std::size_t i = 0; i < methods.size(); ++i) {
+    const std::string name = io::require_string(methods[i], path_index(methods_path, i));
+    const std::optional<plan::Method> m = plan::parse_method(name);
+    if (!m) throw InputError({}, path_index(methods_path, i), "unknown method " + io::brief(methods[i]));
+    o.methods.push_back(*m);
+  }
+  return o;
+}
+
+io::Json scene_conditions_to_json(const SceneConditionCounts& c) {
+  io::Json j{{"objects", c.objects}, {"scene", c.scene}};
+  for (const ConditionCounter& k : kConditionCounters) j[k.name] = c.counts.*k.member;
+  return j;
+}
+
+SceneConditionCounts scene_conditions_from_json(const io::Json& j, const std::string& path) {
+  io::require_object(j, path);
+  SceneConditionCounts c;
+  c.objects = read_size(j, "objects", path);
+  c.scene = read_size(j, "scene", path);
+  c.counts.objects = c.objects;
+  c.counts.scenes = 1;
+  for (const ConditionCounter& k : kConditionCounters) c.counts.*k.member = read_size(j, k.name, path);
+  for (const auto& [key, value] : j.items()) {
+    const bool known = key == "objects" || key == "scene" ||
+                       std::any_of(kConditionCounters.begin(), kConditionCounters.end(),
+                                   [&](const ConditionCounter& k) { return key == k.name; });
+    if (!known) throw InputError({}, path_key(path, key), "unknown field");
+  }
+  return c;
+}
+
+io::Json plan_record_to_json(const PlanRecord& r) {
+  return io::Json{{"objects", r.objects},
+                  {"scene", r.scene},
+                  {"method", std::string(plan::to_string(r.method))},
+                  {"found", r.found},
+                  {"collision_free", r.collision_free},
+                  {"filtered", r.filtered},
+                  {"simulated", r.simulated},
+                  {"inconclusive", r.inconclusive},
+                  {"planning_time_s", r.planning_time_s},
+                  {"simulation_times_s", r.simulation_times_s}};
+}
+
+PlanRecord plan_record_from_json(const io::Json& j, const std::string& path) {
+  io::require_object(j, path);
+  io::reject_unknown_keys(j, {"objects", "scene", "method", "found", "collision_free", "filtered", "simulated",
+                              "inconclusive", "planning_time_s", "simulation_times_s"},
+                          path);
+  PlanRecord r;
+  r.objects = read_size(j, "objects", path);
+  r.scene = read_size(j, "scene", path);
+  const io::Json& method = io::require_field(j, "method", path);
+  const std::optional<plan::Method> m = plan::parse_method(io::require_string(method, path_key(path, "method")));
+  if (!m) throw InputError({}, path_key(path, "method"), "unknown method " + io::brief(method));
+  r.method = *m;
+  r.found = io::require_bool(io::require_field(j, "found", path), path_key(path, "found"));
+  r.collision_free = read_size(j, "collision_free", path);
+  r.filtered = read_size(j, "filtered", path);
+  r.simulated = read_size(j, "simulated", path);
+  r.inconclusive = read_size(j, "inconclusive", path);
+  r.planning_time_s = io::require_number(io::require_field(j, "planning_time_s", path), path_key(path, "planning_time_s"));
+  const std::string times_path = path_key(path, "simulation_times_s");
+  const io::Json& times = io::require_array(io::require_field(j, "simulation_times_s", path), times_path);
+  for (std::size_t i = 0; i < times.size(); ++i) r.simulation_times_s.push_back(io::require_number(times[i], path_index(times_path, i)));
+  return r;
+}
+
+}  // namespace mog::experiments

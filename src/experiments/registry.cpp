@@ -1,0 +1,49 @@
+#include "mog/experiments/registry.hpp"
+
+#include <array>
+
+#include "mog/experiments/figures.hpp"
+#include "mog/experiments/records.hpp"
+#include "mog/experiments/report.hpp"
+
+namespace mog::experiments {
+
+namespace {
+
+ExperimentOutputs conditions_outputs(const io::Json& options, std::span<const SceneRecords> scenes) {
+  const ConditionsExperimentResult r = conditions_from_records(conditions_options_from_json(options, "options"), scenes);
+  ExperimentOutputs out;
+  out.summary = conditions_to_json(r);
+  out.document = out.summary;
+  out.csv = conditions_to_csv(r);
+  out.plot_svg = conditions_plot_svg(r);
+  return out;
+}
+
+ExperimentOutputs planning_outputs(const io::Json& options, std::span<const SceneRecords> scenes) {
+  const PlanningExperimentResult r = planning_from_records(planning_options_from_json(options, "options"), scenes);
+  ExperimentOutputs out;
+  out.summary = planning_to_json(r, false);
+  out.document = planning_to_json(r, true);
+  out.csv = planning_to_csv(r);
+  out.plot_svg = planning_plot_svg(r);
+  return out;
+}
+
+constexpr std::array kKinds{
+    ExperimentKind{"conditions", &conditions_outputs},
+    ExperimentKind{"planning", &planning_outputs},
+};
+
+}  // namespace
+
+std::span<const ExperimentKind> experiment_kinds() { return kKinds; }
+
+const ExperimentKind* find_experiment_kind(std::string_view name) {
+  for (const ExperimentKind& k : kKinds) {
+    if (k.name == name) return &k;
+  }
+  return nullptr;
+}
+
+}  // namespace mog::experiments

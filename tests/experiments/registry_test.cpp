@@ -1,0 +1,109 @@
+// Every experiment on the scene runner: its 2-shard run, merged from the shards' results
+// folders, gives the outputs of the unsharded run (counts and records; timings aside).
+
+#include "mog/experiments/registry.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "mog/experiments/conditions_experiment.hpp"
+#include "mog/experiments/planning_experiment.hpp"
+#include "mog/io/library_json.hpp"
+#include "temp_folder.hpp"
+
+namespace mog::experiments {
+namespace {
+
+using RegistryTest = test::TempFolderTest;
+
+// the JSON without wall times (and what is computed from them).
+io::Json without_timings(io::Json j) {
+  if (j.is_object()) {
+    for (const char* key : {"planning_time_s", "simulation_times_s", "simulation_wall_time_s", "speedup_gp_over_rand_phys"}) j.erase(key);
+    for (auto& [key, value] : j.items()) value = without_timings(value);
+  } else if (j.is_array()) {
+    for (io::Json& v : j) v = without_timings(v);
+  }
+  return j;
+}
+
+// the CSV without its column named `column`.
+std::string without_column(const std::string& csv, const std::string& column) {
+  std::istringstream lines(csv);
+  std::string line, out;
+  std::size_t drop = std::string::npos;
+  while (std::getline(lines, line)) {
+    std::vector<std::string> cells;
+    std::istringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+    if (drop == std::string::npos) drop = static_cast<std::size_t>(std::find(cells.begin(), cells.end(), column) - cells.begin());
+    if (drop < cells.size()) cells.erase(cells.begin() + static_cast<std::ptrdiff_t>(drop));
+    for (std::size_t i = 0; i < cells.size(); ++i) out += (i > 0 ? "," : "") + cells[i];
+    out += '\n';
+  }
+  return out;
+}
+
+void expect_shards_merge_to_the_whole_run(const SceneExperiment& e, const std::vector<std::string>& dirs,
+                                          bool timed) {
+  const ExperimentKind* kind = find_experiment_kind(e.name);
+  ASSERT_NE(kind, nullptr) << e.name;
+  const SceneRun whole = run_scenes(e, {});
+  for (std::size_t i = 0; i < dirs.size(); ++i) (void)run_scenes(e, {.shard = {i, dirs.size()}, .results_dir = dirs[i]});
+  const MergedResults merged = merge_results(dirs);
+  ASSERT_TRUE(merged.missing.empty());
+  ASSERT_EQ(merged.scenes.size(), whole.scenes.size());
+  for (std::size_t k = 0; k < whole.scenes.size(); ++k) {
+    EXPECT_EQ(without_timings(merged.scenes[k].records), without_timings(whole.scenes[k].records)) << "scene " << k;
+  }
+  const ExperimentOutputs a = kind->outputs(e.options, whole.scenes);
+  const ExperimentOutputs b = kind->outputs(merged.header.options, merged.scenes);
+  EXPECT_EQ(without_timings(b.summary), without_timings(a.summary));
+  EXPECT_EQ(without_timings(b.document), without_timings(a.document));
+  if (timed) {
+    EXPECT_EQ(without_column(b.csv, "planning_time_s"), without_column(a.csv, "planning_time_s"));
+  } else {
+    EXPECT_EQ(b.csv, a.csv);
+    EXPECT_EQ(b.plot_svg, a.plot_svg);
+    EXPECT_EQ(b.summary, a.summary);
+  }
+}
+
+TEST(Registry, KnowsTheExperiments) {
+  ASSERT_EQ(experiment_kinds().size(), 2u);
+  EXPECT_NE(find_experiment_kind("conditions"), nullptr);
+  EXPECT_NE(find_experiment_kind("planning"), nullptr);
+  EXPECT_EQ(find_experiment_kind("magic"), nullptr);
+}
+
+TEST(WithoutColumn, DropsOneColumn) {
+  EXPECT_EQ(without_column("a,b,c\n1,2,3\n", "b"), "a,c\n1,3\n");
+  EXPECT_EQ(without_column("a,b,c\n1,2,3\n", "c"), "a,b\n1,2\n");
+}
+
+TEST_F(RegistryTest, ConditionsTwoShardsMergeToTheWholeRun) {
+  ConditionsExperimentOptions o;
+  o.object_counts = {2, 6};
+  o.combinations = 1;
+  o.scenes_per_combination = 2;
+  o.threads = 2;
+  o.candidates.num_positions = 20;
+  o.candidates.num_orientations = 4;
+  expect_shards_merge_to_the_whole_run(conditions_scene_experiment(o, io::builtin_library()), {path("a"), path("b")},
+                                       false);
+}
+
+TEST_F(RegistryTest, PlanningTwoShardsMergeToTheWholeRun) {
+  PlanningExperimentOptions o;
+  o.object_counts = {3, 5};
+  o.combinations = 1;
+  o.scenes_per_combination = 2;
+  o.methods = {plan::Method::gp, plan::Method::rand_phys};
+  expect_shards_merge_to_the_whole_run(planning_scene_experiment(o, io::builtin_library()), {path("a"), path("b")},
+                                       true);
+}
+
+}  // namespace
+}  // namespace mog::experiments
