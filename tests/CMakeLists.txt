@@ -48,3 +48,12 @@ mog_test(experiments_records_test experiments/records_test.cpp DEPS mog::experim
 mog_test(apps_cmd_experiment_test apps/cmd_experiment_test.cpp DEPS mog_cli_lib)
 target_compile_definitions(apps_cmd_experiment_test PRIVATE MOG_CLI_BINARY="$<TARGET_FILE:mog_cli>")
 add_dependencies(apps_cmd_experiment_test mog_cli)
+
+# The scripts, end to end with the built binary (label "scripts"). slurm_smoke starts a
+# one-node Slurm cluster as root (scripts/slurm-smoke.sh) and is skipped (exit code 77)
+# for other users.
+add_test(NAME scripts_parallel_experiment COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/parallel_experiment_test.sh $<TARGET_FILE:mog_cli>)
+add_test(NAME scripts_figures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/figures_test.sh $<TARGET_FILE:mog_cli>)
+add_test(NAME slurm_smoke COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm-smoke.sh $<TARGET_FILE:mog_cli>)
+set_tests_properties(scripts_parallel_experiment scripts_figures PROPERTIES LABELS scripts TIMEOUT 300)
+set_tests_properties(slurm_smoke PROPERTIES LABELS "scripts;slurm" TIMEOUT 600 SKIP_RETURN_CODE 77)

@@ -5,6 +5,7 @@
 #include <functional>
 #include <ostream>
 #include <memory>
+#include <stdexcept>
 
 #include "commands.hpp"
 #include "mog/experiments/conditions_experiment.hpp"
@@ -19,14 +20,6 @@ namespace mog::cli {
 
 namespace {
 
-// where the outputs go, for runs and merges alike.
-struct OutputFlags {
-  std::string out;
-  std::string csv;
-  std::string plot;
-  bool quiet = false;
-};
-
 struct ExperimentFlags {
   std::string objects = "2,3,4,5,6,7";
   std::size_t combinations = 20;
@@ -34,9 +27,7 @@ struct ExperimentFlags {
   std::string methods = "gp,rand-phys,rank-phys,rand-fil-phys";
   std::string seed = "2022";
   std::size_t threads = 1;
-  std::string shard = "0/1";
-  std::string results;
-  OutputFlags outputs;
+  RunFlags run;
   PhysicsFlags physics;
 };
 
@@ -66,13 +57,6 @@ std::vector<plan::Method> parse_methods(const std::string& text) {
   return methods;
 }
 
-void add_output_flags(CLI::App& cmd, OutputFlags& f) {
-  cmd.add_option("--out", f.out, "also write the results as JSON")->type_name("FILE.json");
-  cmd.add_option("--csv", f.csv, "also write every record as CSV")->type_name("FILE.csv");
-  cmd.add_option("--plot", f.plot, "also draw the paper's figure as SVG")->type_name("FILE.svg");
-  cmd.add_flag("--quiet", f.quiet, "no progress on stderr");
-}
-
 // the flags both experiments share.
 void add_common_flags(CLI::App& cmd, ExperimentFlags& f) {
   cmd.add_option("--objects", f.objects, "object counts (2-7)")->capture_default_str();
@@ -86,14 +70,7 @@ void add_common_flags(CLI::App& cmd, ExperimentFlags& f) {
   cmd.add_option("--threads", f.threads, "simulations at once")
       ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
       ->capture_default_str();
-  cmd.add_option("--shard", f.shard,
-                 "run only shard I of N (0-based): the scenes whose index is I modulo N; needs --results when N > 1")
-      ->type_name("I/N")
-      ->capture_default_str();
-  cmd.add_option("--results", f.results,
-                 "append each finished scene's records to this folder and skip the scenes already there (resume)")
-      ->type_name("DIR");
-  add_output_flags(cmd, f.outputs);
+  add_run_flags(cmd, f.run);
   add_physics_flags(cmd, f.physics);
 }
 
@@ -116,42 +93,6 @@ void write_outputs(const Context& ctx, const OutputFlags& f, const experiments::
   if (!f.csv.empty()) io::write_file_atomic(f.csv, o.csv);
   if (!f.plot.empty()) io::write_file_atomic(f.plot, o.plot_svg);
   ctx.print(o.summary);
-}
-
-// one run of a scene-indexed experiment: the whole of it, or one shard into a folder.
-void run_experiment(const Context& ctx, const ExperimentFlags& f, const experiments::SceneExperiment& e) {
-  const experiments::Shard shard = experiments::parse_shard(f.shard, "--shard");
-  if (shard.count > 1) {
-    if (f.results.empty()) {
-      throw InputError("--shard", {}, "a shard's records are kept for the merge: add --results DIR (one folder per shard)");
-    }
-    const std::pair<const std::string*, const char*> outputs[] = {
-        {&f.outputs.out, "--out"}, {&f.outputs.csv, "--csv"}, {&f.outputs.plot, "--plot"}};
-    for (const auto& [file, flag] : outputs) {
-      if (!file->empty()) {
-        throw InputError(flag, {}, "a shard has no outputs of its own: run `mog experiment merge DIR... " +
-                                       std::string(flag) + " FILE` on the shards' folders");
-      }
-    }
-  }
-  check_outputs(f.outputs);
-  const experiments::SceneRun run = experiments::run_scenes(e, {shard, f.results, progress_of(ctx, f.outputs.quiet)});
-  if (!f.outputs.quiet) {
-    *ctx.err << '\n';
-    if (run.resumed > 0) *ctx.err << "experiment: " << run.resumed << " scene(s) were already in " << f.results << '\n';
-  }
-  if (shard.count > 1) {
-    io::Json status = io::Json::object();
-    status["experiment"] = e.name;
-    status["shard"] = experiments::to_string(shard);
-    status["results"] = f.results;
-    status["scenes"] = run.scenes.size();
-    status["resumed"] = run.resumed;
-    status["run"] = run.scenes.size() - run.resumed;
-    ctx.print(status);
-    return;
-  }
-  write_outputs(ctx, f.outputs, experiments::find_experiment_kind(e.name)->outputs(e.options, run.scenes));
 }
 
 void merge(const Context& ctx, const MergeFlags& f) {
@@ -183,6 +124,61 @@ void merge(const Context& ctx, const MergeFlags& f) {
 
 }  // namespace
 
+void add_output_flags(CLI::App& cmd, OutputFlags& f) {
+  cmd.add_option("--out", f.out, "also write the results as JSON")->type_name("FILE.json");
+  cmd.add_option("--csv", f.csv, "also write every record as CSV")->type_name("FILE.csv");
+  cmd.add_option("--plot", f.plot, "also draw the paper's figure as SVG")->type_name("FILE.svg");
+  cmd.add_flag("--quiet", f.quiet, "no progress on stderr");
+}
+
+void add_run_flags(CLI::App& cmd, RunFlags& f) {
+  cmd.add_option("--shard", f.shard,
+                 "run only shard I of N (0-based): the scenes whose index is I modulo N; needs --results when N > 1")
+      ->type_name("I/N")
+      ->capture_default_str();
+  cmd.add_option("--results", f.results,
+                 "append each finished scene's records to this folder and skip the scenes already there (resume)")
+      ->type_name("DIR");
+  add_output_flags(cmd, f.outputs);
+}
+
+void run_scene_experiment(const Context& ctx, const RunFlags& f, const experiments::SceneExperiment& e) {
+  const experiments::Shard shard = experiments::parse_shard(f.shard, "--shard");
+  if (shard.count > 1) {
+    if (f.results.empty()) {
+      throw InputError("--shard", {}, "a shard's records are kept for the merge: add --results DIR (one folder per shard)");
+    }
+    const std::pair<const std::string*, const char*> outputs[] = {
+        {&f.outputs.out, "--out"}, {&f.outputs.csv, "--csv"}, {&f.outputs.plot, "--plot"}};
+    for (const auto& [file, flag] : outputs) {
+      if (!file->empty()) {
+        throw InputError(flag, {}, "a shard has no outputs of its own: run `mog experiment merge DIR... " +
+                                       std::string(flag) + " FILE` on the shards' folders");
+      }
+    }
+  }
+  check_outputs(f.outputs);
+  const experiments::SceneRun run = experiments::run_scenes(e, {shard, f.results, progress_of(ctx, f.outputs.quiet)});
+  if (!f.outputs.quiet) {
+    *ctx.err << '\n';
+    if (run.resumed > 0) *ctx.err << "experiment: " << run.resumed << " scene(s) were already in " << f.results << '\n';
+  }
+  if (shard.count > 1) {
+    io::Json status = io::Json::object();
+    status["experiment"] = e.name;
+    status["shard"] = experiments::to_string(shard);
+    status["results"] = f.results;
+    status["scenes"] = run.scenes.size();
+    status["resumed"] = run.resumed;
+    status["run"] = run.scenes.size() - run.resumed;
+    ctx.print(status);
+    return;
+  }
+  const experiments::ExperimentKind* kind = experiments::find_experiment_kind(e.name);
+  if (kind == nullptr) throw std::logic_error("experiment \"" + e.name + "\" is missing from experiments/registry.cpp");
+  write_outputs(ctx, f.outputs, kind->outputs(e.options, run.scenes));
+}
+
 void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
   CLI::App* exp = app.add_subcommand("experiment", "The paper's experiments on freshly generated scenes");
   exp->require_subcommand(1);
@@ -202,7 +198,7 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
       o.seed = io::parse_uint(f->seed, "--seed");
       o.threads = f->threads;
       o.physics = physics_options(f->physics);
-      run_experiment(ctx, *f, experiments::planning_scene_experiment(o, ctx.library()));
+      run_scene_experiment(ctx, f->run, experiments::planning_scene_experiment(o, ctx.library()));
     };
   });
 
@@ -220,7 +216,7 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
       o.seed = io::parse_uint(g->seed, "--seed");
       o.threads = g->threads;
       o.physics = physics_options(g->physics);
-      run_experiment(ctx, *g, experiments::conditions_scene_experiment(o, ctx.library()));
+      run_scene_experiment(ctx, g->run, experiments::conditions_scene_experiment(o, ctx.library()));
     };
   });
 

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "mog/experiments/scene_runner.hpp"
 #include "mog/grasp/candidates.hpp"
 #include "mog/io/json_read.hpp"
 #include "mog/physics/grasp_simulator.hpp"
@@ -57,6 +58,31 @@ struct PhysicsFlags {
 };
 void add_physics_flags(CLI::App& cmd, PhysicsFlags& flags);
 physics::PhysicsOptions physics_options(const PhysicsFlags& flags);
+
+/// Where an experiment's outputs go, for runs and merges alike.
+struct OutputFlags {
+  std::string out;   ///< --out FILE.json
+  std::string csv;   ///< --csv FILE.csv
+  std::string plot;  ///< --plot FILE.svg
+  bool quiet = false;
+};
+/// --out, --csv, --plot, --quiet.
+void add_output_flags(CLI::App& cmd, OutputFlags& flags);
+
+/// How a scene-indexed experiment runs: whole or one shard, into a results folder or not.
+struct RunFlags {
+  std::string shard = "0/1";
+  std::string results;
+  OutputFlags outputs;
+};
+/// --shard I/N, --results DIR and the output flags.
+void add_run_flags(CLI::App& cmd, RunFlags& flags);
+
+/// Runs a scene-indexed experiment (experiments/scene_runner.hpp) as the flags say: the
+/// whole of it, printing its summary and writing --out, --csv, --plot; or one shard into
+/// its --results folder, printing what it ran. Its outputs come from the experiment's
+/// entry in experiments/registry.hpp, so `mog experiment merge` needs no code of its own.
+void run_scene_experiment(const Context& ctx, const RunFlags& flags, const experiments::SceneExperiment& experiment);
 
 /// Each registers a subcommand on `app`; `action` is set to run it.
 void add_objects_command(CLI::App& app, Context& ctx, Action& action);
