@@ -109,7 +109,7 @@ mkdir -p "$tmp/munge" "$tmp/state" "$tmp/spool" "$tmp/log"
 chmod 700 "$tmp/munge"
 dd if=/dev/urandom of="$tmp/munge/munge.key" bs=1024 count=1 status=none
 chmod 400 "$tmp/munge/munge.key"
-munged --force --socket="$munge_socket" --key-file="$tmp/munge/munge.key" --log-file="$tmp/log/munged.log" \
+munged --force --origin=127.0.0.1 --socket="$munge_socket" --key-file="$tmp/munge/munge.key" --log-file="$tmp/log/munged.log" \
   --pid-file="$tmp/munge/munged.pid" --seed-file="$tmp/munge/munged.seed"
 for _ in $(seq 50); do [ -S "$munge_socket" ] && break; sleep 0.1; done
 [ -S "$munge_socket" ] || { log "munged did not start"; exit 1; }
@@ -144,6 +144,14 @@ SlurmctldLogFile=$tmp/log/slurmctld.log
 SlurmdLogFile=$tmp/log/slurmd.log
 NodeName=mogsmoke NodeAddr=127.0.0.1 NodeHostname=localhost CPUs=$cpus State=UNKNOWN
 PartitionName=smoke Nodes=mogsmoke Default=YES MaxTime=INFINITE State=UP
+EOF
+# slurmd 22.05 initialises a cgroup interface plugin whatever else is configured, and its
+# default (autodetect) fails where no cgroup file system is mounted, as in a chroot.
+# Naming cgroup/v1 skips the detection; with proctrack/linuxproc and task/none nothing
+# ever asks it for a cgroup.
+cat >"$tmp/cgroup.conf" <<EOF
+CgroupPlugin=cgroup/v1
+CgroupAutomount=no
 EOF
 
 start=$(date +%s)
