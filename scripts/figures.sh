@@ -39,7 +39,7 @@ mog=${MOG_BINARY:-build/mog}
 [ -x "$mog" ] || { echo "figures: no $mog: build first (scripts/setup.sh)" >&2; exit 2; }
 
 if [ "$small" = 1 ]; then
-  size=(--objects 2,5 --combinations 1 --scenes 2)
+  size=(--objects "2,5" --combinations 1 --scenes 2)
   runs=build/figures-small
   out=${out:-build/figures-small}
 else

@@ -169,7 +169,7 @@ done
 [ "$state" = idle ] || { log "the node did not come up (state '$state')"; exit 1; }
 log "cluster up on ports $port and $((port + 1)) after $(($(date +%s) - start)) s"
 
-flags=(--objects 2,5 --combinations 1 --scenes 2)
+flags=(--objects "2,5" --combinations 1 --scenes 2)
 "$mog" experiment conditions "${flags[@]}" --quiet --out "$tmp/single.json" --csv "$tmp/single.csv" \
   --plot "$tmp/single.svg" >/dev/null
 

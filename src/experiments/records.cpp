@@ -142,10 +142,11 @@ SceneConditionCounts scene_conditions_from_json(const io::Json& j, const std::st
   c.counts.objects = c.objects;
   c.counts.scenes = 1;
   for (const ConditionCounter& k : kConditionCounters) c.counts.*k.member = read_size(j, k.name, path);
-  for (const auto& [key, value] : j.items()) {
+  for (const auto& item : j.items()) {
+    const std::string& key = item.key();
     const bool known = key == "objects" || key == "scene" ||
                        std::any_of(kConditionCounters.begin(), kConditionCounters.end(),
-                                   [&](const ConditionCounter& k) { return key == k.name; });
+                                   [&key](const ConditionCounter& k) { return key == k.name; });
     if (!known) throw InputError({}, path_key(path, key), "unknown field");
   }
   return c;

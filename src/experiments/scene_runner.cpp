@@ -87,7 +87,10 @@ MergedResults merge_results(std::span<const std::string> dirs) {
     }
     for (SceneRecords& s : f.scenes) {
       if (const auto [it, fresh] = owner.emplace(s.scene, dirs[i]); !fresh) {
-        if (twice.empty()) twice_example = " (scene " + std::to_string(s.scene) + " is in " + it->second + " and " + dirs[i] + ")";
+        if (twice.empty()) {
+          twice_example.append(" (scene ").append(std::to_string(s.scene)).append(" is in ").append(it->second);
+          twice_example.append(" and ").append(dirs[i]).append(")");
+        }
         twice.push_back(s.scene);
         continue;
       }

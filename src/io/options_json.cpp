@@ -98,7 +98,9 @@ PhysicsOptions physics_options_from_json(const Json& j, const std::string& path)
   PhysicsOptions o;
   std::string expected = "criterion, planar_objects";
   for (const DoubleField& f : kPhysicsDoubles) expected += std::string(", ") + f.name;
-  for (const auto& [key, value] : j.items()) {
+  for (const auto& item : j.items()) {
+    const std::string& key = item.key();
+    const Json& value = item.value();
     const std::string at = path_key(path, key);
     if (key == "criterion") {
       const std::optional<physics::SuccessCriterion> c = physics::parse_criterion(require_string(value, at));
@@ -108,7 +110,7 @@ PhysicsOptions physics_options_from_json(const Json& j, const std::string& path)
       o.planar_objects = require_bool(value, at);
     } else {
       const auto f = std::find_if(kPhysicsDoubles.begin(), kPhysicsDoubles.end(),
-                                  [&](const DoubleField& d) { return key == d.name; });
+                                  [&key](const DoubleField& d) { return key == d.name; });
       if (f == kPhysicsDoubles.end()) unknown(key, path, expected);
       o.*(f->member) = require_number(value, at);
     }

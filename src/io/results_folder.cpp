@@ -145,7 +145,8 @@ std::string describe_differences(const std::vector<JsonDifference>& diffs, const
   std::string s;
   for (const JsonDifference& d : diffs) {
     if (!s.empty()) s += "; ";
-    s += (d.path.empty() ? std::string("the value") : d.path) + ": " + d.a + " in " + a_name + ", " + d.b + " in " + b_name;
+    s.append(d.path.empty() ? std::string("the value") : d.path).append(": ").append(d.a).append(" in ").append(a_name);
+    s.append(", ").append(d.b).append(" in ").append(b_name);
   }
   return s;
 }

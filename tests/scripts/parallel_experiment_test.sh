@@ -7,7 +7,7 @@ mog=$1
 project=$(cd "$(dirname "$0")/../.." && pwd)
 tmp=$(mktemp -d /tmp/mog-parallel-test.XXXXXX)
 trap 'rm -rf "$tmp"' EXIT
-flags=(--objects 2,6 --combinations 1 --scenes 2)
+flags=(--objects "2,6" --combinations 1 --scenes 2)
 "$mog" experiment conditions "${flags[@]}" --quiet --out "$tmp/single.json" --csv "$tmp/single.csv" \
   --plot "$tmp/single.svg" >"$tmp/single.stdout"
 "$project/scripts/parallel-experiment.sh" -n 3 -j 2 -m "$mog" "$tmp/run" conditions "${flags[@]}" >"$tmp/merged.stdout"
