@@ -85,12 +85,12 @@ ConditionsExperimentResult conditions_from_records(const ConditionsExperimentOpt
   result.options = o;
   for (const std::size_t n : o.object_counts) result.by_objects.push_back(ConditionCounts{.objects = n});
   for (const SceneRecords& s : scenes) {
-    SceneConditionCounts c = scene_conditions_from_json(s.records, "scene " + std::to_string(s.scene) + ".records");
+    const SceneConditionCounts c = scene_conditions_from_json(s.records, "scene " + std::to_string(s.scene) + ".records");
     for (ConditionCounts& k : result.by_objects) {
       if (k.objects == c.objects) add(k, c.counts);
     }
     add(result.overall, c.counts);
-    result.scenes.push_back(std::move(c));
+    result.scenes.push_back(c);
   }
   return result;
 }

@@ -85,7 +85,7 @@ std::vector<model::Scene> protocol_scenes(std::size_t n, std::size_t combination
 
 ProtocolSceneSet::ProtocolSceneSet(std::vector<std::size_t> object_counts, std::size_t combinations,
                                    std::size_t scenes_per_combination, std::uint64_t seed, model::ObjectLibrary library,
-                                   ProtocolOptions options)
+                                   const ProtocolOptions& options)
     : object_counts_(std::move(object_counts)),
       combinations_(combinations),
       per_combination_(scenes_per_combination),

@@ -60,7 +60,7 @@ std::vector<model::Scene> protocol_scenes(std::size_t num_objects, std::size_t c
 class ProtocolSceneSet {
  public:
   ProtocolSceneSet(std::vector<std::size_t> object_counts, std::size_t combinations, std::size_t scenes_per_combination,
-                   std::uint64_t seed, model::ObjectLibrary library, ProtocolOptions options = {});
+                   std::uint64_t seed, model::ObjectLibrary library, const ProtocolOptions& options = {});
 
   /// Number of scenes: object counts x combinations x scenes per combination.
   [[nodiscard]] std::size_t size() const { return object_counts_.size() * per_count_; }
