@@ -22,6 +22,7 @@ packages=(
   python3-pytest python3-matplotlib     # its tests, the example's drawing
   python3-pil                           # reading the browser test's screenshots
   chromium fonts-dejavu-core            # the replay page's test in a headless browser
+  parallel                              # GNU parallel: experiments in shards on every core
 )
 
 missing=()

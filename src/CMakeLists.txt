@@ -51,6 +51,9 @@ mog_module(io DEPS mog::model mog::grasp mog::plan mog::pick nlohmann_json::nloh
   io/grasp_json.cpp
   io/plan_json.cpp
   io/pick_json.cpp
+  io/json_lines.cpp
+  io/results_folder.cpp
+  io/options_json.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_table.cpp)
@@ -75,7 +78,10 @@ mog_module(experiments DEPS mog::plan mog::pick mog::io mog::viz SOURCES
   experiments/report.cpp
   experiments/figures.cpp
   experiments/paper_table.cpp
-  experiments/picking_experiment.cpp)
+  experiments/picking_experiment.cpp
+  experiments/scene_runner.cpp
+  experiments/records.cpp
+  experiments/registry.cpp)
 
 mog_module(physics DEPS mog::grasp SOURCES
   physics/mjcf.cpp

@@ -1,19 +1,19 @@
-// mog experiment: the paper's Fig. 9 (planning) and Fig. 8 (conditions) on freshly
-// generated protocol scenes; the reference set of physics verdicts (verdicts); protocol
-// scenes as files (scenes).
+// mog experiment planning | conditions: the paper's Fig. 9 and Fig. 8 on freshly
+// generated protocol scenes, whole or one shard at a time (--shard, --results);
+// mog experiment merge: the outputs of the whole run from its shards' results folders.
 
 #include <functional>
-#include <iostream>
+#include <ostream>
 #include <memory>
+#include <stdexcept>
 
 #include "commands.hpp"
-#include "mog/experiments/figures.hpp"
-#include "mog/experiments/report.hpp"
-#include "mog/experiments/verdict_reference.hpp"
+#include "mog/experiments/conditions_experiment.hpp"
+#include "mog/experiments/planning_experiment.hpp"
+#include "mog/experiments/registry.hpp"
 #include "mog/io/file_io.hpp"
 #include "mog/io/json_write.hpp"
 #include "mog/io/parse_text.hpp"
-#include "mog/io/scene_json.hpp"
 #include "mog/model/input_error.hpp"
 
 namespace mog::cli {
@@ -27,23 +27,15 @@ struct ExperimentFlags {
   std::string methods = "gp,rand-phys,rank-phys,rand-fil-phys";
   std::string seed = "2022";
   std::size_t threads = 1;
-  std::string out;
-  std::string csv;
-  std::string plot;
-  bool quiet = false;
-  CandidateFlags candidates;
+  RunFlags run;
   PhysicsFlags physics;
 };
 
-std::vector<std::size_t> parse_counts(const std::string& text) {
-  std::vector<std::size_t> counts;
-  for (const std::string& item : io::parse_id_list(text, "--objects")) {
-    const std::uint64_t n = io::parse_uint(item, "--objects");
-    if (n < 2 || n > 7) throw InputError("--objects", {}, "object counts must be 2 to 7, got " + item);
-    counts.push_back(static_cast<std::size_t>(n));
-  }
-  return counts;
-}
+struct MergeFlags {
+  std::vector<std::string> dirs;
+  bool partial = false;
+  OutputFlags outputs;
+};
 
 std::vector<plan::Method> parse_methods(const std::string& text) {
   std::vector<plan::Method> methods;
@@ -68,134 +60,124 @@ void add_common_flags(CLI::App& cmd, ExperimentFlags& f) {
   cmd.add_option("--threads", f.threads, "simulations at once")
       ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
       ->capture_default_str();
-  cmd.add_option("--out", f.out, "also write the results as JSON")->type_name("FILE.json");
-  cmd.add_option("--plot", f.plot, "also draw the paper's figure as SVG")->type_name("FILE.svg");
-  cmd.add_flag("--quiet", f.quiet, "no progress on stderr");
+  add_run_flags(cmd, f.run);
   add_physics_flags(cmd, f.physics);
 }
 
-// the options every experiment shares, from its flags.
-template <class Options>
-void fill_common_options(Options& o, const ExperimentFlags& f) {
-  o.object_counts = parse_counts(f.objects);
-  o.combinations = f.combinations;
-  o.scenes_per_combination = f.scenes;
-  o.seed = io::parse_uint(f.seed, "--seed");
-  o.threads = f.threads;
-  o.physics = physics_options(f.physics);
-}
-
-std::function<void(std::size_t, std::size_t)> progress_of(const std::shared_ptr<ExperimentFlags>& f,
-                                                          const char* unit = "scenes") {
-  return [f, unit](std::size_t done, std::size_t total) {
-    if (!f->quiet && (done % 10 == 0 || done == total)) {
-      std::cerr << "experiment: " << done << "/" << total << " " << unit << "\r" << std::flush;
-    }
+std::function<void(std::size_t, std::size_t)> progress_of(const Context& ctx, bool quiet) {
+  if (quiet) return {};
+  return [err = ctx.err](std::size_t done, std::size_t total) {
+    if (done % 10 == 0 || done == total) *err << "experiment: " << done << "/" << total << " scenes\r" << std::flush;
   };
 }
 
-struct VerdictFlags {
-  std::string record;
-  std::string compare;
-  std::size_t every = 1;
-};
-
-// mog experiment verdicts: record the reference set, or re-simulate it and compare.
-void add_verdicts_command(CLI::App& exp, Context& ctx, Action& action) {
-  CLI::App* cmd = exp.add_subcommand(
-      "verdicts",
-      "The reference set of physics verdicts: --record simulates protocol checks and writes them (JSON lines); "
-      "--compare re-simulates a recorded set and prints the agreement");
-  auto f = std::make_shared<ExperimentFlags>();
-  f->combinations = 10;
-  f->scenes = 4;
-  auto v = std::make_shared<VerdictFlags>();
-  CLI::Option* record = cmd->add_option("--record", v->record, "simulate the checks and write the set")->type_name("FILE.jsonl");
-  CLI::Option* compare =
-      cmd->add_option("--compare", v->compare, "re-simulate a recorded set and compare")->type_name("FILE.jsonl");
-  record->excludes(compare);
-  cmd->add_option("--every", v->every, "--compare: only the checks of every K-th scene of each object count")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}))
-      ->capture_default_str();
-  add_common_flags(*cmd, *f);
-  cmd->callback([&ctx, &action, f, v] {
-    action = [&ctx, f, v] {
-      if (v->record.empty() == v->compare.empty()) throw InputError("--record", {}, "give one of --record FILE and --compare FILE");
-      if (!f->plot.empty()) throw InputError("--plot", {}, "verdicts draws no figure");
-      if (!f->out.empty()) io::ensure_writable_file(f->out);
-      const model::ObjectLibrary lib = ctx.library();
-      io::Json j;
-      if (!v->record.empty()) {
-        io::ensure_writable_file(v->record);
-        experiments::VerdictReferenceOptions o;
-        fill_common_options(o, *f);
-        const experiments::VerdictReference ref = experiments::record_verdict_reference(o, lib, progress_of(f, "checks"));
-        if (!f->quiet) std::cerr << '\n';
-        io::write_file_atomic(v->record, experiments::verdict_reference_to_jsonl(ref));
-        j = experiments::verdict_reference_summary_to_json(ref);
-        j["recorded"] = v->record;
-      } else {
-        const experiments::VerdictReference ref =
-            experiments::parse_verdict_reference(io::read_text_file(v->compare), v->compare, lib);
-        const std::vector<std::size_t> subset = experiments::verdict_subset(ref, v->every);
-        // the recorded criterion applies; the other physics options are the defaults.
-        const std::vector<experiments::CheckOutcome> now =
-            experiments::replay_verdicts(ref, subset, physics::PhysicsOptions{}, f->threads, progress_of(f, "checks"));
-        if (!f->quiet) std::cerr << '\n';
-        j = io::Json::object();
-        j["compared"] = v->compare;
-        j["every"] = v->every;
-        j.update(experiments::verdict_comparison_to_json(ref, experiments::compare_verdicts(ref, subset, now)));
-      }
-      if (!f->out.empty()) io::write_file_atomic(f->out, io::to_pretty_json(j));
-      ctx.print(j);
-    };
-  });
+// refuse unwritable outputs before hours of work, without writing anything yet.
+void check_outputs(const OutputFlags& f) {
+  for (const std::string* file : {&f.out, &f.csv, &f.plot}) {
+    if (!file->empty()) io::ensure_writable_file(*file);
+  }
 }
 
-struct SceneFlags {
-  std::string objects = "2,3,4,5,6,7";
-  std::size_t combinations = 20;
-  std::size_t scenes = 10;
-  std::string seed = "2022";
-  std::string out;
-};
+void write_outputs(const Context& ctx, const OutputFlags& f, const experiments::ExperimentOutputs& o) {
+  if (!f.out.empty()) io::write_file_atomic(f.out, io::to_pretty_json(o.document));
+  if (!f.csv.empty()) io::write_file_atomic(f.csv, o.csv);
+  if (!f.plot.empty()) io::write_file_atomic(f.plot, o.plot_svg);
+  ctx.print(o.summary);
+}
 
-// mog experiment scenes: the protocol scenes the experiments use, one scene file each.
-void add_scenes_command(CLI::App& exp, Context& ctx, Action& action) {
-  CLI::App* cmd = exp.add_subcommand(
-      "scenes", "Write the protocol scenes of the experiments (sec. 7.2) as scene files, DIR/n<N>_<index>.json");
-  auto f = std::make_shared<SceneFlags>();
-  cmd->add_option("--out", f->out, "folder to write into (created if missing)")->required()->type_name("DIR");
-  cmd->add_option("--objects", f->objects, "object counts (2-7)")->capture_default_str();
-  cmd->add_option("--combinations", f->combinations, "shape draws per object count (the paper: 20)")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
-      ->capture_default_str();
-  cmd->add_option("--scenes", f->scenes, "placements per draw (the paper: 10)")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
-      ->capture_default_str();
-  cmd->add_option("--seed", f->seed, "seed of the scenes: count N uses seed + N, as the experiments")->capture_default_str();
-  cmd->callback([&ctx, &action, f] {
-    action = [&ctx, f] {
-      const std::vector<std::size_t> counts = parse_counts(f->objects);
-      const std::uint64_t seed = io::parse_uint(f->seed, "--seed");
-      const model::ObjectLibrary lib = ctx.library();
-      io::ensure_writable_directory(f->out);
-      io::Json files = io::Json::array();
-      for (const std::size_t n : counts) {
-        const std::vector<model::Scene> scenes = experiments::protocol_scenes(n, f->combinations, f->scenes, seed + n, lib);
-        for (std::size_t k = 0; k < scenes.size(); ++k) {
-          const std::string path = f->out + "/n" + std::to_string(n) + "_" + std::to_string(k) + ".json";
-          io::write_file_atomic(path, io::to_pretty_json(io::scene_to_json(scenes[k])));
-          files.push_back({{"objects", n}, {"scene", k}, {"file", path}});
-        }
-      }
-      ctx.print(io::Json{{"directory", f->out}, {"files", std::move(files)}});
-    };
-  });
+void merge(const Context& ctx, const MergeFlags& f) {
+  check_outputs(f.outputs);
+  const experiments::MergedResults m = experiments::merge_results(f.dirs);
+  if (!m.missing.empty()) {
+    const std::string what = std::to_string(m.missing.size()) + " of the " + std::to_string(m.header.scenes) +
+                             " scenes are in no folder: " + experiments::scene_ranges(m.missing);
+    if (!f.partial) {
+      throw InputError("merge", {}, what + "; run (or resume) the shards that hold them, or merge with --partial");
+    }
+    if (!f.outputs.quiet) *ctx.err << "merge: " << what << " (left out: --partial)\n";
+  }
+  const experiments::ExperimentKind* kind = experiments::find_experiment_kind(m.header.experiment);
+  if (kind == nullptr) {
+    std::string known;
+    for (const experiments::ExperimentKind& k : experiments::experiment_kinds()) {
+      known += (known.empty() ? "" : ", ") + std::string(k.name);
+    }
+    throw InputError(f.dirs.front(), "experiment",
+                     "unknown experiment \"" + m.header.experiment + "\" (this mog knows " + known + ")");
+  }
+  try {
+    write_outputs(ctx, f.outputs, kind->outputs(m.header.options, m.scenes));
+  } catch (const InputError& e) {
+    throw e.source().empty() ? e.with_source("results of " + m.header.experiment) : e;
+  }
 }
 
 }  // namespace
+
+std::vector<std::size_t> parse_object_counts(const std::string& text) {
+  std::vector<std::size_t> counts;
+  for (const std::string& item : io::parse_id_list(text, "--objects")) {
+    const std::uint64_t n = io::parse_uint(item, "--objects");
+    if (n < 2 || n > 7) throw InputError("--objects", {}, "object counts must be 2 to 7, got " + item);
+    counts.push_back(static_cast<std::size_t>(n));
+  }
+  return counts;
+}
+
+void add_output_flags(CLI::App& cmd, OutputFlags& f) {
+  cmd.add_option("--out", f.out, "also write the results as JSON")->type_name("FILE.json");
+  cmd.add_option("--csv", f.csv, "also write every record as CSV")->type_name("FILE.csv");
+  cmd.add_option("--plot", f.plot, "also draw the paper's figure as SVG")->type_name("FILE.svg");
+  cmd.add_flag("--quiet", f.quiet, "no progress on stderr");
+}
+
+void add_run_flags(CLI::App& cmd, RunFlags& f) {
+  cmd.add_option("--shard", f.shard,
+                 "run only shard I of N (0-based): the scenes whose index is I modulo N; needs --results when N > 1")
+      ->type_name("I/N")
+      ->capture_default_str();
+  cmd.add_option("--results", f.results,
+                 "append each finished scene's records to this folder and skip the scenes already there (resume)")
+      ->type_name("DIR");
+  add_output_flags(cmd, f.outputs);
+}
+
+void run_scene_experiment(const Context& ctx, const RunFlags& f, const experiments::SceneExperiment& e) {
+  const experiments::Shard shard = experiments::parse_shard(f.shard, "--shard");
+  if (shard.count > 1) {
+    if (f.results.empty()) {
+      throw InputError("--shard", {}, "a shard's records are kept for the merge: add --results DIR (one folder per shard)");
+    }
+    const std::pair<const std::string*, const char*> outputs[] = {
+        {&f.outputs.out, "--out"}, {&f.outputs.csv, "--csv"}, {&f.outputs.plot, "--plot"}};
+    for (const auto& [file, flag] : outputs) {
+      if (!file->empty()) {
+        throw InputError(flag, {}, "a shard has no outputs of its own: run `mog experiment merge DIR... " +
+                                       std::string(flag) + " FILE` on the shards' folders");
+      }
+    }
+  }
+  check_outputs(f.outputs);
+  const experiments::SceneRun run = experiments::run_scenes(e, {shard, f.results, progress_of(ctx, f.outputs.quiet)});
+  if (!f.outputs.quiet) {
+    *ctx.err << '\n';
+    if (run.resumed > 0) *ctx.err << "experiment: " << run.resumed << " scene(s) were already in " << f.results << '\n';
+  }
+  if (shard.count > 1) {
+    io::Json status = io::Json::object();
+    status["experiment"] = e.name;
+    status["shard"] = experiments::to_string(shard);
+    status["results"] = f.results;
+    status["scenes"] = run.scenes.size();
+    status["resumed"] = run.resumed;
+    status["run"] = run.scenes.size() - run.resumed;
+    ctx.print(status);
+    return;
+  }
+  const experiments::ExperimentKind* kind = experiments::find_experiment_kind(e.name);
+  if (kind == nullptr) throw std::logic_error("experiment \"" + e.name + "\" is missing from experiments/registry.cpp");
+  write_outputs(ctx, f.outputs, kind->outputs(e.options, run.scenes));
+}
 
 void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
   CLI::App* exp = app.add_subcommand("experiment", "The paper's experiments on freshly generated scenes");
@@ -206,23 +188,17 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
   auto f = std::make_shared<ExperimentFlags>();
   add_common_flags(*planning, *f);
   planning->add_option("--methods", f->methods, "methods to compare")->capture_default_str();
-  planning->add_option("--csv", f->csv, "also write every plan as CSV")->type_name("FILE.csv");
   planning->callback([&ctx, &action, f] {
     action = [&ctx, f] {
       experiments::PlanningExperimentOptions o;
-      fill_common_options(o, *f);
+      o.object_counts = parse_object_counts(f->objects);
+      o.combinations = f->combinations;
+      o.scenes_per_combination = f->scenes;
       o.methods = parse_methods(f->methods);
-      // refuse unwritable outputs before hours of work, without writing anything yet.
-      for (const std::string* file : {&f->out, &f->csv, &f->plot}) {
-        if (!file->empty()) io::ensure_writable_file(*file);
-      }
-      const experiments::PlanningExperimentResult r =
-          experiments::run_planning_experiment(o, ctx.library(), progress_of(f));
-      if (!f->quiet) std::cerr << '\n';
-      if (!f->out.empty()) io::write_file_atomic(f->out, io::to_pretty_json(experiments::planning_to_json(r, true)));
-      if (!f->csv.empty()) io::write_file_atomic(f->csv, experiments::planning_to_csv(r));
-      if (!f->plot.empty()) io::write_file_atomic(f->plot, experiments::planning_plot_svg(r));
-      ctx.print(experiments::planning_to_json(r, false));
+      o.seed = io::parse_uint(f->seed, "--seed");
+      o.threads = f->threads;
+      o.physics = physics_options(f->physics);
+      run_scene_experiment(ctx, f->run, experiments::planning_scene_experiment(o, ctx.library()));
     };
   });
 
@@ -234,19 +210,23 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
   conditions->callback([&ctx, &action, g] {
     action = [&ctx, g] {
       experiments::ConditionsExperimentOptions o;
-      fill_common_options(o, *g);
-      for (const std::string* file : {&g->out, &g->plot}) {
-        if (!file->empty()) io::ensure_writable_file(*file);
-      }
-      const experiments::ConditionsExperimentResult r =
-          experiments::run_conditions_experiment(o, ctx.library(), progress_of(g));
-      if (!g->quiet) std::cerr << '\n';
-      const io::Json j = experiments::conditions_to_json(r);
-      if (!g->out.empty()) io::write_file_atomic(g->out, io::to_pretty_json(j));
-      if (!g->plot.empty()) io::write_file_atomic(g->plot, experiments::conditions_plot_svg(r));
-      ctx.print(j);
+      o.object_counts = parse_object_counts(g->objects);
+      o.combinations = g->combinations;
+      o.scenes_per_combination = g->scenes;
+      o.seed = io::parse_uint(g->seed, "--seed");
+      o.threads = g->threads;
+      o.physics = physics_options(g->physics);
+      run_scene_experiment(ctx, g->run, experiments::conditions_scene_experiment(o, ctx.library()));
     };
   });
+
+  CLI::App* merge_cmd = exp->add_subcommand(
+      "merge", "The outputs of a whole run from the results folders of its shards (--shard I/N --results DIR)");
+  auto m = std::make_shared<MergeFlags>();
+  merge_cmd->add_option("dirs", m->dirs, "the shards' results folders")->required()->type_name("DIR...");
+  merge_cmd->add_flag("--partial", m->partial, "merge even when some scenes are in no folder (outputs of those present)");
+  add_output_flags(*merge_cmd, m->outputs);
+  merge_cmd->callback([&ctx, &action, m] { action = [&ctx, m] { merge(ctx, *m); }; });
 
   add_picking_experiment_command(*exp, ctx, action);
   add_verdicts_command(*exp, ctx, action);

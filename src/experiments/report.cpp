@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "mog/experiments/records.hpp"
+
 namespace mog::experiments {
 
 io::Json summary_to_json(const Summary& s) {
@@ -205,6 +207,18 @@ std::string picking_to_csv(const PickingExperimentResult& r) {
                   p.metrics.success_rate_percent, p.metrics.objects_picked, p.metrics.picked_percent, p.metrics.pph,
                   p.metrics.planning_time_mean_s, std::string(pick::to_string(p.stop)).c_str());
     csv += line;
+  }
+  return csv;
+}
+
+std::string conditions_to_csv(const ConditionsExperimentResult& r) {
+  std::string csv = "objects,scene";
+  for (const ConditionCounter& k : kConditionCounters) csv.append(",").append(k.name);
+  csv += '\n';
+  for (const SceneConditionCounts& c : r.scenes) {
+    csv.append(std::to_string(c.objects)).append(",").append(std::to_string(c.scene));
+    for (const ConditionCounter& k : kConditionCounters) csv.append(",").append(std::to_string(c.counts.*k.member));
+    csv += '\n';
   }
   return csv;
 }

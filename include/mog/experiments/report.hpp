@@ -37,5 +37,7 @@ io::Json picking_to_json(const PickingExperimentResult& r, bool records);
 /// One line per run: table,mode,attempts,successful_attempts,success_rate_percent,
 /// objects_picked,picked_percent,pph,planning_time_mean_s,stop.
 std::string picking_to_csv(const PickingExperimentResult& r);
+/// One line per scene: objects,scene and every counter (kConditionCounters).
+std::string conditions_to_csv(const ConditionsExperimentResult& r);
 
 }  // namespace mog::experiments

@@ -34,4 +34,8 @@ model::ObjectShape read_inline_shape(const Json& j, const std::string& path);
 /// scene_spacing_width.
 Json shape_to_json(const model::ObjectShape& shape);
 
+/// A fingerprint of every shape of the library, in order (64-bit FNV-1a of their JSON, as
+/// 16 hex digits): results folders record it, so runs on different libraries never merge.
+std::string library_fingerprint(const model::ObjectLibrary& library);
+
 }  // namespace mog::io
