@@ -79,6 +79,7 @@ mog_module(experiments DEPS mog::plan mog::pick mog::io mog::viz SOURCES
   experiments/figures.cpp
   experiments/paper_table.cpp
   experiments/picking_experiment.cpp
+  experiments/picking_records.cpp
   experiments/scene_runner.cpp
   experiments/records.cpp
   experiments/registry.cpp)

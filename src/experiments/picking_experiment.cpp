@@ -1,7 +1,8 @@
 #include "mog/experiments/picking_experiment.hpp"
 
+#include "mog/experiments/picking_records.hpp"
+
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <exception>
 #include <mutex>
@@ -87,37 +88,52 @@ PickingModeSummary summarize_mode(pick::PickMode mode, const std::vector<Picking
 
 }  // namespace
 
-PickingExperimentResult run_picking_experiment(const PickingExperimentOptions& o, const model::ObjectLibrary& library,
-                                               const std::function<void(std::size_t, std::size_t)>& progress) {
-  const auto start = std::chrono::steady_clock::now();
+SceneExperiment picking_scene_experiment(const PickingExperimentOptions& o, const model::ObjectLibrary& library) {
+  SceneExperiment e;
+  e.name = "picking";
+  e.options = picking_experiment_options_to_json(o, library);
+  e.scenes = o.tables;
+  e.run_scene = [o, library](std::size_t table) {  // a copy: the experiment may outlive the caller's library
+    // the modes of one table, at once when threads allow.
+    std::vector<PickingRunRecord> runs(o.modes.size());
+    std::vector<std::exception_ptr> errors(o.modes.size());
+    const auto run = [&](std::size_t k) {
+      try {
+        runs[k] = run_one(o, library, table, o.modes[k]);
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    };
+    {
+      std::vector<std::jthread> workers;
+      for (std::size_t k = 1; k < o.modes.size(); ++k) {
+        if (o.threads > k) workers.emplace_back(run, k);
+      }
+      run(0);
+      for (std::size_t k = 1; k < o.modes.size(); ++k) {
+        if (o.threads <= k) run(k);
+      }
+    }
+    for (const std::exception_ptr& error : errors) {
+      if (error) std::rethrow_exception(error);
+    }
+    io::Json records = io::Json::array();
+    for (const PickingRunRecord& r : runs) records.push_back(picking_run_record_to_json(r));
+    return records;
+  };
+  return e;
+}
+
+PickingExperimentResult picking_from_records(const PickingExperimentOptions& o, std::span<const SceneRecords> scenes) {
   PickingExperimentResult result;
   result.options = o;
-  const std::size_t total = o.tables * o.modes.size();
-  result.records.resize(total);
-  std::atomic<std::size_t> next{0};
-  std::size_t done = 0;
-  std::mutex progress_mutex;
-  std::vector<std::exception_ptr> errors(std::max<std::size_t>(1, o.threads));
-  const auto work = [&](std::size_t worker) {
-    try {
-      for (std::size_t k = next++; k < total; k = next++) {
-        result.records[k] = run_one(o, library, k / o.modes.size(), o.modes[k % o.modes.size()]);
-        const std::lock_guard<std::mutex> lock(progress_mutex);
-        ++done;
-        if (progress) progress(done, total);
-      }
-    } catch (...) {
-      errors[worker] = std::current_exception();
-      next = total;  // the others stop after their current run
+  for (const SceneRecords& s : scenes) {
+    const std::string path = "scene " + std::to_string(s.scene) + ".records";
+    const io::Json& runs = io::require_array(s.records, path);
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      result.records.push_back(picking_run_record_from_json(runs[i], io::path_index(path, i)));
+      result.wall_time_s += result.records.back().wall_time_s;
     }
-  };
-  {
-    std::vector<std::jthread> workers;
-    for (std::size_t w = 1; w < errors.size(); ++w) workers.emplace_back(work, w);
-    work(0);
-  }
-  for (const std::exception_ptr& e : errors) {
-    if (e) std::rethrow_exception(e);
   }
   for (const pick::PickMode m : o.modes) {
     std::vector<double> times;
@@ -135,8 +151,12 @@ PickingExperimentResult run_picking_experiment(const PickingExperimentOptions& o
   const PickingModeSummary* multi = find(pick::PickMode::multi);
   const PickingModeSummary* single = find(pick::PickMode::single);
   if (multi != nullptr && single != nullptr && single->pph.mean > 0.0) result.pph_ratio = multi->pph.mean / single->pph.mean;
-  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+PickingExperimentResult run_picking_experiment(const PickingExperimentOptions& o, const model::ObjectLibrary& library,
+                                               const std::function<void(std::size_t, std::size_t)>& progress) {
+  return picking_from_records(o, run_scenes(picking_scene_experiment(o, library), {.progress = progress}).scenes);
 }
 
 }  // namespace mog::experiments

@@ -3,6 +3,7 @@
 #include <array>
 
 #include "mog/experiments/figures.hpp"
+#include "mog/experiments/picking_records.hpp"
 #include "mog/experiments/records.hpp"
 #include "mog/experiments/report.hpp"
 
@@ -30,9 +31,20 @@ ExperimentOutputs planning_outputs(const io::Json& options, std::span<const Scen
   return out;
 }
 
+ExperimentOutputs picking_outputs(const io::Json& options, std::span<const SceneRecords> scenes) {
+  const PickingExperimentResult r = picking_from_records(picking_experiment_options_from_json(options, "options"), scenes);
+  ExperimentOutputs out;
+  out.summary = picking_to_json(r, false);
+  out.document = picking_to_json(r, true);
+  out.csv = picking_to_csv(r);
+  out.plot_svg = picking_plot_svg(r);
+  return out;
+}
+
 constexpr std::array kKinds{
     ExperimentKind{"conditions", &conditions_outputs},
     ExperimentKind{"planning", &planning_outputs},
+    ExperimentKind{"picking", &picking_outputs},
 };
 
 }  // namespace

@@ -9,7 +9,9 @@
 #include <gtest/gtest.h>
 
 #include "mog/experiments/conditions_experiment.hpp"
+#include "mog/experiments/picking_records.hpp"
 #include "mog/experiments/planning_experiment.hpp"
+#include "mog/model/input_error.hpp"
 #include "mog/io/library_json.hpp"
 #include "temp_folder.hpp"
 
@@ -21,7 +23,11 @@ using RegistryTest = test::TempFolderTest;
 // the JSON without wall times (and what is computed from them).
 io::Json without_timings(io::Json j) {
   if (j.is_object()) {
-    for (const char* key : {"planning_time_s", "simulation_times_s", "simulation_wall_time_s", "speedup_gp_over_rand_phys"}) j.erase(key);
+    for (const char* key : {"planning_time_s", "simulation_times_s", "simulation_wall_time_s", "speedup_gp_over_rand_phys",
+                            "pph", "pph_ratio", "attempt_time_s", "planning_time_mean_s", "planning_time_max_s",
+                            "planning_time_total_s", "planning_time_per_attempt_s", "wall_time_s"}) {
+      j.erase(key);
+    }
     for (auto& [key, value] : j.items()) value = without_timings(value);
   } else if (j.is_array()) {
     for (io::Json& v : j) v = without_timings(v);
@@ -63,7 +69,10 @@ void expect_shards_merge_to_the_whole_run(const SceneExperiment& e, const std::v
   EXPECT_EQ(without_timings(b.summary), without_timings(a.summary));
   EXPECT_EQ(without_timings(b.document), without_timings(a.document));
   if (timed) {
-    EXPECT_EQ(without_column(b.csv, "planning_time_s"), without_column(a.csv, "planning_time_s"));
+    const auto untimed = [](const std::string& csv) {
+      return without_column(without_column(without_column(csv, "planning_time_s"), "planning_time_mean_s"), "pph");
+    };
+    EXPECT_EQ(untimed(b.csv), untimed(a.csv));
   } else {
     EXPECT_EQ(b.csv, a.csv);
     EXPECT_EQ(b.plot_svg, a.plot_svg);
@@ -72,9 +81,10 @@ void expect_shards_merge_to_the_whole_run(const SceneExperiment& e, const std::v
 }
 
 TEST(Registry, KnowsTheExperiments) {
-  ASSERT_EQ(experiment_kinds().size(), 2u);
+  ASSERT_EQ(experiment_kinds().size(), 3u);
   EXPECT_NE(find_experiment_kind("conditions"), nullptr);
   EXPECT_NE(find_experiment_kind("planning"), nullptr);
+  EXPECT_NE(find_experiment_kind("picking"), nullptr);
   EXPECT_EQ(find_experiment_kind("magic"), nullptr);
 }
 
@@ -103,6 +113,47 @@ TEST_F(RegistryTest, PlanningTwoShardsMergeToTheWholeRun) {
   o.methods = {plan::Method::gp, plan::Method::rand_phys};
   expect_shards_merge_to_the_whole_run(planning_scene_experiment(o, io::builtin_library()), {path("a"), path("b")},
                                        true);
+}
+
+TEST_F(RegistryTest, PickingTwoShardsMergeToTheWholeRun) {
+  PickingExperimentOptions o;
+  o.tables = 3;
+  o.table.objects = 6;
+  o.seed = 9;
+  o.threads = 2;
+  expect_shards_merge_to_the_whole_run(picking_scene_experiment(o, io::builtin_library()), {path("a"), path("b")}, true);
+}
+
+TEST(PickingRecords, OptionsAndRecordsRoundTrip) {
+  PickingExperimentOptions o;
+  o.tables = 7;
+  o.seed = 3;
+  o.modes = {pick::PickMode::single};
+  o.table.layout = ClusterLayout::scatter;
+  o.table.objects = 12;
+  o.picking.camera.noise = {0.001, 0.02};
+  o.picking.motion_time_s = 8.0;
+  o.cell.arm_speed_mps = 0.7;
+  o.cell.physics.object_friction = 0.2;
+  const io::Json j = picking_experiment_options_to_json(o, io::builtin_library());
+  const PickingExperimentOptions back = picking_experiment_options_from_json(j, "options");
+  EXPECT_EQ(picking_experiment_options_to_json(back, io::builtin_library()), j);
+  EXPECT_EQ(back.modes.size(), 1u);
+  EXPECT_EQ(back.table.layout, ClusterLayout::scatter);
+  EXPECT_THROW(picking_experiment_options_from_json(io::Json{{"tables", 1}}, "options"), InputError);
+
+  PickingRunRecord r;
+  r.table = 4;
+  r.mode = pick::PickMode::single;
+  r.metrics.attempts = 9;
+  r.metrics.pph = 123.5;
+  r.stop = pick::StopReason::no_grasp;
+  r.failures["jaws_landed: the open jaws land on object X"] = 2;
+  const io::Json rj = picking_run_record_to_json(r);
+  EXPECT_EQ(picking_run_record_to_json(picking_run_record_from_json(rj, "r")), rj);
+  io::Json bad = rj;
+  bad["stop"] = "bored";
+  EXPECT_THROW(picking_run_record_from_json(bad, "r"), InputError);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "mog/experiments/paper_table.hpp"
+#include "mog/experiments/scene_runner.hpp"
 #include "mog/experiments/statistics.hpp"
 #include "mog/physics/picking_cell.hpp"
 #include "mog/pick/picking.hpp"
@@ -23,7 +24,7 @@ struct PickingExperimentOptions {
   pick::PickingOptions picking;             ///< everything but mode and seed, shared by both modes
   physics::CellOptions cell = physics::default_cell_options();
   PaperTableOptions table;
-  std::size_t threads = 1;                  ///< runs (table and mode) at once; the results do not change
+  std::size_t threads = 1;                  ///< a table's modes at once (up to 2); the results do not change
 };
 
 /// One run: one mode on one table.
@@ -62,15 +63,22 @@ struct PickingExperimentResult {
   std::vector<PickingModeSummary> by_mode;
   /// Mean PPH of multi over that of single (when both ran): the paper's 340.08 / 212.59.
   double pph_ratio = 0.0;
-  double wall_time_s = 0.0;
+  double wall_time_s = 0.0;                    ///< the runs' wall times added up
 };
 
 /// "outcome: reason" of a failed attempt, with the ids of `table`'s objects replaced by
 /// "X", so that failures of the same kind count together.
 std::string failure_kind(const physics::Execution& e, const model::Scene& table);
 
-/// Runs the experiment; `progress` (may be empty) is called after each run with runs
-/// done and the total.
+/// The experiment on the scene runner (shards, resume, merge): scene k is table k, its
+/// records the runs of every mode on it (modes at once when threads > 1).
+SceneExperiment picking_scene_experiment(const PickingExperimentOptions& options, const model::ObjectLibrary& library);
+
+/// The result from the records of the tables run (all, or a part).
+PickingExperimentResult picking_from_records(const PickingExperimentOptions& options, std::span<const SceneRecords> scenes);
+
+/// Runs the whole experiment in this process; `progress` (may be empty) is called after
+/// each table with tables done and the total.
 PickingExperimentResult run_picking_experiment(const PickingExperimentOptions& options, const model::ObjectLibrary& library,
                                                const std::function<void(std::size_t, std::size_t)>& progress = {});
 

@@ -1,0 +1,224 @@
+#include "mog/experiments/picking_records.hpp"
+
+#include <utility>
+
+#include "mog/io/library_json.hpp"
+#include "mog/io/options_json.hpp"
+#include "mog/model/input_error.hpp"
+
+namespace mog::experiments {
+
+namespace {
+
+using io::path_index;
+using io::path_key;
+
+// named double fields of an options struct, written and read the same way.
+using Numbers = std::initializer_list<std::pair<const char*, double*>>;
+
+io::Json numbers_to_json(Numbers fields) {
+  io::Json j = io::Json::object();
+  for (const auto& [name, value] : fields) j[name] = *value;
+  return j;
+}
+
+void numbers_from_json(const io::Json& j, const std::string& path, Numbers fields) {
+  io::require_object(j, path);
+  for (const auto& [name, value] : fields) {
+    if (const io::Json* v = io::optional_field(j, name)) *value = io::require_number(*v, path_key(path, name));
+  }
+}
+
+io::Json rect_to_json(const physics::Rect& r) { return io::Json::array({r.center.x, r.center.y, r.size_x_m, r.size_y_m}); }
+
+physics::Rect rect_from_json(const io::Json& j, const std::string& path) {
+  const io::Json& a = io::require_array(j, path);
+  if (a.size() != 4) throw InputError({}, path, "expected [x, y, size_x, size_y], got " + io::brief(j));
+  double v[4];
+  for (std::size_t i = 0; i < 4; ++i) v[i] = io::require_number(a[i], path_index(path, i));
+  return {{v[0], v[1]}, v[2], v[3]};
+}
+
+std::size_t read_size(const io::Json& obj, std::string_view key, const std::string& path) {
+  return static_cast<std::size_t>(io::require_uint(io::require_field(obj, key, path), path_key(path, key)));
+}
+
+pick::PickMode read_mode(const io::Json& v, const std::string& path) {
+  const std::string name = io::require_string(v, path);
+  const std::optional<pick::PickMode> m = pick::parse_pick_mode(name);
+  if (!m) throw InputError({}, path, "unknown mode " + io::brief(v) + " (multi, single)");
+  return *m;
+}
+
+}  // namespace
+
+io::Json picking_experiment_options_to_json(const PickingExperimentOptions& o, const model::ObjectLibrary& library) {
+  PickingExperimentOptions c = o;  // the field tables below point into it
+  io::Json modes = io::Json::array();
+  for (const pick::PickMode m : c.modes) modes.push_back(std::string(pick::to_string(m)));
+  io::Json table = numbers_to_json({{"area_size_x_m", &c.table.area_size_x_m},
+                                    {"area_size_y_m", &c.table.area_size_y_m},
+                                    {"cluster_separation_m", &c.table.cluster_separation_m},
+                                    {"cluster_spread_m", &c.table.cluster_spread_m},
+                                    {"yaw_spread_rad", &c.table.yaw_spread_rad},
+                                    {"min_gap_m", &c.table.min_gap_m}});
+  table["objects"] = c.table.objects;
+  table["layout"] = c.table.layout == ClusterLayout::rows ? "rows" : "scatter";
+  table["clusters"] = c.table.clusters;
+  table["max_draws"] = c.table.max_draws;
+  io::Json picking = numbers_to_json({{"motion_time_s", &c.picking.motion_time_s},
+                                      {"time_limit_s", &c.picking.time_limit_s},
+                                      {"pose_noise_xy_m", &c.picking.camera.noise.xy_m},
+                                      {"pose_noise_theta_rad", &c.picking.camera.noise.theta_rad},
+                                      {"overlap_tolerance_m", &c.picking.camera.resolve.overlap_tolerance_m},
+                                      {"touch_tolerance_m", &c.picking.camera.resolve.touch_tolerance_m},
+                                      {"clearance_m", &c.picking.camera.resolve.clearance_m}});
+  picking["max_attempts"] = c.picking.max_attempts;
+  picking["max_draws"] = c.picking.camera.max_draws;
+  picking["max_rounds"] = c.picking.camera.resolve.max_rounds;
+  picking["method"] = std::string(plan::to_string(c.picking.planner.method));
+  picking["candidates"] = io::candidate_options_to_json(c.picking.planner.candidates);
+  picking["planner_physics"] = io::physics_options_to_json(c.picking.planner_physics);
+  io::Json cell = numbers_to_json({{"lift_height_m", &c.cell.lift_height_m},
+                                   {"arm_speed_mps", &c.cell.arm_speed_mps},
+                                   {"arm_acceleration_mps2", &c.cell.arm_acceleration_mps2},
+                                   {"hold_s", &c.cell.hold_s},
+                                   {"settle_s", &c.cell.settle_s},
+                                   {"neighbourhood_m", &c.cell.neighbourhood_m}});
+  cell["table"] = rect_to_json(c.cell.layout.table);
+  cell["bin"] = rect_to_json(c.cell.layout.bin);
+  cell["physics"] = io::physics_options_to_json(c.cell.physics);
+  return io::Json{{"tables", c.tables},   {"seed", c.seed}, {"modes", std::move(modes)}, {"table", std::move(table)},
+                  {"picking", picking},   {"cell", cell},   {"library", io::library_fingerprint(library)}};
+}
+
+PickingExperimentOptions picking_experiment_options_from_json(const io::Json& j, const std::string& path) {
+  io::require_object(j, path);
+  io::reject_unknown_keys(j, {"tables", "seed", "modes", "table", "picking", "cell", "library"}, path);
+  PickingExperimentOptions o;
+  o.tables = read_size(j, "tables", path);
+  o.seed = io::require_uint(io::require_field(j, "seed", path), path_key(path, "seed"));
+  const std::string modes_path = path_key(path, "modes");
+  const io::Json& modes = io::require_array(io::require_field(j, "modes", path), modes_path);
+  o.modes.clear();
+  for (std::size_t i = 0; i < modes.size(); ++i) o.modes.push_back(read_mode(modes[i], path_index(modes_path, i)));
+
+  const std::string tp = path_key(path, "table");
+  const io::Json& table = io::require_field(j, "table", path);
+  numbers_from_json(table, tp,
+                    {{"area_size_x_m", &o.table.area_size_x_m},
+                     {"area_size_y_m", &o.table.area_size_y_m},
+                     {"cluster_separation_m", &o.table.cluster_separation_m},
+                     {"cluster_spread_m", &o.table.cluster_spread_m},
+                     {"yaw_spread_rad", &o.table.yaw_spread_rad},
+                     {"min_gap_m", &o.table.min_gap_m}});
+  o.table.objects = read_size(table, "objects", tp);
+  o.table.clusters = read_size(table, "clusters", tp);
+  o.table.max_draws = read_size(table, "max_draws", tp);
+  const std::string layout = io::require_string(io::require_field(table, "layout", tp), path_key(tp, "layout"));
+  if (layout != "rows" && layout != "scatter") throw InputError({}, path_key(tp, "layout"), "unknown layout \"" + layout + "\"");
+  o.table.layout = layout == "rows" ? ClusterLayout::rows : ClusterLayout::scatter;
+
+  const std::string pp = path_key(path, "picking");
+  const io::Json& picking = io::require_field(j, "picking", path);
+  numbers_from_json(picking, pp,
+                    {{"motion_time_s", &o.picking.motion_time_s},
+                     {"time_limit_s", &o.picking.time_limit_s},
+                     {"pose_noise_xy_m", &o.picking.camera.noise.xy_m},
+                     {"pose_noise_theta_rad", &o.picking.camera.noise.theta_rad},
+                     {"overlap_tolerance_m", &o.picking.camera.resolve.overlap_tolerance_m},
+                     {"touch_tolerance_m", &o.picking.camera.resolve.touch_tolerance_m},
+                     {"clearance_m", &o.picking.camera.resolve.clearance_m}});
+  o.picking.max_attempts = read_size(picking, "max_attempts", pp);
+  o.picking.camera.max_draws = read_size(picking, "max_draws", pp);
+  o.picking.camera.resolve.max_rounds = read_size(picking, "max_rounds", pp);
+  const std::string method = io::require_string(io::require_field(picking, "method", pp), path_key(pp, "method"));
+  const std::optional<plan::Method> m = plan::parse_method(method);
+  if (!m) throw InputError({}, path_key(pp, "method"), "unknown method \"" + method + "\"");
+  o.picking.planner.method = *m;
+  o.picking.planner.candidates =
+      io::candidate_options_from_json(io::require_field(picking, "candidates", pp), path_key(pp, "candidates"));
+  o.picking.planner_physics =
+      io::physics_options_from_json(io::require_field(picking, "planner_physics", pp), path_key(pp, "planner_physics"));
+
+  const std::string cp = path_key(path, "cell");
+  const io::Json& cell = io::require_field(j, "cell", path);
+  numbers_from_json(cell, cp,
+                    {{"lift_height_m", &o.cell.lift_height_m},
+                     {"arm_speed_mps", &o.cell.arm_speed_mps},
+                     {"arm_acceleration_mps2", &o.cell.arm_acceleration_mps2},
+                     {"hold_s", &o.cell.hold_s},
+                     {"settle_s", &o.cell.settle_s},
+                     {"neighbourhood_m", &o.cell.neighbourhood_m}});
+  o.cell.layout.table = rect_from_json(io::require_field(cell, "table", cp), path_key(cp, "table"));
+  o.cell.layout.bin = rect_from_json(io::require_field(cell, "bin", cp), path_key(cp, "bin"));
+  o.cell.physics = io::physics_options_from_json(io::require_field(cell, "physics", cp), path_key(cp, "physics"));
+  if (const io::Json* lib = io::optional_field(j, "library")) io::require_string(*lib, path_key(path, "library"));
+  return o;
+}
+
+io::Json picking_run_record_to_json(const PickingRunRecord& r) {
+  PickingRunRecord c = r;
+  pick::PickingMetrics& m = c.metrics;
+  io::Json j = numbers_to_json({{"success_rate_percent", &m.success_rate_percent},
+                                {"picked_percent", &m.picked_percent},
+                                {"attempt_time_s", &m.attempt_time_s},
+                                {"pph", &m.pph},
+                                {"objects_per_successful_attempt", &m.objects_per_successful_attempt},
+                                {"planning_time_mean_s", &m.planning_time_mean_s},
+                                {"planning_time_max_s", &m.planning_time_max_s},
+                                {"planning_time_total_s", &m.planning_time_total_s},
+                                {"wall_time_s", &c.wall_time_s}});
+  j["table"] = c.table;
+  j["mode"] = std::string(pick::to_string(c.mode));
+  j["attempts"] = m.attempts;
+  j["successful_attempts"] = m.successful_attempts;
+  j["objects_total"] = m.objects_total;
+  j["objects_picked"] = m.objects_picked;
+  j["stop"] = std::string(pick::to_string(c.stop));
+  j["objects_left"] = c.objects_left;
+  j["fell_off"] = c.fell_off;
+  io::Json failures = io::Json::object();
+  for (const auto& [kind, n] : c.failures) failures[kind] = n;
+  j["failures"] = std::move(failures);
+  return j;
+}
+
+PickingRunRecord picking_run_record_from_json(const io::Json& j, const std::string& path) {
+  PickingRunRecord r;
+  pick::PickingMetrics& m = r.metrics;
+  numbers_from_json(j, path,
+                    {{"success_rate_percent", &m.success_rate_percent},
+                     {"picked_percent", &m.picked_percent},
+                     {"attempt_time_s", &m.attempt_time_s},
+                     {"pph", &m.pph},
+                     {"objects_per_successful_attempt", &m.objects_per_successful_attempt},
+                     {"planning_time_mean_s", &m.planning_time_mean_s},
+                     {"planning_time_max_s", &m.planning_time_max_s},
+                     {"planning_time_total_s", &m.planning_time_total_s},
+                     {"wall_time_s", &r.wall_time_s}});
+  r.table = read_size(j, "table", path);
+  r.mode = read_mode(io::require_field(j, "mode", path), path_key(path, "mode"));
+  m.attempts = read_size(j, "attempts", path);
+  m.successful_attempts = read_size(j, "successful_attempts", path);
+  m.objects_total = read_size(j, "objects_total", path);
+  m.objects_picked = read_size(j, "objects_picked", path);
+  const std::string stop = io::require_string(io::require_field(j, "stop", path), path_key(path, "stop"));
+  bool known = false;
+  for (const pick::StopReason s : {pick::StopReason::table_clear, pick::StopReason::no_grasp, pick::StopReason::attempt_limit,
+                                   pick::StopReason::time_limit, pick::StopReason::observation}) {
+    if (pick::to_string(s) == stop) {
+      r.stop = s;
+      known = true;
+    }
+  }
+  if (!known) throw InputError({}, path_key(path, "stop"), "unknown stop reason \"" + stop + "\"");
+  r.objects_left = read_size(j, "objects_left", path);
+  r.fell_off = read_size(j, "fell_off", path);
+  const std::string fp = path_key(path, "failures");
+  const io::Json& failures = io::require_object(io::require_field(j, "failures", path), fp);
+  for (const auto& [kind, n] : failures.items()) r.failures[kind] = static_cast<std::size_t>(io::require_uint(n, path_key(fp, kind)));
+  return r;
+}
+
+}  // namespace mog::experiments
