@@ -64,6 +64,7 @@ mog_module(viz DEPS mog::model mog::grasp mog::physics mog::pick mog::io SOURCES
   viz/bar_chart.cpp
   viz/picking_render.cpp
   viz/replay_page.cpp
+  viz/picking_replay.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/replay_page_template.cpp)
 
 mog_module(experiments DEPS mog::plan mog::pick mog::io mog::viz SOURCES

@@ -48,6 +48,7 @@ mog_test(pick_picking_test pick/picking_test.cpp DEPS mog::pick mog::io)
 mog_test(physics_picking_cell_test physics/picking_cell_test.cpp DEPS mog::physics mog::io mujoco::mujoco)
 target_include_directories(physics_picking_cell_test PRIVATE ${PROJECT_SOURCE_DIR}/src/physics)
 mog_test(viz_replay_page_test viz/replay_page_test.cpp DEPS mog::viz)
+mog_test(viz_picking_replay_test viz/picking_replay_test.cpp DEPS mog::viz)
 
 # Tests outside GoogleTest, run with Debian's interpreter (Python3_EXECUTABLE).
 find_package(Python3 3.9 COMPONENTS Interpreter)

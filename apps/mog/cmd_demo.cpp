@@ -2,6 +2,7 @@
 // picking cell with the paper's picking system (Alg. 1), draw every attempt, print the
 // summary.
 
+#include <filesystem>
 #include <memory>
 
 #include "commands.hpp"
@@ -25,7 +26,7 @@ void add_demo_command(CLI::App& app, Context& ctx, Action& action) {
   CLI::App* cmd = app.add_subcommand(
       "demo", "Clear the built-in 33-object table with the paper's picking system, draw every attempt, print the summary");
   auto f = std::make_shared<DemoFlags>();
-  cmd->add_option("--out", f->out, "folder for the pictures (one SVG per attempt, and the final table)")
+  cmd->add_option("--out", f->out, "folder for the pictures (one SVG per attempt, the final table, and replay.html playing the run)")
       ->capture_default_str()
       ->type_name("DIR");
   cmd->add_flag("--quiet", f->quiet, "no progress on stderr");
@@ -42,7 +43,10 @@ void add_demo_command(CLI::App& app, Context& ctx, Action& action) {
       io::Json j = io::picking_to_json(r, false);
       io::Json files = io::Json::array();
       write_replay(f->out, r, cell.layout, files);
+      const std::string page = (std::filesystem::path(f->out) / "replay.html").string();
+      write_replay_page(page, r, cell.layout, "multi-object picking of the default table");
       j["pictures"] = f->out;
+      j["html"] = page;
       io::Json log = io::Json::array();  // a line per attempt; `mog pick` prints the whole log
       for (const pick::AttemptRecord& a : r.attempts) {
         log.push_back(io::Json{{"attempt", a.index}, {"outcome", std::string(physics::to_string(a.execution.outcome))},

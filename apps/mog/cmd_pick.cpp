@@ -14,6 +14,7 @@
 #include "mog/io/scene_json.hpp"
 #include "mog/model/input_error.hpp"
 #include "mog/viz/picking_render.hpp"
+#include "mog/viz/picking_replay.hpp"
 
 namespace mog::cli {
 
@@ -23,6 +24,7 @@ struct PickFlags {
   std::string scene;
   PickRunFlags run;
   std::string replay;
+  std::string html;
   bool quiet = false;
 };
 
@@ -107,6 +109,14 @@ void write_replay(const std::string& dir, const pick::PickingResult& r, const ph
   files.push_back(path);
 }
 
+void write_replay_page(const std::string& path, const pick::PickingResult& r, const physics::CellLayout& layout,
+                       const std::string& title) {
+  if (r.attempts.empty()) throw InputError(path, {}, "no replay page: the run made no attempt (" + r.stop_detail + ")");
+  viz::PickingReplayOptions options;
+  options.title = title;
+  io::write_file_atomic(path, viz::render_replay_html(viz::picking_replay(r, layout, options)));
+}
+
 pick::PickingResult run_pick(const model::Scene& table, const pick::PickingOptions& options, const physics::CellOptions& cell,
                              bool quiet) {
   const std::unique_ptr<physics::PickingCell> plant = physics::make_mujoco_cell(table, cell);
@@ -125,6 +135,8 @@ void add_pick_command(CLI::App& app, Context& ctx, Action& action) {
   cmd->add_option("--scene", f->scene, "the table (default: the built-in 33-object paper table)")->type_name("FILE");
   add_pick_run_flags(*cmd, f->run, true);
   cmd->add_option("--replay", f->replay, "write an SVG of the table before each attempt into this folder")->type_name("DIR");
+  cmd->add_option("--html", f->html, "write the run as a replay page (one HTML file, no network needed): an episode per attempt")
+      ->type_name("FILE.html");
   cmd->add_flag("--quiet", f->quiet, "no progress on stderr");
   cmd->callback([&ctx, &action, f] {
     action = [&ctx, f] {
@@ -132,9 +144,10 @@ void add_pick_command(CLI::App& app, Context& ctx, Action& action) {
       const model::Scene table = f->scene.empty() ? io::parse_scene(io::default_table_text(), "<default table>", lib)
                                                   : io::load_scene(f->scene, lib);
       pick::PickingOptions options = picking_options(f->run);
-      options.record = !f->replay.empty();
+      options.record = !f->replay.empty() || !f->html.empty();
       const physics::CellOptions cell = cell_options(f->run);
       if (!f->replay.empty()) io::ensure_writable_directory(f->replay);
+      if (!f->html.empty()) io::ensure_writable_file(f->html);
       const pick::PickingResult r = run_pick(table, options, cell, f->quiet);
       io::Json j = io::picking_to_json(r);
       j["options"] = io::picking_options_to_json(options);
@@ -142,6 +155,12 @@ void add_pick_command(CLI::App& app, Context& ctx, Action& action) {
         io::Json files = io::Json::array();
         write_replay(f->replay, r, cell.layout, files);
         j["replay"] = std::move(files);
+      }
+      if (!f->html.empty()) {
+        write_replay_page(f->html, r, cell.layout,
+                          std::string(options.mode == pick::PickMode::multi ? "multi" : "single") + "-object picking of " +
+                              (f->scene.empty() ? std::string("the default table") : f->scene));
+        j["html"] = f->html;
       }
       ctx.print(j);
     };

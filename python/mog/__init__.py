@@ -2,25 +2,32 @@
 
 A Python face of the mog C++ library (the system of "Multi-Object Grasping in the Plane",
 Agboh, Ichnowski, Goldberg, Dogar, ISRR 2022). Scenes come from files, JSON text or dicts;
-check, candidates, plan and simulate return typed results whose attributes are the fields
-of the mog CLI's JSON, and whose to_dict() is that JSON. Bad input raises mog.InputError,
-a ValueError with the CLI's message. Units are SI: metres, radians, newtons, seconds.
+check, candidates, plan, simulate and pick (the picking system clearing a table in the
+simulated cell) return typed results whose attributes are the fields of the mog CLI's JSON,
+and whose to_dict() is that JSON. Bad input raises mog.InputError, a ValueError with the
+CLI's message. Units are SI: metres, radians, newtons, seconds.
 
     import mog
     scene = mog.Scene.load("data/scenes/default.json")
     p = mog.plan(scene, method="gp", seed=0)
     if p.found:
         x, y, theta = p.grasp
+    run = mog.pick(mog.Scene.generate("paper-table", seed=3, objects=8), record=True)
+    print(run.success_rate_percent, run.pph)
+    open("run.html", "w").write(mog.replay_html(run))
 """
 
 from mog._mog import (
+    Attempt,
     Candidate,
     Candidates,
     Check,
+    Execution,
     Frame,
     Gripper,
     InputError,
     Library,
+    Picking,
     Plan,
     Scene,
     SceneObject,
@@ -30,19 +37,23 @@ from mog._mog import (
     candidates,
     check,
     library,
+    pick,
     plan,
     replay_html,
     simulate,
 )
 
 __all__ = [
+    "Attempt",
     "Candidate",
     "Candidates",
     "Check",
+    "Execution",
     "Frame",
     "Gripper",
     "InputError",
     "Library",
+    "Picking",
     "Plan",
     "Scene",
     "SceneObject",
@@ -52,6 +63,7 @@ __all__ = [
     "candidates",
     "check",
     "library",
+    "pick",
     "plan",
     "replay_html",
     "simulate",

@@ -1,4 +1,4 @@
-// The calls: check, candidates, plan, simulate, replay_html. Arguments are checked with
+// The calls: check, candidates, plan, simulate, replay_html (pick is in bind_picking.cpp). Arguments are checked with
 // the GIL held; the work runs without it, so Python threads run in parallel.
 
 #include <algorithm>
@@ -10,6 +10,7 @@
 #include "bindings.hpp"
 #include "mog/model/input_error.hpp"
 #include "mog/physics/mujoco_simulator.hpp"
+#include "mog/viz/picking_replay.hpp"
 #include "mog/viz/replay_page.hpp"
 
 namespace mog::python {
@@ -170,6 +171,17 @@ void bind_planning(py::module_& m) {
   m.def(
       "replay_html",
       [](const py::object& simulations, const std::string& title) {
+        if (py::isinstance<Picking>(simulations)) {
+          const auto& run = simulations.cast<const Picking&>();
+          if (run.result.attempts.empty()) throw InputError("simulations", {}, "the picking run made no attempt");
+          if (!run.result.attempts.front().table) {
+            throw InputError("simulations", {}, "the picking run was not recorded; run mog.pick(..., record=True)");
+          }
+          viz::PickingReplayOptions options;
+          options.title = title.empty() ? std::string(pick::to_string(run.result.mode)) + "-object picking" : title;
+          py::gil_scoped_release release;
+          return viz::render_replay_html(viz::picking_replay(run.result, run.layout, options));
+        }
         std::vector<const Simulation*> list;
         if (py::isinstance<Simulation>(simulations)) {
           list.push_back(&simulations.cast<const Simulation&>());
@@ -193,8 +205,9 @@ void bind_planning(py::module_& m) {
       },
       py::arg("simulations"), py::arg("title") = "",
       "The replay page (one self-contained HTML file, as `mog render --simulate --html`) of one\n"
-      "Simulation or a sequence of them, one episode each: e.g. the attempts of a picking run on\n"
-      "a table that changes between them. Record frames with simulate(..., frames=True).");
+      "Simulation or a sequence of them, one episode each (record frames with\n"
+      "simulate(..., frames=True)), or of a Picking run made with pick(..., record=True), one episode\n"
+      "per attempt over the cell's table and bin, as `mog pick --html`.");
 }
 
 }  // namespace mog::python

@@ -44,9 +44,10 @@ struct CandidateRef {
 }  // namespace
 
 void bind_results(py::module_& m) {
-  py::class_<physics::Frame>(m, "Frame", "The table at one instant of a simulated grasp.")
+  py::class_<physics::Frame>(m, "Frame", "The table at one instant of a simulated grasp or of a picking attempt.")
       .def_property_readonly("time_s", [](const physics::Frame& f) { return f.time_s; }, "Since the grasp began (s).")
-      .def_property_readonly("phase", [](const physics::Frame& f) { return f.phase; }, "'close' or 'lift'.")
+      .def_property_readonly("phase", [](const physics::Frame& f) { return f.phase; },
+                             "'close', 'lift'; in the picking cell also 'carry' and 'settle'.")
       .def_property_readonly("poses",
                              [](const physics::Frame& f) {
                                py::array_t<double> a({static_cast<py::ssize_t>(f.poses.size()), py::ssize_t{3}});
@@ -68,6 +69,10 @@ void bind_results(py::module_& m) {
       .def_property_readonly("right_jaw_travel", [](const physics::Frame& f) { return f.right_jaw_travel_m; },
                              "How far the right jaw has moved in (m).")
       .def_property_readonly("lift", [](const physics::Frame& f) { return f.lift_m; }, "Gripper rise (m).")
+      .def_property_readonly("gripper_offset",
+                             [](const physics::Frame& f) { return py::make_tuple(f.gripper_offset_m.x, f.gripper_offset_m.y); },
+                             "(dx, dy): how far the gripper has moved horizontally from the grasp (m): the picking\n"
+                             "cell's carry to the bin; (0, 0) in a simulated grasp.")
       .def("__repr__", [](const physics::Frame& f) {
         return "<mog.Frame t=" + std::to_string(f.time_s) + " s " + f.phase + ">";
       });

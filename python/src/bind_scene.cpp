@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "mog/experiments/paper_table.hpp"
 #include "mog/geom/antipodal.hpp"
 #include "mog/io/file_io.hpp"
 #include "mog/io/json_write.hpp"
@@ -35,21 +36,7 @@ py::array_t<double> points_array(std::span<const geom::Vec2> points) {
 }
 
 geom::Pose2 pose_arg(const py::handle& pose) {
-  if (PyUnicode_Check(pose.ptr()) || !PySequence_Check(pose.ptr()) || py::len(pose) != 3) {
-    throw InputError("pose", {}, "expected (x, y, theta) in metres, metres, radians, got " + py::repr(pose).cast<std::string>());
-  }
-  const py::sequence s = py::reinterpret_borrow<py::sequence>(pose);
-  double v[3] = {};
-  for (std::size_t k = 0; k < 3; ++k) {
-    v[k] = PyFloat_AsDouble(py::object(s[k]).ptr());
-    if (PyErr_Occurred() != nullptr) {
-      PyErr_Clear();
-      throw InputError("pose", {}, "expected numbers (x, y, theta), got " + py::repr(pose).cast<std::string>());
-    }
-    if (!std::isfinite(v[k])) {
-      throw InputError("pose", {}, "must be finite numbers (x, y, theta), got " + py::repr(pose).cast<std::string>());
-    }
-  }
+  const std::vector<double> v = numbers_arg(pose, "pose", {"x", "y", "theta"}, "metres, metres, radians", true);
   return {v[0], v[1], v[2]};
 }
 
@@ -243,6 +230,46 @@ void bind_scene(py::module_& m) {
           "default",
           [] { return make_scene(io::parse_scene(io::default_scene_text(), "<default scene>", io::builtin_library())); },
           "The built-in default scene (data/scenes/default.json), as the CLI uses without --scene.")
+      .def_static(
+          "generate",
+          [](const std::string& preset, const py::object& seed_value, const py::object& objects_value, const std::string& layout,
+             std::int64_t clusters, const LibraryPtr& library) {
+            // the checks of `mog scene generate`, named by the keywords.
+            const bool table = preset == "paper-table";
+            if (!table && preset != "paper-group") {
+              throw InputError("preset", {}, "unknown preset \"" + preset + "\" (known: paper-table, paper-group)");
+            }
+            const std::uint64_t seed = seed_arg(seed_value);
+            std::int64_t n = table ? 33 : 3;
+            if (!objects_value.is_none()) {
+              if (PyBool_Check(objects_value.ptr()) || !PyLong_Check(objects_value.ptr())) {
+                throw InputError("objects", {}, "expected an integer or None, got " + py::repr(objects_value).cast<std::string>());
+              }
+              n = objects_value.cast<std::int64_t>();
+            }
+            if (table && (n < 1 || n > 33)) throw InputError("objects", {}, "a paper-table holds 1 to 33 objects, got " + std::to_string(n));
+            if (!table && (n < 2 || n > 7)) throw InputError("objects", {}, "a paper-group holds 2 to 7 objects, got " + std::to_string(n));
+            if (layout != "rows" && layout != "scatter") {
+              throw InputError("layout", {}, "unknown layout \"" + layout + "\" (known: rows, scatter)");
+            }
+            if (clusters < 0 || clusters > n) {
+              throw InputError("clusters", {}, "at most one cluster per object, got " + std::to_string(clusters));
+            }
+            experiments::PaperTableOptions options;
+            options.objects = static_cast<std::size_t>(n);
+            options.layout = layout == "rows" ? experiments::ClusterLayout::rows : experiments::ClusterLayout::scatter;
+            options.clusters = static_cast<std::size_t>(clusters);
+            const model::ObjectLibrary& lib = library_or_builtin(library);
+            py::gil_scoped_release release;
+            return make_scene(table ? experiments::paper_table(lib, seed, options)
+                                    : experiments::paper_group(lib, static_cast<std::size_t>(n), seed));
+          },
+          py::arg("preset") = "paper-table", py::arg("seed") = 0, py::arg("objects") = py::none(), py::arg("layout") = "rows",
+          py::arg("clusters") = 0, py::arg("library") = py::none(),
+          "A scene of the paper's experiments, as `mog scene generate`: preset 'paper-table' (objects\n"
+          "1-33 of the paper's set, default 33, in clusters on the picking cell's 0.7 x 0.5 m table,\n"
+          "sec. 7.4; layout 'rows' or 'scatter', clusters 0: one per 4.5 objects) or 'paper-group' (a\n"
+          "row of 2-7 objects, default 3, of the protocol of sec. 7.2). Deterministic for a seed.")
       .def("to_dict", [](const model::Scene& s) { return to_python(io::scene_to_json(s)); },
            "The normalised scene document (`mog scene validate`): itself a valid scene.")
       .def("to_json", [](const model::Scene& s) { return io::to_pretty_json(io::scene_to_json(s)); },

@@ -15,6 +15,8 @@
 #include "mog/io/json_read.hpp"
 #include "mog/model/scene.hpp"
 #include "mog/physics/grasp_simulator.hpp"
+#include "mog/physics/picking_cell.hpp"
+#include "mog/pick/picking.hpp"
 #include "mog/plan/grasp_planner.hpp"
 
 namespace mog::python {
@@ -39,6 +41,11 @@ std::vector<std::size_t> group_arg(const model::Scene& scene, const py::object& 
 
 /// `grasp=`: (x, y, theta) in m, m, rad, checked as the CLI checks --grasp.
 grasp::Grasp grasp_arg(const py::handle& grasp);
+
+/// A sequence of `names.size()` numbers, e.g. `pose=` (x, y, theta) in `units` "metres,
+/// metres, radians"; with `finite`, NaN and infinities are refused too. Errors name `arg`.
+std::vector<double> numbers_arg(const py::handle& value, const char* arg, const std::vector<std::string>& names,
+                                const std::string& units, bool finite);
 
 /// `criterion=`: "lift", "gap" or "lift-frictionless".
 physics::SuccessCriterion criterion_arg(const std::string& criterion);
@@ -98,9 +105,19 @@ struct Plan {
   physics::SuccessCriterion criterion = physics::SuccessCriterion::lift;
 };
 
+/// A picking run: what happened, the options it ran with (for to_dict) and the cell's layout
+/// (for the replay page). Shared by the Python objects of its attempts.
+struct Picking {
+  pick::PickingResult result;
+  pick::PickingOptions options;
+  physics::CellLayout layout;
+};
+using PickingPtr = std::shared_ptr<const Picking>;
+
 void bind_errors(py::module_& m);
 void bind_scene(py::module_& m);
 void bind_results(py::module_& m);
 void bind_planning(py::module_& m);
+void bind_picking(py::module_& m);
 
 }  // namespace mog::python

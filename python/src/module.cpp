@@ -5,7 +5,8 @@
 PYBIND11_MODULE(_mog, m) {
   m.doc() =
       "mog: multi-object push-grasp planning for convex objects in the plane (Agboh et al., ISRR\n"
-      "2022). Scenes, the necessary conditions, candidates, the planner and MuJoCo simulations;\n"
+      "2022). Scenes, the necessary conditions, candidates, the planner, MuJoCo simulations and the\n"
+      "picking system clearing a table in a simulated cell;\n"
       "results carry the fields of the mog CLI's JSON and to_dict() gives that JSON. Units are SI:\n"
       "metres, radians, newtons, seconds.";
   m.attr("__version__") = MOG_VERSION;
@@ -13,4 +14,5 @@ PYBIND11_MODULE(_mog, m) {
   mog::python::bind_scene(m);
   mog::python::bind_results(m);
   mog::python::bind_planning(m);
+  mog::python::bind_picking(m);
 }

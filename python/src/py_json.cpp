@@ -149,6 +149,29 @@ grasp::Grasp grasp_arg(const py::handle& g) {
   return io::parse_grasp(text, "grasp");
 }
 
+std::vector<double> numbers_arg(const py::handle& value, const char* arg, const std::vector<std::string>& names,
+                                const std::string& units, bool finite) {
+  std::string tuple;
+  for (const std::string& n : names) tuple += (tuple.empty() ? "(" : ", ") + n;
+  tuple += ")";
+  const std::string got = py::repr(value).cast<std::string>();
+  if (PyUnicode_Check(value.ptr()) || !PySequence_Check(value.ptr()) || py::len(value) != names.size()) {
+    throw InputError(arg, {}, "expected " + tuple + " in " + units + ", got " + got);
+  }
+  const py::sequence s = py::reinterpret_borrow<py::sequence>(value);
+  std::vector<double> v(names.size());
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const py::object item = s[k];
+    v[k] = PyFloat_AsDouble(item.ptr());
+    if (PyBool_Check(item.ptr()) || PyErr_Occurred() != nullptr) {
+      PyErr_Clear();
+      throw InputError(arg, {}, "expected numbers " + tuple + ", got " + got);
+    }
+    if (finite && !std::isfinite(v[k])) throw InputError(arg, {}, "must be finite numbers " + tuple + ", got " + got);
+  }
+  return v;
+}
+
 physics::SuccessCriterion criterion_arg(const std::string& criterion) {
   const auto c = physics::parse_criterion(criterion);
   if (!c) throw InputError("criterion", {}, "unknown criterion \"" + criterion + "\" (known: lift, gap, lift-frictionless)");

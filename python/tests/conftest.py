@@ -77,10 +77,10 @@ def assert_fields_match(result, d):
                 assert_fields_match(v, e)
 
 
-def without_timing(value):
+def without_timing(value, fields=TIMING_FIELDS):
     """A JSON value with the timing fields dropped, at any depth."""
     if isinstance(value, dict):
-        return {k: without_timing(v) for k, v in value.items() if k not in TIMING_FIELDS}
+        return {k: without_timing(v, fields) for k, v in value.items() if k not in fields}
     if isinstance(value, list):
-        return [without_timing(v) for v in value]
+        return [without_timing(v, fields) for v in value]
     return value

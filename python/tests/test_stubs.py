@@ -9,7 +9,8 @@ from pathlib import Path
 import mog
 
 STUBS = Path(mog.__file__).with_name("__init__.pyi")
-ALIASES = {"FloatArray", "GraspLike", "GroupLike", "Criterion", "Method", "Scheme", "Reason", "Verdict"}
+ALIASES = {"FloatArray", "GraspLike", "GroupLike", "Criterion", "Method", "Scheme", "Reason", "Verdict", "PickMode",
+           "Outcome", "Preset", "Layout"}
 
 
 def stub_tree():
@@ -26,6 +27,20 @@ def described(doc):
     if lines and SIGNATURE.match(lines[0]):
         lines = lines[1:]
     return any(line.strip() for line in lines)
+
+
+def top_level(params):
+    """The parameters of a signature, split at the commas outside brackets (a default such
+    as (0.0, 0.0) holds commas)."""
+    parts, depth, start = [], 0, 0
+    for i, c in enumerate(params):
+        depth += c in "([{"
+        depth -= c in ")]}"
+        if c == "," and depth == 0:
+            parts.append(params[start:i].strip())
+            start = i + 1
+    parts.append(params[start:].strip())
+    return parts
 
 
 def test_stubs_sit_beside_the_module_and_mark_it_typed():
@@ -70,7 +85,7 @@ def test_function_parameters_match():
             # pybind11 writes the signature first in the docstring: name(arg: type = default, ...)
             head = doc.splitlines()[0]
             inside = head[head.index("(") + 1:head.rindex(")")]
-            actual = [p.split(":")[0].strip() for p in inside.split(", ") if p]
+            actual = [p.split(":")[0].strip() for p in top_level(inside) if p]
             assert stub_params == actual, node.name
 
 

@@ -1,4 +1,4 @@
-"""The GIL is released while mog plans and simulates: other Python threads keep running,
+"""The GIL is released while mog plans, simulates and picks: other Python threads keep running,
 and several plans run at once with the answers of one at a time."""
 
 import re
@@ -54,6 +54,13 @@ def test_plan_releases_the_gil():
 def test_simulate_releases_the_gil(scene):
     inside, seconds = python_runs_during(lambda: mog.simulate(scene, GRASP, frames=True))
     assert inside > 0, f"no Python ran during {seconds:.3f} s of simulation"
+
+
+def test_pick_releases_the_gil():
+    table = mog.Scene.generate("paper-table", seed=1, objects=6)
+    inside, seconds = python_runs_during(lambda: mog.pick(table, max_attempts=2))
+    assert seconds > 0.02, "the run was too short to observe"
+    assert inside > 0, f"no Python ran during {seconds:.3f} s of picking"
 
 
 def test_candidates_release_the_gil():

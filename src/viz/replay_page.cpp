@@ -1,6 +1,7 @@
 #include "mog/viz/replay_page.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iterator>
 #include <stdexcept>
@@ -29,10 +30,30 @@ bool finite_frame(const Frame& f) {
   return std::all_of(f.poses.begin(), f.poses.end(), finite_pose) &&
          std::all_of(f.heights_m.begin(), f.heights_m.end(), [](double h) { return std::isfinite(h); }) &&
          std::isfinite(f.time_s) && std::isfinite(f.left_jaw_travel_m) && std::isfinite(f.right_jaw_travel_m) &&
-         std::isfinite(f.lift_m);
+         std::isfinite(f.lift_m) && std::isfinite(f.gripper_offset_m.x) && std::isfinite(f.gripper_offset_m.y);
 }
 
-io::Json pose_json(const geom::Pose2& p) { return io::Json::array({p.x, p.y, p.theta}); }
+// the page draws at a fraction of a millimetre: lengths to 10 um, angles to 1e-4 rad and
+// times to 0.1 ms keep the document a third of its size at full precision.
+// `per_unit` is a power of ten, exact in a double, so the quotient is the double nearest
+// the decimal and prints as it; + 0.0 turns -0 into 0.
+double rounded(double v, double per_unit) { return std::round(v * per_unit) / per_unit + 0.0; }
+double length(double v) { return rounded(v, 1e5); }
+
+io::Json pose_json(const geom::Pose2& p) { return io::Json::array({length(p.x), length(p.y), rounded(p.theta, 1e4)}); }
+io::Json point_json(const geom::Vec2& p) { return io::Json::array({length(p.x), length(p.y)}); }
+
+io::Json rect_json(const physics::Rect& r) {
+  return io::Json{{"center", point_json(r.center)}, {"size", io::Json::array({length(r.size_x_m), length(r.size_y_m)})}};
+}
+
+bool finite_rect(const physics::Rect& r) {
+  return std::isfinite(r.center.x) && std::isfinite(r.center.y) && std::isfinite(r.size_x_m) &&
+         std::isfinite(r.size_y_m) && r.size_x_m > 0.0 && r.size_y_m > 0.0;
+}
+
+// the outcomes the page knows how to colour: of a simulated grasp, and of a picking attempt.
+constexpr std::array<std::string_view, 6> kOutcomes{"success", "failure", "inconclusive", "picked", "missed", "jaws_landed"};
 
 }  // namespace
 
@@ -55,6 +76,25 @@ std::vector<ReplayObject> replay_objects(const model::Scene& scene) {
                        .vertices_O = {v.begin(), v.end()}, .height_m = o.shape().height_m});
   }
   return objects;
+}
+
+std::vector<ReplayFrame> replay_frames(std::span<const physics::Frame> frames) {
+  std::vector<ReplayFrame> out;
+  out.reserve(frames.size());
+  for (const physics::Frame& f : frames) {
+    if (!finite_frame(f)) break;  // a broken simulation: show what came before
+    out.push_back({.time_s = f.time_s, .phase = f.phase, .poses = f.poses, .heights_m = f.heights_m,
+                   .left_jaw_travel_m = f.left_jaw_travel_m, .right_jaw_travel_m = f.right_jaw_travel_m,
+                   .lift_m = f.lift_m, .gripper_offset_m = f.gripper_offset_m});
+  }
+  return out;
+}
+
+ReplayFrame still_frame(const model::Scene& scene, std::string phase) {
+  ReplayFrame f{.time_s = 0.0, .phase = std::move(phase), .poses = {}, .heights_m = {}};
+  for (const model::SceneObject& o : scene.objects()) f.poses.push_back(o.pose());
+  f.heights_m.assign(scene.size(), 0.0);
+  return f;
 }
 
 ReplayEpisode simulation_episode(const model::Scene& scene, const grasp::Grasp& g, std::span<const std::size_t> group,
@@ -80,16 +120,9 @@ ReplayEpisode simulation_episode(const model::Scene& scene, const grasp::Grasp& 
       ep.fates.emplace_back(held ? "carried" : "untouched");
     }
   }
-  for (const physics::Frame& f : r.frames) {
-    if (!finite_frame(f)) break;  // a broken simulation: show what came before
-    ep.frames.push_back({.time_s = f.time_s, .phase = f.phase, .poses = f.poses, .heights_m = f.heights_m,
-                         .left_jaw_travel_m = f.left_jaw_travel_m, .right_jaw_travel_m = f.right_jaw_travel_m,
-                         .lift_m = f.lift_m});
-  }
+  ep.frames = replay_frames(r.frames);
   if (ep.frames.empty()) {  // no frames recorded: before and after
-    ReplayFrame before{.time_s = 0.0, .phase = "close", .poses = {}, .heights_m = {}};
-    for (const model::SceneObject& o : scene.objects()) before.poses.push_back(o.pose());
-    before.heights_m.assign(scene.size(), 0.0);
+    const ReplayFrame before = still_frame(scene, "close");
     ep.frames.push_back(before);
     if (r.final_poses.size() == scene.size() &&
         std::all_of(r.final_poses.begin(), r.final_poses.end(), finite_pose) && std::isfinite(r.final_gap_m)) {
@@ -121,6 +154,9 @@ ReplayEpisode simulation_episode(const model::Scene& scene, const grasp::Grasp& 
 
 void validate_replay(const Replay& replay) {
   require(!replay.episodes.empty(), "no episodes");
+  require(std::find(kReplaySpeeds.begin(), kReplaySpeeds.end(), replay.speed) != kReplaySpeeds.end(),
+          "speed " + std::to_string(replay.speed) + " is not one the page offers");
+  if (replay.cell) require(finite_rect(replay.cell->table) && finite_rect(replay.cell->bin), "the cell's table or bin is not a finite, non-empty rectangle");
   for (const ReplayObject& o : replay.objects) {
     require(o.vertices_O.size() >= 3, "object \"" + o.id + "\" has fewer than 3 vertices");
     require(model::parse_color(o.color).has_value(), "object \"" + o.id + "\" has colour \"" + o.color + "\"");
@@ -143,6 +179,10 @@ void validate_replay(const Replay& replay) {
       what.append("unknown fate \"").append(fate).append("\"");
       require(false, what);
     }
+    require(std::find(kOutcomes.begin(), kOutcomes.end(), ep.outcome) != kOutcomes.end(),
+            where + "unknown outcome \"" + ep.outcome + "\"");
+    require(ep.observed.empty() || ep.observed.size() == n, where + "needs one observed pose per object, or none");
+    require(std::all_of(ep.observed.begin(), ep.observed.end(), finite_pose), where + "an observed pose is not finite");
     require(!ep.frames.empty(), where + "no frames");
     require(std::isfinite(ep.grasp.x) && std::isfinite(ep.grasp.y) && std::isfinite(ep.grasp.theta),
             where + "the grasp is not finite");
@@ -169,19 +209,40 @@ io::Json replay_to_json(const Replay& replay) {
   }
   Json episodes = Json::array();
   for (const ReplayEpisode& ep : replay.episodes) {
+    const std::size_t n = ep.objects.size();
+    const auto height = [](const ReplayFrame& f, std::size_t i) { return f.heights_m.empty() ? 0.0 : length(f.heights_m[i]); };
+    // the frames carry only the objects that move: in a picking cell most of the table
+    // lies still through an attempt.
+    const ReplayFrame& first = ep.frames.front();
+    std::vector<std::size_t> moving;
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool moves = std::any_of(ep.frames.begin(), ep.frames.end(), [&](const ReplayFrame& f) {
+        return pose_json(f.poses[i]) != pose_json(first.poses[i]) || height(f, i) != height(first, i);
+      });
+      if (moves) moving.push_back(i);
+    }
+    Json start = Json::array();
+    Json start_heights = Json::array();
+    for (std::size_t i = 0; i < n; ++i) {
+      start.push_back(pose_json(first.poses[i]));
+      start_heights.push_back(height(first, i));
+    }
     Json frames = Json::array();
     for (const ReplayFrame& f : ep.frames) {
       Json poses = Json::array();
-      for (const geom::Pose2& p : f.poses) poses.push_back(pose_json(p));
       Json heights = Json::array();
-      for (std::size_t i = 0; i < f.poses.size(); ++i) heights.push_back(f.heights_m.empty() ? 0.0 : f.heights_m[i]);
-      frames.push_back({{"time", f.time_s},
+      for (const std::size_t i : moving) {
+        poses.push_back(pose_json(f.poses[i]));
+        heights.push_back(height(f, i));
+      }
+      frames.push_back({{"time", rounded(f.time_s, 1e4)},
                         {"phase", f.phase},
                         {"poses", std::move(poses)},
                         {"heights", std::move(heights)},
-                        {"left_jaw_travel", f.left_jaw_travel_m},
-                        {"right_jaw_travel", f.right_jaw_travel_m},
-                        {"lift", f.lift_m}});
+                        {"left_jaw_travel", length(f.left_jaw_travel_m)},
+                        {"right_jaw_travel", length(f.right_jaw_travel_m)},
+                        {"lift", length(f.lift_m)},
+                        {"gripper_offset", point_json(f.gripper_offset_m)}});
     }
     Json metrics = Json::array();
     for (const ReplayMetric& m : ep.metrics) metrics.push_back({{"name", m.name}, {"value", m.value}, {"unit", m.unit}});
@@ -194,14 +255,24 @@ io::Json replay_to_json(const Replay& replay) {
     e["outcome"] = ep.outcome;
     e["reason"] = ep.reason;
     e["metrics"] = std::move(metrics);
+    e["poses"] = std::move(start);
+    e["heights"] = std::move(start_heights);
+    if (!ep.observed.empty()) {
+      Json observed = Json::array();
+      for (const geom::Pose2& p : ep.observed) observed.push_back(pose_json(p));
+      e["observed"] = std::move(observed);
+    }
+    e["moving"] = std::move(moving);
     e["frames"] = std::move(frames);
     episodes.push_back(std::move(e));
   }
   Json doc = Json::object();
   doc["format"] = "mog-replay";
-  doc["version"] = 1;
+  doc["version"] = 2;
   doc["title"] = replay.title;
+  doc["speed"] = replay.speed;
   doc["gripper"] = io::gripper_to_json(replay.gripper);
+  if (replay.cell) doc["cell"] = Json{{"table", rect_json(replay.cell->table)}, {"bin", rect_json(replay.cell->bin)}};
   doc["objects"] = std::move(objects);
   doc["fates"] = std::move(fates);
   doc["episodes"] = std::move(episodes);

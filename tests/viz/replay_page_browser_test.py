@@ -1,9 +1,14 @@
-"""The replay page in a real browser: headless Chromium loads the page written by
-`mog render --simulate --html`, dumps the DOM after the page's script ran and takes a
-screenshot. The page writes its status (data-status on <body>: loading, ready or error),
+"""The replay page in a real browser: headless Chromium loads the pages written by
+`mog render --simulate --html` (one grasp) and `mog pick --html` (a picking run), dumps the
+DOM after the page's script ran and takes a screenshot. The page writes its status (data-status on <body>: loading, ready or error),
 every script error (window error events, into #errors) and where it drew each object and
 jaw (#probes, JSON in page pixels); the test checks the status, that no error was raised,
 and that the screenshot has each object's fate colour and the jaws' colour at those pixels.
+
+For the picking run the test also maps the objects' poses, the cell's table and the bin
+from the page's data to pixels itself (with the view transform the page reports) and
+checks the screenshot there, and that stepping to a later attempt shows the table without
+the objects picked before.
 
 Chromium runs as root in containers and chroots, offline: no sandbox, no GPU, no network
 services, a new empty profile each time. Each run takes about two seconds.
@@ -11,6 +16,7 @@ services, a new empty profile each time. Each run takes about two seconds.
 
 import html
 import json
+import math
 import os
 import re
 import shutil
@@ -82,6 +88,8 @@ def assert_drawn(dom, shot, fates):
     assert probes["viewport"][0] == WIDTH
     assert [o["fate"] for o in probes["objects"]] == fates
     for o in probes["objects"] + probes["jaws"]:
+        if not o.get("visible", True):  # outside a close-up
+            continue
         assert 0 <= o["x"] < WIDTH and 0 <= o["y"] < HEIGHT, o
         pixel = shot.getpixel((o["x"], o["y"]))
         assert pixel != BACKGROUND, o
@@ -180,3 +188,154 @@ def test_a_script_error_is_reported(page, tmp_path):
     dom, _ = load(broken, "", tmp_path)
     assert status(dom) == "error"
     assert "script error" in element_text(dom, "errors")
+
+
+# a picking run: a small paper table cleared in a few attempts.
+TABLE_COLOR, BIN_COLOR = (0xEE, 0xE8, 0xDC), (0xD6, 0xD3, 0xD1)
+
+
+def replay_data(page):
+    text = page.read_text()
+    return json.loads(re.search(r'id="replay-data">(.*?)</script>', text, re.S).group(1))
+
+
+@pytest.fixture(scope="module")
+def run_page(tmp_path_factory):
+    if not CLI:
+        pytest.fail("MOG_CLI must name the mog executable (ctest sets it)")
+    d = tmp_path_factory.mktemp("run")
+    table, page = d / "table.json", d / "run.html"
+    r = subprocess.run([CLI, "scene", "generate", "--preset", "paper-table", "--objects", "6", "--seed", "1",
+                        "--out", str(table)], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    r = subprocess.run([CLI, "pick", "--scene", str(table), "--max-attempts", "4", "--html", str(page), "--quiet"],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    result = json.loads(r.stdout)
+    assert result["html"] == str(page)
+    data = replay_data(page)
+    assert data["version"] == 2 and "cell" in data
+    assert len(data["episodes"]) == result["attempts"] >= 2
+    # a reasonable size: compact frames, the carry thinned (docs/replay.md)
+    assert page.stat().st_size < 80_000 * result["attempts"]
+    return page, data
+
+
+def frames_of(ep):
+    """The episode's frames with a pose per object, as the page expands them."""
+    full = []
+    for fr in ep["frames"]:
+        poses = list(ep["poses"])
+        for k, i in enumerate(ep["moving"]):
+            poses[i] = fr["poses"][k]
+        full.append({**fr, "poses": poses})
+    return full
+
+
+def centre(data, o, pose):
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    v = [(pose[0] + c * x - s * y, pose[1] + s * x + c * y) for x, y in data["objects"][o]["vertices"]]
+    return sum(p[0] for p in v) / len(v), sum(p[1] for p in v) / len(v), v
+
+
+def to_page(probes, p):
+    view = probes["view"]
+    return round(view["x0"] + view["scale"] * p[0]), round(view["y0"] - view["scale"] * p[1])
+
+
+def inside(ring, p):
+    signs = set()
+    for (ax, ay), (bx, by) in zip(ring, ring[1:] + ring[:1]):
+        c = (bx - ax) * (p[1] - ay) - (by - ay) * (p[0] - ax)
+        if c:
+            signs.add(c > 0)
+    return len(signs) <= 1
+
+
+def patch(shot, xy, colour, r=2):
+    """The share of the (2r+1)^2 pixels around xy that have `colour`."""
+    hits = [near(shot.getpixel((xy[0] + dx, xy[1] + dy)), colour) for dx in range(-r, r + 1) for dy in range(-r, r + 1)]
+    return sum(hits) / len(hits)
+
+
+def corner_point(rect, inset=0.0125):
+    (cx, cy), (sx, sy) = rect["center"], rect["size"]
+    return cx - sx / 2 + inset, cy - sy / 2 + inset
+
+
+def test_a_picking_run_draws_the_cell_and_each_object_where_it_lies(run_page, tmp_path):
+    page, data = run_page
+    ep = data["episodes"][0]
+    dom, shot = load(page, "", tmp_path)
+    probes = assert_drawn(dom, shot, ep["fates"])
+    shot.save(tmp_path / "run_first.png")
+    assert probes["episode"] == 0 and probes["view"]["mode"] == "cell" and not probes["labels"]
+    assert rgb(probes["cell"]["table"]) == TABLE_COLOR and rgb(probes["cell"]["bin"]) == BIN_COLOR
+    # every object at its pose in the data, filled with its fate's colour
+    fate_colour = {f["name"]: f["color"] for f in data["fates"]}
+    for i, o in enumerate(ep["objects"]):
+        x, y, _ = centre(data, o, ep["poses"][i])
+        xy = to_page(probes, (x, y))
+        assert near(shot.getpixel(xy), rgb(fate_colour[ep["fates"][i]])), (data["objects"][o]["id"], xy)
+    # the table and the bin beside it
+    assert patch(shot, to_page(probes, corner_point(data["cell"]["table"])), TABLE_COLOR) == 1.0
+    assert patch(shot, to_page(probes, corner_point(data["cell"]["bin"])), BIN_COLOR) == 1.0
+    assert "attempt 1 (1 of " in dom and f"outcome: {ep['outcome']}" in dom
+    assert "<td>picked so far</td>" in dom and "<td>PPH</td>" in dom
+
+
+def test_the_carry_ends_over_the_bin(run_page, tmp_path):
+    page, data = run_page
+    ep = data["episodes"][0]
+    assert ep["outcome"] == "picked"
+    dom, shot = load(page, f"#frame={len(ep['frames']) - 1}", tmp_path)
+    probes = assert_drawn(dom, shot, ep["fates"])
+    shot.save(tmp_path / "run_carried.png")
+    (cx, cy), (sx, sy) = data["cell"]["bin"]["center"], data["cell"]["bin"]["size"]
+    x0, y1 = to_page(probes, (cx - sx / 2, cy - sy / 2))
+    x1, y0 = to_page(probes, (cx + sx / 2, cy + sy / 2))
+    over_bin = [p for p in probes["jaws"] + [o for o in probes["objects"] if o["fate"] == "picked"]]
+    assert len(over_bin) > 2
+    for p in over_bin:
+        assert x0 < p["x"] < x1 and y0 < p["y"] < y1, p
+    assert re.search(r"<td>phase</td><td class=\"v\">(carry|settle)</td>", dom)
+
+
+def test_stepping_to_a_later_attempt_shows_the_table_without_the_picked_objects(run_page, tmp_path):
+    page, data = run_page
+    last = len(data["episodes"]) - 1
+    ids = [o["id"] for o in data["objects"]]
+    picked_before = {ids[e["objects"][i]] for e in data["episodes"][:last] for i, f in enumerate(e["fates"]) if f == "picked"}
+    assert picked_before
+    # "attempt >>" pressed `last` times from the first frame
+    dom, shot = load(page, f"#next={last}", tmp_path)
+    ep = data["episodes"][last]
+    probes = assert_drawn(dom, shot, ep["fates"])
+    shot.save(tmp_path / "run_later.png")
+    assert probes["episode"] == last and f"attempt {last + 1} ({last + 1} of" in dom
+    shown = {o["id"] for o in probes["objects"]}
+    assert shown == {ids[o] for o in ep["objects"]} and not shown & picked_before
+    # where the picked objects lay at the start, the table shows (away from this grasp)
+    first = data["episodes"][0]
+    rings = [centre(data, o, ep["poses"][i])[2] for i, o in enumerate(ep["objects"])]
+    checked = 0
+    for i, o in enumerate(first["objects"]):
+        if ids[o] not in picked_before:
+            continue
+        x, y, _ = centre(data, o, first["poses"][i])
+        if any(inside(r, (x, y)) for r in rings) or math.hypot(x - ep["grasp"][0], y - ep["grasp"][1]) < 0.05:
+            continue
+        assert patch(shot, to_page(probes, (x, y)), TABLE_COLOR) >= 0.8, ids[o]
+        checked += 1
+    assert checked > 0
+
+
+def test_the_close_up_labels_the_grasped_objects(run_page, tmp_path):
+    page, data = run_page
+    dom, shot = load(page, "#view=grasp", tmp_path)
+    probes = assert_drawn(dom, shot, data["episodes"][0]["fates"])
+    shot.save(tmp_path / "run_close_up.png")
+    assert probes["view"]["mode"] == "grasp" and probes["labels"]
+    assert probes["view"]["scale"] > 2500
+    group = [o for o in probes["objects"] if o["group"]]
+    assert group and all(o["visible"] for o in group)

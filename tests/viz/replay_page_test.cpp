@@ -108,20 +108,67 @@ TEST(ReplayPage, DocumentHasTheDocumentedFields) {
   const std::vector<std::size_t> group{0, 1, 2};
   const io::Json j = replay_to_json(one_episode(s, fake_result(s, physics::Verdict::success, {0, 1, 2}), group));
   EXPECT_EQ(j["format"], "mog-replay");
-  EXPECT_EQ(j["version"], 1);
-  for (const char* key : {"title", "gripper", "objects", "fates", "episodes"}) EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["version"], 2);
+  for (const char* key : {"title", "speed", "gripper", "objects", "fates", "episodes"}) EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_FALSE(j.contains("cell"));  // a grasp on a bare table
+  EXPECT_EQ(j["speed"], 0.1);
   EXPECT_EQ(j["objects"].size(), 3u);
   EXPECT_EQ(j["objects"][0]["id"], "pentagon");
   const io::Json& ep = j["episodes"][0];
-  for (const char* key : {"label", "grasp", "objects", "group", "fates", "outcome", "reason", "metrics", "frames"}) {
+  for (const char* key : {"label", "grasp", "objects", "group", "fates", "outcome", "reason", "metrics", "poses", "heights",
+                          "moving", "frames"}) {
     EXPECT_TRUE(ep.contains(key)) << key;
   }
+  EXPECT_FALSE(ep.contains("observed"));
   const io::Json& f = ep["frames"][2];
-  for (const char* key : {"time", "phase", "poses", "heights", "left_jaw_travel", "right_jaw_travel", "lift"}) {
+  for (const char* key : {"time", "phase", "poses", "heights", "left_jaw_travel", "right_jaw_travel", "lift", "gripper_offset"}) {
     EXPECT_TRUE(f.contains(key)) << key;
   }
+  EXPECT_EQ(ep["moving"], io::Json::array({0, 1, 2}));  // every object rises in the last frame
   EXPECT_EQ(f["poses"].size(), 3u);
   EXPECT_EQ(f["phase"], "lift");
+  EXPECT_EQ(f["gripper_offset"], io::Json::array({0.0, 0.0}));
+}
+
+// frames hold only the objects that move, rounded to what the page can show.
+TEST(ReplayPage, FramesHoldWhatMovesRounded) {
+  const model::Scene s = default_scene();
+  physics::SimulationResult r = fake_result(s, physics::Verdict::success, {1});
+  for (physics::Frame& f : r.frames) {
+    f.heights_m = {0.0, f.heights_m[1], 0.0};
+    f.poses[1].x += 0.001 * f.time_s + 1.234567e-7;
+    f.gripper_offset_m = {0.123456789, -0.0000049};
+  }
+  const std::vector<std::size_t> group{1};
+  const io::Json j = replay_to_json(one_episode(s, r, group));
+  const io::Json& ep = j["episodes"][0];
+  EXPECT_EQ(ep["moving"], io::Json::array({1}));
+  ASSERT_EQ(ep["poses"].size(), 3u);
+  EXPECT_EQ(ep["poses"][0][0], 0.004);  // pentagon, as in the scene
+  EXPECT_EQ(ep["poses"][0][2], 0.12);
+  const io::Json& last = ep["frames"][2];
+  ASSERT_EQ(last["poses"].size(), 1u);
+  EXPECT_EQ(last["poses"][0][0], -0.00598);  // -0.006 + 0.02 mm, to 10 um
+  EXPECT_EQ(last["heights"], io::Json::array({0.005}));
+  EXPECT_EQ(last["gripper_offset"].dump(), "[0.12346,0.0]");
+  EXPECT_EQ(last["time"], 0.02);
+}
+
+TEST(ReplayPage, TheCellAndTheSpeedAreData) {
+  const model::Scene s = default_scene();
+  const std::vector<std::size_t> group{0, 1, 2};
+  Replay replay = one_episode(s, fake_result(s, physics::Verdict::success, {0, 1, 2}), group);
+  replay.cell = physics::CellLayout{};
+  replay.speed = 0.5;
+  const io::Json j = replay_to_json(replay);
+  EXPECT_EQ(j["speed"], 0.5);
+  EXPECT_EQ(j["cell"]["table"]["size"], io::Json::array({0.7, 0.5}));
+  EXPECT_EQ(j["cell"]["bin"]["center"], io::Json::array({0.45, 0.0}));
+  replay.speed = 0.3;  // not one the page offers
+  EXPECT_THROW(validate_replay(replay), std::invalid_argument);
+  replay.speed = 1.0;
+  replay.cell->bin.size_x_m = 0.0;
+  EXPECT_THROW(validate_replay(replay), std::invalid_argument);
 }
 
 // a picking run: the table shrinks between attempts; every attempt is an episode.
@@ -151,7 +198,8 @@ TEST(ReplayPage, PickingRunFitsAsEpisodesOverAChangingTable) {
   const io::Json j = replay_to_json(run);
   EXPECT_EQ(j["episodes"].size(), 3u);
   EXPECT_EQ(j["episodes"][2]["objects"], io::Json::array({2}));
-  EXPECT_EQ(j["episodes"][2]["frames"][0]["poses"].size(), 1u);
+  EXPECT_EQ(j["episodes"][2]["poses"].size(), 1u);
+  EXPECT_EQ(j["episodes"][2]["frames"][0]["poses"].size(), 0u);  // nothing moves
   EXPECT_EQ(j["episodes"][1]["metrics"][3]["name"], "PPH");
 }
 
@@ -174,6 +222,15 @@ TEST(ReplayPage, InconsistentReplaysAreRefused) {
   EXPECT_THROW(validate_replay(r), std::invalid_argument);
   r = good;
   r.episodes[0].group.push_back(3);
+  EXPECT_THROW(validate_replay(r), std::invalid_argument);
+  r = good;
+  r.episodes[0].outcome = "perhaps";
+  EXPECT_THROW(validate_replay(r), std::invalid_argument);
+  r = good;
+  r.episodes[0].observed.assign(2, {});
+  EXPECT_THROW(validate_replay(r), std::invalid_argument);
+  r = good;
+  r.episodes[0].frames[1].gripper_offset_m.x = std::numeric_limits<double>::infinity();
   EXPECT_THROW(validate_replay(r), std::invalid_argument);
   r = good;
   r.episodes[0].frames.clear();

@@ -5,6 +5,8 @@
 // simulated grasp is one episode, a picking run one episode per attempt. The data is
 // embedded in the page as JSON (format "mog-replay", documented in docs/replay.md).
 
+#include <array>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -16,6 +18,7 @@
 #include "mog/model/gripper.hpp"
 #include "mog/model/scene.hpp"
 #include "mog/physics/grasp_simulator.hpp"
+#include "mog/physics/picking_cell.hpp"
 
 namespace mog::viz {
 
@@ -43,6 +46,9 @@ struct ReplayFrame {
   double left_jaw_travel_m = 0.0;   ///< how far each jaw has moved in from the open position
   double right_jaw_travel_m = 0.0;
   double lift_m = 0.0;              ///< gripper rise
+  /// How far the gripper has moved horizontally from the grasp (world frame, m): the
+  /// picking cell's carry to the bin; zero in a grasp check.
+  geom::Vec2 gripper_offset_m;
 };
 
 /// A number shown beside the picture, e.g. {"success rate", 80, "%"}.
@@ -59,11 +65,19 @@ struct ReplayEpisode {
   std::vector<std::size_t> objects;  ///< indices into Replay::objects on the table now
   std::vector<std::size_t> group;    ///< positions in `objects` the grasp aims at
   std::vector<std::string> fates;    ///< one fate name per episode object
-  std::string outcome;               ///< "success", "failure", "inconclusive"
+  /// A simulated grasp: "success", "failure", "inconclusive"; an attempt of a picking run:
+  /// "picked", "missed", "jaws_landed", "inconclusive".
+  std::string outcome;
   std::string reason;                ///< why it failed or was inconclusive; empty on success
+  /// Where the camera saw each episode object when the grasp was planned (world frame);
+  /// empty when the planner saw the truth. The page outlines them dashed.
+  std::vector<geom::Pose2> observed;
   std::vector<ReplayMetric> metrics; ///< after this episode (running totals for a run)
   std::vector<ReplayFrame> frames;   ///< at least one
 };
+
+/// The playback speeds the page offers (fractions of real time).
+inline constexpr std::array<double, 5> kReplaySpeeds{0.05, 0.1, 0.25, 0.5, 1.0};
 
 /// Everything one page shows.
 struct Replay {
@@ -72,6 +86,12 @@ struct Replay {
   std::vector<ReplayObject> objects;
   std::vector<ReplayFate> fates;
   std::vector<ReplayEpisode> episodes;
+  /// The picking cell's table and bin, drawn under the objects and kept in view; none for
+  /// a grasp on a bare table.
+  std::optional<physics::CellLayout> cell;
+  /// The page's playback speed when it opens, one of kReplaySpeeds: a grasp lasts 0.1-0.3 s
+  /// (0.1x), an attempt of the picking cell with its carry to the bin about 2 s.
+  double speed = 0.1;
 };
 
 /// The fates of a simulated grasp: picked (a group object lifted with the gripper; with
@@ -83,6 +103,13 @@ std::vector<ReplayFate> grasp_fates();
 /// Every object of `scene` in scene order, for Replay::objects.
 std::vector<ReplayObject> replay_objects(const model::Scene& scene);
 
+/// Frames recorded by a simulator as replay frames, up to the first one holding a number
+/// that is not finite (a broken simulation: what came before it).
+std::vector<ReplayFrame> replay_frames(std::span<const physics::Frame> frames);
+
+/// The scene as it stands: one frame of every object at rest, the gripper open.
+ReplayFrame still_frame(const model::Scene& scene, std::string phase);
+
 /// One simulated grasp as an episode over every scene object (frames recorded by the
 /// simulator; without frames, the scene as it was and the final poses). Fates from
 /// grasp_fates(); metrics: held objects, final gap, h_fmin, steps, simulated time.
@@ -90,11 +117,16 @@ ReplayEpisode simulation_episode(const model::Scene& scene, const grasp::Grasp& 
                                  const physics::SimulationResult& result, std::string label);
 
 /// Checks the replay's internal consistency (indices in range, one pose per episode object
-/// in every frame, known fates, at least one frame). Throws std::invalid_argument.
+/// in every frame and in `observed`, known fates and outcomes, at least one frame, finite
+/// numbers, a speed the page offers). Throws std::invalid_argument.
 void validate_replay(const Replay& replay);
 
-/// The embedded document: {"format": "mog-replay", "version": 1, "title", "gripper",
-/// "objects", "fates", "episodes"}.
+/// The embedded document: {"format": "mog-replay", "version": 2, "title", "speed",
+/// "gripper", "objects", "fates", "episodes", and "cell" when set}. Frames are stored
+/// compactly: an episode's "poses" are its first frame, "moving" lists the objects whose
+/// pose or height changes in a later frame, and each frame holds only those. Poses,
+/// heights and gripper positions are rounded to 10 um, angles to 1e-4 rad, times to 0.1 ms
+/// (docs/replay.md).
 io::Json replay_to_json(const Replay& replay);
 
 /// The page: HTML, CSS, script and data in one file, nothing loaded from elsewhere.

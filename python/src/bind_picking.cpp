@@ -1,0 +1,243 @@
+// The picking system: pick (Alg. 1 or the single-object baseline in the simulated cell,
+// as `mog pick`) and its results Picking, Attempt, Execution. Arguments are checked with
+// the GIL held; the run goes without it.
+
+#include <cmath>
+
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "mog/io/grasp_json.hpp"
+#include "mog/io/library_json.hpp"
+#include "mog/io/pick_json.hpp"
+#include "mog/io/scene_json.hpp"
+#include "mog/model/input_error.hpp"
+#include "mog/model/pose_noise.hpp"
+
+namespace mog::python {
+
+namespace {
+
+// one attempt of a run, and what the cell did in it.
+struct AttemptRef {
+  PickingPtr run;
+  std::size_t position = 0;  // in run->result.attempts
+  [[nodiscard]] const pick::AttemptRecord& get() const { return run->result.attempts[position]; }
+};
+struct ExecutionRef {
+  PickingPtr run;
+  std::size_t position = 0;
+  [[nodiscard]] const physics::Execution& get() const { return run->result.attempts[position].execution; }
+};
+
+std::optional<model::Scene> maybe_scene(const std::optional<model::Scene>& s) { return s; }
+
+// a number argument within the range of the CLI's flag.
+double ranged(const char* name, double value, double lo, double hi) {
+  if (!std::isfinite(value) || value < lo || value > hi) {
+    throw InputError(name, {}, "must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " +
+                                   format_number(value));
+  }
+  return value;
+}
+
+std::size_t ranged_count(const char* name, std::int64_t value, std::int64_t lo, std::int64_t hi) {
+  if (value < lo || value > hi) {
+    throw InputError(name, {}, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(value));
+  }
+  return static_cast<std::size_t>(value);
+}
+
+model::PoseSigma pose_noise_arg(const py::handle& noise) {
+  const std::vector<double> v = numbers_arg(noise, "pose_noise", {"sigma_xy", "sigma_theta"}, "metres, radians", false);
+  const model::PoseSigma sigma{v[0], v[1]};
+  model::validate_pose_sigma(sigma, "pose_noise");
+  return sigma;
+}
+
+}  // namespace
+
+void bind_picking(py::module_& m) {
+  py::class_<ExecutionRef>(m, "Execution", "What the picking cell did with one grasp: the 'execution' of an attempt.")
+      .def_property_readonly("outcome", [](const ExecutionRef& e) { return std::string(physics::to_string(e.get().outcome)); },
+                             "'picked' (something reached the bin), 'missed', 'jaws_landed' (the open jaws came\n"
+                             "down on an object: nothing moved) or 'inconclusive' (the simulation broke).")
+      .def_property_readonly("reason", [](const ExecutionRef& e) { return e.get().reason; }, "Why nothing was picked; '' otherwise.")
+      .def_property_readonly("picked", [](const ExecutionRef& e) { return e.get().picked; }, "Ids into the bin.")
+      .def_property_readonly("dropped", [](const ExecutionRef& e) { return e.get().dropped; },
+                             "Ids lifted that fell back onto the table on the way.")
+      .def_property_readonly("fell_off", [](const ExecutionRef& e) { return e.get().fell_off; }, "Ids that left the table (lost).")
+      .def_property_readonly("moved", [](const ExecutionRef& e) { return e.get().moved; },
+                             "Ids still on the table that moved by more than 1 mm or 1 degree.")
+      .def_property_readonly("adjusted", [](const ExecutionRef& e) { return e.get().adjusted; },
+                             "Ids whose resting pose was separated from another object afterwards.")
+      .def_property_readonly("max_adjustment", [](const ExecutionRef& e) { return e.get().max_adjustment_m; },
+                             "The largest of those adjustments (m).")
+      .def_property_readonly("simulated_objects", [](const ExecutionRef& e) { return e.get().simulated_objects; },
+                             "Objects in the cell's physics model for this attempt (those near the grasp).")
+      .def_property_readonly("steps", [](const ExecutionRef& e) { return e.get().steps; }, "Physics steps simulated.")
+      .def_property_readonly("sim_time_s", [](const ExecutionRef& e) { return e.get().sim_time_s; }, "Simulated time (s).")
+      .def_property_readonly("wall_time_s", [](const ExecutionRef& e) { return e.get().wall_time_s; }, "Wall time (s).")
+      .def_property_readonly("frames", [](const ExecutionRef& e) { return e.get().frames; },
+                             "The attempt seen from above every 10 ms (indices of the table before it,\n"
+                             "Frame.gripper_offset follows the carry) when pick(..., record=True); else [].")
+      .def("to_dict", [](const ExecutionRef& e) { return to_python(io::execution_to_json(e.get())); },
+           "The 'execution' JSON of an entry of `mog pick`'s attempts_log.")
+      .def("__repr__", [](const ExecutionRef& e) {
+        return "<mog.Execution " + std::string(physics::to_string(e.get().outcome)) + ">";
+      });
+
+  py::class_<AttemptRef>(m, "Attempt", "One attempt of a picking run: a grasp planned on the observed table and executed.")
+      .def_property_readonly("attempt", [](const AttemptRef& a) { return a.get().index; }, "Its number, from 1.")
+      .def_property_readonly("group", [](const AttemptRef& a) { return a.get().group; },
+                             "Ids of the object group the grasp was planned for (sorted).")
+      .def_property_readonly("grasp", [](const AttemptRef& a) { return grasp_tuple(a.get().grasp); },
+                             "(x, y, theta) in the table frame (m, m, rad).")
+      .def_property_readonly("objects_picked", [](const AttemptRef& a) { return a.get().execution.picked.size(); },
+                             "How many objects reached the bin.")
+      .def_property_readonly("picked", [](const AttemptRef& a) { return a.get().execution.picked; }, "Their ids.")
+      .def_property_readonly("outcome", [](const AttemptRef& a) { return std::string(physics::to_string(a.get().execution.outcome)); },
+                             "'picked', 'missed', 'jaws_landed' or 'inconclusive'.")
+      .def_property_readonly("reason", [](const AttemptRef& a) { return a.get().execution.reason; }, "Why nothing was picked; '' otherwise.")
+      .def_property_readonly("planning_time_s", [](const AttemptRef& a) { return a.get().planning_time_s; },
+                             "Planning of every group tried in this attempt (s).")
+      .def_property_readonly("motion_time_s", [](const AttemptRef& a) { return a.get().motion_time_s; },
+                             "The arm's motion time counted for it (s).")
+      .def_property_readonly("groups_planned", [](const AttemptRef& a) { return a.get().groups_planned; },
+                             "Groups (or objects) the planner tried in this attempt.")
+      .def_property_readonly("simulations", [](const AttemptRef& a) { return a.get().simulations; },
+                             "Planner simulations over those.")
+      .def_property_readonly("objects_before", [](const AttemptRef& a) { return a.get().objects_before; },
+                             "Objects on the table when it was planned.")
+      .def_property_readonly("objects_after", [](const AttemptRef& a) { return a.get().objects_after; }, "Objects on the table after it.")
+      .def_property_readonly("observation_adjustment", [](const AttemptRef& a) { return a.get().observation_adjustment_m; },
+                             "Largest pose change resolving the camera's overlapping observation (m).")
+      .def_property_readonly("execution", [](const AttemptRef& a) { return ExecutionRef{a.run, a.position}; },
+                             "What the cell did: an Execution.")
+      .def_property_readonly("table", [](const AttemptRef& a) { return maybe_scene(a.get().table); },
+                             "The true table before the attempt (a Scene) with record=True; else None.")
+      .def_property_readonly("observed", [](const AttemptRef& a) { return maybe_scene(a.get().observed); },
+                             "The camera's observation the grasp was planned on with record=True; else None.")
+      .def("to_dict", [](const AttemptRef& a) { return to_python(io::attempt_to_json(a.get())); },
+           "An entry of `mog pick`'s attempts_log.")
+      .def("__repr__", [](const AttemptRef& a) {
+        return "<mog.Attempt " + std::to_string(a.get().index) + " " + std::string(physics::to_string(a.get().execution.outcome)) + ">";
+      });
+
+  // the run's metrics, by the name of their JSON field.
+  const auto metric = [](const char* key) {
+    return [key](const Picking& p) { return to_python(io::metrics_to_json(pick::compute_metrics(p.result))[key]); };
+  };
+  py::class_<Picking, std::shared_ptr<Picking>>(
+      m, "Picking",
+      "A picking run (`mog pick`): the paper's metrics, the attempts, why it stopped. The attributes\n"
+      "are the fields of the CLI's JSON; attempts_log lists the attempts as Attempt objects.")
+      .def_property_readonly("mode", [](const Picking& p) { return std::string(pick::to_string(p.result.mode)); }, "'multi' or 'single'.")
+      .def_property_readonly("attempts", metric("attempts"), "How many attempts were made.")
+      .def_property_readonly("successful_attempts", metric("successful_attempts"),
+                             "Attempts that moved at least one object into the bin.")
+      .def_property_readonly("success_rate_percent", metric("success_rate_percent"), "Successful attempts over attempts (%).")
+      .def_property_readonly("objects_total", metric("objects_total"), "Objects on the table at the start.")
+      .def_property_readonly("objects_picked", metric("objects_picked"), "Objects in the bin at the end.")
+      .def_property_readonly("picked_percent", metric("picked_percent"), "Objects picked over objects at the start (%).")
+      .def_property_readonly("pph", metric("pph"), "Picks per hour: objects picked over the attempts' planning and motion time.")
+      .def_property_readonly("objects_per_successful_attempt", metric("objects_per_successful_attempt"),
+                             "Objects picked over successful attempts.")
+      .def_property_readonly("attempt_time_s", metric("attempt_time_s"), "Planning plus motion time of the attempts (s).")
+      .def_property_readonly("planning_time_s", metric("planning_time_s"),
+                             "{'mean', 'max', 'total'}: planning time per attempt and in all (s).")
+      .def_property_readonly("objects_left", [](const Picking& p) { return p.result.objects_left; }, "Ids still on the table.")
+      .def_property_readonly("fell_off", [](const Picking& p) { return p.result.fell_off; }, "Ids lost off the table.")
+      .def_property_readonly("stop",
+                             [](const Picking& p) {
+                               py::dict d;
+                               d["reason"] = std::string(pick::to_string(p.result.stop));
+                               d["detail"] = p.result.stop_detail;
+                               return d;
+                             },
+                             "{'reason', 'detail'}: 'table_clear', 'no_grasp', 'attempt_limit', 'time_limit' or\n"
+                             "'observation', and in words with the objects left.")
+      .def_property_readonly("final_planning_time_s", [](const Picking& p) { return p.result.final_planning_time_s; },
+                             "Planning after the last attempt that found nothing to grasp (s).")
+      .def_property_readonly("wall_time_s", [](const Picking& p) { return p.result.wall_time_s; }, "Wall time of the run (s).")
+      .def_property_readonly("attempts_log",
+                             [](const std::shared_ptr<Picking>& p) {
+                               py::list list;
+                               for (std::size_t i = 0; i < p->result.attempts.size(); ++i) list.append(AttemptRef{p, i});
+                               return list;
+                             },
+                             "Every attempt as an Attempt, in order.")
+      .def_property_readonly("options", [](const Picking& p) { return to_python(io::picking_options_to_json(p.options)); },
+                             "The options of the run, as `mog pick` prints them.")
+      .def_property_readonly("picked", [](const Picking& p) { return p.result.picked; }, "Ids in the order they reached the bin.")
+      .def_property_readonly("final_table", [](const Picking& p) { return maybe_scene(p.result.final_table); },
+                             "The table at the end (a Scene) with record=True; else None.")
+      .def("to_dict",
+           [](const Picking& p) {
+             io::Json j = io::picking_to_json(p.result);
+             j["options"] = io::picking_options_to_json(p.options);
+             return to_python(j);
+           },
+           "The CLI's `mog pick` JSON.")
+      .def("__repr__", [](const Picking& p) {
+        const pick::PickingMetrics mm = pick::compute_metrics(p.result);
+        return "<mog.Picking " + std::string(pick::to_string(p.result.mode)) + ": " + std::to_string(mm.objects_picked) + " of " +
+               std::to_string(mm.objects_total) + " picked in " + std::to_string(mm.attempts) + " attempts>";
+      });
+
+  m.def(
+      "pick",
+      [](const std::shared_ptr<model::Scene>& scene_arg, const std::string& mode, const py::object& seed,
+         const py::object& pose_noise, double motion_time, std::int64_t max_attempts, double time_limit, std::int64_t threads,
+         std::int64_t positions, std::int64_t orientations, const std::string& scheme, const std::string& criterion_name,
+         double object_friction, double table_friction, double jaw_friction, double arm_speed, bool record) {
+        // the checks and ranges of `mog pick`'s flags, named by the keywords.
+        const ScenePtr table = scene_arg ? ScenePtr(scene_arg)
+                                         : std::make_shared<const model::Scene>(io::parse_scene(
+                                               io::default_table_text(), "<default table>", io::builtin_library()));
+        auto p = std::make_shared<Picking>();
+        pick::PickingOptions& o = p->options;
+        const auto parsed = pick::parse_pick_mode(mode);
+        if (!parsed) throw InputError("mode", {}, "unknown mode \"" + mode + "\" (known: multi, single)");
+        o.mode = *parsed;
+        o.planner.candidates = candidate_options_arg(positions, orientations, scheme, seed);
+        o.planner.seed = o.planner.candidates.seed;
+        o.planner.threads = ranged_count("threads", threads, 1, 256);
+        o.planner_physics.criterion = criterion_arg(criterion_name);
+        o.seed = o.planner.candidates.seed;
+        o.camera.noise = pose_noise_arg(pose_noise);
+        o.camera.resolve = pick::camera_observation_options(o.camera.noise);
+        o.motion_time_s = ranged("motion_time", motion_time, 0.0, 3600.0);
+        o.max_attempts = ranged_count("max_attempts", max_attempts, 1, 100000);
+        o.time_limit_s = ranged("time_limit", time_limit, 0.0, 1e7);
+        o.record = record;
+        physics::CellOptions cell = physics::default_cell_options();
+        cell.physics.object_friction = ranged("plant_object_friction", object_friction, 0.0, 5.0);
+        cell.physics.object_lift_friction = cell.physics.object_friction;
+        cell.physics.table_friction = ranged("plant_table_friction", table_friction, 0.0, 5.0);
+        cell.physics.jaw_friction = ranged("plant_jaw_friction", jaw_friction, 0.0, 5.0);
+        cell.arm_speed_mps = ranged("arm_speed", arm_speed, 0.01, 5.0);
+        p->layout = cell.layout;
+        {
+          py::gil_scoped_release release;
+          const std::unique_ptr<physics::PickingCell> plant = physics::make_mujoco_cell(*table, cell);
+          p->result = pick::run_picking(*plant, o);
+        }
+        return p;
+      },
+      py::arg("scene") = py::none(), py::arg("mode") = "multi", py::arg("seed") = 0, py::arg("pose_noise") = py::make_tuple(0.0, 0.0),
+      py::arg("motion_time") = 10.5, py::arg("max_attempts") = 100, py::arg("time_limit") = 0.0, py::arg("threads") = 1,
+      py::arg("positions") = 70, py::arg("orientations") = 7, py::arg("scheme") = "grid", py::arg("criterion") = "lift",
+      py::arg("plant_object_friction") = 0.3, py::arg("plant_table_friction") = 0.3, py::arg("plant_jaw_friction") = 0.8,
+      py::arg("arm_speed") = 0.5, py::arg("record") = false,
+      "Clears the table `scene` (None: the built-in 33-object paper table) in the simulated picking\n"
+      "cell, as `mog pick`: mode 'multi' (the paper's picking system, Alg. 1: the largest object\n"
+      "groups first) or 'single' (the baseline). seed: the camera's noise, the baseline's draws and\n"
+      "the planner; pose_noise: (sigma_xy, sigma_theta) of the camera (m, rad); motion_time: the arm's\n"
+      "time per attempt for PPH (s); max_attempts, time_limit (s, 0: none); threads: planner\n"
+      "simulations at once (the run does not change); positions, orientations, scheme, criterion: the\n"
+      "planner's; plant_*_friction, arm_speed (m/s): the cell's. record=True keeps each attempt's\n"
+      "table, observation and frames (for replay_html). The GIL is released while it runs.");
+}
+
+}  // namespace mog::python
