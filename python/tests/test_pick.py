@@ -84,6 +84,8 @@ def test_a_recorded_run_keeps_tables_and_frames(recorded, table):
     later = recorded.attempts_log[1].table
     assert set(later.ids) == set(table.ids) - set(first.picked) - set(first.execution.fell_off)
     assert recorded.final_table is not None and recorded.final_table.ids == recorded.objects_left
+    # recording changes nothing in the run
+    assert without_run_timing(recorded.to_dict()) == without_run_timing(mog.pick(table, max_attempts=4).to_dict())
 
 
 def replay_data(html):

@@ -35,6 +35,17 @@ Outcome mog(std::vector<std::string> args) {
   return {code, out.str(), err.str()};
 }
 
+// the document a replay page embeds (docs/replay.md).
+io::Json replay_document(const std::string& page) {
+  std::ifstream in(page);
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string open = R"(<script type="application/json" id="replay-data">)";
+  const std::size_t at = html.find(open);
+  if (at == std::string::npos) return {};
+  const std::size_t from = at + open.size();
+  return io::Json::parse(html.substr(from, html.find("</script>", from) - from));
+}
+
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -153,6 +164,39 @@ TEST_F(Cli, DemoPicksFromTheDefaultTableAndDrawsEveryAttempt) {
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_TRUE(test::parse_xml(text).ok) << svg;
   }
+  const fs::path page = fs::path(out) / "replay.html";
+  EXPECT_EQ(j["html"], page.string());
+  ASSERT_TRUE(fs::exists(page));
+  EXPECT_EQ(replay_document(page.string())["episodes"].size(), 2u);
+}
+
+TEST_F(Cli, PickWritesTheRunAsAReplayPage) {
+  const std::string page = path("run.html");
+  const Outcome r = mog({"pick", "--scene", MOG_SOURCE_DIR "/data/scenes/default.json", "--max-attempts", "3", "--html", page,
+                         "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const io::Json j = io::Json::parse(r.out);
+  EXPECT_EQ(j["html"], page);
+  EXPECT_FALSE(j.contains("replay"));  // no SVGs without --replay
+  const io::Json doc = replay_document(page);
+  EXPECT_EQ(doc["version"], 2);
+  EXPECT_EQ(doc["title"], "multi-object picking of " MOG_SOURCE_DIR "/data/scenes/default.json");
+  EXPECT_EQ(doc["cell"]["bin"]["center"], io::Json::array({0.45, 0.0}));
+  ASSERT_EQ(doc["episodes"].size(), j["attempts"].get<std::size_t>());
+  EXPECT_EQ(doc["episodes"][0]["outcome"], j["attempts_log"][0]["outcome"]);
+  EXPECT_EQ(doc["episodes"][0]["objects"].size(), 3u);
+  // a folder that does not exist: refused before the run, nothing written
+  const Outcome bad = mog({"pick", "--max-attempts", "1", "--html", path("no/such/dir/run.html"), "--quiet"});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("does not exist"));
+  EXPECT_TRUE(bad.out.empty());
+  // a run without an attempt has no page: said so, nothing written
+  const std::string big = file("big.json", R"({"objects": [{"id": "big", "vertices": [[-0.045, -0.045], [0.045, -0.045],
+      [0.045, 0.045], [-0.045, 0.045]], "height": 0.03, "pose": [0, 0, 0]}]})");
+  const Outcome none = mog({"pick", "--scene", big, "--html", path("none.html"), "--quiet"});
+  EXPECT_EQ(none.code, 2);
+  EXPECT_THAT(none.err, HasSubstr("none.html: no replay page: the run made no attempt (the planner found no grasp"));
+  EXPECT_FALSE(fs::exists(path("none.html")));
 }
 
 }  // namespace

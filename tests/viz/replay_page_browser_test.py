@@ -222,14 +222,31 @@ def run_page(tmp_path_factory):
 
 
 def frames_of(ep):
-    """The episode's frames with a pose per object, as the page expands them."""
+    """The episode's frames with a pose and a height per object, as the page expands them."""
     full = []
     for fr in ep["frames"]:
-        poses = list(ep["poses"])
+        poses, heights = list(ep["poses"]), list(ep["heights"])
         for k, i in enumerate(ep["moving"]):
-            poses[i] = fr["poses"][k]
-        full.append({**fr, "poses": poses})
+            poses[i], heights[i] = fr["poses"][k], fr["heights"][k]
+        full.append({**fr, "poses": poses, "heights": heights})
     return full
+
+
+def test_a_version_1_document_still_plays(page, tmp_path):
+    # the format before the picking page: every object in every frame, no cell, no carry.
+    data = replay_data(page)
+    old = {k: v for k, v in data.items() if k not in ("speed", "cell")}
+    old["version"] = 1
+    old["episodes"] = [{**{k: v for k, v in ep.items() if k not in ("poses", "heights", "moving", "observed")},
+                        "frames": [{k: v for k, v in fr.items() if k != "gripper_offset"} for fr in frames_of(ep)]}
+                       for ep in data["episodes"]]
+    text = json.dumps(old).replace("<", "\\u003c")
+    v1 = tmp_path / "v1.html"
+    v1.write_text(re.sub(r'(id="replay-data">).*?(</script>)', lambda m: m.group(1) + text + m.group(2),
+                         page.read_text(), count=1, flags=re.S))
+    dom, shot = load(v1, "#frame=last", tmp_path)
+    probes = assert_drawn(dom, shot, ["picked", "picked", "picked"])
+    assert probes["frame"] > 5 and "cell" not in probes
 
 
 def centre(data, o, pose):
