@@ -44,7 +44,7 @@ void add_demo_command(CLI::App& app, Context& ctx, Action& action) {
       io::Json files = io::Json::array();
       write_replay(f->out, r, cell.layout, files);
       const std::string page = (std::filesystem::path(f->out) / "replay.html").string();
-      write_replay_page(page, r, cell.layout, "multi-object picking of the default table");
+      write_replay_page(page, r, cell.layout, "the default table");
       j["pictures"] = f->out;
       j["html"] = page;
       io::Json log = io::Json::array();  // a line per attempt; `mog pick` prints the whole log

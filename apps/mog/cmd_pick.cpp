@@ -110,10 +110,10 @@ void write_replay(const std::string& dir, const pick::PickingResult& r, const ph
 }
 
 void write_replay_page(const std::string& path, const pick::PickingResult& r, const physics::CellLayout& layout,
-                       const std::string& title) {
+                       const std::string& table_name) {
   if (r.attempts.empty()) throw InputError(path, {}, "no replay page: the run made no attempt (" + r.stop_detail + ")");
   viz::PickingReplayOptions options;
-  options.title = title;
+  options.title = std::string(r.mode == pick::PickMode::multi ? "multi" : "single") + "-object picking of " + table_name;
   io::write_file_atomic(path, viz::render_replay_html(viz::picking_replay(r, layout, options)));
 }
 
@@ -157,9 +157,7 @@ void add_pick_command(CLI::App& app, Context& ctx, Action& action) {
         j["replay"] = std::move(files);
       }
       if (!f->html.empty()) {
-        write_replay_page(f->html, r, cell.layout,
-                          std::string(options.mode == pick::PickMode::multi ? "multi" : "single") + "-object picking of " +
-                              (f->scene.empty() ? std::string("the default table") : f->scene));
+        write_replay_page(f->html, r, cell.layout, f->scene.empty() ? std::string("the default table") : f->scene);
         j["html"] = f->html;
       }
       ctx.print(j);

@@ -87,10 +87,10 @@ pick::PickingResult run_pick(const model::Scene& table, const pick::PickingOptio
 /// attempt_NNN.svg per attempt and final.svg into `dir` (a recorded run); their paths
 /// are appended to `files`.
 void write_replay(const std::string& dir, const pick::PickingResult& r, const physics::CellLayout& layout, io::Json& files);
-/// The replay page of a recorded run at `path` (an episode per attempt); InputError when
-/// the run made no attempt.
+/// The replay page of a recorded run at `path` (an episode per attempt), titled "multi-object
+/// picking of <table_name>" (or single-); InputError when the run made no attempt.
 void write_replay_page(const std::string& path, const pick::PickingResult& r, const physics::CellLayout& layout,
-                       const std::string& title);
+                       const std::string& table_name);
 
 /// Each registers a subcommand on `app`; `action` is set to run it.
 void add_objects_command(CLI::App& app, Context& ctx, Action& action);

@@ -34,8 +34,7 @@ bool finite_frame(const Frame& f) {
 }
 
 // the page draws at a fraction of a millimetre: lengths to 10 um, angles to 1e-4 rad and
-// times to 0.1 ms keep the document a third of its size at full precision.
-// `per_unit` is a power of ten, exact in a double, so the quotient is the double nearest
+// times to 0.1 ms halve the frames of full precision (docs/replay.md). `per_unit` is a power of ten, exact in a double, so the quotient is the double nearest
 // the decimal and prints as it; + 0.0 turns -0 into 0.
 double rounded(double v, double per_unit) { return std::round(v * per_unit) / per_unit + 0.0; }
 double length(double v) { return rounded(v, 1e5); }
