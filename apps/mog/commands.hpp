@@ -113,6 +113,10 @@ void add_run_flags(CLI::App& cmd, RunFlags& flags);
 /// its --results folder, printing what it ran. Its outputs come from the experiment's
 /// entry in experiments/registry.hpp, so `mog experiment merge` needs no code of its own.
 void run_scene_experiment(const Context& ctx, const RunFlags& flags, const experiments::SceneExperiment& experiment);
+/// The replay page of a recorded run at `path` (an episode per attempt), titled "multi-object
+/// picking of <table_name>" (or single-); InputError when the run made no attempt.
+void write_replay_page(const std::string& path, const pick::PickingResult& r, const physics::CellLayout& layout,
+                       const std::string& table_name);
 
 /// Each registers a subcommand on `app`; `action` is set to run it.
 void add_objects_command(CLI::App& app, Context& ctx, Action& action);
