@@ -1,5 +1,6 @@
 #include "cli.hpp"
 
+#include <cstdio>
 #include <exception>
 #include <iostream>
 #include <new>
@@ -12,6 +13,7 @@
 #include "mog/io/library_json.hpp"
 #include "mog/io/scene_json.hpp"
 #include "mog/model/input_error.hpp"
+#include "mog/model/limits.hpp"
 
 namespace mog::cli {
 
@@ -20,6 +22,33 @@ model::ObjectLibrary Context::library() const { return io::load_library(library_
 model::Scene Context::scene(const std::string& path, const model::ObjectLibrary& lib) const {
   if (path.empty()) return io::parse_scene(io::default_scene_text(), "<default scene>", lib);
   return io::load_scene(path, lib);
+}
+
+ObservedScene Context::observe(const std::string& path, const model::ObjectLibrary& lib,
+                               const ObservationFlags& flags) const {
+  if (flags.strict) {
+    if (!flags.overlap_tolerance.empty()) {
+      throw InputError("--overlap-tolerance", {}, "cannot be combined with --strict (which allows no overlap)");
+    }
+    return {model::ResolvedObservation{scene(path, lib), {}, {}, 0.0, 0}, model::kOverlapTolerance};
+  }
+  const model::ObservationOptions options = observation_options(flags);
+  ObservedScene s{path.empty() ? io::parse_observation(io::default_scene_text(), "<default scene>", lib, options)
+                               : io::load_observation(path, lib, options),
+                  options.overlap_tolerance_m};
+  if (err != nullptr) {
+    for (const model::PoseAdjustment& a : s.resolved.adjustments) {
+      char mm[32];
+      std::snprintf(mm, sizeof mm, "%.3f mm", 1e3 * a.distance_m);
+      *err << "mog: note: moved object \"" << s.resolved.scene.object(a.index).id() << "\" by " << mm
+           << " to separate overlapping objects\n";
+    }
+  }
+  return s;
+}
+
+void ObservedScene::report_into(io::Json& result) const {
+  if (!resolved.adjustments.empty()) result["observation"] = io::observation_to_json(resolved, overlap_tolerance_m);
 }
 
 void Context::print(const io::Json& result) const {
@@ -38,6 +67,49 @@ void add_group_flag(CLI::App& cmd, std::string& ids) {
 std::vector<std::size_t> group_of(const model::Scene& scene, const std::string& group_flag) {
   if (group_flag.empty()) return io::resolve_group(scene, {}, "--group");
   return io::resolve_group(scene, io::parse_id_list(group_flag, "--group"), "--group");
+}
+
+void add_overlap_flags(CLI::App& cmd, ObservationFlags& f) {
+  cmd.add_option("--overlap-tolerance", f.overlap_tolerance,
+                 "objects of the scene may overlap by up to this (m) and are then moved apart by the smallest "
+                 "translation (default: from --pose-sigma, else " +
+                     format_number(model::ObservationOptions{}.overlap_tolerance_m) +
+                     " m, for 1 mm / 1 degree camera error)")
+      ->type_name("M");
+  cmd.add_flag("--strict", f.strict, "refuse any overlap beyond 1 um instead of separating objects");
+}
+
+void add_pose_sigma_flag(CLI::App& cmd, std::string& text) {
+  cmd.add_option("--pose-sigma", text,
+                 "standard deviation of the observed poses' error: of x and y (m), and of yaw (rad)")
+      ->type_name("SXY,STH");
+}
+
+std::optional<model::PoseSigma> pose_sigma_of(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  const std::size_t comma = text.find(',');
+  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos) {
+    throw InputError("--pose-sigma", {}, "must be SXY,STH (m, rad), e.g. 0.001,0.0175; got \"" + text + "\"");
+  }
+  const model::PoseSigma sigma{io::parse_double(std::string_view(text).substr(0, comma), "--pose-sigma"),
+                               io::parse_double(std::string_view(text).substr(comma + 1), "--pose-sigma")};
+  model::validate_pose_sigma(sigma, "--pose-sigma");
+  return sigma;
+}
+
+model::ObservationOptions observation_options(const ObservationFlags& f) {
+  model::ObservationOptions o;
+  if (!f.overlap_tolerance.empty()) {
+    o.overlap_tolerance_m = io::parse_double(f.overlap_tolerance, "--overlap-tolerance");
+    if (o.overlap_tolerance_m < 0.0 || o.overlap_tolerance_m > model::kMaxOverlapTolerance) {
+      throw InputError("--overlap-tolerance", {},
+                       "must be a length in [0, " + format_number(model::kMaxOverlapTolerance) + "] m, got " +
+                           f.overlap_tolerance);
+    }
+  } else if (const auto sigma = pose_sigma_of(f.pose_sigma)) {
+    o.overlap_tolerance_m = model::overlap_tolerance_for(*sigma);
+  }
+  return o;
 }
 
 void add_candidate_flags(CLI::App& cmd, CandidateFlags& f) {
@@ -85,6 +157,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   app.set_version_flag("--version", "mog 0.1.0");
   Context ctx;
   ctx.out = &out;
+  ctx.err = &err;
   app.add_option("--library", ctx.library_files,
                  "extra object library file(s) (JSON, same format as data/objects/paper_objects.json)")
       ->type_name("FILE");

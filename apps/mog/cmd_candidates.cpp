@@ -14,6 +14,7 @@ struct CandidatesFlags {
   std::string scene;
   std::string group;
   CandidateFlags candidates;
+  ObservationFlags observation;
 };
 
 }  // namespace
@@ -25,10 +26,13 @@ void add_candidates_command(CLI::App& app, Context& ctx, Action& action) {
   add_scene_flag(*cmd, f->scene);
   add_group_flag(*cmd, f->group);
   add_candidate_flags(*cmd, f->candidates);
+  add_overlap_flags(*cmd, f->observation);
+  add_pose_sigma_flag(*cmd, f->observation.pose_sigma);
   cmd->callback([&ctx, &action, f] {
     action = [&ctx, f] {
       const model::ObjectLibrary lib = ctx.library();
-      const model::Scene scene = ctx.scene(f->scene, lib);
+      const ObservedScene observed = ctx.observe(f->scene, lib, f->observation);
+      const model::Scene& scene = observed.resolved.scene;
       const grasp::CandidateOptions options = candidate_options(f->candidates);
       const auto start = std::chrono::steady_clock::now();
       const grasp::GraspEvaluator ev(scene, group_of(scene, f->group));
@@ -52,6 +56,7 @@ void add_candidates_command(CLI::App& app, Context& ctx, Action& action) {
       j["collision_free"] = set.ranked.size();
       j["admissible"] = admissible;
       j["candidates"] = std::move(list);
+      observed.report_into(j);
       ctx.print(j);
     };
   });

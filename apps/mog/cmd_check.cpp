@@ -19,6 +19,7 @@ struct CheckFlags {
   std::string group;
   bool simulate = false;
   PhysicsFlags physics;
+  ObservationFlags observation;
 };
 
 }  // namespace
@@ -33,10 +34,13 @@ void add_check_command(CLI::App& app, Context& ctx, Action& action) {
   add_group_flag(*cmd, f->group);
   cmd->add_flag("--simulate", f->simulate, "also simulate the grasp in MuJoCo");
   add_physics_flags(*cmd, f->physics);
+  add_overlap_flags(*cmd, f->observation);
+  add_pose_sigma_flag(*cmd, f->observation.pose_sigma);
   cmd->callback([&ctx, &action, f] {
     action = [&ctx, f] {
       const model::ObjectLibrary lib = ctx.library();
-      const model::Scene scene = ctx.scene(f->scene, lib);
+      const ObservedScene observed = ctx.observe(f->scene, lib, f->observation);
+      const model::Scene& scene = observed.resolved.scene;
       const grasp::Grasp g = io::parse_grasp(f->grasp, "--grasp");
       const grasp::GraspEvaluator ev(scene, group_of(scene, f->group));
       io::Json result = io::check_to_json(ev, g);
@@ -45,6 +49,7 @@ void add_check_command(CLI::App& app, Context& ctx, Action& action) {
         const auto sim = physics::make_mujoco_simulator(scene, physics_options(f->physics), focus);
         result["simulation"] = io::simulation_to_json(scene, sim->simulate(g, ev.group()));
       }
+      observed.report_into(result);
       ctx.print(result);
     };
   });

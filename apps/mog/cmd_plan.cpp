@@ -17,6 +17,7 @@ struct PlanFlags {
   std::size_t threads = 1;
   CandidateFlags candidates;
   PhysicsFlags physics;
+  ObservationFlags observation;
 };
 
 }  // namespace
@@ -35,10 +36,13 @@ void add_plan_command(CLI::App& app, Context& ctx, Action& action) {
       ->capture_default_str();
   add_candidate_flags(*cmd, f->candidates);
   add_physics_flags(*cmd, f->physics);
+  add_overlap_flags(*cmd, f->observation);
+  add_pose_sigma_flag(*cmd, f->observation.pose_sigma);
   cmd->callback([&ctx, &action, f] {
     action = [&ctx, f] {
       const model::ObjectLibrary lib = ctx.library();
-      const model::Scene scene = ctx.scene(f->scene, lib);
+      const ObservedScene observed = ctx.observe(f->scene, lib, f->observation);
+      const model::Scene& scene = observed.resolved.scene;
       plan::PlannerOptions options;
       options.method = *plan::parse_method(f->method);
       options.candidates = candidate_options(f->candidates);
@@ -46,7 +50,9 @@ void add_plan_command(CLI::App& app, Context& ctx, Action& action) {
       options.threads = f->threads;
       const physics::PhysicsOptions physics = physics_options(f->physics);
       const plan::PlanResult r = plan::plan_grasp(scene, group_of(scene, f->group), options, physics);
-      ctx.print(io::plan_to_json(scene, r, physics.criterion));
+      io::Json result = io::plan_to_json(scene, r, physics.criterion);
+      observed.report_into(result);
+      ctx.print(result);
     };
   });
 }

@@ -30,6 +30,7 @@ struct RenderFlags {
   PhysicsFlags physics;
   std::string group;
   CandidateFlags candidate_flags;
+  ObservationFlags observation;
 };
 
 // colours by reason, the way a grasp planner's debug view shows why grasps were rejected.
@@ -134,12 +135,16 @@ void add_render_command(CLI::App& app, Context& ctx, Action& action) {
   cmd->add_flag("--simulate", f->simulate,
                 "with --grasp: simulate it and write frames seen from above into the folder given by --out");
   add_physics_flags(*cmd, f->physics);
+  add_overlap_flags(*cmd, f->observation);
+  add_pose_sigma_flag(*cmd, f->observation.pose_sigma);
   cmd->callback([&ctx, &action, f] {
     action = [&ctx, f] {
       const model::ObjectLibrary lib = ctx.library();
-      const model::Scene scene = ctx.scene(f->scene, lib);
+      const ObservedScene observed = ctx.observe(f->scene, lib, f->observation);
+      const model::Scene& scene = observed.resolved.scene;
       std::vector<viz::GraspMark> marks;
       io::Json result = io::Json::object();
+      observed.report_into(result);
       if (!f->grasp.empty()) {
         const grasp::Grasp g = io::parse_grasp(f->grasp, "--grasp");
         marks.push_back({.grasp = g});

@@ -1,21 +1,35 @@
 // mog scene validate [FILE]: the normalised scene, or the error with exit code 2.
+// Overlapping objects are separated first (as every command reads scenes) unless --strict.
 
 #include "commands.hpp"
 #include "mog/io/scene_json.hpp"
 
 namespace mog::cli {
 
+namespace {
+
+struct ValidateFlags {
+  std::string file;
+  ObservationFlags observation;
+};
+
+}  // namespace
+
 void add_scene_command(CLI::App& app, Context& ctx, Action& action) {
   CLI::App* scene = app.add_subcommand("scene", "Scene files");
   scene->require_subcommand(1);
   CLI::App* validate = scene->add_subcommand(
-      "validate", "Validate a scene and print it normalised (the built-in default scene without FILE)");
-  auto file = std::make_shared<std::string>();
-  validate->add_option("FILE", *file, "scene JSON file, or - for standard input");
-  validate->callback([&ctx, &action, file] {
-    action = [&ctx, file] {
+      "validate",
+      "Validate a scene and print it normalised, overlapping objects moved apart (the built-in default scene "
+      "without FILE); what was moved is noted on stderr");
+  auto f = std::make_shared<ValidateFlags>();
+  validate->add_option("FILE", f->file, "scene JSON file, or - for standard input");
+  add_overlap_flags(*validate, f->observation);
+  add_pose_sigma_flag(*validate, f->observation.pose_sigma);
+  validate->callback([&ctx, &action, f] {
+    action = [&ctx, f] {
       const model::ObjectLibrary lib = ctx.library();
-      ctx.print(io::scene_to_json(ctx.scene(*file, lib)));
+      ctx.print(io::scene_to_json(ctx.observe(f->file, lib, f->observation).resolved.scene));
     };
   });
 }

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,19 +14,52 @@
 #include "mog/io/json_read.hpp"
 #include "mog/physics/grasp_simulator.hpp"
 #include "mog/model/object_shape.hpp"
+#include "mog/model/observation.hpp"
 #include "mog/model/scene.hpp"
 
 namespace mog::cli {
+
+/// How a command reads a scene file: as a camera's observation, whose overlaps up to a
+/// tolerance are separated (the default), or strictly (--strict: no overlap beyond
+/// 1 um). See model/observation.hpp.
+struct ObservationFlags {
+  std::string overlap_tolerance;  ///< --overlap-tolerance M; empty: from --pose-sigma, or the default
+  std::string pose_sigma;         ///< --pose-sigma SXY,STH; empty: exact poses
+  bool strict = false;            ///< --strict
+};
+/// --overlap-tolerance M and --strict.
+void add_overlap_flags(CLI::App& cmd, ObservationFlags& flags);
+/// --pose-sigma SXY,STH (m, rad): the standard deviation of the observation's position
+/// (each of x and y) and yaw error.
+void add_pose_sigma_flag(CLI::App& cmd, std::string& text);
+/// The sigma of a --pose-sigma value; nullopt when empty. Throws InputError naming the flag.
+std::optional<model::PoseSigma> pose_sigma_of(const std::string& text);
+/// The options the flags ask for: --overlap-tolerance when given, else the tolerance of
+/// --pose-sigma when given, else the default (model::ObservationOptions).
+model::ObservationOptions observation_options(const ObservationFlags& flags);
+
+/// An observed scene and what was done to it.
+struct ObservedScene {
+  model::ResolvedObservation resolved;
+  double overlap_tolerance_m = 0.0;  ///< 1 um with --strict
+  /// `result["observation"]` = the adjustments, when any object was moved.
+  void report_into(io::Json& result) const;
+};
 
 /// What every command shares: the library files given with --library.
 struct Context {
   std::vector<std::string> library_files;
   std::ostream* out = nullptr;
+  std::ostream* err = nullptr;
 
   /// The built-in library plus --library files.
   [[nodiscard]] model::ObjectLibrary library() const;
-  /// The scene of a --scene value; the built-in default scene when `path` is empty.
+  /// The scene of a --scene value, strictly; the built-in default scene when `path` is empty.
   [[nodiscard]] model::Scene scene(const std::string& path, const model::ObjectLibrary& library) const;
+  /// The scene of a --scene value read by the observation flags. Moved objects are also
+  /// noted on `err`, one line each.
+  [[nodiscard]] ObservedScene observe(const std::string& path, const model::ObjectLibrary& library,
+                                      const ObservationFlags& flags) const;
   /// Writes a result document to `out`, pretty-printed.
   void print(const io::Json& result) const;
 };

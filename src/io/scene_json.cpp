@@ -97,32 +97,90 @@ model::Gripper read_gripper(const Json& j, const std::string& path) {
 
 }  // namespace
 
-model::Scene parse_scene(std::string_view text, const std::string& source, const model::ObjectLibrary& library) {
+namespace {
+
+struct SceneParts {
+  std::vector<model::SceneObject> objects;
+  model::Gripper gripper;
+};
+
+SceneParts read_scene_parts(std::string_view text, const std::string& source, const model::ObjectLibrary& library) {
+  const Json doc = parse_json(text, source);
+  require_object(doc, "(document)");
+  reject_unknown_keys(doc, {"objects", "gripper", "name", "description"}, "");
+  for (const char* key : {"name", "description"}) {
+    if (const Json* v = optional_field(doc, key)) require_string(*v, key);
+  }
+  const Json& objects = require_array(require_field(doc, "objects", ""), "objects");
+  if (objects.empty()) throw InputError({}, "objects", "is empty; a scene needs at least one object");
+  if (objects.size() > model::kMaxSceneObjects) {
+    throw InputError({}, "objects",
+                     "has " + std::to_string(objects.size()) + " objects, at most " +
+                         std::to_string(model::kMaxSceneObjects) + " are supported");
+  }
+  SceneParts parts;
+  parts.objects.reserve(objects.size());
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    parts.objects.push_back(read_object(objects[i], path_index("objects", i), library));
+  }
+  if (const Json* g = optional_field(doc, "gripper")) parts.gripper = read_gripper(*g, "gripper");
+  return parts;
+}
+
+// errors from `build` name `source` when they do not name a file already.
+template <typename F>
+auto attributed(const std::string& source, F&& build) {
   try {
-    const Json doc = parse_json(text, source);
-    require_object(doc, "(document)");
-    reject_unknown_keys(doc, {"objects", "gripper", "name", "description"}, "");
-    for (const char* key : {"name", "description"}) {
-      if (const Json* v = optional_field(doc, key)) require_string(*v, key);
-    }
-    const Json& objects = require_array(require_field(doc, "objects", ""), "objects");
-    if (objects.empty()) throw InputError({}, "objects", "is empty; a scene needs at least one object");
-    if (objects.size() > model::kMaxSceneObjects) {
-      throw InputError({}, "objects",
-                       "has " + std::to_string(objects.size()) + " objects, at most " +
-                           std::to_string(model::kMaxSceneObjects) + " are supported");
-    }
-    std::vector<model::SceneObject> parsed;
-    parsed.reserve(objects.size());
-    for (std::size_t i = 0; i < objects.size(); ++i) {
-      parsed.push_back(read_object(objects[i], path_index("objects", i), library));
-    }
-    model::Gripper gripper;
-    if (const Json* g = optional_field(doc, "gripper")) gripper = read_gripper(*g, "gripper");
-    return model::Scene::make(std::move(parsed), gripper);
+    return build();
   } catch (const InputError& e) {
     throw e.source().empty() ? e.with_source(source) : e;
   }
+}
+
+Json pose_json(const geom::Pose2& p) { return Json::array({p.x, p.y, model::wrap_angle(p.theta)}); }
+
+}  // namespace
+
+model::Scene parse_scene(std::string_view text, const std::string& source, const model::ObjectLibrary& library) {
+  return attributed(source, [&] {
+    SceneParts parts = read_scene_parts(text, source, library);
+    return model::Scene::make(std::move(parts.objects), std::move(parts.gripper));
+  });
+}
+
+model::ResolvedObservation parse_observation(std::string_view text, const std::string& source,
+                                             const model::ObjectLibrary& library,
+                                             const model::ObservationOptions& options) {
+  return attributed(source, [&] {
+    SceneParts parts = read_scene_parts(text, source, library);
+    return model::resolve_observation(std::move(parts.objects), std::move(parts.gripper), options);
+  });
+}
+
+model::ResolvedObservation load_observation(const std::string& path, const model::ObjectLibrary& library,
+                                            const model::ObservationOptions& options) {
+  return parse_observation(read_text_file(path), path == "-" ? "<stdin>" : path, library, options);
+}
+
+Json observation_to_json(const model::ResolvedObservation& r, double overlap_tolerance_m) {
+  const model::Scene& s = r.scene;
+  Json overlaps = Json::array();
+  for (const model::ObservedOverlap& o : r.overlaps) {
+    overlaps.push_back({{"objects", {s.object(o.first).id(), s.object(o.second).id()}}, {"depth", o.depth_m}});
+  }
+  Json adjusted = Json::array();
+  for (const model::PoseAdjustment& a : r.adjustments) {
+    adjusted.push_back({{"id", s.object(a.index).id()},
+                        {"observed", pose_json(a.observed)},
+                        {"resolved", pose_json(a.resolved)},
+                        {"distance", a.distance_m}});
+  }
+  Json j = Json::object();
+  j["overlap_tolerance"] = overlap_tolerance_m;
+  j["overlaps"] = std::move(overlaps);
+  j["adjusted"] = std::move(adjusted);
+  j["max_adjustment"] = r.max_adjustment_m;
+  return j;
 }
 
 model::Scene load_scene(const std::string& path, const model::ObjectLibrary& library) {
@@ -155,7 +213,7 @@ Json scene_to_json(const model::Scene& scene) {
       j["height"] = s.height_m;
       if (!s.color_name.empty()) j["color"] = s.color_name;
     }
-    j["pose"] = {o.pose().x, o.pose().y, model::wrap_angle(o.pose().theta)};
+    j["pose"] = pose_json(o.pose());
     objects.push_back(std::move(j));
   }
   Json doc = Json::object();

@@ -87,6 +87,67 @@ TEST_F(Cli, ValidateDefaultSceneWithoutFile) {
   EXPECT_EQ(io::Json::parse(r.out)["objects"].size(), 3u);
 }
 
+// two 25 mm cubes 2 mm into each other, as a camera might see two touching cubes.
+constexpr const char* kOverlapping = R"({"objects": [{"id": "a", "shape": "small_yellow_cube", "pose": [0, 0, 0]},
+  {"id": "b", "shape": "small_yellow_cube", "pose": [0.023, 0, 0]}, {"id": "c", "shape": "r_1", "pose": [0, 0.06, 0]}]})";
+
+TEST_F(Cli, ValidateSeparatesOverlappingObjectsAndSaysWhichMoved) {
+  const std::string scene = file("s.json", kOverlapping);
+  const Outcome r = mog({"scene", "validate", scene});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("moved object \"a\" by 1.001 mm"));
+  EXPECT_THAT(r.err, HasSubstr("moved object \"b\" by 1.001 mm"));
+  EXPECT_THAT(r.err, ::testing::Not(HasSubstr("\"c\"")));
+  const io::Json j = io::Json::parse(r.out);
+  EXPECT_NEAR(j["objects"][0]["pose"][0].get<double>(), -0.0010005, 1e-12);
+  EXPECT_NEAR(j["objects"][1]["pose"][0].get<double>(), 0.0240005, 1e-12);
+  EXPECT_EQ(j["objects"][2]["pose"][1].get<double>(), 0.06);
+  // the printed scene is valid even strictly.
+  const std::string resolved = file("resolved.json", r.out);
+  const Outcome again = mog({"scene", "validate", "--strict", resolved});
+  EXPECT_EQ(again.code, 0) << again.err;
+  EXPECT_TRUE(again.err.empty());
+}
+
+TEST_F(Cli, StrictAndSmallTolerancesRejectTheOverlap) {
+  const std::string scene = file("s.json", kOverlapping);
+  const Outcome strict = mog({"scene", "validate", "--strict", scene});
+  EXPECT_EQ(strict.code, 2);
+  EXPECT_THAT(strict.err, HasSubstr("objects[1]: object \"b\" overlaps object \"a\" (objects[0]) by 0.002 m\n"));
+  const Outcome tight = mog({"scene", "validate", "--overlap-tolerance", "0.0015", scene});
+  EXPECT_EQ(tight.code, 2);
+  EXPECT_THAT(tight.err, HasSubstr("by 0.002 m, more than the overlap tolerance of 0.0015 m"));
+  // --pose-sigma sets the tolerance: 0.2 mm and 0.2 degrees give 0.93 mm, 0.5 mm / 0.5 degrees 2.3 mm.
+  EXPECT_EQ(mog({"scene", "validate", "--pose-sigma", "0.0002,0.0035", scene}).code, 2);
+  EXPECT_EQ(mog({"scene", "validate", "--pose-sigma", "0.0005,0.0087", scene}).code, 0);
+  // an explicit tolerance wins over the sigma.
+  EXPECT_EQ(mog({"scene", "validate", "--pose-sigma", "0.0002,0.0035", "--overlap-tolerance", "0.003", scene}).code, 0);
+}
+
+TEST_F(Cli, CommandsReportTheAdjustmentInTheirOutput) {
+  const std::string scene = file("s.json", kOverlapping);
+  const Outcome plan = mog({"plan", "--scene", scene, "--group", "a,b"});
+  ASSERT_EQ(plan.code, 0) << plan.err;
+  const io::Json j = io::Json::parse(plan.out);
+  ASSERT_TRUE(j.contains("observation"));
+  EXPECT_EQ(j["observation"]["adjusted"].size(), 2u);
+  EXPECT_EQ(j["observation"]["adjusted"][0]["id"], "a");
+  EXPECT_NEAR(j["observation"]["adjusted"][0]["distance"].get<double>(), 0.0010005, 1e-12);
+  EXPECT_NEAR(j["observation"]["overlaps"][0]["depth"].get<double>(), 0.002, 1e-12);
+  EXPECT_EQ(j["observation"]["overlaps"][0]["objects"], io::Json::array({"a", "b"}));
+  for (const auto& args : std::vector<std::vector<std::string>>{{"candidates", "--scene", scene},
+                                                                 {"check", "--scene", scene, "--grasp", "0.012,0,0"}}) {
+    const Outcome r = mog(args);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(io::Json::parse(r.out)["observation"]["adjusted"].size(), 2u) << args[0];
+  }
+  // nothing moved, nothing reported.
+  const Outcome clean = mog({"plan"});
+  ASSERT_EQ(clean.code, 0);
+  EXPECT_FALSE(io::Json::parse(clean.out).contains("observation"));
+  EXPECT_TRUE(clean.err.empty());
+}
+
 TEST_F(Cli, BadSceneExitsTwoWithFileFieldAndValue) {
   const std::string scene = file("bad.json", R"({"objects": [{"id": "a", "shape": "r_1", "pose": [0, 0, "x"]}]})");
   const Outcome r = mog({"scene", "validate", scene});

@@ -35,6 +35,8 @@ void write_inputs(const fs::path& d) {
   put("empty.json", "");
   put("overlap.json", R"({"objects": [{"id": "a", "shape": "small_yellow_cube", "pose": [0, 0, 0]},
                                        {"id": "b", "shape": "small_yellow_cube", "pose": [0.01, 0, 0]}]})");
+  put("slight_overlap.json", R"({"objects": [{"id": "a", "shape": "small_yellow_cube", "pose": [0, 0, 0]},
+                                              {"id": "b", "shape": "small_yellow_cube", "pose": [0.023, 0, 0]}]})");
   put("nonconvex.json",
       R"({"objects": [{"id": "a", "vertices": [[0,0],[0.02,0],[0.02,0.02],[0.01,0.005],[0,0.02]], "height": 0.02, "pose": [0,0,0]}]})");
   put("badlib.json", R"({"objects": [{"name": "x", "vertices": [[0,0],[1,0]], "height": 0.01}]})");
@@ -76,6 +78,12 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"validate_binary", {"scene", "validate", "$D/binary.json"}, "not valid UTF-8"},
         Case{"validate_empty", {"scene", "validate", "$D/empty.json"}, "is empty"},
         Case{"validate_overlap", {"scene", "validate", "$D/overlap.json"}, "\"b\" overlaps object \"a\""},
+        Case{"validate_overlap_beyond_tolerance", {"scene", "validate", "$D/slight_overlap.json", "--overlap-tolerance", "0.001"},
+             "more than the overlap tolerance of 0.001 m"},
+        Case{"validate_strict_with_tolerance", {"scene", "validate", "--strict", "--overlap-tolerance", "0.001"},
+             "cannot be combined with --strict"},
+        Case{"validate_negative_tolerance", {"scene", "validate", "--overlap-tolerance", "-0.001"},
+             "--overlap-tolerance: must be a length in [0, 0.1] m"},
         Case{"validate_nonconvex", {"scene", "validate", "$D/nonconvex.json"}, "objects[0].vertices: not convex"},
         Case{"validate_two_files", {"scene", "validate", "$D/good.json", "$D/good.json"}, "mog:"},
         Case{"validate_bad_library", {"--library", "$D/badlib.json", "scene", "validate", "$D/good.json"},
@@ -91,6 +99,8 @@ INSTANTIATE_TEST_SUITE_P(
              "unknown object id \"zz\""},
         Case{"check_empty_group", {"check", "--scene", "$D/good.json", "--grasp", "0,0,0", "--group", ","}, "empty id"},
         Case{"check_bad_criterion", {"check", "--grasp", "0,0,0", "--simulate", "--criterion", "hold"}, "--criterion"},
+        Case{"check_strict_overlap", {"check", "--scene", "$D/slight_overlap.json", "--grasp", "0,0,0", "--strict"},
+             "\"b\" overlaps object \"a\" (objects[0]) by 0.002 m"},
         Case{"check_bad_scene", {"check", "--scene", "$D/overlap.json", "--grasp", "0,0,0"}, "overlaps"},
         // candidates
         Case{"candidates_zero_positions", {"candidates", "--positions", "0"}, "--positions"},
@@ -105,6 +115,10 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"plan_bad_method", {"plan", "--method", "fastest"}, "--method"},
         Case{"plan_bad_seed", {"plan", "--seed", "1.5"}, "--seed"},
         Case{"plan_missing_scene", {"plan", "--scene", "$D/missing.json"}, "cannot open"},
+        Case{"plan_pose_sigma_one_value", {"plan", "--pose-sigma", "0.001"}, "--pose-sigma: must be SXY,STH"},
+        Case{"plan_pose_sigma_negative", {"plan", "--pose-sigma", "-0.001,0.01"}, "position sigma must be a length"},
+        Case{"plan_pose_sigma_text", {"plan", "--pose-sigma", "1mm,1deg"}, "--pose-sigma"},
+        Case{"check_pose_sigma_huge_yaw", {"check", "--grasp", "0,0,0", "--pose-sigma", "0.001,3"}, "yaw sigma"},
         Case{"plan_bad_flag", {"plan", "--frobnicate"}, "frobnicate"},
         // render
         Case{"render_no_out", {"render"}, "--out"},

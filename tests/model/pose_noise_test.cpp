@@ -45,7 +45,7 @@ TEST(PoseNoise, PerturbsEachCoordinateBySigma) {
 
 TEST(PoseNoise, ValidatesSigma) {
   EXPECT_NO_THROW(validate_pose_sigma({0.001, 0.02}, "--pose-sigma"));
-  for (const PoseSigma bad : {PoseSigma{-0.001, 0.0}, PoseSigma{0.0, -1.0}, PoseSigma{0.5, 0.0}, PoseSigma{0.0, 2.0},
+  for (const PoseSigma bad : {PoseSigma{-0.001, 0.0}, PoseSigma{0.0, -1.0}, PoseSigma{0.05, 0.0}, PoseSigma{0.0, 0.6},
                               PoseSigma{std::numeric_limits<double>::quiet_NaN(), 0.0}}) {
     try {
       validate_pose_sigma(bad, "--pose-sigma");

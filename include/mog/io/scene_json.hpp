@@ -18,6 +18,7 @@
 
 #include "mog/io/json_read.hpp"
 #include "mog/model/object_shape.hpp"
+#include "mog/model/observation.hpp"
 #include "mog/model/scene.hpp"
 
 namespace mog::io {
@@ -28,6 +29,22 @@ model::Scene parse_scene(std::string_view text, const std::string& source, const
 
 /// read_text_file + parse_scene.
 model::Scene load_scene(const std::string& path, const model::ObjectLibrary& library);
+
+/// Parses a scene document as a camera's observation: like parse_scene, except that
+/// objects may overlap by up to options.overlap_tolerance_m and are then separated
+/// (model::resolve_observation). Throws InputError naming `source`, the path and the value.
+model::ResolvedObservation parse_observation(std::string_view text, const std::string& source,
+                                             const model::ObjectLibrary& library,
+                                             const model::ObservationOptions& options = {});
+
+/// read_text_file + parse_observation.
+model::ResolvedObservation load_observation(const std::string& path, const model::ObjectLibrary& library,
+                                            const model::ObservationOptions& options = {});
+
+/// What resolving an observation changed: {"overlap_tolerance": m, "overlaps":
+/// [{"objects": [id, id], "depth": m}], "adjusted": [{"id", "observed": pose, "resolved":
+/// pose, "distance": m}], "max_adjustment": m}; poses [x, y, theta] (m, m, rad).
+Json observation_to_json(const model::ResolvedObservation& r, double overlap_tolerance_m);
 
 /// The normalised scene: itself a valid scene document (library objects by name, inline
 /// shapes with counter-clockwise vertices, angles wrapped to (-pi, pi], the full gripper).

@@ -26,6 +26,10 @@ inline constexpr double kToleranceSigmas = 3.0;
 /// Lever arm of a yaw error (m): half the 50 mm plates, the paper's longest objects.
 inline constexpr double kToleranceLeverArm = 0.025;
 
+/// Largest overlap tolerance accepted (m): 0.1 m, the tolerance of the largest sigma
+/// (kMaxPoseSigmaXy, kMaxPoseSigmaTheta); more is a unit mistake.
+inline constexpr double kMaxOverlapTolerance = 0.1;
+
 /// The pose error of an overhead RGB-D estimate of objects a few centimetres across:
 /// 1 mm and 1 degree. The default tolerance is the one for this noise.
 inline constexpr PoseSigma kCameraPoseSigma{0.001, 0.017453292519943295};

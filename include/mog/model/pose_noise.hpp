@@ -20,9 +20,10 @@ struct PoseSigma {
   friend bool operator==(const PoseSigma&, const PoseSigma&) = default;
 };
 
-/// Largest sigma accepted: 0.1 m and 1 rad (beyond that a pose says nothing).
-inline constexpr double kMaxPoseSigmaXy = 0.1;
-inline constexpr double kMaxPoseSigmaTheta = 1.0;
+/// Largest sigma accepted: 20 mm and 0.5 rad; beyond that the pose of an object a few
+/// centimetres across says nothing.
+inline constexpr double kMaxPoseSigmaXy = 0.02;
+inline constexpr double kMaxPoseSigmaTheta = 0.5;
 
 /// Throws InputError (at `source`) unless both sigmas are finite, >= 0 and within the
 /// limits above.
