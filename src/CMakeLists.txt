@@ -26,10 +26,18 @@ mog_module(model DEPS mog::geom SOURCES
   model/pose_noise.cpp
   model/observation.cpp)
 
+mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/builtin_success_model.cpp
+  ${PROJECT_SOURCE_DIR}/data/models/success_model.txt mog::grasp builtin_success_model_text)
+
 mog_module(grasp DEPS mog::model SOURCES
   grasp/grasp.cpp
   grasp/conditions.cpp
-  grasp/candidates.cpp)
+  grasp/candidates.cpp
+  grasp/robustness.cpp
+  grasp/features.cpp
+  grasp/success_model.cpp
+  grasp/ranking.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/builtin_success_model.cpp)
 
 mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
   ${PROJECT_SOURCE_DIR}/data/objects/paper_objects.json mog::io builtin_library_text)
@@ -59,7 +67,9 @@ mog_module(experiments DEPS mog::plan mog::io mog::viz SOURCES
   experiments/planning_experiment.cpp
   experiments/conditions_experiment.cpp
   experiments/report.cpp
-  experiments/figures.cpp)
+  experiments/figures.cpp
+  experiments/ranking_fit.cpp
+  experiments/robustness_experiment.cpp)
 
 # Debian's MuJoCo 2.2.2 package exports /usr/include/libqhull_r/, which exists only with
 # libqhull-dev; MuJoCo's public headers need none of it, so drop the dangling path.
@@ -74,6 +84,15 @@ mog_module(physics DEPS mog::grasp SOURCES
 target_link_libraries(mog_physics PRIVATE mujoco::mujoco Threads::Threads)
 
 mog_module(plan DEPS mog::physics SOURCES
-  plan/grasp_planner.cpp)
+  plan/grasp_planner.cpp
+  plan/grasp_verifier.cpp)
 target_link_libraries(mog_plan PRIVATE Threads::Threads)
 target_link_libraries(mog_experiments PRIVATE Threads::Threads)
+
+# XGBoost (Debian's libxgboost-dev) fits the predicted ranking's model; only the fitting
+# command links it. Its CMake package names an executable Debian does not ship, so the
+# library is found directly.
+find_library(MOG_XGBOOST_LIBRARY xgboost REQUIRED)
+find_path(MOG_XGBOOST_INCLUDE_DIR xgboost/c_api.h REQUIRED)
+target_link_libraries(mog_experiments PRIVATE ${MOG_XGBOOST_LIBRARY})
+target_include_directories(mog_experiments SYSTEM PRIVATE ${MOG_XGBOOST_INCLUDE_DIR})

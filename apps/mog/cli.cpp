@@ -134,6 +134,12 @@ grasp::CandidateOptions candidate_options(const CandidateFlags& f) {
   return o;
 }
 
+void add_ranking_flag(CLI::App& cmd, std::string& text, const std::string& what) {
+  cmd.add_option("--ranking", text, "the order candidates are simulated in: " + what)
+      ->check(CLI::IsMember({"area", "predicted"}))
+      ->capture_default_str();
+}
+
 void add_physics_flags(CLI::App& cmd, PhysicsFlags& f) {
   cmd.add_option("--criterion", f.criterion,
                  "what a successful simulated grasp is: lift (close near-frictionless, then lift every group "

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "mog/grasp/ranking.hpp"
 #include "mog/io/grasp_json.hpp"
 
 namespace mog::cli {
@@ -15,17 +16,21 @@ struct CandidatesFlags {
   std::string group;
   CandidateFlags candidates;
   ObservationFlags observation;
+  std::string ranking = "predicted";
 };
 
 }  // namespace
 
 void add_candidates_command(CLI::App& app, Context& ctx, Action& action) {
   CLI::App* cmd = app.add_subcommand(
-      "candidates", "Generate grasp candidates over the group's hull, check them and rank them by total area");
+      "candidates", "Generate grasp candidates over the group's hull, check them and rank them (by predicted success, or --ranking area)");
   auto f = std::make_shared<CandidatesFlags>();
   add_scene_flag(*cmd, f->scene);
   add_group_flag(*cmd, f->group);
   add_candidate_flags(*cmd, f->candidates);
+  add_ranking_flag(*cmd, f->ranking,
+                   "predicted (admissible candidates by the success a fitted model predicts, averaged over "
+                   "perturbed copies with --pose-sigma) or area (the paper's: total area)");
   add_overlap_flags(*cmd, f->observation);
   add_pose_sigma_flag(*cmd, f->observation.pose_sigma);
   cmd->callback([&ctx, &action, f] {
@@ -36,7 +41,12 @@ void add_candidates_command(CLI::App& app, Context& ctx, Action& action) {
       const grasp::CandidateOptions options = candidate_options(f->candidates);
       const auto start = std::chrono::steady_clock::now();
       const grasp::GraspEvaluator ev(scene, group_of(scene, f->group));
-      const grasp::CandidateSet set = grasp::generate_candidates(ev, options);
+      grasp::CandidateSet set = grasp::generate_candidates(ev, options);
+      grasp::RankingOptions ranking{*grasp::parse_ranking(f->ranking), nullptr, std::nullopt};
+      if (const auto sigma = pose_sigma_of(f->observation.pose_sigma)) {
+        ranking.robustness = grasp::RobustnessOptions{.sigma = *sigma, .samples = 32, .seed = options.seed};
+      }
+      grasp::rank_candidates(ev, set, ranking);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       io::Json list = io::Json::array();
       std::size_t admissible = 0;
@@ -50,6 +60,7 @@ void add_candidates_command(CLI::App& app, Context& ctx, Action& action) {
       j["h_fmin"] = set.h_fmin;
       j["time_s"] = seconds;
       j["scheme"] = std::string(grasp::to_string(options.scheme));
+      j["ranking"] = f->ranking;
       j["positions"] = set.positions;
       j["orientations"] = options.num_orientations;
       j["generated"] = set.generated();

@@ -15,6 +15,7 @@ struct PlanFlags {
   std::string group;
   std::string method = "gp";
   std::size_t threads = 1;
+  std::string ranking = "predicted";
   CandidateFlags candidates;
   PhysicsFlags physics;
   ObservationFlags observation;
@@ -35,6 +36,9 @@ void add_plan_command(CLI::App& app, Context& ctx, Action& action) {
       ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
       ->capture_default_str();
   add_candidate_flags(*cmd, f->candidates);
+  add_ranking_flag(*cmd, f->ranking,
+                   "predicted (the success a fitted model predicts; with --pose-sigma averaged over perturbed "
+                   "copies, and the answer verified on them) or area (the paper's)");
   add_physics_flags(*cmd, f->physics);
   add_overlap_flags(*cmd, f->observation);
   add_pose_sigma_flag(*cmd, f->observation.pose_sigma);
@@ -48,9 +52,12 @@ void add_plan_command(CLI::App& app, Context& ctx, Action& action) {
       options.candidates = candidate_options(f->candidates);
       options.seed = options.candidates.seed;
       options.threads = f->threads;
+      options.ranking = *grasp::parse_ranking(f->ranking);
+      options.pose_sigma = pose_sigma_of(f->observation.pose_sigma);
       const physics::PhysicsOptions physics = physics_options(f->physics);
       const plan::PlanResult r = plan::plan_grasp(scene, group_of(scene, f->group), options, physics);
       io::Json result = io::plan_to_json(scene, r, physics.criterion);
+      if (plan::ranks(r.method)) result["ranking"] = f->ranking;
       observed.report_into(result);
       ctx.print(result);
     };

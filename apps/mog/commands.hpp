@@ -84,6 +84,9 @@ struct CandidateFlags {
 void add_candidate_flags(CLI::App& cmd, CandidateFlags& flags);
 grasp::CandidateOptions candidate_options(const CandidateFlags& flags);
 
+/// --ranking area|predicted into `text` (which holds the default); `what` is the help.
+void add_ranking_flag(CLI::App& cmd, std::string& text, const std::string& what);
+
 /// Flags of the physics check.
 struct PhysicsFlags {
   std::string criterion = "lift";

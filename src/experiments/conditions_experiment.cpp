@@ -55,7 +55,10 @@ ConditionsExperimentResult run_conditions_experiment(const ConditionsExperimentO
       std::vector<std::size_t> group(scene.size());
       for (std::size_t i = 0; i < group.size(); ++i) group[i] = i;
       const grasp::GraspEvaluator ev(scene, group);
-      const grasp::CandidateSet set = grasp::generate_candidates(ev, o.candidates);
+      grasp::CandidateSet set = grasp::generate_candidates(ev, o.candidates);
+      if (o.admissible_only) {
+        std::erase_if(set.ranked, [](const grasp::Candidate& c) { return c.conditions.reason != grasp::Reason::admissible; });
+      }
       std::vector<geom::Vec2> focus;
       for (const model::SceneObject& obj : scene.objects()) {
         focus.insert(focus.end(), obj.footprint().vertices().begin(), obj.footprint().vertices().end());
@@ -63,8 +66,14 @@ ConditionsExperimentResult run_conditions_experiment(const ConditionsExperimentO
       const auto sim = physics::make_mujoco_simulator(scene, o.physics, focus);
       const std::vector<physics::Verdict> verdicts = simulate_all(*sim, set.ranked, group, threads);
       ++counts.scenes;
+      const grasp::FeatureExtractor extractor(ev);
       for (std::size_t i = 0; i < set.ranked.size(); ++i) {
         const grasp::ConditionResult& c = set.ranked[i].conditions;
+        if (o.record_candidates) {
+          result.candidates.push_back({n, counts.scenes - 1, set.ranked[i].index,
+                                       c.reason == grasp::Reason::admissible, extractor.features(set, set.ranked[i]),
+                                       verdicts[i]});
+        }
         ++counts.candidates;
         const bool area_fails = !c.area_ok;
         const bool diameter_fails = !c.diameter_ok;  // too_wide groups fail it everywhere

@@ -1,6 +1,7 @@
 #include "mog/experiments/figures.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "mog/viz/bar_chart.hpp"
 
@@ -50,6 +51,31 @@ std::string conditions_plot_svg(const ConditionsExperimentResult& r) {
   }
   c.series = {area, diameter, either};
   return viz::render_bar_chart_svg(c, 720.0);
+}
+
+std::string robustness_plot_svg(const RobustnessExperimentResult& r) {
+  viz::BarChart held{.title = "(a) returned grasps that hold on the true scene", .y_label = "share of returned grasps (%)"};
+  viz::BarChart sims{.title = "(b) simulations per plan", .y_label = "mean simulations"};
+  for (const model::PoseSigma& s : r.options.noise) {
+    char label[64];
+    std::snprintf(label, sizeof label, "%.1f mm, %.1f deg", 1e3 * s.xy_m, s.theta_rad * 180.0 / 3.141592653589793);
+    held.groups.emplace_back(label);
+    sims.groups.emplace_back(label);
+  }
+  for (std::size_t p = 0; p < r.options.planners.size(); ++p) {
+    const std::string color = kMethodColors[p % 4];
+    viz::BarSeries h{.name = r.options.planners[p].name(), .color = color};
+    viz::BarSeries k{.name = r.options.planners[p].name(), .color = color};
+    for (const RobustnessSummary& s : r.summaries) {
+      if (s.planner != p) continue;
+      h.values.push_back(100.0 * share(s.held, s.found));
+      k.values.push_back(s.simulations.mean);
+      k.errors.push_back(s.simulations.ci95);
+    }
+    held.series.push_back(std::move(h));
+    sims.series.push_back(std::move(k));
+  }
+  return viz::render_bar_charts_svg({held, sims});
 }
 
 }  // namespace mog::experiments

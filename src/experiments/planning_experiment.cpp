@@ -48,6 +48,7 @@ PlanningExperimentResult run_planning_experiment(const PlanningExperimentOptions
         po.candidates = o.candidates;
         po.seed = o.seed + 7919 * (k + 1) + n;  // the random order differs per scene
         po.threads = o.threads;
+        po.ranking = o.ranking;
         const plan::PlanResult r = plan::plan_grasp(scene, group, po, o.physics);
         result.records.push_back({n, k, m, r.found, r.collision_free, r.filtered, r.simulated, r.inconclusive,
                                   r.planning_time_s, r.simulation_times_s});

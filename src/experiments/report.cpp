@@ -38,6 +38,7 @@ io::Json planning_to_json(const PlanningExperimentResult& r, bool records) {
   opts["criterion"] = std::string(physics::to_string(o.physics.criterion));
   opts["positions"] = o.candidates.num_positions;
   opts["orientations"] = o.candidates.num_orientations;
+  opts["ranking"] = std::string(grasp::to_string(o.ranking));
   io::Json j = io::Json::object();
   j["experiment"] = "planning";
   j["options"] = std::move(opts);
@@ -114,6 +115,49 @@ io::Json conditions_to_json(const ConditionsExperimentResult& r) {
   io::Json per = io::Json::array();
   for (const ConditionCounts& c : r.by_objects) per.push_back(counts_to_json(c));
   j["by_objects"] = std::move(per);
+  return j;
+}
+
+io::Json robustness_to_json(const RobustnessExperimentResult& r, bool records) {
+  const RobustnessExperimentOptions& o = r.options;
+  io::Json noise = io::Json::array();
+  for (const model::PoseSigma& s : o.noise) noise.push_back({{"xy", s.xy_m}, {"theta", s.theta_rad}});
+  io::Json planners = io::Json::array();
+  for (const RobustnessPlanner& p : o.planners) planners.push_back(p.name());
+  io::Json j = io::Json::object();
+  j["experiment"] = "robustness";
+  j["options"] = {{"object_counts", o.object_counts},
+                  {"combinations", o.combinations},
+                  {"scenes_per_combination", o.scenes_per_combination},
+                  {"noise", noise},
+                  {"planners", planners},
+                  {"seed", o.seed},
+                  {"criterion", std::string(physics::to_string(o.physics.criterion))}};
+  io::Json rows = io::Json::array();
+  for (const RobustnessSummary& s : r.summaries) {
+    rows.push_back({{"noise", noise[s.noise]},
+                    {"planner", o.planners[s.planner].name()},
+                    {"observations", s.observations},
+                    {"planned", s.planned},
+                    {"planned_share", share(s.planned, s.observations)},
+                    {"found", s.found},
+                    {"held", s.held},
+                    {"held_share_of_returned", share(s.held, s.found)},
+                    {"simulations_per_plan", summary_to_json(s.simulations)},
+                    {"planning_time_s", summary_to_json(s.planning_time_s)}});
+  }
+  j["results"] = std::move(rows);
+  if (records) {
+    io::Json list = io::Json::array();
+    for (const RobustnessRecord& p : r.records) {
+      list.push_back({{"objects", p.objects}, {"scene", p.scene}, {"noise", p.noise},
+                      {"planner", o.planners[p.planner].name()}, {"planned", p.planned}, {"found", p.found},
+                      {"held", p.held}, {"max_adjustment", p.max_adjustment_m}, {"simulated", p.simulated},
+                      {"verification_simulations", p.verification_simulations},
+                      {"planning_time_s", p.planning_time_s}});
+    }
+    j["records"] = std::move(list);
+  }
   return j;
 }
 

@@ -46,6 +46,7 @@ Json candidate_to_json(const grasp::GraspEvaluator& ev, const grasp::CandidateSe
   j["h0"] = c.conditions.h0;
   j["areas"] = areas_to_json(ev.scene(), ev.group(), set.areas(c));
   j["reason"] = std::string(grasp::to_string(c.conditions.reason));
+  if (c.predicted_success) j["predicted_success"] = *c.predicted_success;
   return j;
 }
 

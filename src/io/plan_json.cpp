@@ -35,6 +35,12 @@ Json plan_to_json(const model::Scene& scene, const plan::PlanResult& r, physics:
   j["filtered"] = r.filtered;
   j["simulated"] = r.simulated;
   j["inconclusive"] = r.inconclusive;
+  if (r.predicted_success) j["predicted_success"] = *r.predicted_success;
+  if (r.copies_held) {
+    j["verification"] = Json{{"verified", r.verified},
+                             {"simulations", r.verification_simulations},
+                             {"copies_held", *r.copies_held}};
+  }
   j["rank"] = r.rank ? Json(*r.rank) : Json(nullptr);
   j["planning_time_s"] = r.planning_time_s;
   j["candidates_time_s"] = r.candidates_time_s;

@@ -138,4 +138,25 @@ ResolvedObservation resolve_observation(std::vector<SceneObject> objects, Grippe
           rounds};
 }
 
+std::vector<Scene> perturbed_scenes(const Scene& scene, const PoseSigma& sigma, std::size_t copies, std::uint64_t seed) {
+  const ObservationOptions separate{.overlap_tolerance_m = kMaxOverlapTolerance};
+  Rng rng(seed);
+  std::vector<Scene> out;
+  out.reserve(copies);
+  constexpr std::size_t kDraws = 100;
+  for (std::size_t k = 0; k < copies; ++k) {
+    bool made = false;
+    for (std::size_t attempt = 0; attempt < kDraws && !made; ++attempt) {
+      try {
+        out.push_back(resolve_observation(perturb_objects(scene.objects(), sigma, rng), scene.gripper(), separate).scene);
+        made = true;
+      } catch (const InputError&) {
+        // noise no tolerance admits, or objects that cannot be separated: draw again.
+      }
+    }
+    if (!made) out.push_back(scene);
+  }
+  return out;
+}
+
 }  // namespace mog::model

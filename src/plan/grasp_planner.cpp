@@ -64,10 +64,11 @@ std::vector<physics::SimulationResult> simulate_batch(const physics::GraspSimula
 }  // namespace
 
 PlanResult plan_with(const grasp::GraspEvaluator& ev, const grasp::CandidateSet& set,
-                     const physics::GraspSimulator& sim, const PlannerOptions& options) {
+                     const physics::GraspSimulator& sim, const PlannerOptions& options, const GraspVerifier* verifier) {
   const auto start = Clock::now();
   PlanResult r;
   r.method = options.method;
+  r.ranking = options.ranking;
   r.group.assign(ev.group().begin(), ev.group().end());
   r.h_fmin = set.h_fmin;
   r.generated = set.generated();
@@ -90,6 +91,20 @@ PlanResult plan_with(const grasp::GraspEvaluator& ev, const grasp::CandidateSet&
   }
 
   const std::size_t threads = std::max<std::size_t>(1, options.threads);
+  const bool predicted_filter = filters(options.method) && options.min_predicted_success > 0.0;
+  const grasp::Candidate* best_unverified = nullptr;  // the success held on most copies so far
+  std::size_t best_held = 0, best_rank = 0, best_filtered = 0;
+  physics::SimulationResult best_result;
+  const auto answer = [&](const grasp::Candidate* c, std::size_t rank, std::size_t filtered,
+                          const physics::SimulationResult& sim_result) {
+    r.found = true;
+    r.grasp = c->grasp;
+    r.predicted_success = c->predicted_success;
+    r.rank = rank;
+    r.filtered = filtered;
+    r.simulation = sim_result;
+    r.planning_time_s = seconds_since(start);
+  };
   std::vector<const grasp::Candidate*> batch;
   std::vector<std::size_t> batch_rank;
   std::size_t filtered_before = 0;
@@ -97,7 +112,8 @@ PlanResult plan_with(const grasp::GraspEvaluator& ev, const grasp::CandidateSet&
   for (std::size_t i = 0; i <= order.size(); ++i) {
     if (i < order.size()) {
       const grasp::Candidate* c = order[i];
-      if (filters(options.method) && c->conditions.reason != grasp::Reason::admissible) {
+      const bool unlikely = predicted_filter && c->predicted_success && *c->predicted_success < options.min_predicted_success;
+      if (filters(options.method) && (c->conditions.reason != grasp::Reason::admissible || unlikely)) {
         ++filtered_before;
         continue;
       }
@@ -112,19 +128,38 @@ PlanResult plan_with(const grasp::GraspEvaluator& ev, const grasp::CandidateSet&
       ++r.simulated;
       r.simulation_times_s.push_back(results[k].wall_time_s);
       if (results[k].verdict == physics::Verdict::inconclusive) ++r.inconclusive;
-      if (results[k].verdict == physics::Verdict::success) {
-        r.found = true;
-        r.grasp = batch[k]->grasp;
-        r.rank = batch_rank[k];
-        r.filtered = filtered_at[k];
-        r.simulation = results[k];
-        r.planning_time_s = seconds_since(start);
+      if (results[k].verdict != physics::Verdict::success) continue;
+      if (verifier == nullptr) {
+        answer(batch[k], batch_rank[k], filtered_at[k], results[k]);
+        return r;
+      }
+      // the grasp holds on the observed poses; does it on tables the camera could have seen so?
+      const std::size_t held = verifier->held(batch[k]->grasp, ev.group(), threads);
+      ++r.verified;
+      r.simulated += verifier->copies();
+      r.verification_simulations += verifier->copies();
+      if (best_unverified == nullptr || held > best_held) {
+        best_unverified = batch[k];
+        best_held = held;
+        best_rank = batch_rank[k];
+        best_filtered = filtered_at[k];
+        best_result = results[k];
+      }
+      if (held == verifier->copies() || r.verified >= std::max<std::size_t>(1, options.verify_candidates)) {
+        answer(best_unverified, best_rank, best_filtered, best_result);
+        r.copies_held = best_held;
         return r;
       }
     }
     batch.clear();
     batch_rank.clear();
     filtered_at.clear();
+  }
+  if (best_unverified != nullptr) {
+    // every success was verified and none held on all copies: the sturdiest one.
+    answer(best_unverified, best_rank, best_filtered, best_result);
+    r.copies_held = best_held;
+    return r;
   }
   r.filtered = filtered_before;
   r.planning_time_s = seconds_since(start);
@@ -135,7 +170,16 @@ PlanResult plan_grasp(const model::Scene& scene, std::vector<std::size_t> group,
                       const physics::PhysicsOptions& physics_options) {
   const auto start = Clock::now();
   const grasp::GraspEvaluator ev(scene, std::move(group));
-  const grasp::CandidateSet set = grasp::generate_candidates(ev, options.candidates);
+  grasp::CandidateSet set = grasp::generate_candidates(ev, options.candidates);
+  if (ranks(options.method)) {
+    grasp::RankingOptions ranking{options.ranking, options.success_model, std::nullopt};
+    if (options.pose_sigma && !options.pose_sigma->exact()) {
+      // other copies than the verifier's, so that verification is an independent check.
+      ranking.robustness =
+          grasp::RobustnessOptions{*options.pose_sigma, options.robustness_samples, ~options.verify_seed};
+    }
+    grasp::rank_candidates(ev, set, ranking);
+  }
   const double candidates_time = seconds_since(start);
   std::vector<geom::Vec2> focus;
   for (const std::size_t i : ev.group()) {
@@ -144,8 +188,13 @@ PlanResult plan_grasp(const model::Scene& scene, std::vector<std::size_t> group,
   }
   const auto setup_start = Clock::now();
   const std::unique_ptr<physics::GraspSimulator> sim = physics::make_mujoco_simulator(scene, physics_options, focus);
+  std::unique_ptr<GraspVerifier> verifier;
+  if (options.pose_sigma && !options.pose_sigma->exact() && options.verify_copies > 0) {
+    verifier = make_mujoco_verifier(scene, ev.group(), *options.pose_sigma, options.verify_copies, options.verify_seed,
+                                    physics_options);
+  }
   const double setup_time = seconds_since(setup_start);
-  PlanResult r = plan_with(ev, set, *sim, options);
+  PlanResult r = plan_with(ev, set, *sim, options, verifier.get());
   r.candidates_time_s = candidates_time;
   r.simulator_setup_time_s = setup_time;
   r.planning_time_s = seconds_since(start);

@@ -246,7 +246,7 @@ TEST_F(Cli, CheckRejectsUnknownIdsAndBadGrasps) {
 }
 
 TEST_F(Cli, CandidatesListsRankedThenColliding) {
-  const Outcome r = mog({"candidates"});
+  const Outcome r = mog({"candidates", "--ranking", "area"});
   ASSERT_EQ(r.code, 0) << r.err;
   const io::Json j = io::Json::parse(r.out);
   EXPECT_GT(j["time_s"].get<double>(), 0.0);
@@ -257,6 +257,26 @@ TEST_F(Cli, CandidatesListsRankedThenColliding) {
     EXPECT_EQ(list[i]["reason"] == "collision", i >= free) << i;
     if (i > 0 && i < free) {
       EXPECT_GE(list[i - 1]["total_area"].get<double>(), list[i]["total_area"].get<double>());
+    }
+  }
+}
+
+TEST_F(Cli, CandidatesByDefaultListAdmissibleOnesByPredictedSuccess) {
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"candidates"},
+                                               std::vector<std::string>{"candidates", "--pose-sigma", "0.001,0.0175"}}) {
+    const Outcome r = mog(args);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const io::Json j = io::Json::parse(r.out);
+    EXPECT_EQ(j["ranking"], "predicted");
+    const io::Json& list = j["candidates"];
+    const std::size_t admissible = j["admissible"].get<std::size_t>();
+    ASSERT_GT(admissible, 1u);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      EXPECT_EQ(list[i]["reason"] == "admissible", i < admissible) << i;
+      EXPECT_EQ(list[i].contains("predicted_success"), i < admissible) << i;
+      if (i > 0 && i < admissible) {
+        EXPECT_GE(list[i - 1]["predicted_success"].get<double>(), list[i]["predicted_success"].get<double>());
+      }
     }
   }
 }

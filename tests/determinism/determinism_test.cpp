@@ -48,13 +48,15 @@ std::string candidates_text(const model::Scene& s, grasp::CandidateOptions o) {
   return list.dump();
 }
 
-std::string plan_text(const model::Scene& s, plan::Method m, std::size_t threads) {
+std::string plan_text(const model::Scene& s, plan::Method m, std::size_t threads,
+                      grasp::Ranking ranking = grasp::Ranking::area) {
   std::vector<std::size_t> group(s.size());
   for (std::size_t i = 0; i < group.size(); ++i) group[i] = i;
   plan::PlannerOptions o;
   o.method = m;
   o.seed = 7;
   o.threads = threads;
+  o.ranking = ranking;
   io::Json j = io::plan_to_json(s, plan::plan_grasp(s, group, o), physics::SuccessCriterion::lift);
   for (const char* t : {"planning_time_s", "candidates_time_s", "simulator_setup_time_s"}) j.erase(t);
   if (j["simulation"].is_object()) j["simulation"].erase("wall_time_s");
@@ -98,6 +100,14 @@ TEST_F(Determinism, PlansMatchTheCommittedHashWithAnyThreadCount) {
   EXPECT_EQ(rand, plan_text(s, plan::Method::rand_phys, 2));
   expect("plan_default_rand_phys_seed7", rand);
   expect("plan_three_in_a_row_gp", plan_text(scene("three_in_a_row.json"), plan::Method::gp, 1));
+}
+
+TEST_F(Determinism, PredictedRankingPlansMatchTheCommittedHash) {
+  const model::Scene s = scene("default.json");
+  const std::string one = plan_text(s, plan::Method::gp, 1, grasp::Ranking::predicted);
+  EXPECT_EQ(one, plan_text(s, plan::Method::gp, 3, grasp::Ranking::predicted));
+  expect("plan_default_gp_predicted", one);
+  expect("plan_seven_thin_gp_predicted", plan_text(scene("seven_thin.json"), plan::Method::gp, 1, grasp::Ranking::predicted));
 }
 
 }  // namespace

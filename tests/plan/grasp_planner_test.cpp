@@ -41,6 +41,10 @@ class FakeSimulator final : public physics::GraspSimulator {
   mutable std::vector<grasp::Grasp> calls_;
 };
 
+std::function<physics::Verdict(const grasp::Grasp&)> sim_verdicts_of(const grasp::Grasp& success) {
+  return [success](const grasp::Grasp& g) { return g == success ? physics::Verdict::success : physics::Verdict::failure; };
+}
+
 class Planner : public ::testing::Test {
  protected:
   Planner()
@@ -159,6 +163,67 @@ TEST_F(Planner, AnswerDoesNotDependOnThreads) {
   }
 }
 
+TEST_F(Planner, PredictedFilterSkipsAdmissibleCandidatesPredictedToFail) {
+  grasp::CandidateSet set = set_;
+  const std::vector<grasp::Grasp> adm = admissible_in_rank_order();
+  for (grasp::Candidate& c : set.ranked) {
+    if (c.conditions.reason == grasp::Reason::admissible) c.predicted_success = c.grasp == adm[0] ? 0.005 : 0.5;
+  }
+  FakeSimulator sim([&](const grasp::Grasp& g) { return g == adm[1] ? physics::Verdict::success : physics::Verdict::failure; });
+  const PlanResult r = plan_with(ev_, set, sim, {});
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(sim.calls(), std::vector<grasp::Grasp>{adm[1]});
+  EXPECT_EQ(r.filtered + r.simulated, *r.rank + 1);
+  // no filter below 0, and none for a method that does not filter.
+  PlannerOptions off;
+  off.min_predicted_success = 0.0;
+  FakeSimulator all(sim_verdicts_of(adm[1]));
+  EXPECT_EQ(plan_with(ev_, set, all, off).simulated, 2u);
+}
+
+// simulators of perturbed copies that hold the grasps in `held` (one set per copy).
+std::unique_ptr<GraspVerifier> fake_verifier(std::vector<std::vector<grasp::Grasp>> held) {
+  std::vector<std::unique_ptr<physics::GraspSimulator>> copies;
+  for (auto& h : held) {
+    copies.push_back(std::make_unique<FakeSimulator>([h](const grasp::Grasp& g) {
+      return std::find(h.begin(), h.end(), g) != h.end() ? physics::Verdict::success : physics::Verdict::failure;
+    }));
+  }
+  return std::make_unique<GraspVerifier>(std::move(copies));
+}
+
+TEST_F(Planner, VerificationReturnsTheFirstSuccessThatHoldsOnEveryCopy) {
+  const std::vector<grasp::Grasp> adm = admissible_in_rank_order();
+  FakeSimulator sim([&](const grasp::Grasp& g) {
+    return g == adm[0] || g == adm[2] || g == adm[3] ? physics::Verdict::success : physics::Verdict::failure;
+  });
+  // adm[0] holds on one copy of three, adm[2] on all three.
+  const auto verifier = fake_verifier({{adm[0], adm[2]}, {adm[2]}, {adm[2], adm[3]}});
+  EXPECT_EQ(verifier->held(adm[2], ev_.group(), 2), 3u);
+  const PlanResult r = plan_with(ev_, set_, sim, {}, verifier.get());
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(*r.grasp, adm[2]);
+  EXPECT_EQ(r.verified, 2u);
+  EXPECT_EQ(r.copies_held, 3u);
+  EXPECT_EQ(r.verification_simulations, 6u);
+  EXPECT_EQ(r.simulated, 3u + 6u);  // adm[0..2] on the scene, two of them on three copies
+}
+
+TEST_F(Planner, VerificationSettlesForTheSturdiestAfterItsBudget) {
+  const std::vector<grasp::Grasp> adm = admissible_in_rank_order();
+  FakeSimulator sim([&](const grasp::Grasp&) { return physics::Verdict::success; });
+  // no grasp holds on all copies; adm[1] on two of three.
+  const auto verifier = fake_verifier({{adm[0], adm[1]}, {adm[1]}, {}});
+  PlannerOptions o;
+  o.verify_candidates = 3;
+  const PlanResult r = plan_with(ev_, set_, sim, o, verifier.get());
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(*r.grasp, adm[1]);
+  EXPECT_EQ(r.copies_held, 2u);
+  EXPECT_EQ(r.verified, 3u);
+  EXPECT_EQ(*r.rank, 1u);
+}
+
 TEST(PlannerMujoco, FindsAGraspOnTheDefaultSceneThatHoldsWhenSimulatedAgain) {
   const model::Scene scene = io::parse_scene(io::default_scene_text(), "default", io::builtin_library());
   const PlanResult r = plan_grasp(scene, {0, 1, 2}, {});
@@ -177,6 +242,27 @@ TEST(PlannerMujoco, FindsAGraspOnTheDefaultSceneThatHoldsWhenSimulatedAgain) {
   const PlanResult again = plan_grasp(scene, {0, 1, 2}, two);
   EXPECT_EQ(*again.grasp, *r.grasp);
   EXPECT_EQ(again.simulated, r.simulated);
+  // the paper's area ranking finds one too.
+  PlannerOptions area;
+  area.ranking = grasp::Ranking::area;
+  const PlanResult by_area = plan_grasp(scene, {0, 1, 2}, area);
+  ASSERT_TRUE(by_area.found);
+  EXPECT_EQ(sim->simulate(*by_area.grasp, group).verdict, physics::Verdict::success);
+}
+
+TEST(PlannerMujoco, WithAPoseSigmaTheAnswerIsVerifiedOnPerturbedCopies) {
+  const model::Scene scene = io::parse_scene(io::default_scene_text(), "default", io::builtin_library());
+  PlannerOptions o;
+  o.pose_sigma = model::kCameraPoseSigma;
+  const PlanResult r = plan_grasp(scene, {0, 1, 2}, o);
+  ASSERT_TRUE(r.found);
+  ASSERT_TRUE(r.copies_held.has_value());
+  EXPECT_GE(r.verified, 1u);
+  EXPECT_EQ(r.verification_simulations, r.verified * o.verify_copies);
+  EXPECT_EQ(r.simulated, r.verification_simulations + r.simulation_times_s.size());
+  // an exact observation needs no verification.
+  o.pose_sigma = model::PoseSigma{};
+  EXPECT_FALSE(plan_grasp(scene, {0, 1, 2}, o).copies_held.has_value());
 }
 
 TEST(Methods, NamesRoundTrip) {

@@ -10,6 +10,7 @@
 
 #include "mog/experiments/protocol.hpp"
 #include "mog/grasp/candidates.hpp"
+#include "mog/grasp/features.hpp"
 #include "mog/physics/grasp_simulator.hpp"
 
 namespace mog::experiments {
@@ -23,6 +24,22 @@ struct ConditionsExperimentOptions {
   grasp::CandidateOptions candidates;
   physics::PhysicsOptions physics;
   ProtocolOptions protocol;
+  /// Simulate only the admissible candidates: the labelled data of the ranking model,
+  /// a fifth of the simulations. The Fig. 8 shares then count only admissible failures.
+  bool admissible_only = false;
+  /// Keep every simulated candidate with its features and verdict (labelled()).
+  bool record_candidates = false;
+};
+
+/// One simulated candidate: where it comes from, its features (grasp/features.hpp) and
+/// what the physics said.
+struct LabelledCandidate {
+  std::size_t objects = 0;
+  std::size_t scene = 0;       ///< index within its object count
+  std::uint32_t candidate = 0; ///< generation index
+  bool admissible = false;
+  grasp::CandidateFeatures features{};
+  physics::Verdict verdict = physics::Verdict::inconclusive;
 };
 
 /// Counts over the collision-free candidates of one object count (or of all: objects 0).
@@ -46,6 +63,7 @@ struct ConditionsExperimentResult {
   ConditionsExperimentOptions options;
   std::vector<ConditionCounts> by_objects;
   ConditionCounts overall;
+  std::vector<LabelledCandidate> candidates;  ///< with record_candidates, in scene and rank order
 };
 
 ConditionsExperimentResult run_conditions_experiment(const ConditionsExperimentOptions& options,

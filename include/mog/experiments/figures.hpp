@@ -5,6 +5,7 @@
 
 #include "mog/experiments/conditions_experiment.hpp"
 #include "mog/experiments/planning_experiment.hpp"
+#include "mog/experiments/robustness_experiment.hpp"
 
 namespace mog::experiments {
 
@@ -15,5 +16,9 @@ std::string planning_plot_svg(const PlanningExperimentResult& r);
 /// Fig. 8 as SVG: the share of simulated failures predicted by the area condition, the
 /// diameter condition alone and both together, per object count.
 std::string conditions_plot_svg(const ConditionsExperimentResult& r);
+
+/// Planning on observations as SVG: (a) the share of returned grasps that hold on the
+/// true scene and (b) simulations per plan, per noise level and planner.
+std::string robustness_plot_svg(const RobustnessExperimentResult& r);
 
 }  // namespace mog::experiments

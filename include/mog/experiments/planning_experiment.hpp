@@ -24,6 +24,8 @@ struct PlanningExperimentOptions {
   grasp::CandidateOptions candidates;
   physics::PhysicsOptions physics;
   ProtocolOptions protocol;
+  /// The ranking of gp and rank-phys: the paper's area ranking, which its Fig. 9 uses.
+  grasp::Ranking ranking = grasp::Ranking::area;
 };
 
 /// One plan of one method on one scene.

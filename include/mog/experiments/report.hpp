@@ -5,6 +5,7 @@
 
 #include "mog/experiments/conditions_experiment.hpp"
 #include "mog/experiments/planning_experiment.hpp"
+#include "mog/experiments/robustness_experiment.hpp"
 #include "mog/io/json_read.hpp"
 
 namespace mog::experiments {
@@ -26,5 +27,10 @@ std::string planning_to_csv(const PlanningExperimentResult& r);
 /// paper's split: area + diameter_only = either), either, and both predict; false
 /// negatives; candidates per scene.
 io::Json conditions_to_json(const ConditionsExperimentResult& r);
+
+/// Planning on observations: options, then per noise level and planner the observations,
+/// the share planned (accepted), found, the share of returned grasps that hold on the
+/// true scene, simulations per plan and planning time. With `records`, every plan too.
+io::Json robustness_to_json(const RobustnessExperimentResult& r, bool records);
 
 }  // namespace mog::experiments

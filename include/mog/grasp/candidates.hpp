@@ -3,6 +3,7 @@
 // intersection area (RankGraspCands), paper sec. 6.2.
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -41,6 +42,9 @@ struct Candidate {
   Grasp grasp;
   ConditionResult conditions;
   std::uint32_t index = 0;
+  /// The success probability the predicted ranking's model gives an admissible candidate
+  /// (ranking.hpp); empty when not predicted.
+  std::optional<double> predicted_success;
 };
 
 /// Generated and ranked candidates for one group.

@@ -22,7 +22,8 @@ Json areas_to_json(const model::Scene& scene, std::span<const std::size_t> group
 /// diameter_ok, areas, area_ok, admissible, reason.
 Json check_to_json(const grasp::GraspEvaluator& evaluator, const grasp::Grasp& g);
 
-/// One candidate: grasp, total_area, h0, areas, reason.
+/// One candidate: grasp, total_area, h0, areas, reason, and predicted_success when the
+/// predicted ranking set it.
 Json candidate_to_json(const grasp::GraspEvaluator& evaluator, const grasp::CandidateSet& set,
                        const grasp::Candidate& c);
 

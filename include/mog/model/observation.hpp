@@ -30,10 +30,6 @@ inline constexpr double kToleranceLeverArm = 0.025;
 /// (kMaxPoseSigmaXy, kMaxPoseSigmaTheta); more is a unit mistake.
 inline constexpr double kMaxOverlapTolerance = 0.1;
 
-/// The pose error of an overhead RGB-D estimate of objects a few centimetres across:
-/// 1 mm and 1 degree. The default tolerance is the one for this noise.
-inline constexpr PoseSigma kCameraPoseSigma{0.001, 0.017453292519943295};
-
 /// How an observation becomes a scene.
 struct ObservationOptions {
   /// Pairs overlapping by more than this (m, the minimum translation that separates them)
@@ -89,5 +85,12 @@ struct ResolvedObservation {
 /// overlap tolerance of T m"; and objects that cannot be separated in max_rounds.
 ResolvedObservation resolve_observation(std::vector<SceneObject> objects, Gripper gripper = {},
                                         const ObservationOptions& options = {});
+
+/// Tables that could lie behind an observation: `copies` copies of `scene` with each
+/// object's pose moved by one draw of `sigma` (perturb_objects, copy after copy, from
+/// `seed`) and the overlaps this makes separated (resolve_observation without a
+/// tolerance). A draw whose objects cannot be separated is drawn again; after 100 such
+/// draws the scene itself stands in. Deterministic.
+std::vector<Scene> perturbed_scenes(const Scene& scene, const PoseSigma& sigma, std::size_t copies, std::uint64_t seed);
 
 }  // namespace mog::model

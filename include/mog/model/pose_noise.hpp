@@ -20,6 +20,11 @@ struct PoseSigma {
   friend bool operator==(const PoseSigma&, const PoseSigma&) = default;
 };
 
+/// The pose error of an overhead RGB-D estimate of objects a few centimetres across:
+/// 1 mm and 1 degree. The default overlap tolerance (observation.hpp) and the default
+/// ranking's perturbations (grasp/robustness.hpp) assume it.
+inline constexpr PoseSigma kCameraPoseSigma{0.001, 0.017453292519943295};
+
 /// Largest sigma accepted: 20 mm and 0.5 rad; beyond that the pose of an object a few
 /// centimetres across says nothing.
 inline constexpr double kMaxPoseSigmaXy = 0.02;

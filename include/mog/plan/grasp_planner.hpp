@@ -10,6 +10,9 @@
 #include <vector>
 
 #include "mog/grasp/candidates.hpp"
+#include "mog/grasp/ranking.hpp"
+#include "mog/model/pose_noise.hpp"
+#include "mog/plan/grasp_verifier.hpp"
 #include "mog/physics/grasp_simulator.hpp"
 
 namespace mog::plan {
@@ -25,6 +28,11 @@ std::optional<Method> parse_method(std::string_view text);
 bool ranks(Method m);
 bool filters(Method m);
 
+/// The predicted ranking's filter: admissible candidates the model gives less than this
+/// success probability are not simulated. 0.01 never dropped the last success of a scene
+/// on 2 x 1200 protocol scenes the model was not fitted on (docs/design.md, "Ranking").
+inline constexpr double kDefaultMinPredictedSuccess = 0.01;
+
 struct PlannerOptions {
   Method method = Method::gp;
   grasp::CandidateOptions candidates;
@@ -32,11 +40,31 @@ struct PlannerOptions {
   /// Simulate up to this many candidates at once; the answer is still the first success
   /// in the method's order, so it does not depend on the thread count.
   std::size_t threads = 1;
+  /// The order of the ranking methods (gp, rank-phys): the predicted success (default)
+  /// or the paper's total area (`area`, which its experiments use).
+  grasp::Ranking ranking = grasp::Ranking::predicted;
+  /// The model of the predicted ranking; nullptr: the built-in one. Must outlive the plan.
+  const grasp::SuccessModel* success_model = nullptr;
+  /// Filtering methods with the predicted ranking skip admissible candidates predicted
+  /// below this success probability (0: none).
+  double min_predicted_success = kDefaultMinPredictedSuccess;
+  /// The observation's pose error. When given (and not zero), the predicted ranking
+  /// averages its predictions over `robustness_samples` perturbed copies of the scene,
+  /// and a grasp that succeeds in simulation is also simulated on `verify_copies`
+  /// perturbed copies (GraspVerifier); the first that holds on all is returned, and after
+  /// `verify_candidates` successes that do not, the one that held on the most copies.
+  std::optional<model::PoseSigma> pose_sigma;
+  std::size_t robustness_samples = 32;  ///< copies the predicted ranking averages over
+  std::size_t verify_copies = 4;      ///< perturbed copies per verified grasp
+  std::size_t verify_candidates = 3;  ///< successes verified before settling for the best
+  std::uint64_t verify_seed = 0;      ///< of the copies
 };
 
 /// What a plan found and what it cost.
 struct PlanResult {
   Method method = Method::gp;
+  grasp::Ranking ranking = grasp::Ranking::area;  ///< of ranking methods
+  std::optional<double> predicted_success;       ///< of the answer, with the predicted ranking
   bool found = false;
   std::optional<grasp::Grasp> grasp;
   std::vector<std::size_t> group;       ///< scene indices
@@ -46,6 +74,10 @@ struct PlanResult {
   std::size_t filtered = 0;             ///< skipped by the conditions before the answer
   std::size_t simulated = 0;            ///< simulated, up to and including the answer
   std::size_t inconclusive = 0;         ///< of those, inconclusive
+  /// Of `simulated`, those on perturbed copies (pose_sigma): verification.
+  std::size_t verification_simulations = 0;
+  std::size_t verified = 0;             ///< successes verified on the copies
+  std::optional<std::size_t> copies_held;  ///< copies the answer held on, when verified
   /// Position of the answer among the collision-free candidates in the method's order.
   std::optional<std::size_t> rank;
   std::optional<physics::SimulationResult> simulation;  ///< of the answer
@@ -56,12 +88,15 @@ struct PlanResult {
   double planning_time_s = 0.0;         ///< everything, including the above
 };
 
-/// Alg. 2 on prepared candidates and a simulator of the same scene.
+/// Alg. 2 on prepared candidates (ranked by rank_candidates for ranking methods) and a
+/// simulator of the same scene; successes are verified on `verifier` when it is given.
 PlanResult plan_with(const grasp::GraspEvaluator& evaluator, const grasp::CandidateSet& candidates,
-                     const physics::GraspSimulator& simulator, const PlannerOptions& options);
+                     const physics::GraspSimulator& simulator, const PlannerOptions& options,
+                     const GraspVerifier* verifier = nullptr);
 
-/// The whole planner: candidates for `group` (scene indices) of `scene`, a MuJoCo
-/// simulator of the scene around the group, then plan_with. planning_time_s covers all
+/// The whole planner: candidates for `group` (scene indices) of `scene` in the options'
+/// ranking, a MuJoCo simulator of the scene around the group, a verifier of perturbed
+/// copies when options.pose_sigma is given, then plan_with. planning_time_s covers all
 /// of it.
 PlanResult plan_grasp(const model::Scene& scene, std::vector<std::size_t> group, const PlannerOptions& options,
                       const physics::PhysicsOptions& physics_options = {});

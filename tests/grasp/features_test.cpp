@@ -1,0 +1,77 @@
+#include "mog/grasp/features.hpp"
+
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+namespace mog::grasp {
+namespace {
+
+model::SceneObject box(const std::string& id, double sx, double sy, geom::Pose2 pose) {
+  return {id, {.name = {}, .object_class = {}, .footprint = geom::ConvexPolygon::rectangle(sx, sy), .height_m = 0.03},
+          pose};
+}
+
+std::size_t at(std::string_view name) {
+  for (std::size_t i = 0; i < kFeatureCount; ++i) {
+    if (kFeatureNames[i] == name) return i;
+  }
+  ADD_FAILURE() << name;
+  return 0;
+}
+
+// two 20 x 10 mm boxes in a row along x, 1 mm apart; the second turned by 0.3 rad.
+class Features : public ::testing::Test {
+ protected:
+  Features()
+      : scene_(model::Scene::make({box("a", 0.02, 0.01, {-0.0105, 0.0, 0.0}), box("b", 0.01, 0.01, {0.01, 0.0, 0.3})})),
+        ev_(scene_, {0, 1}) {}
+
+  CandidateFeatures at_grasp(const Grasp& g) {
+    set_ = CandidateSet{};
+    set_.group_size = 2;
+    set_.h_fmin = ev_.h_fmin();
+    set_.area_table.assign(2, 0.0);
+    Candidate c;
+    c.grasp = g;
+    c.conditions = ev_.evaluate(g, set_.area_table);
+    return FeatureExtractor(ev_).features(set_, c);
+  }
+
+  model::Scene scene_;
+  GraspEvaluator ev_;
+  CandidateSet set_;
+};
+
+TEST_F(Features, CentredGraspAlongTheRow) {
+  const CandidateFeatures f = at_grasp({0.0, 0.0, 0.0});
+  const ConditionResult r = ev_.evaluate({0.0, 0.0, 0.0});
+  EXPECT_EQ(f[at("total_area")], r.total_area);
+  EXPECT_DOUBLE_EQ(f[at("h_fmin")], 0.02);  // 10 mm each
+  EXPECT_DOUBLE_EQ(f[at("slack")], 0.075 - 0.02);
+  EXPECT_DOUBLE_EQ(f[at("diameter_margin")], r.h0 - 0.02);
+  EXPECT_DOUBLE_EQ(f[at("margin_over_slack")], (r.h0 - 0.02) / 0.055);
+  EXPECT_DOUBLE_EQ(f[at("group_size")], 2.0);
+  EXPECT_NEAR(f[at("min_share")], 1.0, 1e-12);  // both wholly inside S (20 mm across)
+  EXPECT_NEAR(f[at("centroid_margin")], 0.01, 1e-12);
+  EXPECT_NEAR(f[at("along_fraction_min")], 1.0, 1e-12);
+  EXPECT_NEAR(f[at("across_extent_min")], 0.5, 1e-12);  // box a is 10 mm across a 20 mm jaw
+  EXPECT_DOUBLE_EQ(f[at("b_min")], std::min(r.b_left, r.b_right));
+  EXPECT_DOUBLE_EQ(f[at("b_max")], std::max(r.b_left, r.b_right));
+  // a is aligned; b must turn 0.3 rad to lie flat on a jaw.
+  EXPECT_NEAR(f[at("turn_max")], 0.3, 1e-12);
+}
+
+TEST_F(Features, GraspShiftedAcrossTheRow) {
+  // S from -3 to 17 mm across: box a (5 mm half height) keeps 8 of its 10 mm.
+  const CandidateFeatures f = at_grasp({-0.0105, 0.007, 0.0});
+  EXPECT_NEAR(f[at("centroid_margin")], 0.01 - 0.007, 1e-12);
+  EXPECT_LE(f[at("min_share")], 0.8 + 1e-12);
+  EXPECT_NEAR(f[at("across_extent_min")], 0.4, 1e-12);  // 8 of the jaws' 20 mm
+  // a rectangle lies flat on a jaw along either of its axes, so turning the grasp by 90
+  // degrees changes nothing.
+  EXPECT_NEAR(at_grasp({0.0, 0.0, std::numbers::pi / 2})[at("turn_max")], 0.3, 1e-12);
+}
+
+}  // namespace
+}  // namespace mog::grasp

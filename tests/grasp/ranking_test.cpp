@@ -1,0 +1,90 @@
+#include "mog/grasp/ranking.hpp"
+
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include "mog/io/library_json.hpp"
+#include "mog/io/scene_json.hpp"
+
+namespace mog::grasp {
+namespace {
+
+// predicts from min_share alone: the larger, the likelier (monotone, several levels).
+SuccessModel by_min_share() {
+  SuccessModel::Tree t(7);
+  t[0] = {.feature = 1, .threshold = 0.2f, .yes = 1, .no = 2};
+  t[1] = {.feature = 1, .threshold = 0.1f, .yes = 3, .no = 4};
+  t[2] = {.feature = 1, .threshold = 0.5f, .yes = 5, .no = 6};
+  t[3].value = -3.0f;
+  t[4].value = -1.0f;
+  t[5].value = 1.0f;
+  t[6].value = 3.0f;
+  return {"by min_share", 0.0, {t}};
+}
+
+class Ranking_ : public ::testing::Test {
+ protected:
+  Ranking_()
+      : scene_(io::parse_scene(io::default_scene_text(), "default", io::builtin_library())),
+        ev_(scene_, {0, 1, 2}) {}
+  model::Scene scene_;
+  GraspEvaluator ev_;
+};
+
+TEST_F(Ranking_, AreaKeepsThePapersOrder) {
+  CandidateSet set = generate_candidates(ev_);
+  const CandidateSet before = set;
+  rank_candidates(ev_, set, {.ranking = Ranking::area});
+  ASSERT_EQ(set.ranked.size(), before.ranked.size());
+  for (std::size_t i = 0; i < set.ranked.size(); ++i) {
+    EXPECT_EQ(set.ranked[i].index, before.ranked[i].index);
+    EXPECT_FALSE(set.ranked[i].predicted_success.has_value());
+  }
+}
+
+TEST_F(Ranking_, PredictedPutsAdmissibleFirstByPredictionThenTheRestByArea) {
+  const SuccessModel model = by_min_share();
+  CandidateSet set = generate_candidates(ev_);
+  const CandidateSet by_area = set;
+  rank_candidates(ev_, set, {.ranking = Ranking::predicted, .model = &model});
+  ASSERT_EQ(set.ranked.size(), by_area.ranked.size());
+  const auto admissible = [](const Candidate& c) { return c.conditions.reason == Reason::admissible; };
+  const auto n_adm = static_cast<std::size_t>(std::count_if(set.ranked.begin(), set.ranked.end(), admissible));
+  ASSERT_GT(n_adm, 3u);
+  const FeatureExtractor fx(ev_);
+  for (std::size_t i = 0; i < set.ranked.size(); ++i) {
+    const Candidate& c = set.ranked[i];
+    ASSERT_EQ(admissible(c), i < n_adm) << i;
+    ASSERT_EQ(c.predicted_success.has_value(), admissible(c));
+    if (!admissible(c)) continue;
+    EXPECT_EQ(*c.predicted_success, model.predict(fx.features(set, c)));
+    if (i > 0) {
+      EXPECT_GE(*set.ranked[i - 1].predicted_success, *c.predicted_success);
+    }
+  }
+  // within one predicted level, and among the inadmissible, the area order stands.
+  const auto area_position = [&](std::uint32_t index) {
+    for (std::size_t k = 0; k < by_area.ranked.size(); ++k) {
+      if (by_area.ranked[k].index == index) return k;
+    }
+    return by_area.ranked.size();
+  };
+  for (std::size_t i = 1; i < set.ranked.size(); ++i) {
+    const Candidate& a = set.ranked[i - 1];
+    const Candidate& b = set.ranked[i];
+    if (a.predicted_success == b.predicted_success) {
+      EXPECT_LT(area_position(a.index), area_position(b.index));
+    }
+  }
+}
+
+TEST(Ranking, Names) {
+  EXPECT_EQ(parse_ranking("area"), Ranking::area);
+  EXPECT_EQ(parse_ranking("predicted"), Ranking::predicted);
+  EXPECT_FALSE(parse_ranking("best").has_value());
+  EXPECT_EQ(to_string(Ranking::predicted), "predicted");
+}
+
+}  // namespace
+}  // namespace mog::grasp
