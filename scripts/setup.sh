@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev             # tests
   libbenchmark-dev                      # benchmarks
   libboost-dev libxml2-dev              # test oracles: Boost.Geometry, an XML parser
+  libxgboost-dev                        # fitting the predicted ranking's model (experiment fit-ranking)
 )
 
 missing=()

@@ -148,6 +148,34 @@ TEST_F(Cli, CommandsReportTheAdjustmentInTheirOutput) {
   EXPECT_TRUE(clean.err.empty());
 }
 
+TEST_F(Cli, PlanWithAPoseSigmaVerifiesItsAnswer) {
+  const Outcome r = mog({"plan", "--pose-sigma", "0.001,0.0175"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const io::Json j = io::Json::parse(r.out);
+  EXPECT_EQ(j["ranking"], "predicted");
+  ASSERT_TRUE(j["found"].get<bool>());
+  ASSERT_TRUE(j.contains("verification"));
+  EXPECT_GE(j["verification"]["verified"].get<std::size_t>(), 1u);
+  EXPECT_LE(j["verification"]["copies_held"].get<std::size_t>(), 4u);
+  EXPECT_GT(j["predicted_success"].get<double>(), 0.0);
+  // the paper's planner: no prediction, no verification, and its own ranking named.
+  const io::Json area = io::Json::parse(mog({"plan", "--ranking", "area"}).out);
+  EXPECT_EQ(area["ranking"], "area");
+  EXPECT_FALSE(area.contains("verification"));
+  EXPECT_FALSE(area.contains("predicted_success"));
+}
+
+TEST_F(Cli, CheckWithAPoseSigmaReportsRobustness) {
+  const Outcome r = mog({"check", "--grasp", "0,0,0", "--pose-sigma", "0.001,0.0175"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const io::Json j = io::Json::parse(r.out)["robustness"];
+  EXPECT_EQ(j["copies"], 256);
+  const double share = j["admissible_share"].get<double>();
+  EXPECT_GE(share, 0.0);
+  EXPECT_LE(share, 1.0);
+  EXPECT_LE(j["expected_success"].get<double>(), share);
+}
+
 TEST_F(Cli, BadSceneExitsTwoWithFileFieldAndValue) {
   const std::string scene = file("bad.json", R"({"objects": [{"id": "a", "shape": "r_1", "pose": [0, 0, "x"]}]})");
   const Outcome r = mog({"scene", "validate", scene});
