@@ -7,6 +7,7 @@
 
 #include "mog/experiments/protocol.hpp"
 #include "mog/grasp/candidates.hpp"
+#include "mog/grasp/ranking.hpp"
 #include "mog/io/library_json.hpp"
 
 namespace {
@@ -37,6 +38,30 @@ void BM_GenerateAndRank(benchmark::State& state) {
   state.counters["scenes_per_s"] = benchmark::Counter(static_cast<double>(i), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_GenerateAndRank)->DenseRange(2, 7)->Unit(benchmark::kMicrosecond);
+
+// mog's default ranking on top: the features and the success model of every admissible
+// candidate, then the sort (grasp::rank_candidates). Compare with BM_GenerateAndRank.
+void BM_GenerateAndRankPredicted(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const std::vector<model::Scene> scenes = experiments::protocol_scenes(n, 10, 10, 2022 + n, io::builtin_library());
+  std::vector<grasp::GraspEvaluator> evaluators;
+  for (const model::Scene& s : scenes) {
+    std::vector<std::size_t> group(s.size());
+    for (std::size_t i = 0; i < group.size(); ++i) group[i] = i;
+    evaluators.emplace_back(s, group);
+  }
+  (void)grasp::builtin_success_model();  // parsed once, outside the timing
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const grasp::GraspEvaluator& ev = evaluators[i % evaluators.size()];
+    grasp::CandidateSet set = grasp::generate_candidates(ev);
+    grasp::rank_candidates(ev, set);
+    benchmark::DoNotOptimize(set.ranked.data());
+    ++i;
+  }
+  state.counters["scenes_per_s"] = benchmark::Counter(static_cast<double>(i), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_GenerateAndRankPredicted)->DenseRange(2, 7)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -207,7 +207,6 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
       "robustness",
       "Plan on noisy observations of protocol scenes, then simulate the returned grasps on the true scenes");
   auto q = std::make_shared<ExperimentFlags>();
-  q->combinations = 10;
   q->methods = "area,predicted,predicted+verify";
   auto noise = std::make_shared<std::string>("0,0;0.001,0.017453292519943295;0.002,0.03490658503988659");
   add_common_flags(*robust, *q);

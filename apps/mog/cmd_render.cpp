@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "mog/grasp/ranking.hpp"
 #include "mog/io/file_io.hpp"
 #include "mog/io/grasp_json.hpp"
 #include "mog/io/plan_json.hpp"
@@ -31,6 +32,7 @@ struct RenderFlags {
   std::string group;
   CandidateFlags candidate_flags;
   ObservationFlags observation;
+  std::string ranking = "predicted";
 };
 
 // colours by reason, the way a grasp planner's debug view shows why grasps were rejected.
@@ -50,7 +52,8 @@ std::string reason_color(grasp::Reason r) {
 void add_candidate_marks(const model::Scene& scene, const RenderFlags& f, std::vector<viz::GraspMark>& marks,
                          viz::RenderOptions& options, io::Json& result) {
   const grasp::GraspEvaluator ev(scene, group_of(scene, f.group));
-  const grasp::CandidateSet set = grasp::generate_candidates(ev, candidate_options(f.candidate_flags));
+  grasp::CandidateSet set = grasp::generate_candidates(ev, candidate_options(f.candidate_flags));
+  grasp::rank_candidates(ev, set, {*grasp::parse_ranking(f.ranking), nullptr, std::nullopt});
   constexpr std::array kReasons{grasp::Reason::admissible, grasp::Reason::area, grasp::Reason::diameter,
                                 grasp::Reason::too_wide, grasp::Reason::collision};
   std::array<std::size_t, kReasons.size()> count{};
@@ -132,6 +135,7 @@ void add_render_command(CLI::App& app, Context& ctx, Action& action) {
   cmd->add_option("--group", f->group, "with --candidates: ids of the objects to grasp (default: all)")
       ->type_name("ID,ID,...");
   add_candidate_flags(*cmd, f->candidate_flags);
+  add_ranking_flag(*cmd, f->ranking, "with --candidates: which admissible candidate is drawn in full as the best");
   cmd->add_flag("--simulate", f->simulate,
                 "with --grasp: simulate it and write frames seen from above into the folder given by --out");
   add_physics_flags(*cmd, f->physics);

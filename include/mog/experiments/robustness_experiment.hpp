@@ -27,7 +27,7 @@ struct RobustnessPlanner {
 
 struct RobustnessExperimentOptions {
   std::vector<std::size_t> object_counts{2, 3, 4, 5, 6, 7};
-  std::size_t combinations = 10;            ///< shape draws per object count
+  std::size_t combinations = 20;            ///< shape draws per object count (as Fig. 9)
   std::size_t scenes_per_combination = 10;  ///< placements per draw
   /// The observation noise levels: exact, 1 mm / 1 degree, 2 mm / 2 degrees.
   std::vector<model::PoseSigma> noise{
