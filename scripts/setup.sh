@@ -23,6 +23,7 @@ packages=(
   python3-pil                           # reading the browser test's screenshots
   chromium fonts-dejavu-core            # the replay page's test in a headless browser
   parallel                              # GNU parallel: experiments in shards on every core
+  libxgboost-dev                        # fitting the predicted ranking's model (experiment fit-ranking)
 )
 
 missing=()

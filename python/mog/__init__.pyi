@@ -14,6 +14,7 @@ GroupLike = Union[None, str, Sequence[str]]
 Criterion = Literal["lift", "gap", "lift-frictionless"]
 Method = Literal["gp", "rand-phys", "rank-phys", "rand-fil-phys"]
 Scheme = Literal["grid", "random"]
+Ranking = Literal["predicted", "area"]
 Reason = Literal["admissible", "collision", "too_wide", "area", "diameter"]
 Verdict = Literal["success", "failure", "inconclusive"]
 PickMode = Literal["multi", "single"]
@@ -104,11 +105,16 @@ class Scene:
 
     def __init__(self, objects: Sequence[SceneObject], gripper: Optional[Gripper] = None) -> None: ...
     @staticmethod
-    def load(path: str, library: Optional[Library] = None) -> Scene: ...
+    def load(path: str, library: Optional[Library] = None, *, overlap_tolerance: Optional[float] = None,
+             pose_sigma: Optional[tuple[float, float]] = None, strict: bool = False) -> Scene: ...
     @staticmethod
-    def from_json(text: str, library: Optional[Library] = None, source: str = "<string>") -> Scene: ...
+    def from_json(text: str, library: Optional[Library] = None, source: str = "<string>", *,
+                  overlap_tolerance: Optional[float] = None, pose_sigma: Optional[tuple[float, float]] = None,
+                  strict: bool = False) -> Scene: ...
     @staticmethod
-    def from_dict(d: dict, library: Optional[Library] = None, source: str = "<dict>") -> Scene: ...
+    def from_dict(d: dict, library: Optional[Library] = None, source: str = "<dict>", *,
+                  overlap_tolerance: Optional[float] = None, pose_sigma: Optional[tuple[float, float]] = None,
+                  strict: bool = False) -> Scene: ...
     @staticmethod
     def default() -> Scene: ...
     @staticmethod
@@ -229,6 +235,8 @@ class Candidate:
     @property
     def reason(self) -> Reason: ...
     @property
+    def predicted_success(self) -> Optional[float]: ...
+    @property
     def index(self) -> int: ...
     def to_dict(self) -> dict: ...
 
@@ -253,6 +261,8 @@ class Candidates:
     def time_s(self) -> float: ...
     @property
     def scheme(self) -> Scheme: ...
+    @property
+    def ranking(self) -> Ranking: ...
     @property
     def positions(self) -> int: ...
     @property
@@ -301,6 +311,12 @@ class Plan:
     @property
     def criterion(self) -> Criterion: ...
     @property
+    def ranking(self) -> Optional[Ranking]: ...
+    @property
+    def predicted_success(self) -> Optional[float]: ...
+    @property
+    def verification(self) -> Optional[dict[str, int]]: ...
+    @property
     def simulation(self) -> Optional[Simulation]: ...
     @property
     def simulation_times_s(self) -> list[float]: ...
@@ -311,12 +327,14 @@ def check(scene: Scene, grasp: GraspLike, group: GroupLike = None, simulate: boo
     """The two necessary conditions and the collision check at a grasp."""
 
 def candidates(scene: Scene, group: GroupLike = None, positions: int = 70, orientations: int = 7,
-               scheme: Scheme = "grid", seed: int = 0) -> Candidates:
+               scheme: Scheme = "grid", seed: int = 0, ranking: Ranking = "predicted",
+               pose_sigma: Optional[tuple[float, float]] = None) -> Candidates:
     """Grasp candidates over the group's hull, checked and ranked."""
 
 def plan(scene: Scene, group: GroupLike = None, method: Method = "gp", seed: int = 0, threads: int = 1,
          positions: int = 70, orientations: int = 7, scheme: Scheme = "grid",
-         criterion: Criterion = "lift") -> Plan:
+         criterion: Criterion = "lift", ranking: Ranking = "predicted",
+         pose_sigma: Optional[tuple[float, float]] = None) -> Plan:
     """A push-grasp of the group by the paper's planner or a baseline."""
 
 def simulate(scene: Scene, grasp: GraspLike, group: GroupLike = None, frames: bool = False,

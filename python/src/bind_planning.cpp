@@ -90,17 +90,24 @@ void bind_planning(py::module_& m) {
   m.def(
       "candidates",
       [](const SceneArg& scene_arg, const py::object& group_value, std::int64_t positions, std::int64_t orientations,
-         const std::string& scheme, const py::object& seed) {
+         const std::string& scheme, const py::object& seed, const std::string& ranking_name,
+         const py::object& pose_sigma) {
         const ScenePtr scene = shared(scene_arg);
         const std::vector<std::size_t> group = group_arg(*scene, group_value);
         auto c = std::make_shared<Candidates>();
         c->scene = scene;
         c->options = candidate_options_arg(positions, orientations, scheme, seed);
+        c->ranking = ranking_name;
+        grasp::RankingOptions ranking{ranking_arg(ranking_name), nullptr, std::nullopt};
+        if (const auto sigma = pose_sigma_arg(pose_sigma)) {
+          ranking.robustness = grasp::RobustnessOptions{.sigma = *sigma, .samples = 32, .seed = c->options.seed};
+        }
         {
           py::gil_scoped_release release;
           const auto start = std::chrono::steady_clock::now();
           c->evaluator = std::make_unique<grasp::GraspEvaluator>(*scene, group);
           c->set = grasp::generate_candidates(*c->evaluator, c->options);
+          grasp::rank_candidates(*c->evaluator, c->set, ranking);
           c->time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           for (const grasp::Candidate& k : c->set.ranked) c->order.push_back(&k);
           for (const grasp::Candidate& k : c->set.colliding) c->order.push_back(&k);
@@ -115,16 +122,19 @@ void bind_planning(py::module_& m) {
         return c;
       },
       py::arg("scene"), py::arg("group") = py::none(), py::arg("positions") = 70, py::arg("orientations") = 7,
-      py::arg("scheme") = "grid", py::arg("seed") = 0,
+      py::arg("scheme") = "grid", py::arg("seed") = 0, py::arg("ranking") = "predicted",
+      py::arg("pose_sigma") = py::none(),
       "Grasp candidates for group over its convex hull, checked and ranked, as `mog candidates`:\n"
       "positions N_p (grid cells or random points, scheme 'grid' or 'random'), orientations\n"
-      "N_theta evenly over [0, pi), seed for the random scheme.");
+      "N_theta evenly over [0, pi), seed for the random scheme. ranking: 'predicted' (admissible\n"
+      "candidates by the success a fitted model predicts; with pose_sigma (sxy, stheta) in m and\n"
+      "rad, averaged over 32 perturbed copies of the scene) or 'area' (the paper's).");
 
   m.def(
       "plan",
       [](const SceneArg& scene_arg, const py::object& group_value, const std::string& method, const py::object& seed,
          std::int64_t threads, std::int64_t positions, std::int64_t orientations, const std::string& scheme,
-         const std::string& criterion_name) {
+         const std::string& criterion_name, const std::string& ranking_name, const py::object& pose_sigma) {
         const ScenePtr scene = shared(scene_arg);
         std::vector<std::size_t> group = group_arg(*scene, group_value);
         plan::PlannerOptions options;
@@ -139,9 +149,12 @@ void bind_planning(py::module_& m) {
           throw InputError("threads", {}, "must be in [1, 256], got " + std::to_string(threads));
         }
         options.threads = static_cast<std::size_t>(threads);
+        options.ranking = ranking_arg(ranking_name);
+        options.pose_sigma = pose_sigma_arg(pose_sigma);
         physics::PhysicsOptions physics;
         physics.criterion = criterion_arg(criterion_name);
-        Plan p{.scene = scene, .result = {}, .criterion = physics.criterion};
+        Plan p{.scene = scene, .result = {}, .criterion = physics.criterion,
+               .ranking = plan::ranks(options.method) ? ranking_name : std::string()};
         {
           py::gil_scoped_release release;
           p.result = plan::plan_grasp(*scene, std::move(group), options, physics);
@@ -150,10 +163,13 @@ void bind_planning(py::module_& m) {
       },
       py::arg("scene"), py::arg("group") = py::none(), py::arg("method") = "gp", py::arg("seed") = 0,
       py::arg("threads") = 1, py::arg("positions") = 70, py::arg("orientations") = 7, py::arg("scheme") = "grid",
-      py::arg("criterion") = "lift",
+      py::arg("criterion") = "lift", py::arg("ranking") = "predicted", py::arg("pose_sigma") = py::none(),
       "A push-grasp of group by the paper's planner (method 'gp', Alg. 2) or a baseline\n"
       "('rand-phys', 'rank-phys', 'rand-fil-phys'), as `mog plan`. threads: simulate that many\n"
-      "candidates at once (the answer does not change). The GIL is released while planning.");
+      "candidates at once (the answer does not change). ranking: 'predicted' (mog's default) or\n"
+      "'area' (the paper's). pose_sigma: (sxy, stheta) of the scene's pose error (m, rad); the\n"
+      "planner then ranks on perturbed copies and verifies its grasp on a few. The GIL is\n"
+      "released while planning.");
 
   m.def(
       "simulate",

@@ -148,6 +148,9 @@ void bind_results(py::module_& m) {
                              },
                              "{id: A_i} (m^2).")
       .def_property_readonly("reason", [](const CandidateRef& c) { return std::string(grasp::to_string(c.get().conditions.reason)); }, "'admissible', 'collision', 'too_wide', 'area' or 'diameter'.")
+      .def_property_readonly("predicted_success", [](const CandidateRef& c) { return c.get().predicted_success; },
+                             "Success probability the ranking's model predicts (ranking 'predicted', admissible\n"
+                             "candidates), else None.")
       .def_property_readonly("index", [](const CandidateRef& c) { return c.get().index; },
                              "Place in generation order (position-major, then orientation).")
       .def("to_dict",
@@ -198,6 +201,7 @@ void bind_results(py::module_& m) {
       .def_property_readonly("h_fmin", [](const Candidates& c) { return c.set.h_fmin; }, "m")
       .def_property_readonly("time_s", [](const Candidates& c) { return c.time_s; }, "Time to generate them (s).")
       .def_property_readonly("scheme", [](const Candidates& c) { return std::string(grasp::to_string(c.options.scheme)); }, "'grid' or 'random'.")
+      .def_property_readonly("ranking", [](const Candidates& c) { return c.ranking; }, "'predicted' or 'area': the order of the collision-free candidates.")
       .def_property_readonly("positions", [](const Candidates& c) { return c.set.positions; }, "Position samples kept.")
       .def_property_readonly("orientations", [](const Candidates& c) { return c.options.num_orientations; }, "N_theta: orientations evenly over [0, pi).")
       .def_property_readonly("generated", [](const Candidates& c) { return c.set.generated(); }, "How many were generated (collision-free and colliding).")
@@ -225,7 +229,11 @@ void bind_results(py::module_& m) {
              return CandidateRef{c, static_cast<std::size_t>(i)};
            })
       .def("to_dict",
-           [](const Candidates& c) { return to_python(io::candidates_to_json(*c.evaluator, c.set, c.options, c.time_s)); },
+           [](const Candidates& c) {
+             io::Json j = io::candidates_to_json(*c.evaluator, c.set, c.options, c.time_s);
+             j["ranking"] = c.ranking;
+             return to_python(j);
+           },
            "The CLI's `mog candidates` JSON.")
       .def("__repr__", [](const Candidates& c) { return "<mog.Candidates " + std::to_string(c.order.size()) + ">"; });
 
@@ -260,6 +268,21 @@ void bind_results(py::module_& m) {
       .def_property_readonly("simulator_setup_time_s", [](const Plan& p) { return p.result.simulator_setup_time_s; }, "Building the physics model (s).")
       .def_property_readonly("h_fmin", [](const Plan& p) { return p.result.h_fmin; }, "m")
       .def_property_readonly("criterion", [](const Plan& p) { return std::string(physics::to_string(p.criterion)); }, "What success meant: 'lift', 'gap' or 'lift-frictionless'.")
+      .def_property_readonly("ranking", [](const Plan& p) -> std::optional<std::string> {
+             if (p.ranking.empty()) return std::nullopt;
+             return p.ranking;
+           }, "'predicted' or 'area' for the ranking methods (gp, rank-phys), else None.")
+      .def_property_readonly("predicted_success", [](const Plan& p) { return p.result.predicted_success; },
+                             "The returned grasp's predicted success (ranking 'predicted'), else None.")
+      .def_property_readonly("verification", [](const Plan& p) -> py::object {
+             if (!p.result.copies_held) return py::none();
+             py::dict d;
+             d["verified"] = p.result.verified;
+             d["simulations"] = p.result.verification_simulations;
+             d["copies_held"] = *p.result.copies_held;
+             return d;
+           }, "With pose_sigma: {'verified': candidates verified, 'simulations': their simulations,\n"
+              "'copies_held': perturbed copies the returned grasp held on}, else None.")
       .def_property_readonly("simulation",
                              [](const Plan& p) -> std::optional<Simulation> {
                                if (!p.result.simulation || !p.result.grasp) return std::nullopt;
@@ -268,7 +291,12 @@ void bind_results(py::module_& m) {
                              "The Simulation of the answer, or None.")
       .def_property_readonly("simulation_times_s", [](const Plan& p) { return p.result.simulation_times_s; },
                              "Wall time of each simulation counted in `simulated` (s).")
-      .def("to_dict", [](const Plan& p) { return to_python(io::plan_to_json(*p.scene, p.result, p.criterion)); },
+      .def("to_dict",
+           [](const Plan& p) {
+             io::Json j = io::plan_to_json(*p.scene, p.result, p.criterion);
+             if (!p.ranking.empty()) j["ranking"] = p.ranking;
+             return to_python(j);
+           },
            "The CLI's `mog plan` JSON.")
       .def("__repr__", [](const Plan& p) {
         return std::string("<mog.Plan ") + (p.result.found ? "found" : "not found") + ">";

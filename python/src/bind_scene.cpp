@@ -206,26 +206,40 @@ void bind_scene(py::module_& m) {
            "Scene(objects, gripper=None): from SceneObjects; gripper defaults to the robotiq-2f85.")
       .def_static(
           "load",
-          [](const std::string& path, const LibraryPtr& library) {
-            return make_scene(io::load_scene(path, library_or_builtin(library)));
+          [](const std::string& path, const LibraryPtr& library, std::optional<double> overlap_tolerance,
+             const py::object& pose_sigma, bool strict) {
+            const std::string source = path == "-" ? "<stdin>" : path;
+            const io::Json doc = io::parse_json(io::read_text_file(path), source);
+            return make_scene(observed_scene(doc, source, library_or_builtin(library), {overlap_tolerance, strict, pose_sigma}));
           },
-          py::arg("path"), py::arg("library") = py::none(),
-          "A scene file, as the CLI's --scene reads it (errors name the file).")
+          py::arg("path"), py::arg("library") = py::none(), py::kw_only(), py::arg("overlap_tolerance") = py::none(),
+          py::arg("pose_sigma") = py::none(), py::arg("strict") = false,
+          "A scene file, as the CLI's --scene reads it (errors name the file): a camera's\n"
+          "observation, so objects overlapping by up to overlap_tolerance (m; default from\n"
+          "pose_sigma (sxy, stheta), else the built-in 1 mm / 1 degree one) are moved apart by the\n"
+          "smallest translation, each move reported as a UserWarning; strict=True refuses any\n"
+          "overlap.")
       .def_static(
           "from_json",
-          [](const std::string& text, const LibraryPtr& library, const std::string& source) {
-            return make_scene(io::parse_scene(text, source, library_or_builtin(library)));
+          [](const std::string& text, const LibraryPtr& library, const std::string& source,
+             std::optional<double> overlap_tolerance, const py::object& pose_sigma, bool strict) {
+            return make_scene(observed_scene(io::parse_json(text, source), source, library_or_builtin(library),
+                                             {overlap_tolerance, strict, pose_sigma}));
           },
-          py::arg("text"), py::arg("library") = py::none(), py::arg("source") = "<string>",
-          "A scene document as text; errors name `source`.")
+          py::arg("text"), py::arg("library") = py::none(), py::arg("source") = "<string>", py::kw_only(),
+          py::arg("overlap_tolerance") = py::none(), py::arg("pose_sigma") = py::none(), py::arg("strict") = false,
+          "A scene document as text, read as Scene.load reads a file; errors name `source`.")
       .def_static(
           "from_dict",
-          [](const py::object& doc, const LibraryPtr& library, const std::string& source) {
-            return make_scene(io::scene_from_json(to_json(doc, source), source, library_or_builtin(library)));
+          [](const py::object& doc, const LibraryPtr& library, const std::string& source,
+             std::optional<double> overlap_tolerance, const py::object& pose_sigma, bool strict) {
+            return make_scene(observed_scene(to_json(doc, source), source, library_or_builtin(library),
+                                             {overlap_tolerance, strict, pose_sigma}));
           },
-          py::arg("d"), py::arg("library") = py::none(), py::arg("source") = "<dict>",
+          py::arg("d"), py::arg("library") = py::none(), py::arg("source") = "<dict>", py::kw_only(),
+          py::arg("overlap_tolerance") = py::none(), py::arg("pose_sigma") = py::none(), py::arg("strict") = false,
           "A scene document as a dict (numpy arrays allowed for poses and vertices); checked\n"
-          "exactly as a scene file. Errors name `source`.")
+          "exactly as a scene file, and read as Scene.load reads one. Errors name `source`.")
       .def_static(
           "default",
           [] { return make_scene(io::parse_scene(io::default_scene_text(), "<default scene>", io::builtin_library())); },

@@ -12,7 +12,9 @@
 #include <pybind11/pybind11.h>
 
 #include "mog/grasp/candidates.hpp"
+#include "mog/grasp/ranking.hpp"
 #include "mog/io/json_read.hpp"
+#include "mog/model/pose_noise.hpp"
 #include "mog/model/scene.hpp"
 #include "mog/physics/grasp_simulator.hpp"
 #include "mog/physics/picking_cell.hpp"
@@ -57,6 +59,26 @@ std::uint64_t seed_arg(const py::handle& seed);
 grasp::CandidateOptions candidate_options_arg(std::int64_t positions, std::int64_t orientations,
                                               const std::string& scheme, const py::handle& seed);
 
+/// `ranking=`: "predicted" (mog's default) or "area" (the paper's).
+grasp::Ranking ranking_arg(const std::string& ranking);
+
+/// `pose_sigma=`: None, or (sxy, stheta) in m and rad, checked as the CLI's --pose-sigma.
+std::optional<model::PoseSigma> pose_sigma_arg(const py::object& sigma);
+
+/// How Scene.load, from_json and from_dict read a scene: as a camera's observation
+/// (overlaps up to `overlap_tolerance` m, default from `pose_sigma` or the built-in one,
+/// separated) unless `strict`.
+struct ObservationArgs {
+  std::optional<double> overlap_tolerance;
+  bool strict = false;
+  py::object pose_sigma = py::none();
+};
+
+/// The scene an observation resolves to; each object moved apart is reported with a
+/// Python UserWarning, as the CLI notes it on stderr.
+model::Scene observed_scene(const io::Json& doc, const std::string& source, const model::ObjectLibrary& library,
+                            const ObservationArgs& args);
+
 /// (x, y, theta) as a Python tuple.
 py::tuple grasp_tuple(const grasp::Grasp& g);
 
@@ -91,6 +113,7 @@ struct Candidates {
   grasp::CandidateSet set;
   grasp::CandidateOptions options;
   double time_s = 0.0;
+  std::string ranking;  ///< as given to mog.candidates
   std::vector<const grasp::Candidate*> order;
   std::vector<double> grasps;      ///< N x 3
   std::vector<double> total_area;  ///< N
@@ -103,6 +126,7 @@ struct Plan {
   ScenePtr scene;
   plan::PlanResult result;
   physics::SuccessCriterion criterion = physics::SuccessCriterion::lift;
+  std::string ranking;  ///< of a ranking method, as given to mog.plan; empty otherwise
 };
 
 /// A picking run: what happened, the options it ran with (for to_dict) and the cell's layout

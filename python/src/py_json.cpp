@@ -1,10 +1,15 @@
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
 #include "bindings.hpp"
 #include "mog/io/grasp_json.hpp"
 #include "mog/io/parse_text.hpp"
+#include "mog/io/scene_json.hpp"
+#include "mog/grasp/ranking.hpp"
+#include "mog/model/observation.hpp"
+#include "mog/model/pose_noise.hpp"
 #include "mog/model/input_error.hpp"
 
 namespace mog::python {
@@ -205,6 +210,51 @@ grasp::CandidateOptions candidate_options_arg(std::int64_t positions, std::int64
   o.num_orientations = static_cast<std::size_t>(orientations);
   o.seed = seed_arg(seed);
   return o;
+}
+
+grasp::Ranking ranking_arg(const std::string& ranking) {
+  const std::optional<grasp::Ranking> r = grasp::parse_ranking(ranking);
+  if (!r) throw InputError("ranking", {}, "unknown ranking \"" + ranking + "\" (known: predicted, area)");
+  return *r;
+}
+
+std::optional<model::PoseSigma> pose_sigma_arg(const py::object& sigma) {
+  if (sigma.is_none()) return std::nullopt;
+  const std::vector<double> v = numbers_arg(sigma, "pose_sigma", {"sxy", "stheta"}, "metres, radians", true);
+  const model::PoseSigma s{v[0], v[1]};
+  model::validate_pose_sigma(s, "pose_sigma");
+  return s;
+}
+
+model::Scene observed_scene(const io::Json& doc, const std::string& source, const model::ObjectLibrary& library,
+                            const ObservationArgs& args) {
+  if (args.strict) {
+    if (args.overlap_tolerance) {
+      throw InputError("overlap_tolerance", {}, "cannot be combined with strict=True (which allows no overlap)");
+    }
+    return io::scene_from_json(doc, source, library);
+  }
+  model::ObservationOptions options;
+  if (args.overlap_tolerance) {
+    const double t = *args.overlap_tolerance;
+    if (!(t >= 0.0 && t <= model::kMaxOverlapTolerance)) {
+      throw InputError("overlap_tolerance", {},
+                       "must be a length in [0, " + format_number(model::kMaxOverlapTolerance) + "] m, got " +
+                           format_number(t));
+    }
+    options.overlap_tolerance_m = t;
+  } else if (const auto sigma = pose_sigma_arg(args.pose_sigma)) {
+    options.overlap_tolerance_m = model::overlap_tolerance_for(*sigma);
+  }
+  model::ResolvedObservation r = io::observation_from_json(doc, source, library, options);
+  for (const model::PoseAdjustment& a : r.adjustments) {
+    char mm[32];
+    std::snprintf(mm, sizeof mm, "%.3f mm", 1e3 * a.distance_m);
+    const std::string message =
+        source + ": moved object \"" + r.scene.object(a.index).id() + "\" by " + mm + " to separate overlapping objects";
+    if (PyErr_WarnEx(PyExc_UserWarning, message.c_str(), 1) != 0) throw py::error_already_set();
+  }
+  return std::move(r.scene);
 }
 
 py::tuple grasp_tuple(const grasp::Grasp& g) { return py::make_tuple(g.x, g.y, g.theta); }

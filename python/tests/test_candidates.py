@@ -26,7 +26,7 @@ def test_arrays_follow_the_cli_list(scene, cli_json):
 
 
 def test_ranked_by_total_area_then_colliding(scene):
-    cs = mog.candidates(scene)
+    cs = mog.candidates(scene, ranking="area")
     free = cs.collision_free
     assert np.all(np.diff(cs.total_area[:free]) <= 0)
     assert all(r != "collision" for r in cs.reasons[:free])
@@ -61,3 +61,23 @@ def test_options_and_determinism(scene, cli_json):
     assert a.scheme == "random" and a.orientations == 5
     expected = cli_json("candidates", "--positions", 30, "--orientations", 5, "--scheme", "random", "--seed", 7)
     assert without_timing(a.to_dict()) == without_timing(expected)
+
+
+def test_predicted_ranking_puts_admissible_candidates_first_by_predicted_success(scene):
+    cs = mog.candidates(scene)
+    assert cs.ranking == "predicted"
+    admissible = [c for c in cs.candidates if c.reason == "admissible"]
+    assert admissible and all(c.predicted_success is not None for c in admissible)
+    assert cs.reasons[: len(admissible)] == ["admissible"] * len(admissible)
+    p = [c.predicted_success for c in admissible]
+    assert p == sorted(p, reverse=True)
+    assert all(0.0 <= x <= 1.0 for x in p)
+
+
+def test_unknown_ranking_and_bad_pose_sigma_are_value_errors(scene):
+    with pytest.raises(ValueError, match="ranking"):
+        mog.candidates(scene, ranking="best")
+    with pytest.raises(ValueError, match="pose_sigma"):
+        mog.plan(scene, pose_sigma=(0.001,))
+    with pytest.raises(ValueError, match="pose_sigma"):
+        mog.plan(scene, pose_sigma=(-0.001, 0.01))

@@ -127,3 +127,32 @@ def test_save_writes_the_normalised_scene(tmp_path):
     assert mog.Scene.load(str(path)).to_dict() == s.to_dict()
     with pytest.raises(ValueError, match="no/such/dir"):
         s.save(str(tmp_path / "no" / "such" / "dir" / "s.json"))
+
+
+def overlapping_pair(gap):
+    """Two 30 mm squares `gap` apart along x (negative: overlapping)."""
+    square = [[-0.015, -0.015], [0.015, -0.015], [0.015, 0.015], [-0.015, 0.015]]
+    return {"objects": [{"id": "a", "vertices": square, "height": 0.02, "pose": [0.0, 0.0, 0.0]},
+                        {"id": "b", "vertices": square, "height": 0.02, "pose": [0.03 + gap, 0.0, 0.0]}]}
+
+
+def test_slightly_overlapping_observation_is_separated_with_a_warning(cli_json, tmp_path):
+    path = tmp_path / "overlap.json"
+    path.write_text(json.dumps(overlapping_pair(-0.001)))
+    with pytest.warns(UserWarning, match='moved object "[ab]" by 0.5'):
+        s = mog.Scene.load(str(path))
+    assert s.to_dict() == cli_json("scene", "validate", path)
+    xa, xb = s["a"].pose[0], s["b"].pose[0]
+    assert xb - xa >= 0.03
+
+
+def test_strict_and_tolerance_refuse_what_the_cli_refuses():
+    doc = overlapping_pair(-0.001)
+    with pytest.raises(ValueError, match="overlap"):
+        mog.Scene.from_dict(doc, strict=True)
+    with pytest.raises(ValueError, match="overlap"):
+        mog.Scene.from_dict(doc, overlap_tolerance=0.0005)
+    with pytest.warns(UserWarning):
+        mog.Scene.from_dict(doc, pose_sigma=(0.001, 0.0175))
+    with pytest.raises(ValueError, match="strict"):
+        mog.Scene.from_dict(doc, strict=True, overlap_tolerance=0.01)

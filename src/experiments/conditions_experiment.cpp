@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "mog/experiments/records.hpp"
+#include "mog/grasp/features.hpp"
 #include "mog/physics/mujoco_simulator.hpp"
 
 namespace mog::experiments {
@@ -28,13 +29,21 @@ std::vector<physics::Verdict> simulate_all(const physics::GraspSimulator& sim, c
   return verdicts;
 }
 
-// every collision-free candidate of one scene, simulated and checked by both conditions.
-ConditionCounts count_scene(const model::Scene& scene, const ConditionsExperimentOptions& o) {
-  ConditionCounts counts;
+// every collision-free candidate of one scene (only the admissible ones with
+// admissible_only), simulated and checked by both conditions; with record_candidates
+// also each one's features and verdict.
+SceneConditionCounts count_scene(const model::Scene& scene, std::size_t objects, std::size_t position,
+                                 const ConditionsExperimentOptions& o) {
+  SceneConditionCounts record{.objects = objects, .scene = position};
+  ConditionCounts& counts = record.counts;
+  counts.objects = objects;
   std::vector<std::size_t> group(scene.size());
   for (std::size_t i = 0; i < group.size(); ++i) group[i] = i;
   const grasp::GraspEvaluator ev(scene, group);
-  const grasp::CandidateSet set = grasp::generate_candidates(ev, o.candidates);
+  grasp::CandidateSet set = grasp::generate_candidates(ev, o.candidates);
+  if (o.admissible_only) {
+    std::erase_if(set.ranked, [](const grasp::Candidate& c) { return c.conditions.reason != grasp::Reason::admissible; });
+  }
   std::vector<geom::Vec2> focus;
   for (const model::SceneObject& obj : scene.objects()) {
     focus.insert(focus.end(), obj.footprint().vertices().begin(), obj.footprint().vertices().end());
@@ -42,8 +51,13 @@ ConditionCounts count_scene(const model::Scene& scene, const ConditionsExperimen
   const auto sim = physics::make_mujoco_simulator(scene, o.physics, focus);
   const std::vector<physics::Verdict> verdicts = simulate_all(*sim, set.ranked, group, std::max<std::size_t>(1, o.threads));
   counts.scenes = 1;
+  const grasp::FeatureExtractor extractor(ev);
   for (std::size_t i = 0; i < set.ranked.size(); ++i) {
     const grasp::ConditionResult& c = set.ranked[i].conditions;
+    if (o.record_candidates) {
+      record.candidates.push_back({objects, position, set.ranked[i].index, c.reason == grasp::Reason::admissible,
+                                   extractor.features(set, set.ranked[i]), verdicts[i]});
+    }
     ++counts.candidates;
     const bool area_fails = !c.area_ok;
     const bool diameter_fails = !c.diameter_ok;  // too_wide groups fail it everywhere
@@ -62,7 +76,7 @@ ConditionCounts count_scene(const model::Scene& scene, const ConditionsExperimen
       counts.both_predicted += (area_fails && diameter_fails) ? 1 : 0;
     }
   }
-  return counts;
+  return record;
 }
 
 }  // namespace
@@ -73,9 +87,7 @@ SceneExperiment conditions_scene_experiment(const ConditionsExperimentOptions& o
       std::make_shared<ProtocolSceneSet>(o.object_counts, o.combinations, o.scenes_per_combination, o.seed, library,
                                          o.protocol),
       [o](const model::Scene& scene, std::size_t objects, std::size_t position) {
-        SceneConditionCounts c{.objects = objects, .scene = position, .counts = count_scene(scene, o)};
-        c.counts.objects = objects;
-        return scene_conditions_to_json(c);
+        return scene_conditions_to_json(count_scene(scene, objects, position, o));
       });
 }
 
@@ -90,6 +102,7 @@ ConditionsExperimentResult conditions_from_records(const ConditionsExperimentOpt
       if (k.objects == c.objects) add(k, c.counts);
     }
     add(result.overall, c.counts);
+    result.candidates.insert(result.candidates.end(), c.candidates.begin(), c.candidates.end());
     result.scenes.push_back(c);
   }
   return result;

@@ -1,7 +1,9 @@
 #include "mog/experiments/records.hpp"
 
 #include <algorithm>
+#include <limits>
 
+#include "mog/grasp/ranking.hpp"
 #include "mog/io/library_json.hpp"
 #include "mog/io/options_json.hpp"
 #include "mog/model/input_error.hpp"
@@ -88,16 +90,25 @@ ProtocolOptions protocol_options_from_json(const io::Json& j, const std::string&
 }
 
 io::Json conditions_options_to_json(const ConditionsExperimentOptions& o, const model::ObjectLibrary& library) {
-  return common_to_json(o, library);
+  io::Json j = common_to_json(o, library);
+  if (o.admissible_only) j["admissible_only"] = true;
+  if (o.record_candidates) j["record_candidates"] = true;
+  return j;
 }
 
 ConditionsExperimentOptions conditions_options_from_json(const io::Json& j, const std::string& path) {
   io::require_object(j, path);
   io::reject_unknown_keys(j, {"object_counts", "combinations", "scenes_per_combination", "seed", "candidates", "physics",
-                              "protocol", "library"},
+                              "protocol", "library", "admissible_only", "record_candidates"},
                           path);
   ConditionsExperimentOptions o;
   assign_common(o, common_from_json(j, path));
+  if (const io::Json* v = io::optional_field(j, "admissible_only")) {
+    o.admissible_only = io::require_bool(*v, path_key(path, "admissible_only"));
+  }
+  if (const io::Json* v = io::optional_field(j, "record_candidates")) {
+    o.record_candidates = io::require_bool(*v, path_key(path, "record_candidates"));
+  }
   return o;
 }
 
@@ -106,16 +117,24 @@ io::Json planning_options_to_json(const PlanningExperimentOptions& o, const mode
   io::Json methods = io::Json::array();
   for (const plan::Method m : o.methods) methods.push_back(std::string(plan::to_string(m)));
   j["methods"] = std::move(methods);
+  j["ranking"] = std::string(grasp::to_string(o.ranking));
   return j;
 }
 
 PlanningExperimentOptions planning_options_from_json(const io::Json& j, const std::string& path) {
   io::require_object(j, path);
   io::reject_unknown_keys(j, {"object_counts", "combinations", "scenes_per_combination", "seed", "candidates", "physics",
-                              "protocol", "library", "methods"},
+                              "protocol", "library", "methods", "ranking"},
                           path);
   PlanningExperimentOptions o;
   assign_common(o, common_from_json(j, path));
+  // results folders written before the predicted ranking existed used the paper's.
+  if (const io::Json* v = io::optional_field(j, "ranking")) {
+    const std::string name = io::require_string(*v, path_key(path, "ranking"));
+    const std::optional<grasp::Ranking> ranking = grasp::parse_ranking(name);
+    if (!ranking) throw InputError({}, path_key(path, "ranking"), "unknown ranking " + io::brief(*v) + " (area, predicted)");
+    o.ranking = *ranking;
+  }
   const std::string methods_path = path_key(path, "methods");
   const io::Json& methods = io::require_array(io::require_field(j, "methods", path), methods_path);
   o.methods.clear();
@@ -131,6 +150,16 @@ PlanningExperimentOptions planning_options_from_json(const io::Json& j, const st
 io::Json scene_conditions_to_json(const SceneConditionCounts& c) {
   io::Json j{{"objects", c.objects}, {"scene", c.scene}};
   for (const ConditionCounter& k : kConditionCounters) j[k.name] = c.counts.*k.member;
+  if (!c.candidates.empty()) {
+    io::Json list = io::Json::array();
+    for (const LabelledCandidate& l : c.candidates) {
+      list.push_back(io::Json{{"candidate", l.candidate},
+                              {"admissible", l.admissible},
+                              {"verdict", std::string(physics::to_string(l.verdict))},
+                              {"features", l.features}});
+    }
+    j["labelled"] = std::move(list);
+  }
   return j;
 }
 
@@ -142,9 +171,45 @@ SceneConditionCounts scene_conditions_from_json(const io::Json& j, const std::st
   c.counts.objects = c.objects;
   c.counts.scenes = 1;
   for (const ConditionCounter& k : kConditionCounters) c.counts.*k.member = read_size(j, k.name, path);
+  if (const io::Json* list = io::optional_field(j, "labelled")) {
+    const std::string list_path = path_key(path, "labelled");
+    io::require_array(*list, list_path);
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const std::string at = path_index(list_path, i);
+      const io::Json& item = (*list)[i];
+      io::require_object(item, at);
+      io::reject_unknown_keys(item, {"candidate", "admissible", "verdict", "features"}, at);
+      LabelledCandidate l{.objects = c.objects, .scene = c.scene};
+      const std::uint64_t index = io::require_uint(io::require_field(item, "candidate", at), path_key(at, "candidate"));
+      if (index > std::numeric_limits<std::uint32_t>::max()) {
+        throw InputError({}, path_key(at, "candidate"), "is out of range: " + io::brief(item["candidate"]));
+      }
+      l.candidate = static_cast<std::uint32_t>(index);
+      l.admissible = io::require_bool(io::require_field(item, "admissible", at), path_key(at, "admissible"));
+      const std::string verdict = io::require_string(io::require_field(item, "verdict", at), path_key(at, "verdict"));
+      bool known = false;
+      for (const auto v : {physics::Verdict::success, physics::Verdict::failure, physics::Verdict::inconclusive}) {
+        if (physics::to_string(v) == verdict) {
+          l.verdict = v;
+          known = true;
+        }
+      }
+      if (!known) throw InputError({}, path_key(at, "verdict"), "unknown verdict " + io::brief(item["verdict"]));
+      const std::string features_path = path_key(at, "features");
+      const io::Json& features = io::require_array(io::require_field(item, "features", at), features_path);
+      if (features.size() != l.features.size()) {
+        throw InputError({}, features_path, "expected " + std::to_string(l.features.size()) + " numbers, got " +
+                                                std::to_string(features.size()));
+      }
+      for (std::size_t k = 0; k < features.size(); ++k) {
+        l.features[k] = io::require_number(features[k], path_index(features_path, k));
+      }
+      c.candidates.push_back(l);
+    }
+  }
   for (const auto& item : j.items()) {
     const std::string& key = item.key();
-    const bool known = key == "objects" || key == "scene" ||
+    const bool known = key == "objects" || key == "scene" || key == "labelled" ||
                        std::any_of(kConditionCounters.begin(), kConditionCounters.end(),
                                    [&key](const ConditionCounter& k) { return key == k.name; });
     if (!known) throw InputError({}, path_key(path, key), "unknown field");

@@ -35,6 +35,8 @@ void write_inputs(const fs::path& d) {
   put("empty.json", "");
   put("overlap.json", R"({"objects": [{"id": "a", "shape": "small_yellow_cube", "pose": [0, 0, 0]},
                                        {"id": "b", "shape": "small_yellow_cube", "pose": [0.01, 0, 0]}]})");
+  put("slight_overlap.json", R"({"objects": [{"id": "a", "shape": "small_yellow_cube", "pose": [0, 0, 0]},
+                                              {"id": "b", "shape": "small_yellow_cube", "pose": [0.023, 0, 0]}]})");
   put("nonconvex.json",
       R"({"objects": [{"id": "a", "vertices": [[0,0],[0.02,0],[0.02,0.02],[0.01,0.005],[0,0.02]], "height": 0.02, "pose": [0,0,0]}]})");
   put("offtable.json", R"({"objects": [{"id": "a", "shape": "small_yellow_cube", "pose": [0.5, 0, 0]}]})");
@@ -77,6 +79,12 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"validate_binary", {"scene", "validate", "$D/binary.json"}, "not valid UTF-8"},
         Case{"validate_empty", {"scene", "validate", "$D/empty.json"}, "is empty"},
         Case{"validate_overlap", {"scene", "validate", "$D/overlap.json"}, "\"b\" overlaps object \"a\""},
+        Case{"validate_overlap_beyond_tolerance", {"scene", "validate", "$D/slight_overlap.json", "--overlap-tolerance", "0.001"},
+             "more than the overlap tolerance of 0.001 m"},
+        Case{"validate_strict_with_tolerance", {"scene", "validate", "--strict", "--overlap-tolerance", "0.001"},
+             "cannot be combined with --strict"},
+        Case{"validate_negative_tolerance", {"scene", "validate", "--overlap-tolerance", "-0.001"},
+             "--overlap-tolerance: must be a length in [0, 0.1] m"},
         Case{"validate_nonconvex", {"scene", "validate", "$D/nonconvex.json"}, "objects[0].vertices: not convex"},
         Case{"validate_two_files", {"scene", "validate", "$D/good.json", "$D/good.json"}, "mog:"},
         Case{"validate_bad_library", {"--library", "$D/badlib.json", "scene", "validate", "$D/good.json"},
@@ -92,6 +100,8 @@ INSTANTIATE_TEST_SUITE_P(
              "unknown object id \"zz\""},
         Case{"check_empty_group", {"check", "--scene", "$D/good.json", "--grasp", "0,0,0", "--group", ","}, "empty id"},
         Case{"check_bad_criterion", {"check", "--grasp", "0,0,0", "--simulate", "--criterion", "hold"}, "--criterion"},
+        Case{"check_strict_overlap", {"check", "--scene", "$D/slight_overlap.json", "--grasp", "0,0,0", "--strict"},
+             "\"b\" overlaps object \"a\" (objects[0]) by 0.002 m"},
         Case{"check_bad_scene", {"check", "--scene", "$D/overlap.json", "--grasp", "0,0,0"}, "overlaps"},
         // candidates
         Case{"candidates_zero_positions", {"candidates", "--positions", "0"}, "--positions"},
@@ -106,6 +116,10 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"plan_bad_method", {"plan", "--method", "fastest"}, "--method"},
         Case{"plan_bad_seed", {"plan", "--seed", "1.5"}, "--seed"},
         Case{"plan_missing_scene", {"plan", "--scene", "$D/missing.json"}, "cannot open"},
+        Case{"plan_pose_sigma_one_value", {"plan", "--pose-sigma", "0.001"}, "--pose-sigma: must be SXY,STH"},
+        Case{"plan_pose_sigma_negative", {"plan", "--pose-sigma", "-0.001,0.01"}, "position sigma must be a length"},
+        Case{"plan_pose_sigma_text", {"plan", "--pose-sigma", "1mm,1deg"}, "--pose-sigma"},
+        Case{"check_pose_sigma_huge_yaw", {"check", "--grasp", "0,0,0", "--pose-sigma", "0.001,3"}, "yaw sigma"},
         Case{"plan_bad_flag", {"plan", "--frobnicate"}, "frobnicate"},
         // render
         Case{"render_no_out", {"render"}, "--out"},
@@ -141,6 +155,15 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"merge_not_a_folder", {"experiment", "merge", "$D/good.json"}, "not a results folder"},
         Case{"merge_not_a_results_folder", {"experiment", "merge", "$D"}, "no experiment.json"},
         Case{"merge_unwritable_out", {"experiment", "merge", "$D", "--out", "$D/no/such/r.json"}, "does not exist"},
+        Case{"planning_bad_ranking", {"experiment", "planning", "--ranking", "best"}, "--ranking"},
+        Case{"robustness_bad_noise", {"experiment", "robustness", "--noise", "0.001,0.01;0.002"}, "--pose-sigma: must be SXY,STH"},
+        Case{"robustness_empty_noise", {"experiment", "robustness", "--noise", "0,0;"}, "--noise: has an empty level"},
+        Case{"robustness_bad_planner", {"experiment", "robustness", "--planners", "area,psychic"}, "unknown planner \"psychic\""},
+        Case{"fit_missing_data", {"experiment", "fit-ranking", "--data", "$D/none.csv", "--out", "$D/m.txt"}, "none.csv: cannot open"},
+        Case{"fit_not_labelled", {"experiment", "fit-ranking", "--data", "$D/good.json", "--out", "$D/m.txt"}, "expected the header"},
+        Case{"fit_unwritable_out", {"experiment", "fit-ranking", "--data", "$D/good.json", "--out", "$D/no/m.txt"}, "does not exist"},
+        Case{"plan_bad_ranking", {"plan", "--ranking", "luck"}, "--ranking"},
+        Case{"candidates_bad_ranking", {"candidates", "--ranking", "areas"}, "--ranking"},
         // the tool itself
         Case{"pick_bad_mode", {"pick", "--mode", "both"}, "--mode"},
         Case{"pick_bad_noise", {"pick", "--pose-noise", "0.001"}, "expected SXY,STH"},

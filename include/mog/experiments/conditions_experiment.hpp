@@ -11,6 +11,7 @@
 #include "mog/experiments/protocol.hpp"
 #include "mog/experiments/scene_runner.hpp"
 #include "mog/grasp/candidates.hpp"
+#include "mog/grasp/features.hpp"
 #include "mog/physics/grasp_simulator.hpp"
 
 namespace mog::experiments {
@@ -24,6 +25,22 @@ struct ConditionsExperimentOptions {
   grasp::CandidateOptions candidates;
   physics::PhysicsOptions physics;
   ProtocolOptions protocol;
+  /// Simulate only the admissible candidates: the labelled data of the ranking model,
+  /// a fifth of the simulations. The Fig. 8 shares then count only admissible failures.
+  bool admissible_only = false;
+  /// Keep every simulated candidate with its features and verdict (labelled()).
+  bool record_candidates = false;
+};
+
+/// One simulated candidate: where it comes from, its features (grasp/features.hpp) and
+/// what the physics said.
+struct LabelledCandidate {
+  std::size_t objects = 0;
+  std::size_t scene = 0;       ///< index within its object count
+  std::uint32_t candidate = 0; ///< generation index
+  bool admissible = false;
+  grasp::CandidateFeatures features{};
+  physics::Verdict verdict = physics::Verdict::inconclusive;
 };
 
 /// Counts over the collision-free candidates of one object count (or of all: objects 0).
@@ -48,6 +65,7 @@ struct SceneConditionCounts {
   std::size_t objects = 0;
   std::size_t scene = 0;  ///< index among the scenes of its object count
   ConditionCounts counts;
+  std::vector<LabelledCandidate> candidates;  ///< with record_candidates, in rank order
 };
 
 struct ConditionsExperimentResult {
@@ -55,6 +73,7 @@ struct ConditionsExperimentResult {
   std::vector<SceneConditionCounts> scenes;  ///< every scene, by object count, then index
   std::vector<ConditionCounts> by_objects;
   ConditionCounts overall;
+  std::vector<LabelledCandidate> candidates;  ///< with record_candidates, in scene and rank order
 };
 
 /// Runs the experiment; `progress` (may be empty) is called after each scene with the

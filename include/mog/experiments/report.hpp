@@ -6,6 +6,7 @@
 #include "mog/experiments/conditions_experiment.hpp"
 #include "mog/experiments/picking_experiment.hpp"
 #include "mog/experiments/planning_experiment.hpp"
+#include "mog/experiments/robustness_experiment.hpp"
 #include "mog/io/json_read.hpp"
 
 namespace mog::experiments {
@@ -39,5 +40,9 @@ io::Json picking_to_json(const PickingExperimentResult& r, bool records);
 std::string picking_to_csv(const PickingExperimentResult& r);
 /// One line per scene: objects,scene and every counter (kConditionCounters).
 std::string conditions_to_csv(const ConditionsExperimentResult& r);
+/// Planning on observations: options, then per noise level and planner the observations,
+/// the share planned (accepted), found, the share of returned grasps that hold on the
+/// true scene, simulations per plan and planning time. With `records`, every plan too.
+io::Json robustness_to_json(const RobustnessExperimentResult& r, bool records);
 
 }  // namespace mog::experiments
