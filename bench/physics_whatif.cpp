@@ -6,7 +6,8 @@
 //
 // EVERY: only the checks of every EVERY-th scene of each object count. Names are
 // PhysicsOptions fields: timestep_s, lift_timestep_s, close_speed_mps, rest_speed_mps,
-// rest_window_s, lift_duration_s, hold_duration_s, preposition_clearance_m.
+// rest_window_s, lift_duration_s, hold_duration_s, preposition_clearance_m, and
+// stop_on_escape (0 or 1).
 
 #include <algorithm>
 #include <cstdio>
@@ -71,6 +72,10 @@ bool set_option(physics::PhysicsOptions& o, const std::string& name, double v) {
                                               {"lift_duration_s", &o.lift_duration_s},
                                               {"hold_duration_s", &o.hold_duration_s},
                                               {"preposition_clearance_m", &o.preposition_clearance_m}};
+  if (name == "stop_on_escape") {
+    o.stop_on_escape = v != 0.0;
+    return true;
+  }
   const auto it = fields.find(name);
   if (it == fields.end()) return false;
   *it->second = v;
@@ -81,11 +86,11 @@ void report(const char* label, const experiments::VerdictReference& ref, const s
             const Run& r) {
   const experiments::VerdictComparison c = experiments::compare_verdicts(ref, subset, r.outcomes);
   std::printf("%-9s agreement %.4f (%zu/%zu), classes %.4f, held %.4f, success->other %zu, other->success %zu, "
-              "steps %.0f, CPU %.2f s, median check CPU %.2f ms\n",
+              "largest gap change %.4f mm, steps %.0f, CPU %.2f s, median check CPU %.2f ms\n",
               label, c.agreement(), c.verdict_agree, c.checks,
               static_cast<double>(c.class_agree) / static_cast<double>(std::max<std::size_t>(1, c.checks)),
               static_cast<double>(c.held_agree) / static_cast<double>(std::max<std::size_t>(1, c.checks)),
-              c.confusion[0][1] + c.confusion[0][2], c.confusion[1][0] + c.confusion[2][0], r.steps, r.cpu_s,
+              c.confusion[0][1] + c.confusion[0][2], c.confusion[1][0] + c.confusion[2][0], 1e3 * c.max_gap_difference_m, r.steps, r.cpu_s,
               1e3 * median(r.check_cpu_s));
   // a few changed verdicts, with the reason now given.
   std::size_t shown = 0;

@@ -80,6 +80,7 @@ mog_module(experiments DEPS mog::plan mog::pick mog::io mog::viz SOURCES
 mog_module(physics DEPS mog::grasp SOURCES
   physics/mjcf.cpp
   physics/mujoco_runtime.cpp
+  physics/model_cache.cpp
   physics/mujoco_world.cpp
   physics/mujoco_simulator.cpp
   physics/mujoco_cell.cpp)

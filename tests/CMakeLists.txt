@@ -47,6 +47,8 @@ mog_test(pick_object_groups_test pick/object_groups_test.cpp DEPS mog::pick mog:
 mog_test(pick_picking_test pick/picking_test.cpp DEPS mog::pick mog::io)
 mog_test(physics_picking_cell_test physics/picking_cell_test.cpp DEPS mog::physics mog::io mujoco::mujoco)
 target_include_directories(physics_picking_cell_test PRIVATE ${PROJECT_SOURCE_DIR}/src/physics)
+mog_test(physics_model_cache_test physics/model_cache_test.cpp DEPS mog::physics mog::io mujoco::mujoco)
+target_include_directories(physics_model_cache_test PRIVATE ${PROJECT_SOURCE_DIR}/src/physics)
 mog_test(viz_replay_page_test viz/replay_page_test.cpp DEPS mog::viz)
 
 # Tests outside GoogleTest, run with Debian's interpreter (Python3_EXECUTABLE).

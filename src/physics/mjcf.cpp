@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <utility>
+#include <vector>
 
 namespace mog::physics::detail {
 
@@ -45,6 +47,8 @@ double z_stagger(const PhysicsOptions& o, std::size_t k) {
 
 std::string object_body_name(std::size_t k) { return "obj" + std::to_string(k); }
 
+double pose_number(double v) { return std::strtod(strprintf("%.12g", v).c_str(), nullptr); }
+
 bool is_rectangle(const geom::ConvexPolygon& p) {
   if (p.size() != 4) return false;
   for (std::size_t i = 0; i < 4; ++i) {
@@ -63,18 +67,25 @@ double jaw_bottom(const model::Scene& scene, std::span<const std::size_t> object
   return 0.25 * lowest_top;  // 2 mm for every object of 8 mm or more
 }
 
-std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> objects, const PhysicsOptions& o,
+std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> objects, const PhysicsOptions& options,
                        bool carry_joints) {
+  return build_mjcf_text(scene, objects, options, carry_joints).text;
+}
+
+MjcfText build_mjcf_text(const model::Scene& scene, std::span<const std::size_t> objects, const PhysicsOptions& o,
+                         bool carry_joints) {
   const model::Gripper& g = scene.gripper();
   const std::size_t n = objects.size();
   const double tc = 2.0 * o.timestep_s;
   // buffers: the most seen over the protocol's admissible grasps is 5n + 5 contacts and
-  // 19n + 15 constraint rows for n objects; twice that and more. MuJoCo clears them
-  // every reset and its constraint matrices grow with their square, so no larger. A
-  // full buffer is a MuJoCo warning: an inconclusive verdict, never a wrong one.
-  const std::size_t nconmax = 16 + 12 * n;
-  const std::size_t njmax = 40 + 40 * n;
+  // 19n + 15 constraint rows for n objects; these leave a quarter more. MuJoCo clears
+  // them every reset, its constraint matrices and its stack grow with their square, and
+  // a fresh process pays for every page of them, so no larger. A full buffer is a MuJoCo
+  // warning: an inconclusive verdict, never a wrong one.
+  const std::size_t nconmax = 10 + 7 * n;
+  const std::size_t njmax = 24 + 24 * n;
   std::string x;
+  std::vector<std::pair<std::size_t, std::size_t>> pose_spans;  // of each body's pose in x
   x += "<mujoco model=\"mog_grasp\">\n";
   x += "  <compiler angle=\"radian\" inertiafromgeom=\"true\" exactmeshinertia=\"true\"/>\n";
   x += strprintf("  <option timestep=\"%.9g\" gravity=\"0 0 -9.81\" integrator=\"Euler\" solver=\"Newton\" iterations=\"50\" "
@@ -140,9 +151,12 @@ std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> o
     const model::SceneObject& obj = scene.object(objects[k]);
     const model::ObjectShape& s = obj.shape();
     const std::string name = object_body_name(k);
-    // body frame = object frame, on the table.
-    x += strprintf("    <body name=\"%s\" pos=\"%.12g %.12g 0\" euler=\"0 0 %.12g\">\n", name.c_str(), obj.pose().x,
-             obj.pose().y, obj.pose().theta);
+    // body frame = object frame, on the table (pose_number reads these numbers back).
+    x += "    <body name=\"" + name + "\"";
+    const std::size_t pose_begin = x.size();
+    x += strprintf(" pos=\"%.12g %.12g 0\" euler=\"0 0 %.12g\"", obj.pose().x, obj.pose().y, obj.pose().theta);
+    pose_spans.emplace_back(pose_begin, x.size());
+    x += ">\n";
     if (o.planar_objects) {
       // dry table friction: mu m g on each planar axis, mu m g r_mean against turning.
       const double weight = o.object_density_kg_m3 * s.footprint.area() * s.height_m * 9.81;
@@ -173,7 +187,10 @@ std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> o
     }
     x += "    </body>\n";
   }
-  x += "  </worldbody>\n  <actuator>\n";
+  x += "  </worldbody>\n";
+  // the stroke limits keep the jaws 1 mm apart: they never touch, so no collision test.
+  x += strprintf("  <contact>\n    <exclude body1=\"%s\" body2=\"%s\"/>\n  </contact>\n", kLeftJoint, kRightJoint);
+  x += "  <actuator>\n";
   x += strprintf("    <motor name=\"%s\" joint=\"%s\" gear=\"%.9g\" ctrllimited=\"true\" ctrlrange=\"0 1\"/>\n", kLeftMotor,
            kLeftJoint, g.force_n);
   x += strprintf("    <motor name=\"%s\" joint=\"%s\" gear=\"%.9g\" ctrllimited=\"true\" ctrlrange=\"0 1\"/>\n", kRightMotor,
@@ -187,7 +204,15 @@ std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> o
     }
   }
   x += "  </actuator>\n</mujoco>\n";
-  return x;
+  MjcfText out;
+  std::size_t from = 0;
+  for (const auto& [begin, end] : pose_spans) {
+    out.structure.append(x, from, begin - from);
+    from = end;
+  }
+  out.structure.append(x, from);
+  out.text = std::move(x);
+  return out;
 }
 
 }  // namespace mog::physics::detail

@@ -38,6 +38,10 @@ inline constexpr double kCarryStiffness = 20000.0;
 /// opening/2 - kMinGap/2, so the jaws can neither cross nor pass the centre.
 inline constexpr double kMinGap = 1e-3;
 
+/// A pose coordinate (m or rad) as the model text holds it and MuJoCo reads it back: the
+/// text has 12 significant digits.
+double pose_number(double v);
+
 /// True when the footprint is a rectangle (simulated as a box, faster and more robust
 /// than a mesh).
 bool is_rectangle(const geom::ConvexPolygon& p);
@@ -47,6 +51,17 @@ bool is_rectangle(const geom::ConvexPolygon& p);
 /// and their position servos sits between the mocap base and the gripper.
 std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> objects, const PhysicsOptions& options,
                        bool carry_joints = false);
+
+/// The model text and its structure: the text without the objects' poses, the same for
+/// every placement of the same objects in the same order, which keys compiled models
+/// (model_cache.hpp).
+struct MjcfText {
+  std::string text;
+  std::string structure;
+};
+/// build_mjcf and the structure, in one pass.
+MjcfText build_mjcf_text(const model::Scene& scene, std::span<const std::size_t> objects, const PhysicsOptions& options,
+                         bool carry_joints = false);
 
 /// Height of the jaws' lower face above the table (m): below every object's top.
 double jaw_bottom(const model::Scene& scene, std::span<const std::size_t> objects);

@@ -42,9 +42,9 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 /// ever runs under the compiler's handlers.
 std::shared_mutex& engine_mutex();
 
-/// Compiles MJCF text held in memory (through MuJoCo's virtual file system). Calls are
-/// serialised: MuJoCo 2.2's parser keeps global state. On failure returns null and sets
-/// `error`.
+/// Compiles MJCF text held in memory (an in-memory file, or MuJoCo's virtual file system
+/// where the system has none). Calls are serialised: MuJoCo 2.2's parser keeps global
+/// state. On failure returns null and sets `error`.
 ModelPtr load_model(const std::string& mjcf, std::string& error);
 
 }  // namespace mog::physics::detail

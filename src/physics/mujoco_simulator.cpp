@@ -109,7 +109,12 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
   bool closed = false;
   try {
     world_.start(run, g, open, record_frames, r);
-    world_.close(run);
+    // criteria that fail an escaped object may stop once one has escaped. An object that
+    // was never between the jaws is the area condition's case, which the planner's filter
+    // decides: the simulator does not take the filter over, so it closes to rest then.
+    std::vector<std::size_t> watched;
+    if (o.stop_on_escape && o.criterion != SuccessCriterion::lift_frictionless) watched = world_.between_jaws(run, group);
+    world_.close(run, watched);
     closed = true;
     r.final_gap_m = world_.gap(run);
     const std::string escaped = world_.escaped(run, group);

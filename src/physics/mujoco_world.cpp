@@ -63,16 +63,59 @@ MujocoWorld::MujocoWorld(const model::Scene& scene, const PhysicsOptions& option
                          bool carry_joints)
     : scene_(scene), options_(checked(options)), all_objects_(scene_, every_index(scene_)) {
   select_objects(focus_W);
-  const std::string mjcf = build_mjcf(scene_, simulated_, options_, carry_joints);
-  close_model_ = load_model(mjcf, load_error_);
-  if (!close_model_) return;
+  load(carry_joints);
+}
+
+// a structure (the model without the objects' poses) is compiled once per process; each
+// world copies it and moves the copy's object bodies to its scene's poses, which gives
+// the model a compile at those poses would, byte for byte.
+void MujocoWorld::load(bool carry_joints) {
+  MjcfText mjcf = build_mjcf_text(scene_, simulated_, options_, carry_joints);
+  structure_ = model_cache().find(mjcf.structure);
+  // compiled here from this text: its bodies are where they belong already.
+  bool placed = false;
+  if (!structure_) {
+    ModelPtr compiled = load_model(mjcf.text, load_error_);
+    if (!compiled) return;
+    const mjModel* mine = compiled.get();
+    structure_ = model_cache().insert(std::move(mjcf.structure), std::move(compiled));
+    placed = structure_->model() == mine;
+  }
+  const std::shared_lock<std::shared_mutex> engine(engine_mutex());
+  close_model_.reset(mj_copyModel(nullptr, structure_->model()));
+  if (!close_model_) {
+    load_error_ = "MuJoCo could not allocate the model";
+    return;
+  }
+  find_parts(carry_joints);
+  if (!placed) {
+    DataPtr scratch = structure_->acquire();
+    if (!scratch) {
+      close_model_.reset();
+      load_error_ = "MuJoCo could not allocate the model";
+      return;
+    }
+    std::vector<geom::Pose2> poses;
+    for (const std::size_t i : simulated_) poses.push_back(scene_.object(i).pose());
+    place_objects(close_model_.get(), body_, poses, scratch.get());
+    structure_->release(std::move(scratch));
+  }
   lift_model_.reset(mj_copyModel(nullptr, close_model_.get()));
+  frictionless_lift_model_.reset(mj_copyModel(nullptr, close_model_.get()));
+  if (!lift_model_ || !frictionless_lift_model_) {
+    close_model_.reset();
+    load_error_ = "MuJoCo could not allocate the model";
+    return;
+  }
   // MuJoCo keeps every contact time constant >= 2 steps, so the coarser lift step
   // softens contacts accordingly by itself.
   lift_model_->opt.timestep = options_.lift_timestep_s;
-  frictionless_lift_model_.reset(mj_copyModel(nullptr, close_model_.get()));
   frictionless_lift_model_->opt.timestep = options_.lift_timestep_s;
-  find_parts(carry_joints);
+  for (std::size_t k = 0; k < simulated_.size(); ++k) {
+    const int geom = mj_name2id(close_model_.get(), mjOBJ_GEOM, object_body_name(k).c_str());
+    lift_model_->geom_friction[at(geom, 3)] = options_.object_lift_friction;
+    lift_model_->geom_condim[geom] = 3;
+  }
 }
 
 // objects the gripper can reach from anywhere in the focus hull, plus a margin for
@@ -123,31 +166,15 @@ void MujocoWorld::find_parts(bool carry_joints) {
     a_carry_y_ = mj_name2id(m, mjOBJ_ACTUATOR, kCarryYServo);
   }
   for (std::size_t k = 0; k < simulated_.size(); ++k) {
-    const std::string name = object_body_name(k);
-    const int b = mj_name2id(m, mjOBJ_BODY, name.c_str());
-    body_.push_back(b);
-    const int geom = mj_name2id(m, mjOBJ_GEOM, name.c_str());
-    lift_model_->geom_friction[at(geom, 3)] = options_.object_lift_friction;
-    lift_model_->geom_condim[geom] = 3;
+    body_.push_back(mj_name2id(m, mjOBJ_BODY, object_body_name(k).c_str()));
   }
 }
 
-DataPtr MujocoWorld::acquire() const {
-  {
-    const std::lock_guard<std::mutex> lock(pool_mutex_);
-    if (!pool_.empty()) {
-      DataPtr d = std::move(pool_.back());
-      pool_.pop_back();
-      return d;
-    }
-  }
-  return DataPtr(mj_makeData(close_model_.get()));
-}
+// the data of every model of one structure has the same sizes: worlds of a structure
+// share its pool.
+DataPtr MujocoWorld::acquire() const { return structure_->acquire(); }
 
-void MujocoWorld::release(DataPtr d) const {
-  const std::lock_guard<std::mutex> lock(pool_mutex_);
-  pool_.push_back(std::move(d));
-}
+void MujocoWorld::release(DataPtr d) const { structure_->release(std::move(d)); }
 
 // empty when the state is sound, else why the simulation cannot be trusted.
 std::string MujocoWorld::health(const mjModel* m, const mjData* d, double previous_time) const {
@@ -278,7 +305,7 @@ void MujocoWorld::start_away(Run& run, SimulationResult& result) const {
   run.lift0 = d->qpos[q_lift_];
 }
 
-void MujocoWorld::close(Run& run) const {
+CloseEnd MujocoWorld::close(Run& run, std::span<const std::size_t> watched) const {
   const PhysicsOptions& o = options_;
   const mjModel* m = close_model_.get();
   mjData* d = run.data.get();
@@ -289,6 +316,22 @@ void MujocoWorld::close(Run& run) const {
   history.reserve(max_steps + 1);
   history.emplace_back(d->qpos[q_left_], d->qpos[q_right_]);
   const double limit = o.rest_speed_mps * o.rest_window_s;
+  // mj_kinematics normalises the quaternions of qpos and of the mocap base in place,
+  // which would change the run in its last bits: the test restores them.
+  const auto nq = static_cast<std::size_t>(m->nq);
+  const auto nmocap = static_cast<std::size_t>(4 * m->nmocap);
+  run.scratch.resize(nq + nmocap);
+  const auto any_escaped = [&] {
+    std::copy(d->qpos, d->qpos + nq, run.scratch.begin());
+    std::copy(d->mocap_quat, d->mocap_quat + nmocap, run.scratch.begin() + static_cast<std::ptrdiff_t>(nq));
+    mj_kinematics(m, d);
+    for (const std::size_t i : watched) {
+      if (!is_between_jaws(d, run.grasp, i)) return true;  // the run ends here: its state may keep the kinematics
+    }
+    std::copy(run.scratch.begin(), run.scratch.begin() + static_cast<std::ptrdiff_t>(nq), d->qpos);
+    std::copy(run.scratch.begin() + static_cast<std::ptrdiff_t>(nq), run.scratch.end(), d->mocap_quat);
+    return false;
+  };
   for (std::size_t k = 0; k < max_steps; ++k) {
     step(run, m, kClosePhase);
     history.emplace_back(d->qpos[q_left_], d->qpos[q_right_]);
@@ -297,9 +340,10 @@ void MujocoWorld::close(Run& run) const {
       const auto& then = history[history.size() - 1 - window];
       if (std::abs(now.first - then.first) < limit && std::abs(now.second - then.second) < limit) {
         mj_kinematics(m, d);  // object poses at the end of the last step
-        return;
+        return CloseEnd::rest;
       }
     }
+    if (!watched.empty() && (k + 1) % kEscapeTestSteps == 0 && any_escaped()) return CloseEnd::escaped;
   }
   throw Inconclusive(strprintf("the jaws did not come to rest within %.3g s", o.max_close_duration_s));
 }
@@ -308,23 +352,31 @@ double MujocoWorld::gap(const Run& run) const {
   return scene_.gripper().opening_m - run.data->qpos[q_left_] - run.data->qpos[q_right_];
 }
 
-std::string MujocoWorld::escaped(const Run& run, std::span<const std::size_t> group) const {
+bool MujocoWorld::is_between_jaws(const mjData* d, const grasp::Grasp& g, std::size_t i) const {
   const model::Gripper& gr = scene_.gripper();
-  const mjData* d = run.data.get();
-  const grasp::Grasp& g = run.grasp;
   const double left_face = 0.5 * gr.opening_m - d->qpos[q_left_];
   const double right_face = -0.5 * gr.opening_m + d->qpos[q_right_];
   const grasp::Quad closed = grasp::oriented_rectangle(
       geom::Vec2{g.x, g.y} + (0.5 * (left_face + right_face)) * geom::unit_from_angle(g.theta),
       geom::unit_from_angle(g.theta), 0.5 * (left_face - right_face), 0.5 * gr.plate_length_m);
+  const geom::ConvexPolygon now =
+      scene_.object(i).shape().footprint.transformed(pose_of(d, static_cast<std::size_t>(model_index_[i])));
+  return geom::intersection_area(now.vertices(), grasp::ring(closed)) > grasp::kAreaTolerance;
+}
+
+std::string MujocoWorld::escaped(const Run& run, std::span<const std::size_t> group) const {
   for (const std::size_t i : group) {
-    const geom::ConvexPolygon now =
-        scene_.object(i).shape().footprint.transformed(pose_of(d, static_cast<std::size_t>(model_index_[i])));
-    if (geom::intersection_area(now.vertices(), grasp::ring(closed)) <= grasp::kAreaTolerance) {
-      return scene_.object(i).id();
-    }
+    if (!is_between_jaws(run.data.get(), run.grasp, i)) return scene_.object(i).id();
   }
   return {};
+}
+
+std::vector<std::size_t> MujocoWorld::between_jaws(const Run& run, std::span<const std::size_t> group) const {
+  std::vector<std::size_t> in;
+  for (const std::size_t i : group) {
+    if (is_between_jaws(run.data.get(), run.grasp, i)) in.push_back(i);
+  }
+  return in;
 }
 
 std::vector<double> MujocoWorld::heights(const Run& run) const {

@@ -5,7 +5,8 @@
 
 #include <mujoco/mujoco.h>
 
-#include <mutex>
+#include <cstdint>
+#include <memory>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -14,6 +15,7 @@
 #include "mog/grasp/conditions.hpp"
 #include "mog/model/scene.hpp"
 #include "mog/physics/grasp_simulator.hpp"
+#include "model_cache.hpp"
 #include "mujoco_runtime.hpp"
 
 namespace mog::physics::detail {
@@ -45,7 +47,17 @@ struct Run {
   bool record = false;
   double next_frame_time_s = 0.0;
   SimulationResult* result = nullptr; ///< steps and frames are counted here
+  std::vector<mjtNum> scratch;        ///< state saved around a side-effect-free kinematics
 };
+
+/// How closing ended.
+enum class CloseEnd : std::uint8_t {
+  rest,     ///< both jaws at rest
+  escaped,  ///< a watched object left the region between the jaws
+};
+
+/// Closing tests for escaped objects every this many steps (5 ms at the 0.5 ms step).
+inline constexpr std::size_t kEscapeTestSteps = 10;
 
 /// Read-only after construction; runs may go on in several threads at once, each with
 /// its own Run. Not copyable.
@@ -84,13 +96,18 @@ class MujocoWorld {
              SimulationResult& result) const;
   /// A fresh run with the open gripper far above the table, its motors off.
   void start_away(Run& run, SimulationResult& result) const;
-  /// Closes until both jaws rest. Throws Inconclusive.
-  void close(Run& run) const;
+  /// Closes until both jaws rest, or until an object of `watched` (scene indices) no
+  /// longer overlaps the region between the jaws (tested every kEscapeTestSteps steps, on
+  /// the state as it is, without disturbing it): nothing seen in the reference checks
+  /// comes back once out, so the grasp has failed then. Throws Inconclusive.
+  CloseEnd close(Run& run, std::span<const std::size_t> watched = {}) const;
   /// The gap between the inner jaw faces now (m).
   [[nodiscard]] double gap(const Run& run) const;
   /// The first object of `group` that no longer overlaps the closed region between the
   /// jaws, or empty.
   [[nodiscard]] std::string escaped(const Run& run, std::span<const std::size_t> group) const;
+  /// The objects of `group` that overlap the region between the jaws now.
+  [[nodiscard]] std::vector<std::size_t> between_jaws(const Run& run, std::span<const std::size_t> group) const;
   /// Raises the gripper by `height_m` along a minimum-jerk profile of `duration_s`, holds
   /// it for `hold_s`, all in model `m`. Returns the gripper's rise (m). Throws
   /// Inconclusive, also when the gripper rose less than 80 % of the height.
@@ -117,7 +134,11 @@ class MujocoWorld {
 
  private:
   void select_objects(std::span<const geom::Vec2> focus_W);
+  // the compiled structure of the model and the close model placed at the scene's poses.
+  void load(bool carry_joints);
   void find_parts(bool carry_joints);
+  // whether scene object i overlaps the region between the jaws in state d.
+  [[nodiscard]] bool is_between_jaws(const mjData* d, const grasp::Grasp& g, std::size_t i) const;
   [[nodiscard]] DataPtr acquire() const;
   void release(DataPtr d) const;
   [[nodiscard]] std::string health(const mjModel* m, const mjData* d, double previous_time) const;
@@ -139,8 +160,7 @@ class MujocoWorld {
   int a_left_ = 0, a_right_ = 0, a_lift_ = 0, mocap_ = 0;
   int q_carry_x_ = -1, q_carry_y_ = -1, a_carry_x_ = -1, a_carry_y_ = -1;
   std::vector<int> body_;  // object bodies, model order
-  mutable std::mutex pool_mutex_;
-  mutable std::vector<DataPtr> pool_;
+  std::shared_ptr<const CompiledStructure> structure_;  // the compiled model and its data pool
 };
 
 /// PhysicsOptions whose values would make step counts or buffers meaningless are

@@ -96,6 +96,12 @@ struct PhysicsOptions {
   double max_penetration_m = 2e-3;
   /// Record the state every this many seconds when frames are requested.
   double frame_interval_s = 0.01;
+  /// Criteria lift and gap: stop closing as soon as a group object that was between the
+  /// jaws at the start no longer overlaps the region between them; the verdict is then
+  /// the failure "escaped" (no object seen leave ever came back: docs/physics.md). Saves
+  /// a fifth of the steps of a typical failure; final_gap_m and final_poses are then
+  /// those of that moment. Off: close until the jaws rest.
+  bool stop_on_escape = true;
 };
 
 /// The state at one instant, for pictures of a simulated grasp.
@@ -118,7 +124,7 @@ struct SimulationResult {
   SuccessCriterion criterion = SuccessCriterion::lift;
   std::string reason;                  ///< why it failed or was inconclusive; empty on success
   std::vector<std::size_t> held;       ///< objects lifted with the gripper (lift criteria)
-  double final_gap_m = 0.0;            ///< between the inner jaw faces once at rest
+  double final_gap_m = 0.0;            ///< between the inner jaw faces once at rest (or at an escape)
   double h_fmin_m = 0.0;
   bool gap_criterion_met = false;      ///< the released code's criterion, for comparison
   std::vector<geom::Pose2> final_poses;  ///< every scene object
