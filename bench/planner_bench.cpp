@@ -3,11 +3,14 @@
 //
 //   BM_SetupOneShot/n   building the simulator in a fresh process: each iteration forks a
 //                       child that builds one simulator and reports the time, so nothing a
-//                       previous build left behind (compiled models, assets, memory pages)
-//                       can be reused, as long as the parent itself builds nothing: run it
-//                       alone (--benchmark_filter=SetupOneShot) once builds share state
+//                       previous build left behind (compiled models in the process's
+//                       cache, memory pages) can be reused, as long as the parent itself
+//                       builds nothing: it runs first, or alone
+//                       (--benchmark_filter=SetupOneShot)
 //   BM_SetupRepeated/n  building simulators one after another in one process, as the
-//                       experiments, the picking loop and the Python module do
+//                       experiments, the picking loop and the Python module do: the 40
+//                       scenes are 10 shape draws of 4 placements, so a structure is
+//                       compiled once and its other placements come from the cache
 //   BM_Plan/n           GP's whole plan (plan_grasp) in-process: medians of the plan, its
 //                       setup and its candidates, simulations per plan
 //   BM_PlanNoGrasp/n    GP on the scenes of that set where no grasp exists: it simulates

@@ -3,34 +3,42 @@
 // setup knows what each part costs. Reads the physics module's private headers: this is
 // its profile driver, not a user of the public API.
 //
-//   BM_MjcfText/n           the MJCF text
-//   BM_Compile/n            mj_loadXML through the virtual file system: parse + compile
+//   BM_MjcfText/n           the MJCF text and its structure key (build_mjcf_text)
+//   BM_Compile/n            load_model: parse + compile from an in-memory file
 //   BM_CompileNoExact/n     the same with exactmeshinertia off (MuJoCo's default inertia)
 //   BM_CompileGripperOnly   the model without objects: the fixed part of every compile
 //   BM_VirtualFileSystem    mj_defaultVFS + mj_deleteVFS of the 2 MB file table alone
-//   BM_CopyModel/n          one mj_copyModel (the simulator makes two: the lift models)
+//   BM_CopyModel/n          one mj_copyModel (a world makes three: its placed model and
+//                           the two lift models)
 //   BM_MakeData/n           mj_makeData + mj_deleteData (one per simulating thread); the
 //                           arena's size (arena_MB) grows with njmax^2
-//   BM_FirstCompile/n       the compile as load_model does it, first in a fresh (forked)
-//                           process: CPU time, page faults included
-//   BM_FirstCompileMemfd/n  the same read from an in-memory file (memfd) by path, without
-//                           MuJoCo's 2 MB virtual file system
-//   BM_MovedModel/n         reusing a compiled model for another placement of the same
-//                           shapes: mj_copyModel, new body poses, mj_setConst
+//   BM_FirstCompile/n       load_model first in a fresh (forked) process: CPU time, page
+//                           faults included
+//   BM_FirstCompileVfs/n    the same through MuJoCo's 2 MB virtual file system (how
+//                           load_model compiled before, and still does where the system
+//                           has no in-memory files)
+//   BM_PlaceObjects/n       reusing a cached structure for another placement of the same
+//                           shapes: mj_copyModel and place_objects (new body poses,
+//                           mj_setConst), as a world does on a cache hit
+//   BM_WorldMiss/n          a whole simulator in a warm process whose cache does not
+//                           hold the structure (cleared before each build)
+//   BM_WorldHit/n           the same when it does (the other placements of the shapes)
 
-#include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <cstring>
 #include <ctime>
 #include <memory>
 
 #include <benchmark/benchmark.h>
 
 #include "mjcf.hpp"
+#include "model_cache.hpp"
 #include "mog/experiments/protocol.hpp"
 #include "mog/io/library_json.hpp"
+#include "mog/physics/mujoco_simulator.hpp"
 #include "mujoco_runtime.hpp"
 
 namespace {
@@ -77,8 +85,8 @@ void BM_MjcfText(benchmark::State& state) {
   for (std::size_t i = 0; i < n; ++i) all[i] = i;
   std::size_t i = 0;
   for (auto _ : state) {
-    const std::string x = physics::detail::build_mjcf(scenes[i++ % scenes.size()], all, {});
-    benchmark::DoNotOptimize(x.data());
+    const physics::detail::MjcfText x = physics::detail::build_mjcf_text(scenes[i++ % scenes.size()], all, {});
+    benchmark::DoNotOptimize(x.text.data());
   }
 }
 BENCHMARK(BM_MjcfText)->DenseRange(2, 7)->Unit(benchmark::kMicrosecond);
@@ -197,20 +205,22 @@ void BM_FirstCompile(benchmark::State& state) {
 }
 BENCHMARK(BM_FirstCompile)->DenseRange(2, 7, 5)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(0.5);
 
-void BM_FirstCompileMemfd(benchmark::State& state) {
+void BM_FirstCompileVfs(benchmark::State& state) {
   first_in_process(state, [](const std::string& text) {
-    const int fd = memfd_create("mog_grasp.xml", 0);
-    if (fd < 0 || write(fd, text.data(), text.size()) != static_cast<ssize_t>(text.size())) return false;
-    const std::string path = "/proc/self/fd/" + std::to_string(fd);
+    auto vfs = std::make_unique<mjVFS>();
+    mj_defaultVFS(vfs.get());
+    const char* name = "mog_grasp.xml";
+    if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(text.size())) != 0) return false;
+    std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name)], text.data(), text.size());
     char error[1024] = "";
-    const ModelPtr m(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
-    close(fd);
+    const ModelPtr m(mj_loadXML(name, vfs.get(), error, sizeof error));
+    mj_deleteVFS(vfs.get());
     return m != nullptr;
   });
 }
-BENCHMARK(BM_FirstCompileMemfd)->DenseRange(2, 7, 5)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(0.5);
+BENCHMARK(BM_FirstCompileVfs)->DenseRange(2, 7, 5)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(0.5);
 
-void BM_MovedModel(benchmark::State& state) {
+void BM_PlaceObjects(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   // placements 0 and 1 of the first shape draw: the same shapes in the same order.
   const auto scenes = experiments::protocol_scenes(n, 1, 2, 2022 + n, io::builtin_library());
@@ -219,24 +229,63 @@ void BM_MovedModel(benchmark::State& state) {
   const ModelPtr base = compile(physics::detail::build_mjcf(scenes[0], all, {}), state);
   if (!base) return;
   const physics::detail::DataPtr d(mj_makeData(base.get()));
+  std::vector<int> bodies;
+  std::vector<geom::Pose2> poses;
+  for (std::size_t k = 0; k < n; ++k) {
+    bodies.push_back(mj_name2id(base.get(), mjOBJ_BODY, physics::detail::object_body_name(k).c_str()));
+    poses.push_back(scenes[1].object(k).pose());
+  }
   for (auto _ : state) {
     const ModelPtr m(mj_copyModel(nullptr, base.get()));
-    for (std::size_t k = 0; k < n; ++k) {
-      const int b = mj_name2id(m.get(), mjOBJ_BODY, physics::detail::object_body_name(k).c_str());
-      const geom::Pose2& p = scenes[1].object(k).pose();
-      mjtNum* pos = m->body_pos + 3 * b;
-      mjtNum* quat = m->body_quat + 4 * b;
-      pos[0] = p.x;
-      pos[1] = p.y;
-      quat[0] = std::cos(0.5 * p.theta);
-      quat[1] = quat[2] = 0.0;
-      quat[3] = std::sin(0.5 * p.theta);
-    }
-    mj_setConst(m.get(), d.get());
+    physics::detail::place_objects(m.get(), bodies, poses, d.get());
     benchmark::DoNotOptimize(m.get());
   }
 }
-BENCHMARK(BM_MovedModel)->DenseRange(2, 7)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlaceObjects)->DenseRange(2, 7)->Unit(benchmark::kMicrosecond);
+
+struct WorldCase {
+  model::Scene scene;
+  std::vector<geom::Vec2> focus;
+};
+
+std::vector<WorldCase> world_cases(std::size_t n) {
+  std::vector<WorldCase> cases;
+  for (model::Scene& s : experiments::protocol_scenes(n, 10, 4, 2022 + n, io::builtin_library())) {
+    WorldCase c{std::move(s), {}};
+    for (const model::SceneObject& o : c.scene.objects()) {
+      const auto v = o.footprint().vertices();
+      c.focus.insert(c.focus.end(), v.begin(), v.end());
+    }
+    cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
+void BM_WorldMiss(benchmark::State& state) {
+  const std::vector<WorldCase> cases = world_cases(static_cast<std::size_t>(state.range(0)));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    physics::detail::model_cache().clear();
+    state.ResumeTiming();
+    const WorldCase& c = cases[i++ % cases.size()];
+    const auto sim = physics::make_mujoco_simulator(c.scene, {}, c.focus);
+    benchmark::DoNotOptimize(sim.get());
+  }
+}
+BENCHMARK(BM_WorldMiss)->DenseRange(2, 7, 5)->Unit(benchmark::kMicrosecond);
+
+void BM_WorldHit(benchmark::State& state) {
+  const std::vector<WorldCase> cases = world_cases(static_cast<std::size_t>(state.range(0)));
+  for (const WorldCase& c : cases) (void)physics::make_mujoco_simulator(c.scene, {}, c.focus);  // every structure cached
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const WorldCase& c = cases[i++ % cases.size()];
+    const auto sim = physics::make_mujoco_simulator(c.scene, {}, c.focus);
+    benchmark::DoNotOptimize(sim.get());
+  }
+}
+BENCHMARK(BM_WorldHit)->DenseRange(2, 7, 5)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
