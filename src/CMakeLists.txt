@@ -104,6 +104,7 @@ set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "$
 mog_module(physics DEPS mog::grasp SOURCES
   physics/mjcf.cpp
   physics/mujoco_runtime.cpp
+  physics/model_cache.cpp
   physics/mujoco_world.cpp
   physics/mujoco_simulator.cpp
   physics/mujoco_cell.cpp)

@@ -46,6 +46,7 @@ struct PhysicsOptionsLayout {
   physics::SuccessCriterion criterion;
   bool planar_objects;
   double doubles[kPhysicsDoubles.size()];
+  bool stop_on_escape;
 };
 static_assert(sizeof(PhysicsOptions) == sizeof(PhysicsOptionsLayout),
               "PhysicsOptions has a field physics_options_to_json does not write");
@@ -89,6 +90,7 @@ Json physics_options_to_json(const PhysicsOptions& o) {
   Json j = Json::object();
   j["criterion"] = std::string(physics::to_string(o.criterion));
   j["planar_objects"] = o.planar_objects;
+  j["stop_on_escape"] = o.stop_on_escape;
   for (const DoubleField& f : kPhysicsDoubles) j[f.name] = o.*f.member;
   return j;
 }
@@ -96,7 +98,7 @@ Json physics_options_to_json(const PhysicsOptions& o) {
 PhysicsOptions physics_options_from_json(const Json& j, const std::string& path) {
   require_object(j, path);
   PhysicsOptions o;
-  std::string expected = "criterion, planar_objects";
+  std::string expected = "criterion, planar_objects, stop_on_escape";
   for (const DoubleField& f : kPhysicsDoubles) expected += std::string(", ") + f.name;
   for (const auto& item : j.items()) {
     const std::string& key = item.key();
@@ -108,6 +110,8 @@ PhysicsOptions physics_options_from_json(const Json& j, const std::string& path)
       o.criterion = *c;
     } else if (key == "planar_objects") {
       o.planar_objects = require_bool(value, at);
+    } else if (key == "stop_on_escape") {
+      o.stop_on_escape = require_bool(value, at);
     } else {
       const auto f = std::find_if(kPhysicsDoubles.begin(), kPhysicsDoubles.end(),
                                   [&key](const DoubleField& d) { return key == d.name; });

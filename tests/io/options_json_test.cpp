@@ -17,13 +17,15 @@ TEST(OptionsJson, PhysicsRoundTripsEveryField) {
   o.timestep_s = 0.00025;
   o.frame_interval_s = 0.02;
   o.object_friction = 0.01;
+  o.stop_on_escape = false;
   const Json j = physics_options_to_json(o);
   EXPECT_EQ(j["criterion"], "gap");
-  EXPECT_EQ(j.size(), 22u);  // criterion, planar_objects and 20 numbers
+  EXPECT_EQ(j.size(), 23u);  // criterion, planar_objects, stop_on_escape and 20 numbers
   const physics::PhysicsOptions back = physics_options_from_json(j, "physics");
   EXPECT_EQ(physics_options_to_json(back), j);
   EXPECT_EQ(back.timestep_s, 0.00025);
   EXPECT_FALSE(back.planar_objects);
+  EXPECT_FALSE(back.stop_on_escape);
   // absent fields keep their defaults
   EXPECT_EQ(physics_options_from_json(Json::object(), "p").timestep_s, physics::PhysicsOptions{}.timestep_s);
 }
