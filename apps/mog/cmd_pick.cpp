@@ -64,6 +64,12 @@ void add_pick_run_flags(CLI::App& cmd, PickRunFlags& f, bool one_run) {
   cmd.add_option("--arm-speed", f.arm_speed_mps, "the cell's arm: peak speed of the lift and carry (m/s)")
       ->check(CLI::Range(0.01, 5.0))
       ->capture_default_str();
+  add_ranking_flag(cmd, f.ranking,
+                   "the planner's order of candidates: predicted (mog's) or area (the paper's: total area)");
+  cmd.add_option("--pose-sigma", f.pose_sigma,
+                 "tell the planner the camera's pose error (SXY,STH in m, rad): it ranks on perturbed copies of "
+                 "each observation and verifies its grasp on a few (default: it plans on the poses as seen)")
+      ->type_name("SXY,STH");
   add_candidate_flags(cmd, f.candidates);
   add_physics_flags(cmd, f.physics);
 }
@@ -74,6 +80,8 @@ pick::PickingOptions picking_options(const PickRunFlags& f) {
   o.planner.candidates = candidate_options(f.candidates);
   o.planner.seed = o.planner.candidates.seed;
   o.planner.threads = f.threads;
+  o.planner.ranking = *grasp::parse_ranking(f.ranking);
+  o.planner.pose_sigma = pose_sigma_of(f.pose_sigma);
   o.planner_physics = physics_options(f.physics);
   o.seed = o.planner.candidates.seed;
   const std::vector<double> noise = io::parse_numbers(f.pose_noise, "--pose-noise", {"SXY", "STH"}, "metres, radians");

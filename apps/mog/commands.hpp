@@ -109,6 +109,8 @@ struct PickRunFlags {
   double table_friction = 0.3;
   double jaw_friction = 0.8;
   double arm_speed_mps = 0.5;
+  std::string ranking = "predicted";
+  std::string pose_sigma;  ///< the planner's --pose-sigma; empty: none
   CandidateFlags candidates;
   PhysicsFlags physics;
 };

@@ -461,7 +461,8 @@ def pick(scene: Optional[Scene] = None, mode: PickMode = "multi", seed: int = 0,
          time_limit: float = 0.0, threads: int = 1, positions: int = 70, orientations: int = 7,
          scheme: Scheme = "grid", criterion: Criterion = "lift", plant_object_friction: float = 0.3,
          plant_table_friction: float = 0.3, plant_jaw_friction: float = 0.8, arm_speed: float = 0.5,
-         record: bool = False) -> Picking:
+         record: bool = False, ranking: Ranking = "predicted",
+         pose_sigma: Optional[tuple[float, float]] = None) -> Picking:
     """Clears a table in the simulated picking cell, as `mog pick`."""
 
 def replay_html(simulations: Union[Simulation, Sequence[Simulation], Picking], title: str = "") -> str:

@@ -190,7 +190,8 @@ void bind_picking(py::module_& m) {
       [](const std::shared_ptr<model::Scene>& scene_arg, const std::string& mode, const py::object& seed,
          const py::object& pose_noise, double motion_time, std::int64_t max_attempts, double time_limit, std::int64_t threads,
          std::int64_t positions, std::int64_t orientations, const std::string& scheme, const std::string& criterion_name,
-         double object_friction, double table_friction, double jaw_friction, double arm_speed, bool record) {
+         double object_friction, double table_friction, double jaw_friction, double arm_speed, bool record,
+         const std::string& ranking, const py::object& pose_sigma) {
         // the checks and ranges of `mog pick`'s flags, named by the keywords.
         const ScenePtr table = scene_arg ? ScenePtr(scene_arg)
                                          : std::make_shared<const model::Scene>(io::parse_scene(
@@ -203,6 +204,8 @@ void bind_picking(py::module_& m) {
         o.planner.candidates = candidate_options_arg(positions, orientations, scheme, seed);
         o.planner.seed = o.planner.candidates.seed;
         o.planner.threads = ranged_count("threads", threads, 1, 256);
+        o.planner.ranking = ranking_arg(ranking);
+        o.planner.pose_sigma = pose_sigma_arg(pose_sigma);
         o.planner_physics.criterion = criterion_arg(criterion_name);
         o.seed = o.planner.candidates.seed;
         o.camera.noise = pose_noise_arg(pose_noise);
@@ -229,14 +232,17 @@ void bind_picking(py::module_& m) {
       py::arg("motion_time") = 10.5, py::arg("max_attempts") = 100, py::arg("time_limit") = 0.0, py::arg("threads") = 1,
       py::arg("positions") = 70, py::arg("orientations") = 7, py::arg("scheme") = "grid", py::arg("criterion") = "lift",
       py::arg("plant_object_friction") = 0.3, py::arg("plant_table_friction") = 0.3, py::arg("plant_jaw_friction") = 0.8,
-      py::arg("arm_speed") = 0.5, py::arg("record") = false,
+      py::arg("arm_speed") = 0.5, py::arg("record") = false, py::arg("ranking") = "predicted",
+      py::arg("pose_sigma") = py::none(),
       "Clears the table `scene` (None: the built-in 33-object paper table) in the simulated picking\n"
       "cell, as `mog pick`: mode 'multi' (the paper's picking system, Alg. 1: the largest object\n"
       "groups first) or 'single' (the baseline). seed: the camera's noise, the baseline's draws and\n"
       "the planner; pose_noise: (sigma_xy, sigma_theta) of the camera (m, rad); motion_time: the arm's\n"
       "time per attempt for PPH (s); max_attempts, time_limit (s, 0: none); threads: planner\n"
       "simulations at once (the run does not change); positions, orientations, scheme, criterion: the\n"
-      "planner's; plant_*_friction, arm_speed (m/s): the cell's. record=True keeps each attempt's\n"
+      "planner's; ranking: the planner's 'predicted' (mog's) or 'area' (the paper's); pose_sigma:\n"
+      "(sxy, stheta) told to the planner (m, rad), which then ranks and verifies on perturbed\n"
+      "copies; plant_*_friction, arm_speed (m/s): the cell's. record=True keeps each attempt's\n"
       "table, observation and frames (for replay_html). The GIL is released while it runs.");
 }
 

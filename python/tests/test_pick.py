@@ -186,3 +186,16 @@ def test_generate_errors_are_the_cli_messages(flags, kwargs, cli):
         mog.Scene.generate("paper-bin")
     with pytest.raises(ValueError, match='^layout: unknown layout "ring"'):
         mog.Scene.generate(layout="ring")
+
+
+def test_the_planner_told_the_pose_error_is_the_cli_run(table, cli_json, tmp_path):
+    path = tmp_path / "table.json"
+    table.save(str(path))
+    run = mog.pick(table, max_attempts=3, pose_noise=(0.001, 0.0175), pose_sigma=(0.001, 0.0175), seed=4)
+    expected = cli_json("pick", "--scene", path, "--max-attempts", 3, "--pose-noise", "0.001,0.0175",
+                        "--pose-sigma", "0.001,0.0175", "--seed", 4, "--quiet")
+    assert without_run_timing(run.to_dict()) == without_run_timing(expected)
+    with pytest.raises(ValueError, match="pose_sigma"):
+        mog.pick(table, pose_sigma=(0.001, -1.0))
+    with pytest.raises(ValueError, match="ranking"):
+        mog.pick(table, ranking="luck")

@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "mog/grasp/ranking.hpp"
 #include "mog/io/library_json.hpp"
 #include "mog/io/options_json.hpp"
 #include "mog/model/input_error.hpp"
@@ -77,6 +78,10 @@ io::Json picking_experiment_options_to_json(const PickingExperimentOptions& o, c
   picking["max_draws"] = c.picking.camera.max_draws;
   picking["max_rounds"] = c.picking.camera.resolve.max_rounds;
   picking["method"] = std::string(plan::to_string(c.picking.planner.method));
+  picking["ranking"] = std::string(grasp::to_string(c.picking.planner.ranking));
+  if (c.picking.planner.pose_sigma) {
+    picking["pose_sigma"] = io::Json::array({c.picking.planner.pose_sigma->xy_m, c.picking.planner.pose_sigma->theta_rad});
+  }
   picking["candidates"] = io::candidate_options_to_json(c.picking.planner.candidates);
   picking["planner_physics"] = io::physics_options_to_json(c.picking.planner_physics);
   io::Json cell = numbers_to_json({{"lift_height_m", &c.cell.lift_height_m},
@@ -136,6 +141,22 @@ PickingExperimentOptions picking_experiment_options_from_json(const io::Json& j,
   const std::optional<plan::Method> m = plan::parse_method(method);
   if (!m) throw InputError({}, path_key(pp, "method"), "unknown method \"" + method + "\"");
   o.picking.planner.method = *m;
+  // runs recorded before the predicted ranking existed planned with the paper's.
+  o.picking.planner.ranking = grasp::Ranking::area;
+  if (const io::Json* v = io::optional_field(picking, "ranking")) {
+    const std::string name = io::require_string(*v, path_key(pp, "ranking"));
+    const std::optional<grasp::Ranking> r = grasp::parse_ranking(name);
+    if (!r) throw InputError({}, path_key(pp, "ranking"), "unknown ranking \"" + name + "\" (area, predicted)");
+    o.picking.planner.ranking = *r;
+  }
+  if (const io::Json* v = io::optional_field(picking, "pose_sigma")) {
+    const std::string at = path_key(pp, "pose_sigma");
+    const io::Json& a = io::require_array(*v, at);
+    if (a.size() != 2) throw InputError({}, at, "expected [sxy, stheta], got " + io::brief(*v));
+    const model::PoseSigma sigma{io::require_number(a[0], path_index(at, 0)), io::require_number(a[1], path_index(at, 1))};
+    model::validate_pose_sigma(sigma, at);
+    o.picking.planner.pose_sigma = sigma;
+  }
   o.picking.planner.candidates =
       io::candidate_options_from_json(io::require_field(picking, "candidates", pp), path_key(pp, "candidates"));
   o.picking.planner_physics =

@@ -1,5 +1,6 @@
 #include "mog/io/pick_json.hpp"
 
+#include "mog/grasp/ranking.hpp"
 #include "mog/io/grasp_json.hpp"
 
 namespace mog::io {
@@ -86,7 +87,11 @@ Json picking_options_to_json(const pick::PickingOptions& o) {
   j["planner"] = Json{{"method", std::string(plan::to_string(o.planner.method))},
                       {"positions", o.planner.candidates.num_positions},
                       {"orientations", o.planner.candidates.num_orientations},
-                      {"criterion", std::string(physics::to_string(o.planner_physics.criterion))}};
+                      {"criterion", std::string(physics::to_string(o.planner_physics.criterion))},
+                      {"ranking", std::string(grasp::to_string(o.planner.ranking))}};
+  if (o.planner.pose_sigma) {
+    j["planner"]["pose_sigma"] = Json::array({o.planner.pose_sigma->xy_m, o.planner.pose_sigma->theta_rad});
+  }
   return j;
 }
 
