@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Proves the README on a fresh Debian 12: builds a minimal system with debootstrap (cached
 # between runs), clones the committed HEAD of this repository into it, and runs the
-# README's two set-up commands there as root, printing the last lines of each. What the
+# README's two set-up commands there as root, printing the last lines of each, then imports
+# the installed Python module as the README's Python section says. What the
 # fresh system lacks is what a new user's machine lacks, so a missing package fails here.
 #
 # usage (as root, from anywhere in the repository):  scripts/fresh-machine-check.sh
@@ -102,6 +103,18 @@ for cmd in "${commands[@]}"; do
   echo "== exit code $rc after $(( $(date +%s) - start )) s (whole output: $logs/command$n.log)"
   [ $rc -eq 0 ] || break
 done
+if [ $rc -eq 0 ]; then
+  # what the README's Python section promises after the first command: Debian's python3
+  # imports the installed module from anywhere.
+  check='import mog; s = mog.Scene.default(); print("python: mog from", mog.__file__, "plans", len(s), "objects:", mog.plan(s).found)'
+  echo "== python3 -c 'import mog ...' (outside the clone)"
+  set +e
+  chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
+    LANG=C.UTF-8 TERM=dumb /bin/bash -c "cd / && python3 -c '$check'" 2>&1 | tail -n "$lines"
+  rc=${PIPESTATUS[0]}
+  set -e
+  echo "== exit code $rc"
+fi
 unmount_all
 if [ $rc -eq 0 ]; then
   log "both README commands passed on a fresh Debian 12"
