@@ -4,7 +4,10 @@
 #                                     172 671 simulations; about 70 core-minutes)
 #   docs/figures/fig9_planning.svg    mog experiment planning    (Fig. 9: 1200 scenes x
 #                                     4 methods; about 13 core-minutes)
-# Each runs in 8 shards on every core with GNU parallel (scripts/parallel-experiment.sh).
+#   docs/figures/robustness.svg       mog experiment robustness  (1200 scenes x 3 noise
+#                                     levels x 3 planners; about 20 core-minutes; one
+#                                     process with --threads JOBS, not resumable)
+# Fig. 8 and Fig. 9 run in 8 shards on every core with GNU parallel (scripts/parallel-experiment.sh).
 # The results folders (build/figures/RUN/) are kept: run the script again after an
 # interruption and it resumes where it stopped; delete them to start over.
 #
@@ -61,4 +64,7 @@ figure() {
 
 figure fig8_conditions.svg conditions
 figure fig9_planning.svg planning
-echo "figures: wrote $out/fig8_conditions.svg and $out/fig9_planning.svg (runs and their JSON in $runs)" >&2
+echo "figures: robustness.svg from mog experiment robustness ${size[*]}" >&2
+"$mog" experiment robustness "${size[@]}" --threads "$jobs" --quiet --out "$runs/robustness.json" \
+  --plot "$out/robustness.svg" >"$runs/robustness.summary.json"
+echo "figures: wrote $out/fig8_conditions.svg, $out/fig9_planning.svg and $out/robustness.svg (runs and their JSON in $runs)" >&2
