@@ -81,17 +81,6 @@ void add_common_flags(CLI::App& cmd, ExperimentFlags& f, bool runner = true) {
   add_physics_flags(cmd, f.physics);
 }
 
-// the options every experiment shares, from the common flags.
-template <typename Options>
-void set_common_options(Options& o, const ExperimentFlags& f) {
-  o.object_counts = parse_object_counts(f.objects);
-  o.combinations = f.combinations;
-  o.scenes_per_combination = f.scenes;
-  o.seed = io::parse_uint(f.seed, "--seed");
-  o.threads = f.threads;
-  o.physics = physics_options(f.physics);
-}
-
 std::function<void(std::size_t, std::size_t)> progress_of(const Context& ctx, bool quiet) {
   if (quiet) return {};
   return [err = ctx.err](std::size_t done, std::size_t total) {
@@ -221,7 +210,7 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
   planning->callback([&ctx, &action, f] {
     action = [&ctx, f] {
       experiments::PlanningExperimentOptions o;
-      set_common_options(o, *f);
+      set_protocol_options(o, *f);
       o.methods = parse_methods(f->methods);
       o.ranking = *grasp::parse_ranking(f->ranking);
       run_scene_experiment(ctx, f->run, experiments::planning_scene_experiment(o, ctx.library()));
@@ -241,7 +230,7 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
   conditions->callback([&ctx, &action, g] {
     action = [&ctx, g] {
       experiments::ConditionsExperimentOptions o;
-      set_common_options(o, *g);
+      set_protocol_options(o, *g);
       o.admissible_only = g->admissible_only;
       o.record_candidates = !g->candidates_csv.empty();
       if (!g->candidates_csv.empty()) {
@@ -332,7 +321,7 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
   robust->callback([&ctx, &action, q, noise] {
     action = [&ctx, q, noise] {
       experiments::RobustnessExperimentOptions o;
-      set_common_options(o, *q);
+      set_protocol_options(o, *q);
       o.noise.clear();
       for (std::size_t a = 0; a <= noise->size();) {
         const std::size_t b = std::min(noise->find(';', a), noise->size());

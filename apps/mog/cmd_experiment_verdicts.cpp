@@ -50,17 +50,6 @@ void add_common_flags(CLI::App& cmd, VerdictSetFlags& f) {
   add_physics_flags(cmd, f.physics);
 }
 
-// the options every experiment shares, from its flags.
-template <class Options>
-void fill_common_options(Options& o, const VerdictSetFlags& f) {
-  o.object_counts = parse_object_counts(f.objects);
-  o.combinations = f.combinations;
-  o.scenes_per_combination = f.scenes;
-  o.seed = io::parse_uint(f.seed, "--seed");
-  o.threads = f.threads;
-  o.physics = physics_options(f.physics);
-}
-
 std::function<void(std::size_t, std::size_t)> progress_of(const std::shared_ptr<VerdictSetFlags>& f,
                                                           const char* unit = "scenes") {
   return [f, unit](std::size_t done, std::size_t total) {
@@ -114,7 +103,7 @@ void add_verdicts_command(CLI::App& exp, Context& ctx, Action& action) {
       if (!v->record.empty()) {
         io::ensure_writable_file(v->record);
         experiments::VerdictReferenceOptions o;
-        fill_common_options(o, *f);
+        set_protocol_options(o, *f);
         const experiments::VerdictReference ref = experiments::record_verdict_reference(o, lib, progress_of(f, "checks"));
         if (!f->quiet) std::cerr << '\n';
         io::write_file_atomic(v->record, experiments::verdict_reference_to_jsonl(ref));

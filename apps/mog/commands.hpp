@@ -13,6 +13,7 @@
 #include "mog/experiments/scene_runner.hpp"
 #include "mog/grasp/candidates.hpp"
 #include "mog/io/json_read.hpp"
+#include "mog/io/parse_text.hpp"
 #include "mog/physics/grasp_simulator.hpp"
 #include "mog/physics/picking_cell.hpp"
 #include "mog/pick/picking.hpp"
@@ -171,6 +172,18 @@ void add_plan_command(CLI::App& app, Context& ctx, Action& action);
 void add_experiment_command(CLI::App& app, Context& ctx, Action& action);
 /// --objects of the protocol experiments: object counts 2 to 7, "2,3,4". Throws InputError.
 std::vector<std::size_t> parse_object_counts(const std::string& text);
+/// The protocol experiments' shared options (object counts, combinations, scenes, seed,
+/// threads, physics) from flags with the fields objects, combinations, scenes, seed,
+/// threads and physics.
+template <typename Options, typename Flags>
+void set_protocol_options(Options& o, const Flags& f) {
+  o.object_counts = parse_object_counts(f.objects);
+  o.combinations = f.combinations;
+  o.scenes_per_combination = f.scenes;
+  o.seed = io::parse_uint(f.seed, "--seed");
+  o.threads = f.threads;
+  o.physics = physics_options(f.physics);
+}
 /// `experiment verdicts` and `experiment scenes`, registered on the `experiment` subcommand.
 void add_verdicts_command(CLI::App& experiment, Context& ctx, Action& action);
 void add_scenes_command(CLI::App& experiment, Context& ctx, Action& action);
