@@ -141,16 +141,34 @@ void add_ranking_flag(CLI::App& cmd, std::string& text, const std::string& what)
 }
 
 void add_physics_flags(CLI::App& cmd, PhysicsFlags& f) {
+  cmd.add_option("--physics", f.preset,
+                 "physics settings: mog (mog's model, docs/physics.md) or reference (the paper's released "
+                 "script: 2 kg objects, 1 ms Euler steps, 3 s of closing, the gap criterion); the other physics "
+                 "flags override the preset")
+      ->type_name("PRESET")
+      ->check(CLI::Validator(
+          [](const std::string& v) {
+            return physics::physics_preset(v) ? std::string() : "must be mog or reference, got \"" + v + "\"";
+          },
+          "mog|reference"))
+      ->capture_default_str();
   cmd.add_option("--criterion", f.criterion,
                  "what a successful simulated grasp is: lift (close near-frictionless, then lift every group "
-                 "object), gap (the paper's released code), lift-frictionless")
-      ->check(CLI::IsMember({"lift", "gap", "lift-frictionless"}))
-      ->capture_default_str();
+                 "object), gap (the paper's released code), lift-frictionless (default: the preset's, lift for "
+                 "mog, gap for reference)")
+      ->check(CLI::IsMember({"lift", "gap", "lift-frictionless"}));
+  cmd.add_option("--object-model", f.object_model,
+                 "objects as solid prisms or hollow frames of 1 mm walls (the released script's model) "
+                 "(default: the preset's)")
+      ->check(CLI::IsMember({"solid", "hollow"}));
 }
 
 physics::PhysicsOptions physics_options(const PhysicsFlags& f) {
-  physics::PhysicsOptions o;
-  o.criterion = *physics::parse_criterion(f.criterion);
+  const std::optional<physics::PhysicsOptions> preset = physics::physics_preset(f.preset);
+  if (!preset) throw InputError("--physics", {}, "must be mog or reference, got \"" + f.preset + "\"");
+  physics::PhysicsOptions o = *preset;
+  if (!f.criterion.empty()) o.criterion = *physics::parse_criterion(f.criterion);
+  if (!f.object_model.empty()) o.hollow_objects = f.object_model == "hollow";
   return o;
 }
 

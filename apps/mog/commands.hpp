@@ -92,7 +92,9 @@ void add_ranking_flag(CLI::App& cmd, std::string& text, const std::string& what)
 
 /// Flags of the physics check.
 struct PhysicsFlags {
-  std::string criterion = "lift";
+  std::string preset = "mog";  ///< --physics: mog or reference
+  std::string criterion;       ///< empty: the preset's
+  std::string object_model;    ///< --object-model solid|hollow; empty: the preset's
 };
 void add_physics_flags(CLI::App& cmd, PhysicsFlags& flags);
 physics::PhysicsOptions physics_options(const PhysicsFlags& flags);

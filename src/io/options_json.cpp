@@ -22,6 +22,8 @@ constexpr std::array kPhysicsDoubles{
     DoubleField{"lift_timestep_s", &PhysicsOptions::lift_timestep_s},
     DoubleField{"close_speed_mps", &PhysicsOptions::close_speed_mps},
     DoubleField{"object_density_kg_m3", &PhysicsOptions::object_density_kg_m3},
+    DoubleField{"object_mass_kg", &PhysicsOptions::object_mass_kg},
+    DoubleField{"jaw_mass_kg", &PhysicsOptions::jaw_mass_kg},
     DoubleField{"jaw_friction", &PhysicsOptions::jaw_friction},
     DoubleField{"table_friction", &PhysicsOptions::table_friction},
     DoubleField{"object_friction", &PhysicsOptions::object_friction},
@@ -40,6 +42,8 @@ constexpr std::array kPhysicsDoubles{
     DoubleField{"frame_interval_s", &PhysicsOptions::frame_interval_s},
 };
 
+// after stop_on_escape: damped_jaws, then fixed_close_duration_s, then hollow_objects.
+
 // A field added to PhysicsOptions changes its size: add it above (and to the JSON) so
 // that results folders tell runs with different values apart.
 struct PhysicsOptionsLayout {
@@ -47,6 +51,9 @@ struct PhysicsOptionsLayout {
   bool planar_objects;
   double doubles[kPhysicsDoubles.size()];
   bool stop_on_escape;
+  bool damped_jaws;
+  double fixed_close_duration_s;
+  bool hollow_objects;
 };
 static_assert(sizeof(PhysicsOptions) == sizeof(PhysicsOptionsLayout),
               "PhysicsOptions has a field physics_options_to_json does not write");
@@ -91,6 +98,9 @@ Json physics_options_to_json(const PhysicsOptions& o) {
   j["criterion"] = std::string(physics::to_string(o.criterion));
   j["planar_objects"] = o.planar_objects;
   j["stop_on_escape"] = o.stop_on_escape;
+  j["damped_jaws"] = o.damped_jaws;
+  j["fixed_close_duration_s"] = o.fixed_close_duration_s;
+  j["hollow_objects"] = o.hollow_objects;
   for (const DoubleField& f : kPhysicsDoubles) j[f.name] = o.*f.member;
   return j;
 }
@@ -98,7 +108,8 @@ Json physics_options_to_json(const PhysicsOptions& o) {
 PhysicsOptions physics_options_from_json(const Json& j, const std::string& path) {
   require_object(j, path);
   PhysicsOptions o;
-  std::string expected = "criterion, planar_objects, stop_on_escape";
+  std::string expected =
+      "criterion, planar_objects, stop_on_escape, damped_jaws, fixed_close_duration_s, hollow_objects";
   for (const DoubleField& f : kPhysicsDoubles) expected += std::string(", ") + f.name;
   for (const auto& item : j.items()) {
     const std::string& key = item.key();
@@ -112,6 +123,12 @@ PhysicsOptions physics_options_from_json(const Json& j, const std::string& path)
       o.planar_objects = require_bool(value, at);
     } else if (key == "stop_on_escape") {
       o.stop_on_escape = require_bool(value, at);
+    } else if (key == "damped_jaws") {
+      o.damped_jaws = require_bool(value, at);
+    } else if (key == "fixed_close_duration_s") {
+      o.fixed_close_duration_s = require_number(value, at);
+    } else if (key == "hollow_objects") {
+      o.hollow_objects = require_bool(value, at);
     } else {
       const auto f = std::find_if(kPhysicsDoubles.begin(), kPhysicsDoubles.end(),
                                   [&key](const DoubleField& d) { return key == d.name; });

@@ -43,6 +43,35 @@ double z_stagger(const PhysicsOptions& o, std::size_t k) {
   return o.planar_objects ? 1e-4 * static_cast<double>(k % 7) : 0.0;
 }
 
+// the object's mass (kg): fixed, or from the density and the prism's volume.
+double object_mass(const PhysicsOptions& o, const model::ObjectShape& s) {
+  return o.object_mass_kg > 0.0 ? o.object_mass_kg : o.object_density_kg_m3 * s.footprint.area() * s.height_m;
+}
+
+// a hollow object: one box wall per footprint edge, kHollowWall thick, inside the
+// footprint, as tall as the object; the walls share the object's mass by length.
+std::string hollow_walls(const std::string& name, const model::ObjectShape& s, double dz, const PhysicsOptions& o,
+                         const std::string& contact) {
+  const auto v = s.footprint.vertices();
+  double perimeter = 0.0;
+  for (std::size_t i = 0; i < v.size(); ++i) perimeter += geom::norm(v[(i + 1) % v.size()] - v[i]);
+  const double mass = object_mass(o, s);
+  std::string x;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const geom::Vec2 a = v[i];
+    const geom::Vec2 b = v[(i + 1) % v.size()];
+    const double len = geom::norm(b - a);
+    const geom::Vec2 along = (1.0 / len) * (b - a);
+    const geom::Vec2 inward{-along.y, along.x};  // counter-clockwise footprint: the interior is to the left
+    const geom::Vec2 mid = 0.5 * (a + b) + (0.5 * kHollowWall) * inward;
+    x += strprintf("      <geom name=\"%s_w%zu\" type=\"box\" pos=\"%.12g %.12g %.12g\" euler=\"0 0 %.12g\" "
+                   "size=\"%.12g %.12g %.12g\" mass=\"%.9g\" %s/>\n",
+                   name.c_str(), i, mid.x, mid.y, dz + 0.5 * s.height_m, std::atan2(along.y, along.x), 0.5 * len,
+                   0.5 * kHollowWall, 0.5 * s.height_m, mass * len / perimeter, contact.c_str());
+  }
+  return x;
+}
+
 }  // namespace
 
 std::string object_body_name(std::size_t k) { return "obj" + std::to_string(k); }
@@ -82,8 +111,12 @@ MjcfText build_mjcf_text(const model::Scene& scene, std::span<const std::size_t>
   // them every reset, its constraint matrices and its stack grow with their square, and
   // a fresh process pays for every page of them, so no larger. A full buffer is a MuJoCo
   // warning: an inconclusive verdict, never a wrong one.
-  const std::size_t nconmax = 10 + 7 * n;
-  const std::size_t njmax = 24 + 24 * n;
+  // a hollow object has a wall per edge, each a box that meets its neighbours' walls in
+  // up to 8 points: four times the buffers (not measured beyond the sanity tests and the
+  // solid-against-hollow comparison of docs/physics.md, where none filled).
+  const std::size_t scale = o.hollow_objects ? 4 : 1;
+  const std::size_t nconmax = (10 + 7 * n) * scale;
+  const std::size_t njmax = (24 + 24 * n) * scale;
   std::string x;
   std::vector<std::pair<std::size_t, std::size_t>> pose_spans;  // of each body's pose in x
   x += "<mujoco model=\"mog_grasp\">\n";
@@ -100,7 +133,7 @@ MjcfText build_mjcf_text(const model::Scene& scene, std::span<const std::size_t>
   x += "  </default>\n  <asset>\n";
   for (std::size_t k = 0; k < n; ++k) {
     const model::ObjectShape& s = scene.object(objects[k]).shape();
-    if (is_rectangle(s.footprint)) continue;
+    if (o.hollow_objects || is_rectangle(s.footprint)) continue;
     x += "    <mesh name=\"" + object_body_name(k) + "\" vertex=\"";
     const double dz = z_stagger(o, k);
     for (const double z : {dz, dz + s.height_m}) {
@@ -117,7 +150,7 @@ MjcfText build_mjcf_text(const model::Scene& scene, std::span<const std::size_t>
   const double half_open = 0.5 * g.opening_m;
   const double stroke = half_open - 0.5 * kMinGap;
   const double z0 = jaw_bottom(scene, objects);
-  const double lift_mass = kGripperMass + 2 * kJawMass;
+  const double lift_mass = kGripperMass + 2 * o.jaw_mass_kg;
   x += strprintf("    <body name=\"%s\" mocap=\"true\">\n", kBaseBody);
   if (carry_joints) {
     const double carried = kCarrierMass + lift_mass;
@@ -140,10 +173,10 @@ MjcfText build_mjcf_text(const model::Scene& scene, std::span<const std::size_t>
              z0 + 0.5 * g.plate_height_m);
     x += strprintf("          <joint name=\"%s\" type=\"slide\" axis=\"%d 0 0\" limited=\"true\" range=\"0 %.9g\" "
              "damping=\"%.9g\"/>\n",
-             joint, -side, stroke, g.force_n / o.close_speed_mps);
+             joint, -side, stroke, o.damped_jaws ? g.force_n / o.close_speed_mps : 0.0);
     x += strprintf("          <geom type=\"box\" size=\"%.9g %.9g %.9g\" mass=\"%g\" friction=\"%g 0.005 0.0001\" "
              "priority=\"2\"/>\n",
-             0.5 * g.plate_thickness_m, 0.5 * g.plate_length_m, 0.5 * g.plate_height_m, kJawMass, o.jaw_friction);
+             0.5 * g.plate_thickness_m, 0.5 * g.plate_length_m, 0.5 * g.plate_height_m, o.jaw_mass_kg, o.jaw_friction);
     x += "        </body>\n";
   }
   x += carry_joints ? "      </body>\n      </body>\n    </body>\n" : "      </body>\n    </body>\n";
@@ -159,7 +192,7 @@ MjcfText build_mjcf_text(const model::Scene& scene, std::span<const std::size_t>
     x += ">\n";
     if (o.planar_objects) {
       // dry table friction: mu m g on each planar axis, mu m g r_mean against turning.
-      const double weight = o.object_density_kg_m3 * s.footprint.area() * s.height_m * 9.81;
+      const double weight = object_mass(o, s) * 9.81;
       const double force = o.table_friction * weight;
       const double torque = force * mean_radius(s.footprint);
       x += strprintf("      <joint type=\"slide\" axis=\"1 0 0\" frictionloss=\"%.9g\"/>\n", force);
@@ -169,10 +202,15 @@ MjcfText build_mjcf_text(const model::Scene& scene, std::span<const std::size_t>
     } else {
       x += "      <freejoint/>\n";
     }
+    // condim 1: exactly frictionless, and cheaper.
+    const std::string contact =
+        strprintf("friction=\"%.9g 0.005 0.0001\" condim=\"%d\"", o.object_friction, o.object_friction > 0.0 ? 3 : 1);
     const std::string common =
-        strprintf("density=\"%.9g\" friction=\"%.9g 0.005 0.0001\" condim=\"%d\"", o.object_density_kg_m3, o.object_friction,
-            o.object_friction > 0.0 ? 3 : 1);  // condim 1: exactly frictionless, and cheaper
-    if (is_rectangle(s.footprint)) {
+        o.object_mass_kg > 0.0 ? strprintf("mass=\"%.9g\" ", o.object_mass_kg) + contact
+                               : strprintf("density=\"%.9g\" ", o.object_density_kg_m3) + contact;
+    if (o.hollow_objects) {
+      x += hollow_walls(name, s, z_stagger(o, k), o, contact);
+    } else if (is_rectangle(s.footprint)) {
       const geom::Vec2 a = s.footprint.vertex(0);
       const geom::Vec2 b = s.footprint.vertex(1);
       const geom::Vec2 c = s.footprint.vertex(2);

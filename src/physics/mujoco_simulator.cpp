@@ -39,6 +39,30 @@ std::optional<SuccessCriterion> parse_criterion(std::string_view text) {
   return std::nullopt;
 }
 
+PhysicsOptions reference_physics_options() {
+  PhysicsOptions o;
+  o.criterion = SuccessCriterion::gap;
+  o.timestep_s = 0.001;
+  o.object_mass_kg = 2.0;
+  o.jaw_mass_kg = 1000.0;
+  o.jaw_friction = 0.4;
+  o.table_friction = 0.05;
+  // between objects only: jaw and table contacts take the jaws' and the table's friction
+  // by geom priority (docs/physics.md).
+  o.object_friction = 0.01;
+  o.damped_jaws = false;
+  o.preposition_clearance_m = 1.0;  // more than any stroke: the jaws start open
+  o.fixed_close_duration_s = 3.0;
+  o.stop_on_escape = false;
+  return o;
+}
+
+std::optional<PhysicsOptions> physics_preset(std::string_view name) {
+  if (name == "mog") return PhysicsOptions{};
+  if (name == "reference") return reference_physics_options();
+  return std::nullopt;
+}
+
 namespace {
 
 using detail::Inconclusive;
@@ -113,8 +137,12 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
     // was never between the jaws is the area condition's case, which the planner's filter
     // decides: the simulator does not take the filter over, so it closes to rest then.
     std::vector<std::size_t> watched;
-    if (o.stop_on_escape && o.criterion != SuccessCriterion::lift_frictionless) watched = world_.between_jaws(run, group);
-    world_.close(run, watched);
+    if (o.stop_on_escape && o.criterion != SuccessCriterion::lift_frictionless && o.fixed_close_duration_s <= 0.0) watched = world_.between_jaws(run, group);
+    if (o.fixed_close_duration_s > 0.0) {
+      world_.wait(run, world_.close_model(), o.fixed_close_duration_s, detail::kClosePhase);
+    } else {
+      world_.close(run, watched);
+    }
     closed = true;
     r.final_gap_m = world_.gap(run);
     const std::string escaped = world_.escaped(run, group);

@@ -46,7 +46,9 @@ const PhysicsOptions& checked(const PhysicsOptions& o) {
                   positive(o.rest_speed_mps, 10.0) && positive(o.rest_window_s, 1.0) &&
                   non_negative(o.preposition_clearance_m, 1.0) && non_negative(o.line_tolerance_m, 1.0) &&
                   non_negative(o.slip_tolerance_m, 1.0) && non_negative(o.neighbourhood_m, 100.0) &&
-                  positive(o.max_penetration_m, 1.0) && positive(o.frame_interval_s, 10.0);
+                  positive(o.max_penetration_m, 1.0) && positive(o.frame_interval_s, 10.0) &&
+                  non_negative(o.object_mass_kg, 1e4) && positive(o.jaw_mass_kg, 1e6) &&
+                  non_negative(o.fixed_close_duration_s, 100.0);
   if (!ok) throw std::invalid_argument("PhysicsOptions: a duration, speed, size or friction is out of range");
   return o;
 }
@@ -111,8 +113,9 @@ void MujocoWorld::load(bool carry_joints) {
   // softens contacts accordingly by itself.
   lift_model_->opt.timestep = options_.lift_timestep_s;
   frictionless_lift_model_->opt.timestep = options_.lift_timestep_s;
-  for (std::size_t k = 0; k < simulated_.size(); ++k) {
-    const int geom = mj_name2id(close_model_.get(), mjOBJ_GEOM, object_body_name(k).c_str());
+  // every geom of an object body (one for a prism, one per wall for a hollow object).
+  for (int geom = 0; geom < close_model_->ngeom; ++geom) {
+    if (std::find(body_.begin(), body_.end(), close_model_->geom_bodyid[geom]) == body_.end()) continue;
     lift_model_->geom_friction[at(geom, 3)] = options_.object_lift_friction;
     lift_model_->geom_condim[geom] = 3;
   }
@@ -277,12 +280,14 @@ void MujocoWorld::start(Run& run, const grasp::Grasp& g, const grasp::ConditionR
   const double stroke = 0.5 * gr.opening_m - 0.5 * kMinGap;
   d->qpos[q_left_] = std::clamp(open.b_left - o.preposition_clearance_m, 0.0, stroke);
   d->qpos[q_right_] = std::clamp(open.b_right - o.preposition_clearance_m, 0.0, stroke);
-  d->qvel[v_left_] = o.close_speed_mps;
-  d->qvel[v_right_] = o.close_speed_mps;
+  // damped jaws start at their free closing speed; undamped ones start at rest.
+  const double v0 = o.damped_jaws ? o.close_speed_mps : 0.0;
+  d->qvel[v_left_] = v0;
+  d->qvel[v_right_] = v0;
   d->ctrl[a_left_] = 1.0;
   d->ctrl[a_right_] = 1.0;
   d->ctrl[a_lift_] = 0.0;
-  d->qfrc_applied[v_lift_] = (kGripperMass + 2 * kJawMass) * 9.81;  // gravity compensation
+  d->qfrc_applied[v_lift_] = (kGripperMass + 2 * options_.jaw_mass_kg) * 9.81;  // gravity compensation
   mj_forward(m, d);
   run.lift0 = d->qpos[q_lift_];
   run.carried_m = {};
@@ -301,7 +306,7 @@ void MujocoWorld::start_away(Run& run, SimulationResult& result) const {
   mj_resetData(m, d);
   d->mocap_pos[at(mocap_, 3, 2)] = 10.0;  // far above the table
   d->mocap_quat[at(mocap_, 4, 0)] = 1.0;
-  d->qfrc_applied[v_lift_] = (kGripperMass + 2 * kJawMass) * 9.81;
+  d->qfrc_applied[v_lift_] = (kGripperMass + 2 * options_.jaw_mass_kg) * 9.81;
   run.lift0 = d->qpos[q_lift_];
 }
 

@@ -20,7 +20,7 @@ TEST(OptionsJson, PhysicsRoundTripsEveryField) {
   o.stop_on_escape = false;
   const Json j = physics_options_to_json(o);
   EXPECT_EQ(j["criterion"], "gap");
-  EXPECT_EQ(j.size(), 23u);  // criterion, planar_objects, stop_on_escape and 20 numbers
+  EXPECT_EQ(j.size(), 28u);  // criterion, 4 booleans and 23 numbers
   const physics::PhysicsOptions back = physics_options_from_json(j, "physics");
   EXPECT_EQ(physics_options_to_json(back), j);
   EXPECT_EQ(back.timestep_s, 0.00025);
@@ -28,6 +28,23 @@ TEST(OptionsJson, PhysicsRoundTripsEveryField) {
   EXPECT_FALSE(back.stop_on_escape);
   // absent fields keep their defaults
   EXPECT_EQ(physics_options_from_json(Json::object(), "p").timestep_s, physics::PhysicsOptions{}.timestep_s);
+}
+
+TEST(OptionsJson, ReferencePresetRoundTripsAndDiffersFromTheDefault) {
+  const physics::PhysicsOptions ref = physics::reference_physics_options();
+  const Json j = physics_options_to_json(ref);
+  EXPECT_EQ(j["criterion"], "gap");
+  EXPECT_EQ(j["object_mass_kg"], 2.0);
+  EXPECT_EQ(j["jaw_mass_kg"], 1000.0);
+  EXPECT_EQ(j["fixed_close_duration_s"], 3.0);
+  EXPECT_EQ(j["damped_jaws"], false);
+  EXPECT_EQ(j["hollow_objects"], ref.hollow_objects);
+  EXPECT_EQ(physics_options_to_json(physics_options_from_json(j, "physics")), j);
+  // a results folder of each preset tells them apart.
+  EXPECT_NE(physics_options_to_json(physics::PhysicsOptions{}), j);
+  EXPECT_EQ(physics_options_to_json(*physics::physics_preset("mog")), physics_options_to_json(physics::PhysicsOptions{}));
+  EXPECT_EQ(physics_options_to_json(*physics::physics_preset("reference")), j);
+  EXPECT_FALSE(physics::physics_preset("nonsense").has_value());
 }
 
 TEST(OptionsJson, PhysicsRejectsWhatItDoesNotKnow) {

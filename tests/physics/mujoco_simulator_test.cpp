@@ -13,6 +13,7 @@
 
 #include "mog/geom/antipodal.hpp"
 #include "mog/io/library_json.hpp"
+#include "mjcf.hpp"
 #include "mujoco_runtime.hpp"
 
 namespace mog::physics {
@@ -165,6 +166,115 @@ TEST_F(Physics, GapCriterionSkipsTheLift) {
   EXPECT_EQ(r.verdict, Verdict::success);
   EXPECT_TRUE(r.held.empty());
   EXPECT_LT(r.sim_time_s, 0.1);
+}
+
+// The released code's settings (PhysicsOptions reference_physics_options()).
+class ReferencePhysics : public Physics, public ::testing::WithParamInterface<bool> {
+ protected:
+  static PhysicsOptions options() {
+    PhysicsOptions o = reference_physics_options();
+    o.hollow_objects = GetParam();
+    return o;
+  }
+};
+
+TEST_P(ReferencePhysics, BoxBetweenTheOpenJawsStaysAtRestUntilTouched) {
+  const model::Scene s = model::Scene::make({obj("cube", "small_yellow_cube", 0.004, 0.002, 0.1)});
+  const auto sim = make_mujoco_simulator(s, options());
+  const SimulationResult rest = sim->rest(1.0);
+  ASSERT_EQ(rest.verdict, Verdict::success) << rest.reason;
+  EXPECT_LT(std::hypot(rest.final_poses[0].x - 0.004, rest.final_poses[0].y - 0.002), 1e-6);
+  EXPECT_LT(std::abs(rest.final_poses[0].theta - 0.1), 1e-6);
+  // the jaws start open and at rest, and accelerate at 100 N / 1000 kg: the box must not
+  // move before the first jaw reaches it (its nearest face is 21.6 mm from a jaw).
+  const SimulationResult r = sim->simulate({0, 0, 0}, std::vector<std::size_t>{0}, true);
+  ASSERT_NE(r.verdict, Verdict::inconclusive) << r.reason;
+  ASSERT_FALSE(r.frames.empty());
+  EXPECT_EQ(r.frames.front().left_jaw_travel_m, 0.0);
+  EXPECT_EQ(r.frames.front().right_jaw_travel_m, 0.0);
+  std::size_t untouched = 0;
+  for (const Frame& f : r.frames) {
+    if (std::max(f.left_jaw_travel_m, f.right_jaw_travel_m) > 0.02) break;
+    ++untouched;
+    EXPECT_LT(std::hypot(f.poses[0].x - 0.004, f.poses[0].y - 0.002), 1e-6) << "t = " << f.time_s;
+    EXPECT_LT(f.heights_m[0], 1e-4);
+  }
+  EXPECT_GT(untouched, 40u);  // about 0.6 s of closing before a jaw is near
+}
+
+TEST_P(ReferencePhysics, SingleBoxIsHeldAfterThreeSecondsOfClosing) {
+  const model::Scene s = model::Scene::make({obj("cube", "small_yellow_cube", 0.1, -0.05, 0.2)});
+  const SimulationResult r = run(s, {0.1, -0.05, 0.0}, {}, options());
+  EXPECT_EQ(r.verdict, Verdict::success) << r.reason;
+  EXPECT_EQ(r.criterion, SuccessCriterion::gap);
+  EXPECT_EQ(r.steps, 3000u);
+  EXPECT_NEAR(r.sim_time_s, 3.0, 1e-9);
+  EXPECT_TRUE(r.held.empty());  // no lift
+  EXPECT_NEAR(r.final_gap_m, 0.025, 5e-4);
+  EXPECT_TRUE(r.gap_criterion_met);
+  EXPECT_NEAR(std::remainder(r.final_poses[0].theta, kPi / 2), 0.0, 0.01);  // squared up in the jaws
+}
+
+TEST_P(ReferencePhysics, CornerGraspFailsAndAnObjectOutsideSFails) {
+  const model::Scene corner = model::Scene::make({obj("cube", "small_yellow_cube", 0, 0, kPi / 4)});
+  const model::Scene rows = model::Scene::make({obj("a", "small_yellow_cube", 0, 0, 0), obj("b", "small_yellow_cube", 0, 0.03, 0)});
+  // a 25 mm cube turned by 45 degrees squares up: the gap criterion accepts it.
+  EXPECT_EQ(run(corner, {0, 0, 0}, {}, options()).verdict, Verdict::success);
+  const SimulationResult r = run(rows, {0, 0, 0}, {}, options());
+  EXPECT_EQ(r.verdict, Verdict::failure);
+  EXPECT_THAT(r.reason, HasSubstr("b escaped"));
+}
+
+INSTANTIATE_TEST_SUITE_P(SolidAndHollow, ReferencePhysics, ::testing::Bool(),
+                         [](const ::testing::TestParamInfo<bool>& i) { return i.param ? "hollow" : "solid"; });
+
+// geom friction combines by the larger of two geoms' values; priorities make jaw contacts
+// take the jaws' 0.4 and leave object-object contacts at the objects' 0.01: read the
+// coefficient MuJoCo puts on each contact.
+TEST(ReferencePhysicsContacts, ObjectPairsUseTheObjectFrictionAndJawsTheirOwn) {
+  for (const bool hollow : {false, true}) {
+    PhysicsOptions o = reference_physics_options();
+    o.hollow_objects = hollow;
+    const model::Scene s =
+        model::Scene::make({obj("a", "small_yellow_cube", -0.0135, 0, 0), obj("b", "small_yellow_cube", 0.0135, 0, 0)});
+    std::string error;
+    const detail::ModelPtr m = detail::load_model(detail::build_mjcf(s, all(s), o, false), error);
+    ASSERT_TRUE(m) << error;
+    detail::DataPtr d(mj_makeData(m.get()));
+    const auto slide_x = [&](const char* body) {
+      return m->jnt_qposadr[m->body_jntadr[mj_name2id(m.get(), mjOBJ_BODY, body)]];
+    };
+    d->qpos[slide_x("obj0")] = 0.0021;  // a overlaps b by 0.1 mm
+    d->qpos[m->jnt_qposadr[mj_name2id(m.get(), mjOBJ_JOINT, detail::kLeftJoint)]] = 0.0375 - 0.026 + 1e-4;  // the left jaw touches b
+    mj_forward(m.get(), d.get());
+    int object_pairs = 0;
+    int jaw_pairs = 0;
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& k = d->contact[c];
+      const std::string b1 = mj_id2name(m.get(), mjOBJ_BODY, m->geom_bodyid[k.geom1]);
+      const std::string b2 = mj_id2name(m.get(), mjOBJ_BODY, m->geom_bodyid[k.geom2]);
+      const bool objects = b1.starts_with("obj") && b2.starts_with("obj");
+      EXPECT_EQ(k.dim, 3);
+      EXPECT_DOUBLE_EQ(k.friction[0], objects ? 0.01 : 0.4) << b1 << " - " << b2 << (hollow ? " hollow" : " solid");
+      (objects ? object_pairs : jaw_pairs) += 1;
+    }
+    EXPECT_GT(object_pairs, 0);
+    EXPECT_GT(jaw_pairs, 0);
+    EXPECT_DOUBLE_EQ(m->body_subtreemass[mj_name2id(m.get(), mjOBJ_BODY, "obj0")], 2.0);
+    EXPECT_DOUBLE_EQ(m->body_subtreemass[mj_name2id(m.get(), mjOBJ_BODY, detail::kLeftJoint)], 1000.0);
+    EXPECT_DOUBLE_EQ(m->opt.timestep, 0.001);
+    EXPECT_EQ(m->opt.integrator, mjINT_EULER);
+    EXPECT_DOUBLE_EQ(m->opt.gravity[2], -9.81);
+  }
+}
+
+TEST(ReferencePhysicsContacts, TheGripperIsThePapers) {
+  const model::Gripper g;
+  EXPECT_DOUBLE_EQ(g.plate_length_m, 0.020);
+  EXPECT_DOUBLE_EQ(g.plate_thickness_m, 0.010);
+  EXPECT_DOUBLE_EQ(g.plate_height_m, 0.030);
+  EXPECT_DOUBLE_EQ(g.opening_m, 0.075);
+  EXPECT_DOUBLE_EQ(g.force_n, 100.0);  // the motor's gear at control 1
 }
 
 TEST(PhysicsFaults, AbsurdForceIsInconclusiveAndBounded) {

@@ -69,6 +69,11 @@ struct PhysicsOptions {
   /// Object density. Heavier than the real 10-30 g objects so contacts under 100 N
   /// penetrate < 0.1 mm; light enough that 7 objects weigh 7 % of the jaws' friction.
   double object_density_kg_m3 = 10000.0;
+  /// > 0: every object has this mass whatever its size (the released code: 2 kg) and
+  /// object_density_kg_m3 is not used; 0: the mass follows from the density.
+  double object_mass_kg = 0.0;
+  /// Mass of each jaw plate (the released code: 1000 kg).
+  double jaw_mass_kg = 1.0;
   double jaw_friction = 0.5;           ///< rubber pads
   double table_friction = 0.3;         ///< plastic on a table
   /// Between objects while closing. 0 (the default) is exactly frictionless, the paper's
@@ -102,7 +107,32 @@ struct PhysicsOptions {
   /// a fifth of the steps of a typical failure; final_gap_m and final_poses are then
   /// those of that moment. Off: close until the jaws rest.
   bool stop_on_escape = true;
+  /// On: each jaw's motor pushes against a joint damping of force / close_speed, so a free
+  /// jaw closes at close_speed_mps and a stalled one pushes with the gripper force, and the
+  /// jaws start at close_speed. Off: an undamped motor of the gripper force accelerates
+  /// each jaw from rest (the released code: 100 N on a 1000 kg plate).
+  bool damped_jaws = true;
+  /// > 0: close for exactly this long (the released code: 3 s), with no rest test and no
+  /// early stop on an escaped object, then judge; 0: close until the jaws rest, within
+  /// max_close_duration_s.
+  double fixed_close_duration_s = 0.0;
+  /// On: every object is a hollow frame, each footprint edge a box wall kHollowWall thick
+  /// inside the footprint (the released code's model); off: a solid prism.
+  bool hollow_objects = false;
 };
+
+/// Wall thickness of a hollow object (PhysicsOptions::hollow_objects), m.
+inline constexpr double kHollowWall = 1e-3;
+
+/// The physics settings of the paper's released script (docs/physics.md, "The released
+/// code's physics"): 2 kg objects, friction 0.01 between objects and 0.05 on the table,
+/// 1000 kg plates of friction 0.4 each pushed by an undamped 100 N motor from the open
+/// position, a 1 ms Euler step, 3 s of closing, the gap criterion, no lift.
+[[nodiscard]] PhysicsOptions reference_physics_options();
+
+/// The named presets: "mog" (PhysicsOptions{}) and "reference"
+/// (reference_physics_options()); nullopt for any other name.
+[[nodiscard]] std::optional<PhysicsOptions> physics_preset(std::string_view name);
 
 /// The state at one instant, for pictures of a simulated grasp.
 struct Frame {
