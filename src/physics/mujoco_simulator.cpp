@@ -54,6 +54,9 @@ PhysicsOptions reference_physics_options() {
   o.preposition_clearance_m = 1.0;  // more than any stroke: the jaws start open
   o.fixed_close_duration_s = 3.0;
   o.stop_on_escape = false;
+  // the script's hollow frames: they change 3 of 517 verdicts, all on admissible
+  // candidates (docs/physics.md).
+  o.hollow_objects = true;
   return o;
 }
 

@@ -362,6 +362,37 @@ TEST_F(Cli, CheckPrintsTheConditions) {
   EXPECT_NEAR(k["h0"].get<double>(), 0.025, 1e-15);
 }
 
+TEST_F(Cli, PhysicsPresetAndTheFlagsThatOverrideIt) {
+  const std::string scene = file("s.json", R"({"objects": [{"id": "a", "shape": "small_yellow_cube", "pose": [0, 0, 0]}]})");
+  const auto simulate = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args{"check", "--scene", scene, "--grasp", "0,0,0", "--simulate"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Outcome r = mog(args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return io::Json::parse(r.out)["simulation"];
+  };
+  io::Json mog_default = simulate({});
+  io::Json mog_named = simulate({"--physics", "mog"});
+  mog_default.erase("wall_time_s");
+  mog_named.erase("wall_time_s");
+  EXPECT_EQ(mog_default, mog_named) << "mog is the default";
+  EXPECT_EQ(mog_default["criterion"], "lift");
+  EXPECT_LT(mog_default["steps"].get<int>(), 1000);
+  const io::Json ref = simulate({"--physics", "reference"});
+  EXPECT_EQ(ref["criterion"], "gap");
+  EXPECT_EQ(ref["verdict"], "success");
+  EXPECT_EQ(ref["steps"], 3000);  // 3 s of 1 ms steps
+  EXPECT_NEAR(ref["sim_time_s"].get<double>(), 3.0, 1e-9);
+  // a flag next to the preset overrides it; the rest of the preset stays.
+  const io::Json lift = simulate({"--physics", "reference", "--criterion", "lift"});
+  EXPECT_EQ(lift["criterion"], "lift");
+  EXPECT_GT(lift["steps"].get<int>(), 3000);  // the fixed closing, then the lift
+  const io::Json solid = simulate({"--criterion", "gap", "--physics", "reference", "--object-model", "solid"});
+  EXPECT_EQ(solid["criterion"], "gap");
+  EXPECT_EQ(solid["steps"], 3000);
+  EXPECT_NE(solid["final_gap"], ref["final_gap"]);  // another object model
+}
+
 TEST_F(Cli, CheckRejectsUnknownIdsAndBadGrasps) {
   Outcome r = mog({"check", "--grasp", "0,0,0", "--group", "pentagon,nope"});
   EXPECT_EQ(r.code, 2);
