@@ -6,8 +6,8 @@
 //
 // EVERY: only the checks of every EVERY-th scene of each object count. Names are
 // PhysicsOptions fields: timestep_s, lift_timestep_s, close_speed_mps, rest_speed_mps,
-// rest_window_s, lift_duration_s, hold_duration_s, preposition_clearance_m, and
-// stop_on_escape (0 or 1).
+// rest_window_s, lift_duration_s, hold_duration_s, preposition_clearance_m,
+// line_stop_window_s, line_stop_margin_m, and stop_on_escape and kinematic_lift (0 or 1).
 
 #include <algorithm>
 #include <cstdio>
@@ -37,6 +37,7 @@ struct Run {
   double steps = 0;
   double cpu_s = 0;
   std::vector<double> check_cpu_s;
+  std::map<std::size_t, std::vector<double>> cpu_by_objects, steps_by_objects;  // simulated checks only
 };
 
 Run run(const experiments::VerdictReference& ref, const std::vector<std::size_t>& subset, const physics::PhysicsOptions& po) {
@@ -52,7 +53,11 @@ Run run(const experiments::VerdictReference& ref, const std::vector<std::size_t>
     out.outcomes.push_back(experiments::check_outcome(r));
     out.steps += static_cast<double>(r.steps);
     out.cpu_s += t;
-    if (c.pick != experiments::CheckPick::colliding) out.check_cpu_s.push_back(t);
+    if (c.pick != experiments::CheckPick::colliding) {
+      out.check_cpu_s.push_back(t);
+      out.cpu_by_objects[c.objects].push_back(t);
+      out.steps_by_objects[c.objects].push_back(static_cast<double>(r.steps));
+    }
   }
   return out;
 }
@@ -71,9 +76,15 @@ bool set_option(physics::PhysicsOptions& o, const std::string& name, double v) {
                                               {"rest_window_s", &o.rest_window_s},
                                               {"lift_duration_s", &o.lift_duration_s},
                                               {"hold_duration_s", &o.hold_duration_s},
-                                              {"preposition_clearance_m", &o.preposition_clearance_m}};
+                                              {"preposition_clearance_m", &o.preposition_clearance_m},
+                                              {"line_stop_window_s", &o.line_stop_window_s},
+                                              {"line_stop_margin_m", &o.line_stop_margin_m}};
   if (name == "stop_on_escape") {
     o.stop_on_escape = v != 0.0;
+    return true;
+  }
+  if (name == "kinematic_lift") {
+    o.kinematic_lift = v != 0.0;
     return true;
   }
   const auto it = fields.find(name);
@@ -92,6 +103,11 @@ void report(const char* label, const experiments::VerdictReference& ref, const s
               static_cast<double>(c.held_agree) / static_cast<double>(std::max<std::size_t>(1, c.checks)),
               c.confusion[0][1] + c.confusion[0][2], c.confusion[1][0] + c.confusion[2][0], 1e3 * c.max_gap_difference_m, r.steps, r.cpu_s,
               1e3 * median(r.check_cpu_s));
+  std::printf("  per object count: median check CPU ms / median steps:");
+  for (const auto& [n, cpu] : r.cpu_by_objects) {
+    std::printf(" %zu: %.2f / %.0f", n, 1e3 * median(cpu), median(r.steps_by_objects.at(n)));
+  }
+  std::printf("\n");
   // a few changed verdicts, with the reason now given.
   std::size_t shown = 0;
   for (const experiments::VerdictDifference& d : c.differences) {

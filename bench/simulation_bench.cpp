@@ -4,6 +4,7 @@
 // failures alone), steps per simulation and wall time per step.
 
 #include <algorithm>
+#include <cstdint>
 
 #include <benchmark/benchmark.h>
 
@@ -22,7 +23,20 @@ struct Case {
   std::vector<grasp::Grasp> grasps;
 };
 
-std::vector<Case> make_cases(std::size_t n) {
+// range(1): 0 the defaults; 1 the defaults before the kinematic lift and the line stop
+// (servo lift of 60 ms and a 20 ms hold, closing to rest on a narrow gap), side by side.
+physics::PhysicsOptions bench_options(std::int64_t variant) {
+  physics::PhysicsOptions o;
+  if (variant == 1) {
+    o.kinematic_lift = false;
+    o.lift_duration_s = 0.06;
+    o.hold_duration_s = 0.02;
+    o.line_stop_window_s = 0.0;
+  }
+  return o;
+}
+
+std::vector<Case> make_cases(std::size_t n, const physics::PhysicsOptions& options) {
   std::vector<Case> cases;
   const auto scenes = experiments::protocol_scenes(n, 5, 4, 4242 + n, io::builtin_library());
   for (const model::Scene& s : scenes) {
@@ -36,7 +50,7 @@ std::vector<Case> make_cases(std::size_t n) {
     if (c.grasps.empty()) continue;
     std::vector<geom::Vec2> focus;
     for (const auto& o : s.objects()) focus.insert(focus.end(), o.footprint().vertices().begin(), o.footprint().vertices().end());
-    c.sim = physics::make_mujoco_simulator(s, {}, focus);
+    c.sim = physics::make_mujoco_simulator(s, options, focus);
     cases.push_back(std::move(c));
   }
   return cases;
@@ -44,7 +58,7 @@ std::vector<Case> make_cases(std::size_t n) {
 
 void BM_Simulate(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const std::vector<Case> cases = make_cases(n);
+  const std::vector<Case> cases = make_cases(n, bench_options(state.range(1)));
   std::vector<std::pair<std::size_t, std::size_t>> jobs;
   for (std::size_t c = 0; c < cases.size(); ++c) {
     for (std::size_t g = 0; g < cases[c].grasps.size(); ++g) jobs.emplace_back(c, g);
@@ -72,7 +86,7 @@ void BM_Simulate(benchmark::State& state) {
   };
   const auto count = static_cast<double>(wall.size());
   state.counters["median_ms"] = median_ms(wall);
-  // a success lifts (about 80 more steps at the 1 ms lift step); a failure stops after closing.
+  // a success lifts (70 more steps at the 1 ms lift step); a failure stops after closing.
   state.counters["success_ms"] = median_ms(success_wall);
   state.counters["failure_ms"] = median_ms(failure_wall);
   state.counters["steps"] = steps / count;
@@ -80,7 +94,10 @@ void BM_Simulate(benchmark::State& state) {
   state.counters["success"] = static_cast<double>(success) / count;
   state.counters["inconclusive"] = static_cast<double>(inconclusive) / count;
 }
-BENCHMARK(BM_Simulate)->DenseRange(2, 7)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Simulate)
+    ->ArgsProduct({benchmark::CreateDenseRange(2, 7, 1), {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 
 }  // namespace
 

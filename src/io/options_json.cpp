@@ -38,6 +38,8 @@ constexpr std::array kPhysicsDoubles{
     DoubleField{"neighbourhood_m", &PhysicsOptions::neighbourhood_m},
     DoubleField{"max_penetration_m", &PhysicsOptions::max_penetration_m},
     DoubleField{"frame_interval_s", &PhysicsOptions::frame_interval_s},
+    DoubleField{"line_stop_window_s", &PhysicsOptions::line_stop_window_s},
+    DoubleField{"line_stop_margin_m", &PhysicsOptions::line_stop_margin_m},
 };
 
 // A field added to PhysicsOptions changes its size: add it above (and to the JSON) so
@@ -45,8 +47,10 @@ constexpr std::array kPhysicsDoubles{
 struct PhysicsOptionsLayout {
   physics::SuccessCriterion criterion;
   bool planar_objects;
-  double doubles[kPhysicsDoubles.size()];
+  double doubles[kPhysicsDoubles.size() - 2];
   bool stop_on_escape;
+  bool kinematic_lift;
+  double line_stop[2];
 };
 static_assert(sizeof(PhysicsOptions) == sizeof(PhysicsOptionsLayout),
               "PhysicsOptions has a field physics_options_to_json does not write");
@@ -91,6 +95,7 @@ Json physics_options_to_json(const PhysicsOptions& o) {
   j["criterion"] = std::string(physics::to_string(o.criterion));
   j["planar_objects"] = o.planar_objects;
   j["stop_on_escape"] = o.stop_on_escape;
+  j["kinematic_lift"] = o.kinematic_lift;
   for (const DoubleField& f : kPhysicsDoubles) j[f.name] = o.*f.member;
   return j;
 }
@@ -98,7 +103,7 @@ Json physics_options_to_json(const PhysicsOptions& o) {
 PhysicsOptions physics_options_from_json(const Json& j, const std::string& path) {
   require_object(j, path);
   PhysicsOptions o;
-  std::string expected = "criterion, planar_objects, stop_on_escape";
+  std::string expected = "criterion, planar_objects, stop_on_escape, kinematic_lift";
   for (const DoubleField& f : kPhysicsDoubles) expected += std::string(", ") + f.name;
   for (const auto& item : j.items()) {
     const std::string& key = item.key();
@@ -112,6 +117,8 @@ PhysicsOptions physics_options_from_json(const Json& j, const std::string& path)
       o.planar_objects = require_bool(value, at);
     } else if (key == "stop_on_escape") {
       o.stop_on_escape = require_bool(value, at);
+    } else if (key == "kinematic_lift") {
+      o.kinematic_lift = require_bool(value, at);
     } else {
       const auto f = std::find_if(kPhysicsDoubles.begin(), kPhysicsDoubles.end(),
                                   [&key](const DoubleField& d) { return key == d.name; });

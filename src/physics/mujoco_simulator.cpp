@@ -114,7 +114,11 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
     // decides: the simulator does not take the filter over, so it closes to rest then.
     std::vector<std::size_t> watched;
     if (o.stop_on_escape && o.criterion != SuccessCriterion::lift_frictionless) watched = world_.between_jaws(run, group);
-    world_.close(run, watched);
+    // criterion lift fails a gap below h_fmin - line_tolerance at rest; one that has stayed
+    // well below it for a while is taken as that failure (the gap then is below it too).
+    const bool narrow_stop = o.criterion == SuccessCriterion::lift && o.line_stop_window_s > 0.0;
+    world_.close(run, watched, r.h_fmin_m - o.line_tolerance_m - o.line_stop_margin_m,
+                     narrow_stop ? o.line_stop_window_s : 0.0);
     closed = true;
     r.final_gap_m = world_.gap(run);
     const std::string escaped = world_.escaped(run, group);
@@ -123,7 +127,7 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
     // lifts in model m; the first group object left behind, or empty.
     const auto lift = [&](const mjModel* m) {
       const std::vector<double> z0 = world_.heights(run);
-      const double rise = world_.lift(run, m, o.lift_height_m, o.lift_duration_s, o.hold_duration_s);
+      const double rise = world_.lift(run, m, o.lift_height_m, o.lift_duration_s, o.hold_duration_s, o.kinematic_lift);
       r.held = world_.risen(run, rise, z0);
       for (const std::size_t i : group) {
         if (std::find(r.held.begin(), r.held.end(), i) == r.held.end()) return scene.object(i).id();

@@ -46,7 +46,8 @@ const PhysicsOptions& checked(const PhysicsOptions& o) {
                   positive(o.rest_speed_mps, 10.0) && positive(o.rest_window_s, 1.0) &&
                   non_negative(o.preposition_clearance_m, 1.0) && non_negative(o.line_tolerance_m, 1.0) &&
                   non_negative(o.slip_tolerance_m, 1.0) && non_negative(o.neighbourhood_m, 100.0) &&
-                  positive(o.max_penetration_m, 1.0) && positive(o.frame_interval_s, 10.0);
+                  positive(o.max_penetration_m, 1.0) && positive(o.frame_interval_s, 10.0) &&
+                  non_negative(o.line_stop_window_s, 10.0) && non_negative(o.line_stop_margin_m, 1.0);
   if (!ok) throw std::invalid_argument("PhysicsOptions: a duration, speed, size or friction is out of range");
   return o;
 }
@@ -305,7 +306,8 @@ void MujocoWorld::start_away(Run& run, SimulationResult& result) const {
   run.lift0 = d->qpos[q_lift_];
 }
 
-CloseEnd MujocoWorld::close(Run& run, std::span<const std::size_t> watched) const {
+CloseEnd MujocoWorld::close(Run& run, std::span<const std::size_t> watched, double narrow_gap_m,
+                            double narrow_window_s) const {
   const PhysicsOptions& o = options_;
   const mjModel* m = close_model_.get();
   mjData* d = run.data.get();
@@ -332,9 +334,19 @@ CloseEnd MujocoWorld::close(Run& run, std::span<const std::size_t> watched) cons
     std::copy(run.scratch.begin() + static_cast<std::ptrdiff_t>(nq), run.scratch.end(), d->mocap_quat);
     return false;
   };
+  const bool narrow_stop = narrow_window_s > 0.0;
+  const auto narrow_steps = static_cast<std::size_t>(std::max(1.0, std::round(narrow_window_s / o.timestep_s)));
+  std::size_t narrow_for = 0;  // steps since the gap went below narrow_gap_m and stayed
   for (std::size_t k = 0; k < max_steps; ++k) {
     step(run, m, kClosePhase);
     history.emplace_back(d->qpos[q_left_], d->qpos[q_right_]);
+    if (narrow_stop) {
+      narrow_for = gap(run) < narrow_gap_m ? narrow_for + 1 : 0;
+      if (narrow_for >= narrow_steps) {
+        mj_kinematics(m, d);
+        return CloseEnd::narrow;
+      }
+    }
     if (history.size() > window) {
       const auto& now = history.back();
       const auto& then = history[history.size() - 1 - window];
@@ -385,17 +397,39 @@ std::vector<double> MujocoWorld::heights(const Run& run) const {
   return z;
 }
 
-double MujocoWorld::lift(Run& run, const mjModel* lm, double height_m, double duration_s, double hold_s) const {
+double MujocoWorld::lift(Run& run, const mjModel* lm, double height_m, double duration_s, double hold_s,
+                         bool kinematic) const {
   mjData* d = run.data.get();
   const double start = d->time;
   const double dt = lm->opt.timestep;
   const auto steps = static_cast<std::size_t>(std::ceil((duration_s + hold_s) / dt));
+  const double weight_compensation = d->qfrc_applied[v_lift_];
   for (std::size_t k = 0; k < steps; ++k) {
-    const double tau = std::min(1.0, (d->time + dt - start) / duration_s);
-    // (written out rather than minimum_jerk(tau): the same rounding as ever, so verdicts
-    // stay bit-identical.)
-    d->ctrl[a_lift_] = run.lift0 + height_m * tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
+    if (kinematic) {
+      // the profile's state at the step's start, and the force that gives the lift joint
+      // the profile's acceleration through the step: the servo pulls nothing (its target
+      // is where the joint is) and the joint's damping is cancelled.
+      const double tau = std::min(1.0, (d->time - start) / duration_s);
+      const double rate = tau < 1.0 ? 1.0 / duration_s : 0.0;
+      const double speed = height_m * rate * tau * tau * (30.0 + tau * (-60.0 + 30.0 * tau));
+      const double acceleration = height_m * rate * rate * tau * (60.0 + tau * (-180.0 + 120.0 * tau));
+      d->qpos[q_lift_] = run.lift0 + height_m * minimum_jerk(tau);
+      d->qvel[v_lift_] = speed;
+      d->ctrl[a_lift_] = d->qpos[q_lift_];
+      d->qfrc_applied[v_lift_] =
+          weight_compensation + (kGripperMass + 2 * kJawMass) * acceleration + lm->dof_damping[v_lift_] * speed;
+    } else {
+      const double tau = std::min(1.0, (d->time + dt - start) / duration_s);
+      // (written out rather than minimum_jerk(tau): the same rounding as ever, so verdicts
+      // stay bit-identical.)
+      d->ctrl[a_lift_] = run.lift0 + height_m * tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
+    }
     step(run, lm, kLiftPhase);
+  }
+  if (kinematic) {
+    d->qpos[q_lift_] = run.lift0 + height_m;  // where the profile ends: the objects' rise is judged against it
+    d->qvel[v_lift_] = 0.0;
+    d->qfrc_applied[v_lift_] = weight_compensation;
   }
   mj_kinematics(lm, d);
   const double rise = d->qpos[q_lift_] - run.lift0;

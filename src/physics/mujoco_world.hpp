@@ -54,6 +54,7 @@ struct Run {
 enum class CloseEnd : std::uint8_t {
   rest,     ///< both jaws at rest
   escaped,  ///< a watched object left the region between the jaws
+  narrow,   ///< the gap stayed below the narrow gap for the narrow window
 };
 
 /// Closing tests for escaped objects every this many steps (5 ms at the 0.5 ms step).
@@ -99,8 +100,11 @@ class MujocoWorld {
   /// Closes until both jaws rest, or until an object of `watched` (scene indices) no
   /// longer overlaps the region between the jaws (tested every kEscapeTestSteps steps, on
   /// the state as it is, without disturbing it): nothing seen in the reference checks
-  /// comes back once out, so the grasp has failed then. Throws Inconclusive.
-  CloseEnd close(Run& run, std::span<const std::size_t> watched = {}) const;
+  /// comes back once out, so the grasp has failed then. With `narrow_window_s` > 0, also
+  /// stops once the gap has stayed below `narrow_gap_m` for that long (tested every
+  /// step). Throws Inconclusive.
+  CloseEnd close(Run& run, std::span<const std::size_t> watched = {}, double narrow_gap_m = 0.0,
+                 double narrow_window_s = 0.0) const;
   /// The gap between the inner jaw faces now (m).
   [[nodiscard]] double gap(const Run& run) const;
   /// The first object of `group` that no longer overlaps the closed region between the
@@ -109,9 +113,12 @@ class MujocoWorld {
   /// The objects of `group` that overlap the region between the jaws now.
   [[nodiscard]] std::vector<std::size_t> between_jaws(const Run& run, std::span<const std::size_t> group) const;
   /// Raises the gripper by `height_m` along a minimum-jerk profile of `duration_s`, holds
-  /// it for `hold_s`, all in model `m`. Returns the gripper's rise (m). Throws
+  /// it for `hold_s`, all in model `m`: by the lift servo, or `kinematic`ally (the lift
+  /// joint's position and velocity set to the profile's before each step, with the force
+  /// that gives it the profile's acceleration). Returns the gripper's rise (m). Throws
   /// Inconclusive, also when the gripper rose less than 80 % of the height.
-  double lift(Run& run, const mjModel* m, double height_m, double duration_s, double hold_s) const;
+  double lift(Run& run, const mjModel* m, double height_m, double duration_s, double hold_s,
+              bool kinematic = false) const;
   /// Scene indices of the simulated objects that rose at least `rise_m` - slip_tolerance
   /// since the start.
   [[nodiscard]] std::vector<std::size_t> risen(const Run& run, double rise_m, std::span<const double> z0) const;

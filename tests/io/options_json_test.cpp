@@ -20,7 +20,7 @@ TEST(OptionsJson, PhysicsRoundTripsEveryField) {
   o.stop_on_escape = false;
   const Json j = physics_options_to_json(o);
   EXPECT_EQ(j["criterion"], "gap");
-  EXPECT_EQ(j.size(), 23u);  // criterion, planar_objects, stop_on_escape and 20 numbers
+  EXPECT_EQ(j.size(), 26u);  // criterion, planar_objects, stop_on_escape, kinematic_lift and 22 numbers
   const physics::PhysicsOptions back = physics_options_from_json(j, "physics");
   EXPECT_EQ(physics_options_to_json(back), j);
   EXPECT_EQ(back.timestep_s, 0.00025);

@@ -80,6 +80,57 @@ TEST_F(Physics, SingleBoxCentredIsGraspedAndLifted) {
   EXPECT_GT(r.steps, 50u);
 }
 
+// the kinematic lift (the default): the gripper follows the minimum-jerk profile to the
+// lift height within the lift time, and the held box rises with it.
+TEST_F(Physics, KinematicLiftRaisesAHeldBoxByTheLiftHeightInTheLiftTime) {
+  const model::Scene s = model::Scene::make({obj("cube", "small_yellow_cube", 0.1, -0.05, 0.0)});
+  PhysicsOptions o;
+  ASSERT_TRUE(o.kinematic_lift);
+  o.frame_interval_s = o.lift_timestep_s;  // a frame after every lift step
+  const auto sim = make_mujoco_simulator(s, o);
+  const SimulationResult r = sim->simulate({0.1, -0.05, 0.0}, std::vector<std::size_t>{0}, true);
+  ASSERT_EQ(r.verdict, Verdict::success) << r.reason;
+  EXPECT_EQ(detail::thread_warnings().count, 0) << detail::thread_warnings().last;
+  EXPECT_EQ(r.held, std::vector<std::size_t>{0});
+  std::vector<const Frame*> lift;
+  for (const Frame& f : r.frames) {
+    if (f.phase == "lift") lift.push_back(&f);
+  }
+  const auto lift_steps = static_cast<std::size_t>(std::ceil((o.lift_duration_s + o.hold_duration_s) / o.lift_timestep_s));
+  ASSERT_EQ(lift.size(), lift_steps);
+  const Frame* before = nullptr;  // the last frame of closing
+  for (const Frame& f : r.frames) {
+    if (f.phase == "close") before = &f;
+  }
+  ASSERT_NE(before, nullptr);
+  const double start = lift.front()->time_s - o.lift_timestep_s;  // the first lift frame is one step in
+  const double box0 = before->heights_m[0];
+  for (const Frame* f : lift) {
+    ASSERT_TRUE(std::isfinite(f->lift_m) && std::isfinite(f->heights_m[0]));
+    const double tau = std::min(1.0, (f->time_s - start) / o.lift_duration_s);
+    const double profile = o.lift_height_m * tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
+    EXPECT_NEAR(f->lift_m, profile, 5e-5) << "at " << f->time_s - start << " s";  // 0.05 mm off the profile at most
+    // the box goes with the gripper (it slips by far less than the slip tolerance).
+    EXPECT_NEAR(f->heights_m[0] - box0, f->lift_m, 5e-4) << "at " << f->time_s - start << " s";
+    if (f->time_s - start >= o.lift_duration_s - 1e-9) {
+      EXPECT_NEAR(f->lift_m, o.lift_height_m, 5e-5);
+    }
+  }
+  EXPECT_NEAR(lift.back()->heights_m[0] - box0, o.lift_height_m, 5e-4);
+}
+
+// the servo lift stays reachable and still lifts with its own (longer) timing.
+TEST_F(Physics, ServoLiftStillLiftsTheBox) {
+  const model::Scene s = model::Scene::make({obj("cube", "small_yellow_cube", 0.1, -0.05, 0.0)});
+  PhysicsOptions o;
+  o.kinematic_lift = false;
+  o.lift_duration_s = 0.06;
+  o.hold_duration_s = 0.02;
+  const SimulationResult r = run(s, {0.1, -0.05, 0.0}, {}, o);
+  EXPECT_EQ(r.verdict, Verdict::success) << r.reason;
+  EXPECT_EQ(r.held, std::vector<std::size_t>{0});
+}
+
 TEST_F(Physics, OffCentreRotatedBoxTurnsIntoTheJaws) {
   const model::Scene s = model::Scene::make({obj("cube", "small_yellow_cube", 0.005, 0.003, 0.17)});
   const SimulationResult r = run(s, {0, 0, 0});
@@ -140,6 +191,24 @@ TEST_F(Physics, DiameterConditionViolationFailsInSimulationToo) {
   const SimulationResult r = run(s, {0, 0, 0});
   EXPECT_EQ(r.verdict, Verdict::failure);
   EXPECT_FALSE(r.gap_criterion_met);
+}
+
+// two cubes side by side across the jaws: held only by friction, so not in a line. The
+// line stop ends closing early with the same verdict and reason.
+TEST_F(Physics, CubesSideBySideAreNotInALineAndTheLineStopEndsClosingEarly) {
+  const model::Scene s = model::Scene::make({obj("a", "small_yellow_cube", 0.0, 0.0127, 0.0),
+                                             obj("b", "small_yellow_cube", 0.0, -0.0127, 0.0)});
+  PhysicsOptions off;
+  off.line_stop_window_s = 0.0;
+  const SimulationResult full = run(s, {0, 0, 0}, {}, off);
+  const SimulationResult stopped = run(s, {0, 0, 0});
+  ASSERT_GT(PhysicsOptions{}.line_stop_window_s, 0.0);
+  EXPECT_EQ(full.verdict, Verdict::failure);
+  EXPECT_EQ(stopped.verdict, Verdict::failure);
+  EXPECT_THAT(full.reason, HasSubstr("not in a line"));
+  EXPECT_THAT(stopped.reason, HasSubstr("not in a line"));
+  EXPECT_LT(stopped.steps, full.steps);
+  EXPECT_LT(stopped.final_gap_m, stopped.h_fmin_m - off.line_tolerance_m - off.line_stop_margin_m);
 }
 
 TEST_F(Physics, ObjectOutsideSIsNotGrasped) {

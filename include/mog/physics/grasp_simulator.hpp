@@ -76,8 +76,13 @@ struct PhysicsOptions {
   double object_friction = 0.0;
   double object_lift_friction = 0.3;   ///< between objects while lifting (criterion lift)
   double lift_height_m = 0.01;
-  double lift_duration_s = 0.06;       ///< minimum-jerk lift: peak acceleration 16 m/s^2
-  double hold_duration_s = 0.02;       ///< held still after the lift
+  /// Minimum-jerk lift: peak acceleration 16 m/s^2. Shorter lifts, even without lag, let
+  /// objects that slip slowly stay within the slip tolerance and change verdicts (30 ms:
+  /// 47 of 2337, docs/physics.md).
+  double lift_duration_s = 0.06;
+  /// Held still after the lift. 10 ms with the kinematic lift; the servo lift
+  /// (kinematic_lift off) lags and needs 20 ms to reach the height.
+  double hold_duration_s = 0.01;
   double max_close_duration_s = 1.0;   ///< jaws not at rest by then: inconclusive
   /// The jaws are at rest when each moved less than rest_speed x rest_window over the
   /// last rest_window.
@@ -102,6 +107,17 @@ struct PhysicsOptions {
   /// a fifth of the steps of a typical failure; final_gap_m and final_poses are then
   /// those of that moment. Off: close until the jaws rest.
   bool stop_on_escape = true;
+  /// The gripper's height follows the lift profile exactly: the lift joint's position and
+  /// velocity are set to the profile's before every step, and a force gives it the
+  /// profile's acceleration within the step, so contacts carry the objects as a gripper
+  /// that cannot lag would. Off: a position servo follows the profile (it lags: shorter
+  /// lifts or holds than 60 + 20 ms leave the gripper short of the height).
+  bool kinematic_lift = true;
+  /// Criterion lift: stop closing once the gap has stayed below h_fmin - line_tolerance -
+  /// line_stop_margin for line_stop_window_s; the verdict is then the failure "not in a
+  /// line" with the gap of that moment. 0 turns the stop off (close until the jaws rest).
+  double line_stop_window_s = 0.01;
+  double line_stop_margin_m = 1e-3;
 };
 
 /// The state at one instant, for pictures of a simulated grasp.
