@@ -17,6 +17,17 @@ constexpr double kMaxSpeed = 3.0;        // m/s
 constexpr double kMaxSpin = 300.0;       // rad/s
 constexpr double kMinBaseHeight = -3e-3; // m: an object's origin below the table
 
+// the line stop trusts a narrow gap only with contacts no deeper than this: they are
+// 0.01-0.05 mm deep at 100 N.
+constexpr double kNarrowStopMaxDepth = 2e-4;  // m
+
+// the deepest penetration of any contact now (m; 0 without contacts).
+double deepest_contact(const mjData* d) {
+  double deepest = 0.0;
+  for (int i = 0; i < d->ncon; ++i) deepest = std::max(deepest, -d->contact[i].dist);
+  return deepest;
+}
+
 // element offsets into MuJoCo's per-body arrays, in the pointer type's width.
 constexpr std::ptrdiff_t at(int index, int stride, int offset = 0) {
   return static_cast<std::ptrdiff_t>(index) * stride + offset;
@@ -342,7 +353,9 @@ CloseEnd MujocoWorld::close(Run& run, std::span<const std::size_t> watched, doub
     history.emplace_back(d->qpos[q_left_], d->qpos[q_right_]);
     if (narrow_stop) {
       narrow_for = gap(run) < narrow_gap_m ? narrow_for + 1 : 0;
-      if (narrow_for >= narrow_steps) {
+      // a gap that is narrow because the jaws sink into objects is a broken simulation,
+      // not a grasp that is not in a line: closing goes on until the health checks see it.
+      if (narrow_for >= narrow_steps && deepest_contact(d) < kNarrowStopMaxDepth) {
         mj_kinematics(m, d);
         return CloseEnd::narrow;
       }

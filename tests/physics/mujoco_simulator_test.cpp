@@ -188,9 +188,12 @@ TEST_F(Physics, ObjectOutsideTheJawsIsNotTouched) {
 TEST_F(Physics, DiameterConditionViolationFailsInSimulationToo) {
   // a 25 mm cube turned 45 degrees with only its corner in S: h0 < h_fmin.
   const model::Scene s = model::Scene::make({obj("d", "small_yellow_cube", 0.0, 0.0195, kPi / 4)});
-  const SimulationResult r = run(s, {0, 0, 0});
+  PhysicsOptions o;
+  o.line_stop_window_s = 0.0;  // the released code's criterion is judged at rest
+  const SimulationResult r = run(s, {0, 0, 0}, {}, o);
   EXPECT_EQ(r.verdict, Verdict::failure);
   EXPECT_FALSE(r.gap_criterion_met);
+  EXPECT_EQ(run(s, {0, 0, 0}).verdict, Verdict::failure);  // with the line stop
 }
 
 // two cubes side by side across the jaws: held only by friction, so not in a line. The
