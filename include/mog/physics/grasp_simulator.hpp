@@ -142,7 +142,9 @@ struct SimulationResult {
   std::vector<std::size_t> held;       ///< objects lifted with the gripper (lift criteria)
   double final_gap_m = 0.0;            ///< between the inner jaw faces once at rest (or at an escape)
   double h_fmin_m = 0.0;
-  bool gap_criterion_met = false;      ///< the released code's criterion, for comparison
+  /// The released code's criterion, for comparison (at the moment closing stopped: judge
+  /// it with line_stop_window_s = 0, which closes to rest).
+  bool gap_criterion_met = false;
   std::vector<geom::Pose2> final_poses;  ///< every scene object
   std::vector<double> final_tilt_rad;      ///< every scene object: angle of its z axis from vertical
   std::size_t steps = 0;
