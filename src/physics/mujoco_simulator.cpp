@@ -118,7 +118,7 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
     // well below it for a while is taken as that failure (the gap then is below it too).
     const bool narrow_stop = o.criterion == SuccessCriterion::lift && o.line_stop_window_s > 0.0;
     world_.close(run, watched, r.h_fmin_m - o.line_tolerance_m - o.line_stop_margin_m,
-                     narrow_stop ? o.line_stop_window_s : 0.0);
+                 narrow_stop ? o.line_stop_window_s : 0.0);
     closed = true;
     r.final_gap_m = world_.gap(run);
     const std::string escaped = world_.escaped(run, group);
