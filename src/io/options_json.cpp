@@ -40,20 +40,25 @@ constexpr std::array kPhysicsDoubles{
     DoubleField{"neighbourhood_m", &PhysicsOptions::neighbourhood_m},
     DoubleField{"max_penetration_m", &PhysicsOptions::max_penetration_m},
     DoubleField{"frame_interval_s", &PhysicsOptions::frame_interval_s},
+    DoubleField{"line_stop_window_s", &PhysicsOptions::line_stop_window_s},
+    DoubleField{"line_stop_margin_m", &PhysicsOptions::line_stop_margin_m},
 };
 
-// after stop_on_escape: damped_jaws, then fixed_close_duration_s, then hollow_objects.
+// after stop_on_escape: damped_jaws, fixed_close_duration_s, hollow_objects, kinematic_lift,
+// then the line stop's two doubles (listed above with the others).
 
 // A field added to PhysicsOptions changes its size: add it above (and to the JSON) so
 // that results folders tell runs with different values apart.
 struct PhysicsOptionsLayout {
   physics::SuccessCriterion criterion;
   bool planar_objects;
-  double doubles[kPhysicsDoubles.size()];
+  double doubles[kPhysicsDoubles.size() - 2];
   bool stop_on_escape;
   bool damped_jaws;
   double fixed_close_duration_s;
   bool hollow_objects;
+  bool kinematic_lift;
+  double line_stop[2];
 };
 static_assert(sizeof(PhysicsOptions) == sizeof(PhysicsOptionsLayout),
               "PhysicsOptions has a field physics_options_to_json does not write");
@@ -101,6 +106,7 @@ Json physics_options_to_json(const PhysicsOptions& o) {
   j["damped_jaws"] = o.damped_jaws;
   j["fixed_close_duration_s"] = o.fixed_close_duration_s;
   j["hollow_objects"] = o.hollow_objects;
+  j["kinematic_lift"] = o.kinematic_lift;
   for (const DoubleField& f : kPhysicsDoubles) j[f.name] = o.*f.member;
   return j;
 }
@@ -109,7 +115,7 @@ PhysicsOptions physics_options_from_json(const Json& j, const std::string& path)
   require_object(j, path);
   PhysicsOptions o;
   std::string expected =
-      "criterion, planar_objects, stop_on_escape, damped_jaws, fixed_close_duration_s, hollow_objects";
+      "criterion, planar_objects, stop_on_escape, damped_jaws, fixed_close_duration_s, hollow_objects, kinematic_lift";
   for (const DoubleField& f : kPhysicsDoubles) expected += std::string(", ") + f.name;
   for (const auto& item : j.items()) {
     const std::string& key = item.key();
@@ -129,6 +135,8 @@ PhysicsOptions physics_options_from_json(const Json& j, const std::string& path)
       o.fixed_close_duration_s = require_number(value, at);
     } else if (key == "hollow_objects") {
       o.hollow_objects = require_bool(value, at);
+    } else if (key == "kinematic_lift") {
+      o.kinematic_lift = require_bool(value, at);
     } else {
       const auto f = std::find_if(kPhysicsDoubles.begin(), kPhysicsDoubles.end(),
                                   [&key](const DoubleField& d) { return key == d.name; });

@@ -20,7 +20,7 @@ TEST(OptionsJson, PhysicsRoundTripsEveryField) {
   o.stop_on_escape = false;
   const Json j = physics_options_to_json(o);
   EXPECT_EQ(j["criterion"], "gap");
-  EXPECT_EQ(j.size(), 28u);  // criterion, 4 booleans and 23 numbers
+  EXPECT_EQ(j.size(), 31u);  // criterion, 5 booleans and 25 numbers
   const physics::PhysicsOptions back = physics_options_from_json(j, "physics");
   EXPECT_EQ(physics_options_to_json(back), j);
   EXPECT_EQ(back.timestep_s, 0.00025);
