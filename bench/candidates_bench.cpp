@@ -14,15 +14,21 @@ namespace {
 
 using namespace mog;
 
-void BM_GenerateAndRank(benchmark::State& state) {
-  const auto n = static_cast<std::size_t>(state.range(0));
-  const std::vector<model::Scene> scenes = experiments::protocol_scenes(n, 10, 10, 2022 + n, io::builtin_library());
+// an evaluator of every object of each scene; they refer to `scenes`, which must outlive them.
+std::vector<grasp::GraspEvaluator> whole_scene_evaluators(const std::vector<model::Scene>& scenes) {
   std::vector<grasp::GraspEvaluator> evaluators;
   for (const model::Scene& s : scenes) {
     std::vector<std::size_t> group(s.size());
     for (std::size_t i = 0; i < group.size(); ++i) group[i] = i;
     evaluators.emplace_back(s, group);
   }
+  return evaluators;
+}
+
+void BM_GenerateAndRank(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const std::vector<model::Scene> scenes = experiments::protocol_scenes(n, 10, 10, 2022 + n, io::builtin_library());
+  const std::vector<grasp::GraspEvaluator> evaluators = whole_scene_evaluators(scenes);
   std::size_t i = 0;
   double collision_free = 0;
   double admissible = 0;
@@ -44,12 +50,7 @@ BENCHMARK(BM_GenerateAndRank)->DenseRange(2, 7)->Unit(benchmark::kMicrosecond);
 void BM_GenerateAndRankPredicted(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const std::vector<model::Scene> scenes = experiments::protocol_scenes(n, 10, 10, 2022 + n, io::builtin_library());
-  std::vector<grasp::GraspEvaluator> evaluators;
-  for (const model::Scene& s : scenes) {
-    std::vector<std::size_t> group(s.size());
-    for (std::size_t i = 0; i < group.size(); ++i) group[i] = i;
-    evaluators.emplace_back(s, group);
-  }
+  const std::vector<grasp::GraspEvaluator> evaluators = whole_scene_evaluators(scenes);
   (void)grasp::builtin_success_model();  // parsed once, outside the timing
   std::size_t i = 0;
   for (auto _ : state) {
