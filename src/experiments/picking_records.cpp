@@ -1,6 +1,7 @@
 #include "mog/experiments/picking_records.hpp"
 
 #include <utility>
+#include <vector>
 
 #include "mog/grasp/ranking.hpp"
 #include "mog/io/library_json.hpp"
@@ -15,15 +16,57 @@ using io::path_index;
 using io::path_key;
 
 // named double fields of an options struct, written and read the same way.
-using Numbers = std::initializer_list<std::pair<const char*, double*>>;
+using Numbers = std::vector<std::pair<const char*, double*>>;
 
-io::Json numbers_to_json(Numbers fields) {
+// the double fields of each part of the options and records, one list for both ways.
+Numbers table_numbers(PaperTableOptions& t) {
+  return {{"area_size_x_m", &t.area_size_x_m},
+          {"area_size_y_m", &t.area_size_y_m},
+          {"cluster_separation_m", &t.cluster_separation_m},
+          {"cluster_spread_m", &t.cluster_spread_m},
+          {"yaw_spread_rad", &t.yaw_spread_rad},
+          {"min_gap_m", &t.min_gap_m}};
+}
+
+Numbers picking_numbers(pick::PickingOptions& p) {
+  return {{"motion_time_s", &p.motion_time_s},
+          {"time_limit_s", &p.time_limit_s},
+          {"pose_noise_xy_m", &p.camera.noise.xy_m},
+          {"pose_noise_theta_rad", &p.camera.noise.theta_rad},
+          {"overlap_tolerance_m", &p.camera.resolve.overlap_tolerance_m},
+          {"touch_tolerance_m", &p.camera.resolve.touch_tolerance_m},
+          {"clearance_m", &p.camera.resolve.clearance_m}};
+}
+
+Numbers cell_numbers(physics::CellOptions& c) {
+  return {{"lift_height_m", &c.lift_height_m},
+          {"arm_speed_mps", &c.arm_speed_mps},
+          {"arm_acceleration_mps2", &c.arm_acceleration_mps2},
+          {"hold_s", &c.hold_s},
+          {"settle_s", &c.settle_s},
+          {"neighbourhood_m", &c.neighbourhood_m}};
+}
+
+Numbers run_numbers(PickingRunRecord& r) {
+  pick::PickingMetrics& m = r.metrics;
+  return {{"success_rate_percent", &m.success_rate_percent},
+          {"picked_percent", &m.picked_percent},
+          {"attempt_time_s", &m.attempt_time_s},
+          {"pph", &m.pph},
+          {"objects_per_successful_attempt", &m.objects_per_successful_attempt},
+          {"planning_time_mean_s", &m.planning_time_mean_s},
+          {"planning_time_max_s", &m.planning_time_max_s},
+          {"planning_time_total_s", &m.planning_time_total_s},
+          {"wall_time_s", &r.wall_time_s}};
+}
+
+io::Json numbers_to_json(const Numbers& fields) {
   io::Json j = io::Json::object();
   for (const auto& [name, value] : fields) j[name] = *value;
   return j;
 }
 
-void numbers_from_json(const io::Json& j, const std::string& path, Numbers fields) {
+void numbers_from_json(const io::Json& j, const std::string& path, const Numbers& fields) {
   io::require_object(j, path);
   for (const auto& [name, value] : fields) {
     if (const io::Json* v = io::optional_field(j, name)) *value = io::require_number(*v, path_key(path, name));
@@ -57,23 +100,12 @@ io::Json picking_experiment_options_to_json(const PickingExperimentOptions& o, c
   PickingExperimentOptions c = o;  // the field tables below point into it
   io::Json modes = io::Json::array();
   for (const pick::PickMode m : c.modes) modes.push_back(std::string(pick::to_string(m)));
-  io::Json table = numbers_to_json({{"area_size_x_m", &c.table.area_size_x_m},
-                                    {"area_size_y_m", &c.table.area_size_y_m},
-                                    {"cluster_separation_m", &c.table.cluster_separation_m},
-                                    {"cluster_spread_m", &c.table.cluster_spread_m},
-                                    {"yaw_spread_rad", &c.table.yaw_spread_rad},
-                                    {"min_gap_m", &c.table.min_gap_m}});
+  io::Json table = numbers_to_json(table_numbers(c.table));
   table["objects"] = c.table.objects;
   table["layout"] = c.table.layout == ClusterLayout::rows ? "rows" : "scatter";
   table["clusters"] = c.table.clusters;
   table["max_draws"] = c.table.max_draws;
-  io::Json picking = numbers_to_json({{"motion_time_s", &c.picking.motion_time_s},
-                                      {"time_limit_s", &c.picking.time_limit_s},
-                                      {"pose_noise_xy_m", &c.picking.camera.noise.xy_m},
-                                      {"pose_noise_theta_rad", &c.picking.camera.noise.theta_rad},
-                                      {"overlap_tolerance_m", &c.picking.camera.resolve.overlap_tolerance_m},
-                                      {"touch_tolerance_m", &c.picking.camera.resolve.touch_tolerance_m},
-                                      {"clearance_m", &c.picking.camera.resolve.clearance_m}});
+  io::Json picking = numbers_to_json(picking_numbers(c.picking));
   picking["max_attempts"] = c.picking.max_attempts;
   picking["max_draws"] = c.picking.camera.max_draws;
   picking["max_rounds"] = c.picking.camera.resolve.max_rounds;
@@ -84,12 +116,7 @@ io::Json picking_experiment_options_to_json(const PickingExperimentOptions& o, c
   }
   picking["candidates"] = io::candidate_options_to_json(c.picking.planner.candidates);
   picking["planner_physics"] = io::physics_options_to_json(c.picking.planner_physics);
-  io::Json cell = numbers_to_json({{"lift_height_m", &c.cell.lift_height_m},
-                                   {"arm_speed_mps", &c.cell.arm_speed_mps},
-                                   {"arm_acceleration_mps2", &c.cell.arm_acceleration_mps2},
-                                   {"hold_s", &c.cell.hold_s},
-                                   {"settle_s", &c.cell.settle_s},
-                                   {"neighbourhood_m", &c.cell.neighbourhood_m}});
+  io::Json cell = numbers_to_json(cell_numbers(c.cell));
   cell["table"] = rect_to_json(c.cell.layout.table);
   cell["bin"] = rect_to_json(c.cell.layout.bin);
   cell["physics"] = io::physics_options_to_json(c.cell.physics);
@@ -110,13 +137,7 @@ PickingExperimentOptions picking_experiment_options_from_json(const io::Json& j,
 
   const std::string tp = path_key(path, "table");
   const io::Json& table = io::require_field(j, "table", path);
-  numbers_from_json(table, tp,
-                    {{"area_size_x_m", &o.table.area_size_x_m},
-                     {"area_size_y_m", &o.table.area_size_y_m},
-                     {"cluster_separation_m", &o.table.cluster_separation_m},
-                     {"cluster_spread_m", &o.table.cluster_spread_m},
-                     {"yaw_spread_rad", &o.table.yaw_spread_rad},
-                     {"min_gap_m", &o.table.min_gap_m}});
+  numbers_from_json(table, tp, table_numbers(o.table));
   o.table.objects = read_size(table, "objects", tp);
   o.table.clusters = read_size(table, "clusters", tp);
   o.table.max_draws = read_size(table, "max_draws", tp);
@@ -126,14 +147,7 @@ PickingExperimentOptions picking_experiment_options_from_json(const io::Json& j,
 
   const std::string pp = path_key(path, "picking");
   const io::Json& picking = io::require_field(j, "picking", path);
-  numbers_from_json(picking, pp,
-                    {{"motion_time_s", &o.picking.motion_time_s},
-                     {"time_limit_s", &o.picking.time_limit_s},
-                     {"pose_noise_xy_m", &o.picking.camera.noise.xy_m},
-                     {"pose_noise_theta_rad", &o.picking.camera.noise.theta_rad},
-                     {"overlap_tolerance_m", &o.picking.camera.resolve.overlap_tolerance_m},
-                     {"touch_tolerance_m", &o.picking.camera.resolve.touch_tolerance_m},
-                     {"clearance_m", &o.picking.camera.resolve.clearance_m}});
+  numbers_from_json(picking, pp, picking_numbers(o.picking));
   o.picking.max_attempts = read_size(picking, "max_attempts", pp);
   o.picking.camera.max_draws = read_size(picking, "max_draws", pp);
   o.picking.camera.resolve.max_rounds = read_size(picking, "max_rounds", pp);
@@ -164,13 +178,7 @@ PickingExperimentOptions picking_experiment_options_from_json(const io::Json& j,
 
   const std::string cp = path_key(path, "cell");
   const io::Json& cell = io::require_field(j, "cell", path);
-  numbers_from_json(cell, cp,
-                    {{"lift_height_m", &o.cell.lift_height_m},
-                     {"arm_speed_mps", &o.cell.arm_speed_mps},
-                     {"arm_acceleration_mps2", &o.cell.arm_acceleration_mps2},
-                     {"hold_s", &o.cell.hold_s},
-                     {"settle_s", &o.cell.settle_s},
-                     {"neighbourhood_m", &o.cell.neighbourhood_m}});
+  numbers_from_json(cell, cp, cell_numbers(o.cell));
   o.cell.layout.table = rect_from_json(io::require_field(cell, "table", cp), path_key(cp, "table"));
   o.cell.layout.bin = rect_from_json(io::require_field(cell, "bin", cp), path_key(cp, "bin"));
   o.cell.physics = io::physics_options_from_json(io::require_field(cell, "physics", cp), path_key(cp, "physics"));
@@ -181,15 +189,7 @@ PickingExperimentOptions picking_experiment_options_from_json(const io::Json& j,
 io::Json picking_run_record_to_json(const PickingRunRecord& r) {
   PickingRunRecord c = r;
   pick::PickingMetrics& m = c.metrics;
-  io::Json j = numbers_to_json({{"success_rate_percent", &m.success_rate_percent},
-                                {"picked_percent", &m.picked_percent},
-                                {"attempt_time_s", &m.attempt_time_s},
-                                {"pph", &m.pph},
-                                {"objects_per_successful_attempt", &m.objects_per_successful_attempt},
-                                {"planning_time_mean_s", &m.planning_time_mean_s},
-                                {"planning_time_max_s", &m.planning_time_max_s},
-                                {"planning_time_total_s", &m.planning_time_total_s},
-                                {"wall_time_s", &c.wall_time_s}});
+  io::Json j = numbers_to_json(run_numbers(c));
   j["table"] = c.table;
   j["mode"] = std::string(pick::to_string(c.mode));
   j["attempts"] = m.attempts;
@@ -208,16 +208,7 @@ io::Json picking_run_record_to_json(const PickingRunRecord& r) {
 PickingRunRecord picking_run_record_from_json(const io::Json& j, const std::string& path) {
   PickingRunRecord r;
   pick::PickingMetrics& m = r.metrics;
-  numbers_from_json(j, path,
-                    {{"success_rate_percent", &m.success_rate_percent},
-                     {"picked_percent", &m.picked_percent},
-                     {"attempt_time_s", &m.attempt_time_s},
-                     {"pph", &m.pph},
-                     {"objects_per_successful_attempt", &m.objects_per_successful_attempt},
-                     {"planning_time_mean_s", &m.planning_time_mean_s},
-                     {"planning_time_max_s", &m.planning_time_max_s},
-                     {"planning_time_total_s", &m.planning_time_total_s},
-                     {"wall_time_s", &r.wall_time_s}});
+  numbers_from_json(j, path, run_numbers(r));
   r.table = read_size(j, "table", path);
   r.mode = read_mode(io::require_field(j, "mode", path), path_key(path, "mode"));
   m.attempts = read_size(j, "attempts", path);
