@@ -112,7 +112,7 @@ io::Json picking_experiment_options_to_json(const PickingExperimentOptions& o, c
   picking["method"] = std::string(plan::to_string(c.picking.planner.method));
   picking["ranking"] = std::string(grasp::to_string(c.picking.planner.ranking));
   if (c.picking.planner.pose_sigma) {
-    picking["pose_sigma"] = io::Json::array({c.picking.planner.pose_sigma->xy_m, c.picking.planner.pose_sigma->theta_rad});
+    picking["pose_sigma"] = io::pose_sigma_to_json(*c.picking.planner.pose_sigma);
   }
   picking["candidates"] = io::candidate_options_to_json(c.picking.planner.candidates);
   picking["planner_physics"] = io::physics_options_to_json(c.picking.planner_physics);
@@ -164,12 +164,7 @@ PickingExperimentOptions picking_experiment_options_from_json(const io::Json& j,
     o.picking.planner.ranking = *r;
   }
   if (const io::Json* v = io::optional_field(picking, "pose_sigma")) {
-    const std::string at = path_key(pp, "pose_sigma");
-    const io::Json& a = io::require_array(*v, at);
-    if (a.size() != 2) throw InputError({}, at, "expected [sxy, stheta], got " + io::brief(*v));
-    const model::PoseSigma sigma{io::require_number(a[0], path_index(at, 0)), io::require_number(a[1], path_index(at, 1))};
-    model::validate_pose_sigma(sigma, at);
-    o.picking.planner.pose_sigma = sigma;
+    o.picking.planner.pose_sigma = io::pose_sigma_from_json(*v, path_key(pp, "pose_sigma"));
   }
   o.picking.planner.candidates =
       io::candidate_options_from_json(io::require_field(picking, "candidates", pp), path_key(pp, "candidates"));

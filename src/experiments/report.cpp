@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "mog/experiments/records.hpp"
+#include "mog/io/options_json.hpp"
 
 namespace mog::experiments {
 
@@ -154,12 +155,11 @@ io::Json picking_to_json(const PickingExperimentResult& r, bool records) {
                   {"objects", o.table.objects},
                   {"motion_time_s", o.picking.motion_time_s},
                   {"max_attempts", o.picking.max_attempts},
-                  {"pose_noise", {o.picking.camera.noise.xy_m, o.picking.camera.noise.theta_rad}},
+                  {"pose_noise", io::pose_sigma_to_json(o.picking.camera.noise)},
                   {"criterion", std::string(physics::to_string(o.picking.planner_physics.criterion))},
                   {"ranking", std::string(grasp::to_string(o.picking.planner.ranking))},
-                  {"pose_sigma", o.picking.planner.pose_sigma
-                                     ? io::Json::array({o.picking.planner.pose_sigma->xy_m, o.picking.planner.pose_sigma->theta_rad})
-                                     : io::Json(nullptr)},
+                  {"pose_sigma", o.picking.planner.pose_sigma ? io::pose_sigma_to_json(*o.picking.planner.pose_sigma)
+                                                              : io::Json(nullptr)},
                   {"plant_object_friction", o.cell.physics.object_friction},
                   {"plant_table_friction", o.cell.physics.table_friction},
                   {"plant_jaw_friction", o.cell.physics.jaw_friction},

@@ -69,6 +69,16 @@ static_assert(sizeof(PhysicsOptions) == sizeof(PhysicsOptionsLayout),
 
 }  // namespace
 
+Json pose_sigma_to_json(const model::PoseSigma& s) { return Json::array({s.xy_m, s.theta_rad}); }
+
+model::PoseSigma pose_sigma_from_json(const Json& j, const std::string& path) {
+  const Json& a = require_array(j, path);
+  if (a.size() != 2) throw InputError({}, path, "expected [sxy, stheta], got " + brief(j));
+  const model::PoseSigma sigma{require_number(a[0], path_index(path, 0)), require_number(a[1], path_index(path, 1))};
+  model::validate_pose_sigma(sigma, path);
+  return sigma;
+}
+
 Json candidate_options_to_json(const grasp::CandidateOptions& o) {
   return Json{{"scheme", std::string(grasp::to_string(o.scheme))},
               {"positions", o.num_positions},

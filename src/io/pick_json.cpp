@@ -2,6 +2,7 @@
 
 #include "mog/grasp/ranking.hpp"
 #include "mog/io/grasp_json.hpp"
+#include "mog/io/options_json.hpp"
 
 namespace mog::io {
 
@@ -82,7 +83,7 @@ Json picking_options_to_json(const pick::PickingOptions& o) {
   j["motion_time_s"] = o.motion_time_s;
   j["max_attempts"] = o.max_attempts;
   j["time_limit_s"] = o.time_limit_s;
-  j["pose_noise"] = Json::array({o.camera.noise.xy_m, o.camera.noise.theta_rad});
+  j["pose_noise"] = pose_sigma_to_json(o.camera.noise);
   j["overlap_tolerance"] = o.camera.resolve.overlap_tolerance_m;
   j["planner"] = Json{{"method", std::string(plan::to_string(o.planner.method))},
                       {"positions", o.planner.candidates.num_positions},
@@ -90,7 +91,7 @@ Json picking_options_to_json(const pick::PickingOptions& o) {
                       {"criterion", std::string(physics::to_string(o.planner_physics.criterion))},
                       {"ranking", std::string(grasp::to_string(o.planner.ranking))}};
   if (o.planner.pose_sigma) {
-    j["planner"]["pose_sigma"] = Json::array({o.planner.pose_sigma->xy_m, o.planner.pose_sigma->theta_rad});
+    j["planner"]["pose_sigma"] = pose_sigma_to_json(*o.planner.pose_sigma);
   }
   return j;
 }

@@ -7,9 +7,15 @@
 
 #include "mog/grasp/candidates.hpp"
 #include "mog/io/json_read.hpp"
+#include "mog/model/pose_noise.hpp"
 #include "mog/physics/grasp_simulator.hpp"
 
 namespace mog::io {
+
+/// A pose error's standard deviations as [sxy, stheta] (m, rad), both ways; reading checks
+/// them as model::validate_pose_sigma does, errors naming `path`.
+Json pose_sigma_to_json(const model::PoseSigma& s);
+model::PoseSigma pose_sigma_from_json(const Json& j, const std::string& path);
 
 /// {"scheme": "grid", "positions": 70, "orientations": 7, "seed": 0}.
 Json candidate_options_to_json(const grasp::CandidateOptions& o);
