@@ -158,10 +158,7 @@ PickingExperimentOptions picking_experiment_options_from_json(const io::Json& j,
   // runs recorded before the predicted ranking existed planned with the paper's.
   o.picking.planner.ranking = grasp::Ranking::area;
   if (const io::Json* v = io::optional_field(picking, "ranking")) {
-    const std::string name = io::require_string(*v, path_key(pp, "ranking"));
-    const std::optional<grasp::Ranking> r = grasp::parse_ranking(name);
-    if (!r) throw InputError({}, path_key(pp, "ranking"), "unknown ranking \"" + name + "\" (area, predicted)");
-    o.picking.planner.ranking = *r;
+    o.picking.planner.ranking = io::ranking_from_json(*v, path_key(pp, "ranking"));
   }
   if (const io::Json* v = io::optional_field(picking, "pose_sigma")) {
     o.picking.planner.pose_sigma = io::pose_sigma_from_json(*v, path_key(pp, "pose_sigma"));

@@ -129,12 +129,7 @@ PlanningExperimentOptions planning_options_from_json(const io::Json& j, const st
   PlanningExperimentOptions o;
   assign_common(o, common_from_json(j, path));
   // results folders written before the predicted ranking existed used the paper's.
-  if (const io::Json* v = io::optional_field(j, "ranking")) {
-    const std::string name = io::require_string(*v, path_key(path, "ranking"));
-    const std::optional<grasp::Ranking> ranking = grasp::parse_ranking(name);
-    if (!ranking) throw InputError({}, path_key(path, "ranking"), "unknown ranking " + io::brief(*v) + " (area, predicted)");
-    o.ranking = *ranking;
-  }
+  if (const io::Json* v = io::optional_field(j, "ranking")) o.ranking = io::ranking_from_json(*v, path_key(path, "ranking"));
   const std::string methods_path = path_key(path, "methods");
   const io::Json& methods = io::require_array(io::require_field(j, "methods", path), methods_path);
   o.methods.clear();

@@ -79,6 +79,12 @@ model::PoseSigma pose_sigma_from_json(const Json& j, const std::string& path) {
   return sigma;
 }
 
+grasp::Ranking ranking_from_json(const Json& j, const std::string& path) {
+  const std::optional<grasp::Ranking> r = grasp::parse_ranking(require_string(j, path));
+  if (!r) throw InputError({}, path, "unknown ranking " + brief(j) + " (area, predicted)");
+  return *r;
+}
+
 Json candidate_options_to_json(const grasp::CandidateOptions& o) {
   return Json{{"scheme", std::string(grasp::to_string(o.scheme))},
               {"positions", o.num_positions},

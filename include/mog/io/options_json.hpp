@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mog/grasp/candidates.hpp"
+#include "mog/grasp/ranking.hpp"
 #include "mog/io/json_read.hpp"
 #include "mog/model/pose_noise.hpp"
 #include "mog/physics/grasp_simulator.hpp"
@@ -16,6 +17,10 @@ namespace mog::io {
 /// them as model::validate_pose_sigma does, errors naming `path`.
 Json pose_sigma_to_json(const model::PoseSigma& s);
 model::PoseSigma pose_sigma_from_json(const Json& j, const std::string& path);
+
+/// A ranking's name ("area", "predicted") as recorded in options; InputError naming
+/// `path` for anything else.
+grasp::Ranking ranking_from_json(const Json& j, const std::string& path);
 
 /// {"scheme": "grid", "positions": 70, "orientations": 7, "seed": 0}.
 Json candidate_options_to_json(const grasp::CandidateOptions& o);
