@@ -27,6 +27,12 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the module and the tests")
 endif()
 
+# repeated builds (the sanitizer pass, a second clone, CI) reuse compiled objects.
+find_program(MOG_CCACHE ccache)
+if(MOG_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${MOG_CCACHE})
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(MogOptions)
 include(MogEmbed)

@@ -24,6 +24,9 @@ packages=(
   chromium fonts-dejavu-core            # the replay page's test in a headless browser
   parallel                              # GNU parallel: experiments in shards on every core
   libxgboost-dev                        # fitting the predicted ranking's model (experiment fit-ranking)
+  libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-calib3d-dev  # perception: images, contours, undistortion
+  libegl-dev libosmesa6-dev libgl1-mesa-dri  # the cell's camera: MuJoCo's renderer offscreen, in software
+  ccache                                # compiler cache for repeated builds
 )
 
 missing=()

@@ -27,7 +27,8 @@ mog_module(model DEPS mog::geom SOURCES
   model/gripper.cpp
   model/scene.cpp
   model/pose_noise.cpp
-  model/observation.cpp)
+  model/observation.cpp
+  model/camera.cpp)
 
 mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/builtin_success_model.cpp
   ${PROJECT_SOURCE_DIR}/data/models/success_model.txt mog::grasp builtin_success_model_text)

@@ -1,12 +1,14 @@
 #include "mog/io/scene_json.hpp"
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "mog/io/file_io.hpp"
 #include "mog/io/library_json.hpp"
 #include "mog/model/input_error.hpp"
 #include "mog/model/limits.hpp"
+#include "mog/model/pose_noise.hpp"
 
 namespace mog::io {
 
@@ -19,9 +21,42 @@ geom::Pose2 read_pose(const Json& j, const std::string& path) {
           require_number(j[2], path_index(path, 2))};
 }
 
+// the optional observation data of an object: "pose_sigma": [m, rad] and "confidence".
+void read_observation_data(const Json& j, const std::string& path, model::SceneObject& o) {
+  std::optional<model::PoseSigma> sigma;
+  std::optional<double> confidence;
+  if (const Json* s = optional_field(j, "pose_sigma")) {
+    const std::string sp = path_key(path, "pose_sigma");
+    require_array(*s, sp);
+    if (s->size() != 2) throw InputError({}, sp, "a pose sigma must be [xy, theta] (m, rad), got " + brief(*s));
+    sigma = model::PoseSigma{require_number((*s)[0], path_index(sp, 0)), require_number((*s)[1], path_index(sp, 1))};
+    try {
+      model::validate_pose_sigma(*sigma, {});
+    } catch (const InputError& e) {
+      throw InputError({}, sp, e.message());
+    }
+  }
+  if (const Json* c = optional_field(j, "confidence")) {
+    const std::string cp = path_key(path, "confidence");
+    confidence = require_number(*c, cp);
+    if (*confidence < 0.0 || *confidence > 1.0) {
+      throw InputError({}, cp, "a confidence must lie in [0, 1], got " + format_number(*confidence));
+    }
+  }
+  o.set_observation(sigma, confidence);
+}
+
+model::SceneObject read_object_shape_pose(const Json& j, const std::string& path, const model::ObjectLibrary& library);
+
 model::SceneObject read_object(const Json& j, const std::string& path, const model::ObjectLibrary& library) {
+  model::SceneObject o = read_object_shape_pose(j, path, library);
+  read_observation_data(j, path, o);
+  return o;
+}
+
+model::SceneObject read_object_shape_pose(const Json& j, const std::string& path, const model::ObjectLibrary& library) {
   require_object(j, path);
-  reject_unknown_keys(j, {"id", "shape", "vertices", "height", "color", "pose"}, path);
+  reject_unknown_keys(j, {"id", "shape", "vertices", "height", "color", "pose", "pose_sigma", "confidence"}, path);
   const Json& id_json = require_field(j, "id", path);
   const std::string id = require_string(id_json, path_key(path, "id"));
   const Json* shape_name = optional_field(j, "shape");
@@ -205,6 +240,8 @@ Json scene_to_json(const model::Scene& scene) {
       if (!s.color_name.empty()) j["color"] = s.color_name;
     }
     j["pose"] = pose_json(o.pose());
+    if (o.pose_sigma()) j["pose_sigma"] = Json::array({o.pose_sigma()->xy_m, o.pose_sigma()->theta_rad});
+    if (o.confidence()) j["confidence"] = *o.confidence();
     objects.push_back(std::move(j));
   }
   Json doc = Json::object();

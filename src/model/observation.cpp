@@ -65,7 +65,7 @@ std::vector<SceneObject> moved(std::span<const SceneObject> objects, std::span<c
   out.reserve(objects.size());
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const geom::Pose2& p = objects[i].pose();
-    out.emplace_back(objects[i].id(), objects[i].shape(), geom::Pose2{p.x + d[i].x, p.y + d[i].y, p.theta});
+    out.push_back(objects[i].with_pose(geom::Pose2{p.x + d[i].x, p.y + d[i].y, p.theta}));
   }
   return out;
 }

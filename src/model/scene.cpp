@@ -52,6 +52,25 @@ SceneObject::SceneObject(std::string id, ObjectShape shape, const geom::Pose2& X
       X_WO_(finite_pose(X_WO)),
       footprint_W_(shape_.footprint.transformed(X_WO)) {}
 
+void SceneObject::set_observation(std::optional<PoseSigma> sigma, std::optional<double> confidence) {
+  const auto bad = [](double v) { return !std::isfinite(v) || v < 0.0; };
+  if (sigma && (bad(sigma->xy_m) || bad(sigma->theta_rad))) {
+    throw std::invalid_argument("SceneObject: a pose sigma must be finite and >= 0");
+  }
+  if (confidence && (bad(*confidence) || *confidence > 1.0)) {
+    throw std::invalid_argument("SceneObject: a confidence must lie in [0, 1]");
+  }
+  pose_sigma_ = sigma;
+  confidence_ = confidence;
+}
+
+SceneObject SceneObject::with_pose(const geom::Pose2& X_WO) const {
+  SceneObject o(id_, shape_, X_WO);
+  o.pose_sigma_ = pose_sigma_;
+  o.confidence_ = confidence_;
+  return o;
+}
+
 void validate_scene_parts(std::span<const SceneObject> objects, const Gripper& gripper) {
   validate_gripper(gripper, "gripper");
   if (objects.size() > kMaxSceneObjects) {

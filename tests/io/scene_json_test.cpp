@@ -52,6 +52,28 @@ TEST(SceneJson, NormalisedSceneIsValidAndStable) {
   EXPECT_EQ(scene_to_json(again), norm);
 }
 
+TEST(SceneJson, ObservationDataRoundTrips) {
+  const std::string text = R"({"objects": [
+     {"id": "a", "shape": "r_1", "pose": [0.01, -0.02, 0.3], "pose_sigma": [0.0008, 0.012], "confidence": 0.93},
+     {"id": "b", "shape": "r_2", "pose": [0.05, 0.0, 0.0]}]})";
+  const model::Scene s = parse_scene(text, "observed.json", lib());
+  ASSERT_TRUE(s.object(0).pose_sigma().has_value());
+  EXPECT_DOUBLE_EQ(s.object(0).pose_sigma()->xy_m, 0.0008);
+  EXPECT_DOUBLE_EQ(s.object(0).pose_sigma()->theta_rad, 0.012);
+  EXPECT_DOUBLE_EQ(*s.object(0).confidence(), 0.93);
+  EXPECT_FALSE(s.object(1).pose_sigma().has_value());
+  EXPECT_FALSE(s.object(1).confidence().has_value());
+  const Json out = scene_to_json(s);
+  EXPECT_EQ(out["objects"][0]["pose_sigma"], Json::array({0.0008, 0.012}));
+  EXPECT_FALSE(out["objects"][1].contains("pose_sigma"));
+  const model::Scene again = scene_from_json(out, "again", lib());
+  EXPECT_EQ(again.object(0).pose_sigma(), s.object(0).pose_sigma());
+  EXPECT_EQ(again.object(0).confidence(), s.object(0).confidence());
+  // resolving an observation keeps what the observer said
+  const model::SceneObject moved = s.object(0).with_pose({0.0, 0.0, 0.0});
+  EXPECT_EQ(moved.pose_sigma(), s.object(0).pose_sigma());
+}
+
 TEST(SceneJson, DefaultSceneIsValid) {
   const model::Scene s = parse_scene(default_scene_text(), "<default scene>", lib());
   EXPECT_EQ(s.size(), 3u);
@@ -104,6 +126,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"PoseInfinite", one_object(R"("id": "a", "shape": "r_1", "pose": [1e999, 0, 0])"), {"line 1", "number overflow parsing '1e999'"}},
         BadScene{"PoseFar", one_object(R"("id": "a", "shape": "r_1", "pose": [0, 150.5, 0])"), {"objects[0].pose[1]", "100 m", "150.5"}},
         BadScene{"AngleAbsurd", one_object(R"("id": "a", "shape": "r_1", "pose": [0, 0, 1e6])"), {"objects[0].pose[2]", "rad", "1000000"}},
+        BadScene{"SigmaOneValue", one_object(R"("id": "a", "shape": "r_1", "pose_sigma": [0.001], )" + kPose),
+                 {"objects[0].pose_sigma", "[xy, theta]", "[0.001]"}},
+        BadScene{"SigmaNegative", one_object(R"("id": "a", "shape": "r_1", "pose_sigma": [-0.001, 0.01], )" + kPose),
+                 {"objects[0].pose_sigma", "position sigma", "-0.001"}},
+        BadScene{"SigmaHuge", one_object(R"("id": "a", "shape": "r_1", "pose_sigma": [0.001, 3], )" + kPose),
+                 {"objects[0].pose_sigma", "yaw sigma", "3"}},
+        BadScene{"ConfidenceAboveOne", one_object(R"("id": "a", "shape": "r_1", "confidence": 1.5, )" + kPose),
+                 {"objects[0].confidence", "[0, 1]", "1.5"}},
         BadScene{"UnknownShape", one_object(R"("id": "a", "shape": "nope", )" + kPose), {"objects[0].shape", "unknown shape \"nope\""}},
         BadScene{"ShapeAndVertices", one_object(R"("id": "a", "shape": "r_1", )" + kSquare + ", " + kPose), {"objects[0]", "both \"shape\" and \"vertices\""}},
         BadScene{"NeitherShapeNorVertices", one_object(R"("id": "a", )" + kPose), {"objects[0]", "needs a library \"shape\""}},

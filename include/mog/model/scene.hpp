@@ -11,6 +11,7 @@
 #include "mog/geom/pose2.hpp"
 #include "mog/model/gripper.hpp"
 #include "mog/model/object_shape.hpp"
+#include "mog/model/pose_sigma.hpp"
 
 namespace mog::model {
 
@@ -28,11 +29,24 @@ class SceneObject {
   /// The footprint in the world frame.
   [[nodiscard]] const geom::ConvexPolygon& footprint() const { return footprint_W_; }
 
+  /// What an observer (a camera's perception) says of its own estimate of this object:
+  /// the pose's standard deviations, and how sure it is the object is there and of this
+  /// shape, in [0, 1]. Absent for poses that are given, not observed.
+  [[nodiscard]] const std::optional<PoseSigma>& pose_sigma() const { return pose_sigma_; }
+  [[nodiscard]] const std::optional<double>& confidence() const { return confidence_; }
+  /// Sets both (throws std::invalid_argument for a sigma or confidence that is negative,
+  /// not finite, or a confidence above 1; readers check that first, with paths).
+  void set_observation(std::optional<PoseSigma> sigma, std::optional<double> confidence);
+  /// The same object (id, shape, observation data) at another pose.
+  [[nodiscard]] SceneObject with_pose(const geom::Pose2& X_WO) const;
+
  private:
   std::string id_;
   ObjectShape shape_;
   geom::Pose2 X_WO_;
   geom::ConvexPolygon footprint_W_;
+  std::optional<PoseSigma> pose_sigma_;
+  std::optional<double> confidence_;
 };
 
 /// A validated scene: unique non-empty ids, sane poses, no two objects overlapping, a
