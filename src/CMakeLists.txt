@@ -28,6 +28,7 @@ mog_module(model DEPS mog::geom SOURCES
   model/scene.cpp
   model/pose_noise.cpp
   model/observation.cpp
+  model/transform3.cpp
   model/camera.cpp)
 
 mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/builtin_success_model.cpp

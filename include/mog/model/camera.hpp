@@ -7,19 +7,9 @@
 #include <array>
 #include <string>
 
+#include "mog/model/transform3.hpp"
+
 namespace mog::model {
-
-/// A 4x4 rigid transform, row-major: rotation in the upper-left 3x3, translation (m) in
-/// the last column, last row 0 0 0 1.
-using Transform3 = std::array<double, 16>;
-
-/// A point or direction in 3D (m).
-struct Vec3 {
-  double x = 0.0;
-  double y = 0.0;
-  double z = 0.0;
-  friend bool operator==(const Vec3&, const Vec3&) = default;
-};
 
 /// The camera of a frame, as its JSON file says (io/camera_json.hpp):
 ///   {"width": 640, "height": 480, "K": [fx, 0, cx, 0, fy, cy, 0, 0, 1],
@@ -57,15 +47,6 @@ CameraModel tilted(const CameraModel& camera, double tilt_rad, double yaw_rad);
 /// scale is not positive, or table_from_camera is not a rigid transform (orthonormal
 /// rotation to 1e-6, determinant +1, last row 0 0 0 1).
 void validate_camera(const CameraModel& camera, const std::string& source);
-
-/// a * b.
-Transform3 compose(const Transform3& a, const Transform3& b);
-/// The inverse of a rigid transform.
-Transform3 inverse_rigid(const Transform3& a);
-/// a applied to a point.
-Vec3 transform_point(const Transform3& a, const Vec3& p);
-/// The rotation of a applied to a direction.
-Vec3 rotate_vector(const Transform3& a, const Vec3& d);
 
 /// The pixel (u, v) of a point in the camera frame (z > 0), distortion applied.
 std::array<double, 2> project(const CameraModel& camera, const Vec3& p_C);
