@@ -120,7 +120,8 @@ target_link_libraries(mog_plan PRIVATE Threads::Threads)
 mog_module(pick DEPS mog::plan SOURCES
   pick/object_groups.cpp
   pick/observation.cpp
-  pick/picking.cpp)
+  pick/picking.cpp
+  pick/robot.cpp)
 target_link_libraries(mog_experiments PRIVATE Threads::Threads)
 
 # XGBoost (Debian's libxgboost-dev) fits the predicted ranking's model; only the fitting

@@ -1,5 +1,6 @@
 #include "mog/grasp/grasp.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mog::grasp {
@@ -28,6 +29,12 @@ GraspGeometry grasp_geometry(const Grasp& grasp, const model::Gripper& gripper) 
   g.right_jaw = oriented_rectangle(g.center - offset, g.axis, half_thick, half_len);
   g.region = oriented_rectangle(g.center, g.axis, half_open, half_len);
   return g;
+}
+
+double plate_bottom_height(const model::Scene& scene, std::span<const std::size_t> objects) {
+  double lowest_top = 0.002 * 4;
+  for (const std::size_t i : objects) lowest_top = std::min(lowest_top, scene.object(i).shape().height_m);
+  return 0.25 * lowest_top;  // 2 mm for every object of 8 mm or more
 }
 
 }  // namespace mog::grasp

@@ -2,6 +2,8 @@
 
 #include "strprintf.hpp"
 
+#include "mog/grasp/grasp.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -91,9 +93,7 @@ bool is_rectangle(const geom::ConvexPolygon& p) {
 }
 
 double jaw_bottom(const model::Scene& scene, std::span<const std::size_t> objects) {
-  double lowest_top = 0.002 * 4;
-  for (const std::size_t i : objects) lowest_top = std::min(lowest_top, scene.object(i).shape().height_m);
-  return 0.25 * lowest_top;  // 2 mm for every object of 8 mm or more
+  return grasp::plate_bottom_height(scene, objects);
 }
 
 std::string build_mjcf(const model::Scene& scene, std::span<const std::size_t> objects, const PhysicsOptions& options,

@@ -6,6 +6,7 @@
 
 #include "mog/geom/vec2.hpp"
 #include "mog/model/gripper.hpp"
+#include "mog/model/scene.hpp"
 
 namespace mog::grasp {
 
@@ -42,6 +43,12 @@ double gripper_reach(const model::Gripper& gripper);
 /// A rectangle centred at `center` with half sizes `half_along` (along `axis`) and
 /// `half_across`, counter-clockwise.
 Quad oriented_rectangle(geom::Vec2 center, geom::Vec2 axis, double half_along, double half_across);
+
+/// Height of the plates' lower face above the table (m) when grasping `objects` (scene
+/// indices): a quarter of the lowest object's height, at most 2 mm, so the plates are
+/// below every object's top and clear the table. The planner's physics and the robot
+/// frame (pick/robot.hpp) both use it.
+double plate_bottom_height(const model::Scene& scene, std::span<const std::size_t> objects);
 
 inline std::span<const geom::Vec2> ring(const Quad& q) { return q; }
 
