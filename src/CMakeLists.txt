@@ -95,7 +95,8 @@ mog_module(experiments DEPS mog::plan mog::pick mog::io mog::viz SOURCES
   experiments/records.cpp
   experiments/registry.cpp
   experiments/ranking_fit.cpp
-  experiments/robustness_experiment.cpp)
+  experiments/robustness_experiment.cpp
+  experiments/perception_metrics.cpp)
 
 # Debian's MuJoCo 2.2.2 package exports /usr/include/libqhull_r/, which exists only with
 # libqhull-dev; MuJoCo's public headers need none of it, so drop the dangling path.

@@ -49,6 +49,7 @@ mog_test(experiments_observation_test experiments/observation_test.cpp DEPS mog:
 mog_test(experiments_verdict_reference_test experiments/verdict_reference_test.cpp DEPS mog::experiments mog::io)
 mog_test(experiments_ranking_fit_test experiments/ranking_fit_test.cpp DEPS mog::experiments)
 mog_test(experiments_robustness_experiment_test experiments/robustness_experiment_test.cpp DEPS mog::experiments mog::io)
+mog_test(experiments_perception_metrics_test experiments/perception_metrics_test.cpp DEPS mog::experiments mog::io)
 mog_test(viz_bar_chart_test viz/bar_chart_test.cpp DEPS mog::viz LibXml2::LibXml2)
 mog_test(pick_object_groups_test pick/object_groups_test.cpp DEPS mog::pick mog::io)
 mog_test(pick_picking_test pick/picking_test.cpp DEPS mog::pick mog::io)
