@@ -12,7 +12,6 @@ namespace mog::experiments {
 namespace {
 
 constexpr double kVertexTolerance = 1e-4;  // m
-constexpr double kHeightTolerance = 5e-4;  // m
 
 geom::Vec2 rotated(geom::Vec2 p, geom::Vec2 c, double a) {
   const geom::Vec2 d = p - c;
@@ -26,22 +25,6 @@ double max_vertex_distance(std::span<const geom::Vec2> from, std::span<const geo
 }
 
 }  // namespace
-
-bool same_type(const model::ObjectShape& a, const model::ObjectShape& b) {
-  if (!(a.color == b.color) || std::abs(a.height_m - b.height_m) > kHeightTolerance) return false;
-  const auto va = a.footprint.vertices();
-  const auto vb = b.footprint.vertices();
-  if (va.size() != vb.size()) return false;
-  // the same ring, possibly starting at another vertex
-  for (std::size_t shift = 0; shift < vb.size(); ++shift) {
-    bool all = true;
-    for (std::size_t i = 0; i < va.size() && all; ++i) {
-      all = geom::norm(va[i] - vb[(i + shift) % vb.size()]) <= kVertexTolerance;
-    }
-    if (all) return true;
-  }
-  return false;
-}
 
 int rotational_symmetry(const geom::ConvexPolygon& footprint) {
   const geom::Vec2 c = footprint.centroid();
@@ -71,7 +54,7 @@ SceneMatch match_scenes(const model::Scene& truth, const model::Scene& observed,
   std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
   for (std::size_t t = 0; t < truth.size(); ++t) {
     for (std::size_t e = 0; e < observed.size(); ++e) {
-      if (!same_type(truth.object(t).shape(), observed.object(e).shape())) continue;
+      if (!model::same_type(truth.object(t).shape(), observed.object(e).shape())) continue;
       const double d = centroid_distance(t, e);
       if (d <= match_radius_m) pairs.emplace_back(d, t, e);
     }

@@ -57,4 +57,25 @@ const ObjectShape* ObjectLibrary::find(std::string_view name) const {
   return nullptr;
 }
 
+namespace {
+constexpr double kTypeVertexTolerance = 1e-4;  // m
+constexpr double kTypeHeightTolerance = 5e-4;  // m
+}  // namespace
+
+bool same_type(const model::ObjectShape& a, const model::ObjectShape& b) {
+  if (!(a.color == b.color) || std::abs(a.height_m - b.height_m) > kTypeHeightTolerance) return false;
+  const auto va = a.footprint.vertices();
+  const auto vb = b.footprint.vertices();
+  if (va.size() != vb.size()) return false;
+  // the same ring, possibly starting at another vertex
+  for (std::size_t shift = 0; shift < vb.size(); ++shift) {
+    bool all = true;
+    for (std::size_t i = 0; i < va.size() && all; ++i) {
+      all = geom::norm(va[i] - vb[(i + shift) % vb.size()]) <= kTypeVertexTolerance;
+    }
+    if (all) return true;
+  }
+  return false;
+}
+
 }  // namespace mog::model

@@ -17,11 +17,11 @@ model::SceneObject object(const std::string& id, const std::string& shape, geom:
 }
 
 TEST(PerceptionMetrics, LibraryCopiesAreOneType) {
-  EXPECT_TRUE(same_type(*lib().find("gr_1"), *lib().find("gr_4")));
-  EXPECT_TRUE(same_type(*lib().find("blp_1"), *lib().find("blp_3")));
-  EXPECT_FALSE(same_type(*lib().find("gr_1"), *lib().find("r_1")));     // colour
-  EXPECT_FALSE(same_type(*lib().find("gr_1"), *lib().find("grp_1")));   // footprint
-  EXPECT_FALSE(same_type(*lib().find("red_hex_large"), *lib().find("red_hex_small")));
+  EXPECT_TRUE(model::same_type(*lib().find("gr_1"), *lib().find("gr_4")));
+  EXPECT_TRUE(model::same_type(*lib().find("blp_1"), *lib().find("blp_3")));
+  EXPECT_FALSE(model::same_type(*lib().find("gr_1"), *lib().find("r_1")));     // colour
+  EXPECT_FALSE(model::same_type(*lib().find("gr_1"), *lib().find("grp_1")));   // footprint
+  EXPECT_FALSE(model::same_type(*lib().find("red_hex_large"), *lib().find("red_hex_small")));
 }
 
 TEST(PerceptionMetrics, SymmetryOfLibraryShapes) {

@@ -12,11 +12,6 @@
 
 namespace mog::experiments {
 
-/// Shapes that no camera can tell apart are one type: the same colour, the same height
-/// (to 0.5 mm) and the same footprint (the same vertices, to 0.1 mm, in the object frame).
-/// The library's copies (gr_1..gr_4, blp_1..blp_3, ...) are one type each.
-bool same_type(const model::ObjectShape& a, const model::ObjectShape& b);
-
 /// The order of the footprint's rotational symmetry about its centroid (1 for none, 2 for
 /// a rectangle, 4 for a square, ...), to 0.1 mm.
 int rotational_symmetry(const geom::ConvexPolygon& footprint);

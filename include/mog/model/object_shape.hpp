@@ -31,6 +31,11 @@ struct ObjectShape {
 /// Throws InputError naming `path` + ".height" / ".vertices" and the value.
 void validate_shape(const ObjectShape& shape, const std::string& path);
 
+/// Shapes that no camera can tell apart are one type: the same colour, the same height
+/// (to 0.5 mm) and the same footprint (the same vertices, to 0.1 mm, in the object frame).
+/// The library's copies (gr_1..gr_4, blp_1..blp_3, ...) are one type each.
+bool same_type(const model::ObjectShape& a, const model::ObjectShape& b);
+
 /// Shapes by name, in the order added. Copyable value type.
 class ObjectLibrary {
  public:
