@@ -41,6 +41,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(mujoco 2.2 REQUIRED)
 include(MogMujocoTarget)
+# Debian's per-module OpenCV packages carry no CMake package: cmake/FindOpenCV.cmake.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(Threads REQUIRED)
 
 # the Python module and any installed consumer link these static libraries into shared

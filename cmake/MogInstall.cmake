@@ -31,7 +31,7 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/mogConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/mogConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/mogConfig.cmake ${PROJECT_BINARY_DIR}/mogConfigVersion.cmake
-              ${PROJECT_SOURCE_DIR}/cmake/MogMujocoTarget.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/MogMujocoTarget.cmake ${PROJECT_SOURCE_DIR}/cmake/FindOpenCV.cmake
         DESTINATION ${MOG_INSTALL_CMAKEDIR})
 
 install(TARGETS mog_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

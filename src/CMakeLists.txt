@@ -30,6 +30,11 @@ mog_module(model DEPS mog::geom SOURCES
   model/observation.cpp
   model/camera.cpp)
 
+# images: OpenCV's codecs and image processing, private to src/perception.
+mog_module(perception DEPS mog::model SOURCES
+  perception/png_codec.cpp)
+target_link_libraries(mog_perception PRIVATE opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
+
 mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/builtin_success_model.cpp
   ${PROJECT_SOURCE_DIR}/data/models/success_model.txt mog::grasp builtin_success_model_text)
 
@@ -50,7 +55,7 @@ mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp
 mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/default_table.cpp
   ${PROJECT_SOURCE_DIR}/data/scenes/paper_table.json mog::io default_table_text)
 
-mog_module(io DEPS mog::model mog::grasp mog::plan mog::pick nlohmann_json::nlohmann_json SOURCES
+mog_module(io DEPS mog::model mog::grasp mog::plan mog::pick mog::perception nlohmann_json::nlohmann_json SOURCES
   io/json_read.cpp
   io/json_write.cpp
   io/library_json.cpp
@@ -63,6 +68,8 @@ mog_module(io DEPS mog::model mog::grasp mog::plan mog::pick nlohmann_json::nloh
   io/json_lines.cpp
   io/results_folder.cpp
   io/options_json.cpp
+  io/camera_json.cpp
+  io/rgbd_files.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_table.cpp)
@@ -108,8 +115,14 @@ mog_module(physics DEPS mog::grasp SOURCES
   physics/model_cache.cpp
   physics/mujoco_world.cpp
   physics/mujoco_simulator.cpp
-  physics/mujoco_cell.cpp)
-target_link_libraries(mog_physics PRIVATE mujoco::mujoco Threads::Threads)
+  physics/mujoco_cell.cpp
+  physics/gl_context.cpp
+  physics/camera_mjcf.cpp
+  physics/camera_image.cpp
+  physics/sensor_noise.cpp
+  physics/camera_renderer.cpp)
+# the camera's OpenGL (EGL or OSMesa) is loaded at run time: headers only, and dlopen.
+target_link_libraries(mog_physics PRIVATE mujoco::mujoco Threads::Threads ${CMAKE_DL_LIBS})
 
 mog_module(plan DEPS mog::physics SOURCES
   plan/grasp_planner.cpp

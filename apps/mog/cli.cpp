@@ -14,6 +14,7 @@
 #include "mog/io/scene_json.hpp"
 #include "mog/model/input_error.hpp"
 #include "mog/model/limits.hpp"
+#include "mog/physics/camera_renderer.hpp"
 
 namespace mog::cli {
 
@@ -195,6 +196,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_pick_command(app, ctx, action);
   add_experiment_command(app, ctx, action);
   add_demo_command(app, ctx, action);
+  add_camera_command(app, ctx, action);
   try {
     try {
       app.parse(argc, argv);
@@ -237,6 +239,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   } catch (const InputError& e) {
     err << "mog: error: " << e.what() << '\n';
     return kExitInput;
+  } catch (const physics::RenderError& e) {
+    err << "mog: error: " << e.what() << '\n';
+    return kExitUnavailable;
   } catch (const std::bad_alloc&) {
     err << "mog: error: out of memory\n";
     return kExitInternal;

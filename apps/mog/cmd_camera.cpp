@@ -1,0 +1,143 @@
+// mog camera: the picking cell's RGB-D camera. `camera render` writes the frame it takes
+// of a table (color.png, depth.png, camera.json); `camera default` prints its default
+// camera file.
+
+#include <filesystem>
+#include <memory>
+
+#include "commands.hpp"
+#include "mog/io/camera_json.hpp"
+#include "mog/io/parse_text.hpp"
+#include "mog/io/rgbd_files.hpp"
+#include "mog/model/input_error.hpp"
+#include "mog/physics/camera_renderer.hpp"
+
+namespace mog::cli {
+
+namespace {
+
+struct CameraRenderFlags {
+  std::string scene;
+  std::string out;
+  std::string seed = "0";
+  std::string camera;
+  std::string lighting = "overhead";
+  std::string table_color;
+  bool no_noise = false;
+  std::string gl = "auto";
+};
+
+struct CameraDefaultFlags {
+  double height_m = 0.85;
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double tilt_rad = 0.0;
+  double yaw_rad = 0.0;
+};
+
+std::string lighting_names() {
+  std::string names;
+  for (const std::string_view n : physics::lighting_preset_names()) names += (names.empty() ? "" : ", ") + std::string(n);
+  return names;
+}
+
+physics::CameraRenderOptions render_options(const CameraRenderFlags& f) {
+  physics::CameraRenderOptions o;
+  const std::optional<physics::Lighting> lighting = physics::lighting_preset(f.lighting);
+  if (!lighting) throw InputError("--lighting", {}, "must be one of " + lighting_names() + ", got \"" + f.lighting + "\"");
+  o.lighting = *lighting;
+  if (!f.table_color.empty()) {
+    const std::optional<model::Rgb> c = model::parse_color(f.table_color);
+    if (!c) {
+      throw InputError("--table-color", {},
+                       "must be #rrggbb or one of " + std::string(model::color_names()) + ", got \"" + f.table_color + "\"");
+    }
+    o.table_color = *c;
+  }
+  o.noise = !f.no_noise;
+  const std::optional<physics::GlBackend> gl = physics::parse_gl_backend(f.gl);
+  if (!gl) throw InputError("--gl", {}, "must be auto, egl or osmesa, got \"" + f.gl + "\"");
+  o.backend = *gl;
+  return o;
+}
+
+void add_render(CLI::App& parent, Context& ctx, Action& action) {
+  CLI::App* cmd = parent.add_subcommand(
+      "render", "Render the RGB-D frame the cell's camera takes of a table: color.png, depth.png and camera.json into --out");
+  auto f = std::make_shared<CameraRenderFlags>();
+  cmd->add_option("--scene", f->scene, "the table: a scene JSON file (its objects' true poses)")->type_name("FILE")->required();
+  cmd->add_option("--out", f->out, "folder for color.png, depth.png and camera.json (created if missing)")
+      ->type_name("DIR")
+      ->required();
+  cmd->add_option("--seed", f->seed, "seed of the sensor noise (a non-negative integer)")->capture_default_str();
+  cmd->add_option("--camera", f->camera, "camera JSON file (default: `mog camera default`, 0.85 m above the table's centre)")
+      ->type_name("CAM.json");
+  cmd->add_option("--lighting", f->lighting, "lighting preset: " + lighting_names())->capture_default_str();
+  cmd->add_option("--table-color", f->table_color, "colour of the table top: #rrggbb or a colour name (default " +
+                      model::to_hex(physics::CameraRenderOptions{}.table_color) + ")")
+      ->type_name("C");
+  cmd->add_flag("--no-noise", f->no_noise, "ideal images: no sensor noise, dropouts or holes (depth still in depth_scale units)");
+  cmd->add_option("--gl", f->gl,
+                  "OpenGL backend: auto (the MOG_GL environment variable when set, else EGL, then OSMesa), egl or osmesa")
+      ->capture_default_str();
+  cmd->callback([&ctx, &action, f] {
+    action = [&ctx, f] {
+      const model::ObjectLibrary lib = ctx.library();
+      const model::Scene table = ctx.scene(f->scene, lib);
+      const model::CameraModel camera = f->camera.empty() ? model::overhead_camera() : io::load_camera(f->camera);
+      const std::uint64_t seed = io::parse_uint(f->seed, "--seed");
+      const physics::CameraRenderOptions options = render_options(*f);
+      std::error_code ec;
+      if (std::filesystem::exists(f->out, ec) && !std::filesystem::is_directory(f->out, ec)) {
+        throw InputError(f->out, {}, "cannot write: exists and is not a folder");
+      }
+      physics::CameraRenderer renderer(options);
+      const model::RgbdFrame frame = renderer.render(table, camera, seed);
+      const physics::RenderStats stats = renderer.last_stats();
+      io::Json result = io::Json::object();
+      result["out"] = f->out;
+      result["files"] = io::write_rgbd_frame(frame, f->out);
+      result["objects"] = table.size();
+      result["seed"] = seed;
+      result["noise"] = options.noise;
+      result["lighting"] = f->lighting;
+      result["gl"] = {{"backend", physics::to_string(renderer.backend())}, {"renderer", renderer.gl_renderer()}};
+      result["render_size"] = {stats.render_width, stats.render_height};
+      result["resampled"] = stats.resampled;
+      result["frame_s"] = stats.total_s;
+      ctx.print(result);
+    };
+  });
+}
+
+void add_default(CLI::App& parent, Context& ctx, Action& action) {
+  CLI::App* cmd = parent.add_subcommand("default", "Print the cell's default camera file (an Astra-like 640 x 480 camera looking down)");
+  auto f = std::make_shared<CameraDefaultFlags>();
+  cmd->add_option("--height", f->height_m, "height of the camera above the table top (m)")
+      ->check(CLI::Range(0.1, 10.0))
+      ->capture_default_str();
+  cmd->add_option("--x", f->x_m, "table point below the camera: x (m)")->check(CLI::Range(-10.0, 10.0))->capture_default_str();
+  cmd->add_option("--y", f->y_m, "table point below the camera: y (m)")->check(CLI::Range(-10.0, 10.0))->capture_default_str();
+  cmd->add_option("--tilt", f->tilt_rad, "tilt about the camera's x axis (rad), still aimed at the same table point")
+      ->check(CLI::Range(-1.2, 1.2))
+      ->capture_default_str();
+  cmd->add_option("--yaw", f->yaw_rad, "turn about the optical axis (rad)")->check(CLI::Range(-7.0, 7.0))->capture_default_str();
+  cmd->callback([&ctx, &action, f] {
+    action = [&ctx, f] {
+      model::CameraModel c = model::overhead_camera(f->height_m, f->x_m, f->y_m);
+      if (f->tilt_rad != 0.0 || f->yaw_rad != 0.0) c = model::tilted(c, f->tilt_rad, f->yaw_rad);
+      ctx.print(io::camera_to_json(c));
+    };
+  });
+}
+
+}  // namespace
+
+void add_camera_command(CLI::App& app, Context& ctx, Action& action) {
+  CLI::App* camera = app.add_subcommand("camera", "The picking cell's RGB-D camera (MuJoCo's renderer, offscreen)");
+  camera->require_subcommand(1);
+  add_render(*camera, ctx, action);
+  add_default(*camera, ctx, action);
+}
+
+}  // namespace mog::cli
