@@ -11,7 +11,6 @@ namespace mog::experiments {
 
 namespace {
 
-constexpr double kVertexTolerance = 1e-4;  // m
 
 geom::Vec2 rotated(geom::Vec2 p, geom::Vec2 c, double a) {
   const geom::Vec2 d = p - c;
@@ -26,14 +25,14 @@ double max_vertex_distance(std::span<const geom::Vec2> from, std::span<const geo
 
 }  // namespace
 
-int rotational_symmetry(const geom::ConvexPolygon& footprint) {
+int rotational_symmetry(const geom::ConvexPolygon& footprint, double tolerance_m) {
   const geom::Vec2 c = footprint.centroid();
   const auto v = footprint.vertices();
   for (int k = static_cast<int>(v.size()); k >= 2; --k) {
     std::vector<geom::Vec2> r;
     r.reserve(v.size());
     for (const geom::Vec2& p : v) r.push_back(rotated(p, c, 2.0 * std::numbers::pi / k));
-    if (max_vertex_distance(r, v) <= kVertexTolerance && max_vertex_distance(v, r) <= kVertexTolerance) return k;
+    if (max_vertex_distance(r, v) <= tolerance_m && max_vertex_distance(v, r) <= tolerance_m) return k;
   }
   return 1;
 }

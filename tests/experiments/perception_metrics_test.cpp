@@ -28,6 +28,10 @@ TEST(PerceptionMetrics, SymmetryOfLibraryShapes) {
   EXPECT_EQ(rotational_symmetry(lib().find("r_1")->footprint), 2);
   EXPECT_EQ(rotational_symmetry(geom::ConvexPolygon::rectangle(0.02, 0.02)), 4);
   EXPECT_EQ(rotational_symmetry(lib().find("green_triangle_like")->footprint), 1);
+  // regular to 0.3 mm: six-fold as a camera sees it, two-fold to 0.1 mm
+  EXPECT_EQ(rotational_symmetry(lib().find("pink_hex")->footprint), 6);
+  EXPECT_EQ(rotational_symmetry(lib().find("pink_hex")->footprint, 1e-4), 2);
+  EXPECT_EQ(rotational_symmetry(lib().find("blue_pentagon")->footprint), 5);
 }
 
 TEST(PerceptionMetrics, HausdorffOfAShiftedSquareIsTheShift) {

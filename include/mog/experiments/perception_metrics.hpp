@@ -13,8 +13,11 @@
 namespace mog::experiments {
 
 /// The order of the footprint's rotational symmetry about its centroid (1 for none, 2 for
-/// a rectangle, 4 for a square, ...), to 0.1 mm.
-int rotational_symmetry(const geom::ConvexPolygon& footprint);
+/// a rectangle, 4 for a square, ...): the largest k whose rotation by 2 pi / k moves the
+/// footprint by at most `tolerance_m` (Hausdorff). The default, 0.5 mm, is below what a
+/// camera resolves: the paper's hexagons and pentagons are regular to 0.3 mm, so their
+/// yaws modulo 60 and 72 degrees are what can be seen.
+int rotational_symmetry(const geom::ConvexPolygon& footprint, double tolerance_m = 5e-4);
 
 /// The Hausdorff distance (m) between two convex regions: the largest distance from a
 /// point of either to the other (attained at a vertex).
