@@ -28,3 +28,8 @@ mog_warnings(check_phases)
 add_executable(physics_whatif physics_whatif.cpp)
 target_link_libraries(physics_whatif PRIVATE mog::experiments mog::io)
 mog_warnings(physics_whatif)
+
+# the cell's camera: time per frame in software OpenGL (docs/perception.md).
+add_executable(bench_camera camera_bench.cpp)
+target_link_libraries(bench_camera PRIVATE mog::physics mog::io benchmark::benchmark)
+mog_warnings(bench_camera)

@@ -1,7 +1,8 @@
 // mog camera: the picking cell's RGB-D camera. `camera render` writes the frame it takes
 // of a table (color.png, depth.png, camera.json); `camera default` prints its default
-// camera file.
+// camera file; `camera validate` reads a frame's files.
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 
@@ -25,6 +26,13 @@ struct CameraRenderFlags {
   std::string table_color;
   bool no_noise = false;
   std::string gl = "auto";
+};
+
+struct CameraValidateFlags {
+  std::string dir;
+  std::string color;
+  std::string depth;
+  std::string camera;
 };
 
 struct CameraDefaultFlags {
@@ -131,6 +139,45 @@ void add_default(CLI::App& parent, Context& ctx, Action& action) {
   });
 }
 
+void add_validate(CLI::App& parent, Context& ctx, Action& action) {
+  CLI::App* cmd = parent.add_subcommand("validate", "Read an RGB-D frame's files and print what they hold, or the error with exit code 2");
+  auto f = std::make_shared<CameraValidateFlags>();
+  cmd->add_option("DIR", f->dir, "folder holding color.png, depth.png and camera.json");
+  cmd->add_option("--color", f->color, "the colour image (default DIR/color.png)")->type_name("FILE.png");
+  cmd->add_option("--depth", f->depth, "the depth image (default DIR/depth.png)")->type_name("FILE.png");
+  cmd->add_option("--camera", f->camera, "the camera file (default DIR/camera.json)")->type_name("FILE.json");
+  cmd->callback([&ctx, &action, f] {
+    action = [&ctx, f] {
+      const auto path = [&](const std::string& given, const char* name, const char* flag) {
+        if (!given.empty()) return given;
+        if (f->dir.empty()) throw InputError(flag, {}, "is required without a frame folder DIR");
+        return (std::filesystem::path(f->dir) / name).string();
+      };
+      const std::string color = path(f->color, io::kColorFile, "--color");
+      const std::string depth = path(f->depth, io::kDepthFile, "--depth");
+      const std::string camera = path(f->camera, io::kCameraFile, "--camera");
+      const model::RgbdFrame frame = io::load_rgbd_frame(color, depth, camera);
+      std::size_t readings = 0;
+      std::uint16_t lo = 0xffff;
+      std::uint16_t hi = 0;
+      for (const std::uint16_t d : frame.depth) {
+        if (d == 0) continue;
+        ++readings;
+        lo = std::min(lo, d);
+        hi = std::max(hi, d);
+      }
+      io::Json result = io::Json::object();
+      result["color"] = color;
+      result["depth"] = depth;
+      result["camera"] = io::camera_to_json(frame.camera);
+      result["depth_readings"] = static_cast<double>(readings) / static_cast<double>(frame.pixels());
+      result["depth_range_m"] = readings == 0 ? io::Json(nullptr)
+                                              : io::Json{lo * frame.camera.depth_scale, hi * frame.camera.depth_scale};
+      ctx.print(result);
+    };
+  });
+}
+
 }  // namespace
 
 void add_camera_command(CLI::App& app, Context& ctx, Action& action) {
@@ -138,6 +185,7 @@ void add_camera_command(CLI::App& app, Context& ctx, Action& action) {
   camera->require_subcommand(1);
   add_render(*camera, ctx, action);
   add_default(*camera, ctx, action);
+  add_validate(*camera, ctx, action);
 }
 
 }  // namespace mog::cli

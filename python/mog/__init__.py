@@ -4,8 +4,9 @@ A Python face of the mog C++ library (the system of "Multi-Object Grasping in th
 Agboh, Ichnowski, Goldberg, Dogar, ISRR 2022). Scenes come from files, JSON text or dicts;
 check, candidates, plan, simulate and pick (the picking system clearing a table in the
 simulated cell) return typed results whose attributes are the fields of the mog CLI's JSON,
-and whose to_dict() is that JSON. Bad input raises mog.InputError, a ValueError with the
-CLI's message. Units are SI: metres, radians, newtons, seconds.
+and whose to_dict() is that JSON; render_rgbd gives the picking cell camera's RGB-D frame of a
+table as numpy arrays. Bad input raises mog.InputError, a ValueError with the CLI's message.
+Units are SI: metres, radians, newtons, seconds.
 
     import mog
     scene = mog.Scene.load("data/scenes/default.json")
@@ -15,10 +16,13 @@ CLI's message. Units are SI: metres, radians, newtons, seconds.
     run = mog.pick(mog.Scene.generate("paper-table", seed=3, objects=8), record=True)
     print(run.success_rate_percent, run.pph)
     open("run.html", "w").write(mog.replay_html(run))
+    color, depth, camera = mog.render_rgbd(scene, mog.Camera.default(height=0.85), seed=1)
 """
 
 from mog._mog import (
     Attempt,
+    Camera,
+    CameraRenderer,
     Candidate,
     Candidates,
     Check,
@@ -39,12 +43,15 @@ from mog._mog import (
     library,
     pick,
     plan,
+    render_rgbd,
     replay_html,
     simulate,
 )
 
 __all__ = [
     "Attempt",
+    "Camera",
+    "CameraRenderer",
     "Candidate",
     "Candidates",
     "Check",
@@ -65,6 +72,7 @@ __all__ = [
     "library",
     "pick",
     "plan",
+    "render_rgbd",
     "replay_html",
     "simulate",
 ]

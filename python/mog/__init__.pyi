@@ -21,6 +21,10 @@ PickMode = Literal["multi", "single"]
 Outcome = Literal["picked", "missed", "jaws_landed", "inconclusive"]
 Preset = Literal["paper-table", "paper-group"]
 Layout = Literal["rows", "scatter"]
+Lighting = Literal["overhead", "window", "dim", "flat"]
+GlBackend = Literal["auto", "egl", "osmesa"]
+ColorImage = npt.NDArray[np.uint8]
+DepthImage = npt.NDArray[np.uint16]
 
 class InputError(ValueError):
     """Input that mog refuses; str(e) is the CLI's message."""
@@ -467,3 +471,43 @@ def pick(scene: Optional[Scene] = None, mode: PickMode = "multi", seed: int = 0,
 
 def replay_html(simulations: Union[Simulation, Sequence[Simulation], Picking], title: str = "") -> str:
     """The replay page of one or more simulations, one episode each, or of a recorded picking run."""
+
+class Camera:
+    """An RGB-D frame's camera: the camera file's fields (pixels, m)."""
+
+    @staticmethod
+    def default(height: float = 0.85, x: float = 0.0, y: float = 0.0, tilt: float = 0.0, yaw: float = 0.0) -> Camera: ...
+    @staticmethod
+    def from_dict(d: dict, source: str = "<dict>") -> Camera: ...
+    @staticmethod
+    def load(path: str) -> Camera: ...
+    def to_dict(self) -> dict: ...
+    @property
+    def width(self) -> int: ...
+    @property
+    def height(self) -> int: ...
+    @property
+    def K(self) -> FloatArray: ...
+    @property
+    def D(self) -> list[float]: ...
+    @property
+    def depth_scale(self) -> float: ...
+    @property
+    def table_from_camera(self) -> FloatArray: ...
+
+class CameraRenderer:
+    """The picking cell's RGB-D camera, reusing its context between frames."""
+
+    def __init__(self, lighting: Lighting = "overhead", table_color: Optional[str] = None, noise: bool = True,
+                 gl: GlBackend = "auto") -> None: ...
+    def render(self, scene: Scene, camera: Optional[Camera] = None,
+               seed: int = 0) -> tuple[ColorImage, DepthImage, Camera]: ...
+    @property
+    def backend(self) -> str: ...
+    @property
+    def gl_renderer(self) -> str: ...
+
+def render_rgbd(scene: Scene, camera: Optional[Camera] = None, seed: int = 0, lighting: Lighting = "overhead",
+                table_color: Optional[str] = None, noise: bool = True,
+                gl: GlBackend = "auto") -> tuple[ColorImage, DepthImage, Camera]:
+    """One frame of the picking cell's camera, as `mog camera render`."""

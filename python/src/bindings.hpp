@@ -143,5 +143,6 @@ void bind_scene(py::module_& m);
 void bind_results(py::module_& m);
 void bind_planning(py::module_& m);
 void bind_picking(py::module_& m);
+void bind_camera(py::module_& m);
 
 }  // namespace mog::python

@@ -226,7 +226,8 @@ std::unique_ptr<GlContext> try_osmesa(std::string& why) {
     }
   }
   if (lib == nullptr) {
-    why = "cannot load " + std::string(kOsmesaLibraries[0]) + " (" + dl_error() + "; it comes with libosmesa6)";
+    why = "cannot load " + std::string(kOsmesaLibraries[0]) + " or " + kOsmesaLibraries[1] + " (" + dl_error() +
+          "; they come with libosmesa6)";
     return nullptr;
   }
   const auto fail = [&](std::string reason) -> std::unique_ptr<GlContext> {

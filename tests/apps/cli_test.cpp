@@ -52,6 +52,27 @@ class Cli : public ::testing::Test {
   fs::path dir_;
 };
 
+TEST_F(Cli, CameraRenderWritesAFrameThatValidateReadsBack) {
+  const std::string camera = file("cam.json", mog({"camera", "default", "--height", "0.8", "--tilt", "0.14", "--yaw", "0.3"}).out);
+  const Outcome r = mog({"camera", "render", "--scene", MOG_SOURCE_DIR "/data/scenes/paper_table.json", "--out", path("frame"),
+                         "--seed", "3", "--camera", camera, "--lighting", "window", "--table-color", "#808080"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const io::Json j = io::Json::parse(r.out);
+  EXPECT_EQ(j["objects"], 33);
+  EXPECT_EQ(j["files"]["color"], path("frame/color.png"));
+  EXPECT_TRUE(j["gl"]["backend"] == "egl" || j["gl"]["backend"] == "osmesa") << j["gl"];
+  const Outcome v = mog({"camera", "validate", path("frame")});
+  ASSERT_EQ(v.code, 0) << v.err;
+  const io::Json frame = io::Json::parse(v.out);
+  EXPECT_EQ(frame["camera"], io::Json::parse(mog({"camera", "validate", "--color", path("frame/color.png"), "--depth",
+                                                   path("frame/depth.png"), "--camera", camera})
+                                                  .out)["camera"]);
+  // most pixels read a depth between the nearest object top and the floor.
+  EXPECT_GT(frame["depth_readings"].get<double>(), 0.9);
+  EXPECT_GT(frame["depth_range_m"][0].get<double>(), 0.6);
+  EXPECT_LT(frame["depth_range_m"][1].get<double>(), 2.0);
+}
+
 TEST_F(Cli, ObjectsListsThirtyFourShapes) {
   const Outcome r = mog({"objects"});
   ASSERT_EQ(r.code, 0) << r.err;

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "cli.hpp"
+#include "mog/perception/png_codec.hpp"
 
 namespace mog::cli {
 namespace {
@@ -41,6 +42,30 @@ void write_inputs(const fs::path& d) {
       R"({"objects": [{"id": "a", "vertices": [[0,0],[0.02,0],[0.02,0.02],[0.01,0.005],[0,0.02]], "height": 0.02, "pose": [0,0,0]}]})");
   put("offtable.json", R"({"objects": [{"id": "a", "shape": "small_yellow_cube", "pose": [0.5, 0, 0]}]})");
   put("badlib.json", R"({"objects": [{"name": "x", "vertices": [[0,0],[1,0]], "height": 0.01}]})");
+  // camera and frame files: a good 32 x 24 frame, and bad ones.
+  const std::string camera = R"({"width": 32, "height": 24, "K": [40, 0, 15.5, 0, 40, 11.5, 0, 0, 1], "depth_scale": 0.001,
+                                 "table_from_camera": [[1, 0, 0, 0], [0, -1, 0, 0], [0, 0, -1, 0.85], [0, 0, 0, 1]]})";
+  put("cam.json", camera);
+  put("cam_k8.json", R"({"width": 32, "height": 24, "K": [40, 0, 15.5, 0, 40, 11.5, 0, 0], "depth_scale": 0.001,
+                         "table_from_camera": [[1, 0, 0, 0], [0, -1, 0, 0], [0, 0, -1, 0.85], [0, 0, 0, 1]]})");
+  put("cam_skew.json", R"({"width": 32, "height": 24, "K": [40, 0, 15.5, 0, 40, 11.5, 0, 0, 1], "depth_scale": 0.001,
+                           "table_from_camera": [[1, 0.2, 0, 0], [0, -1, 0, 0], [0, 0, -1, 0.85], [0, 0, 0, 1]]})");
+  put("cam_extra.json", R"({"width": 32, "height": 24, "K": [40, 0, 15.5, 0, 40, 11.5, 0, 0, 1], "depth_scale": 0.001, "fov": 1,
+                            "table_from_camera": [[1, 0, 0, 0], [0, -1, 0, 0], [0, 0, -1, 0.85], [0, 0, 0, 1]]})");
+  put("cam_noscale.json", R"({"width": 32, "height": 24, "K": [40, 0, 15.5, 0, 40, 11.5, 0, 0, 1],
+                              "table_from_camera": [[1, 0, 0, 0], [0, -1, 0, 0], [0, 0, -1, 0.85], [0, 0, 0, 1]]})");
+  put("cam_wide.json", R"({"width": 64, "height": 24, "K": [40, 0, 15.5, 0, 40, 11.5, 0, 0, 1], "depth_scale": 0.001,
+                           "table_from_camera": [[1, 0, 0, 0], [0, -1, 0, 0], [0, 0, -1, 0.85], [0, 0, 0, 1]]})");
+  put("color.png", perception::encode_color_png(32, 24, std::vector<std::uint8_t>(32 * 24 * 3, 90)));
+  put("depth.png", perception::encode_depth_png(32, 24, std::vector<std::uint16_t>(32 * 24, 850)));
+  put("depth_small.png", perception::encode_depth_png(16, 24, std::vector<std::uint16_t>(16 * 24, 850)));
+  // an 8-bit grey PNG, 4 x 4.
+  put("grey8.png", std::string("\x89\x50\x4e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d\x49\x48\x44\x52\x00\x00\x00\x04\x00\x00"
+                               "\x00\x04\x08\x00\x00\x00\x00\x8c\x9a\xc1\xa2\x00\x00\x00\x0e\x49\x44\x41\x54\x78\xda\x63"
+                               "\x48\x01\x02\x06\x54\x02\x00\x3e\x94\x06\x41\xd6\x80\xf3\x0e\x00\x00\x00\x00\x49\x45\x4e"
+                               "\x44\xae\x42\x60\x82",
+                               71));
+  put("notpng.png", "just text");
 }
 
 class HostileInput : public ::testing::TestWithParam<Case> {};
@@ -188,6 +213,58 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"generate_bad_seed", {"scene", "generate", "--preset", "paper-table", "--seed", "-1"}, "--seed"},
         Case{"picking_zero_tables", {"experiment", "picking", "--tables", "0"}, "--tables"},
         Case{"picking_unwritable_plot", {"experiment", "picking", "--plot", "$D/no/such/t.svg"}, "does not exist"},
+        // camera render and camera validate: bad scenes, camera files, images and flags.
+        Case{"camera_render_no_scene", {"camera", "render", "--out", "$D/f"}, "--scene"},
+        Case{"camera_render_missing_scene", {"camera", "render", "--scene", "$D/nope.json", "--out", "$D/f"}, "nope.json: cannot open"},
+        Case{"camera_render_overlap", {"camera", "render", "--scene", "$D/overlap.json", "--out", "$D/f"}, "overlaps"},
+        Case{"camera_render_k8", {"camera", "render", "--scene", "$D/good.json", "--camera", "$D/cam_k8.json", "--out", "$D/f"},
+             "cam_k8.json: K: must be 9 numbers"},
+        Case{"camera_render_not_rigid",
+             {"camera", "render", "--scene", "$D/good.json", "--camera", "$D/cam_skew.json", "--out", "$D/f"},
+             "cam_skew.json: table_from_camera: is not a rigid transform"},
+        Case{"camera_render_unknown_key",
+             {"camera", "render", "--scene", "$D/good.json", "--camera", "$D/cam_extra.json", "--out", "$D/f"},
+             "cam_extra.json: fov: unknown field"},
+        Case{"camera_render_missing_field",
+             {"camera", "render", "--scene", "$D/good.json", "--camera", "$D/cam_noscale.json", "--out", "$D/f"},
+             "cam_noscale.json: depth_scale"},
+        Case{"camera_render_camera_not_json",
+             {"camera", "render", "--scene", "$D/good.json", "--camera", "$D/binary.json", "--out", "$D/f"}, "binary.json"},
+        Case{"camera_render_bad_lighting", {"camera", "render", "--scene", "$D/good.json", "--lighting", "disco", "--out", "$D/f"},
+             "--lighting: must be one of overhead, window, dim, flat"},
+        Case{"camera_render_bad_table_color",
+             {"camera", "render", "--scene", "$D/good.json", "--table-color", "plaid", "--out", "$D/f"}, "--table-color"},
+        Case{"camera_render_bad_seed", {"camera", "render", "--scene", "$D/good.json", "--seed", "x", "--out", "$D/f"}, "--seed"},
+        Case{"camera_render_bad_gl", {"camera", "render", "--scene", "$D/good.json", "--gl", "vulkan", "--out", "$D/f"}, "--gl"},
+        Case{"camera_render_out_is_a_file", {"camera", "render", "--scene", "$D/good.json", "--out", "$D/good.json"},
+             "is not a folder"},
+        Case{"camera_validate_nothing", {"camera", "validate"}, "--color: is required"},
+        Case{"camera_validate_missing_color",
+             {"camera", "validate", "--color", "$D/none.png", "--depth", "$D/depth.png", "--camera", "$D/cam.json"},
+             "none.png: cannot open"},
+        Case{"camera_validate_depth_8bit",
+             {"camera", "validate", "--color", "$D/color.png", "--depth", "$D/grey8.png", "--camera", "$D/cam.json"},
+             "grey8.png: depth must be a 16-bit single-channel PNG, got 8-bit"},
+        Case{"camera_validate_color_grey",
+             {"camera", "validate", "--color", "$D/grey8.png", "--depth", "$D/depth.png", "--camera", "$D/cam.json"},
+             "grey8.png: colour must be an 8-bit RGB PNG, got 8-bit grey"},
+        Case{"camera_validate_color_16bit",
+             {"camera", "validate", "--color", "$D/depth.png", "--depth", "$D/depth.png", "--camera", "$D/cam.json"},
+             "colour must be an 8-bit RGB PNG, got 16-bit grey"},
+        Case{"camera_validate_not_png",
+             {"camera", "validate", "--color", "$D/notpng.png", "--depth", "$D/depth.png", "--camera", "$D/cam.json"},
+             "notpng.png: is not a PNG image"},
+        Case{"camera_validate_sizes_disagree",
+             {"camera", "validate", "--color", "$D/color.png", "--depth", "$D/depth_small.png", "--camera", "$D/cam.json"},
+             "depth_small.png: size: is 16 x 24 pixels"},
+        Case{"camera_validate_camera_size",
+             {"camera", "validate", "--color", "$D/color.png", "--depth", "$D/depth.png", "--camera", "$D/cam_wide.json"},
+             "color.png: width: is 32 pixels, the camera"},
+        Case{"camera_validate_bad_camera",
+             {"camera", "validate", "--color", "$D/color.png", "--depth", "$D/depth.png", "--camera", "$D/cam_k8.json"},
+             "cam_k8.json: K: must be 9 numbers"},
+        Case{"camera_validate_folder_without_frame", {"camera", "validate", "$D"}, "camera.json: cannot open"},
+        Case{"camera_default_bad_height", {"camera", "default", "--height", "-1"}, "--height"},
         Case{"no_command", {}, "mog:"},
         Case{"unknown_command", {"teleport"}, "teleport"}),
     [](const ::testing::TestParamInfo<Case>& p) { return std::string(p.param.name); });
