@@ -77,16 +77,17 @@ void add_render(CLI::App& parent, Context& ctx, Action& action) {
   cmd->add_option("--out", f->out, "folder for color.png, depth.png and camera.json (created if missing)")
       ->type_name("DIR")
       ->required();
-  cmd->add_option("--seed", f->seed, "seed of the sensor noise (a non-negative integer)")->capture_default_str();
+  cmd->add_option("--seed", f->seed, "seed of the sensor noise (a non-negative integer)")->type_name("N")->capture_default_str();
   cmd->add_option("--camera", f->camera, "camera JSON file (default: `mog camera default`, 0.85 m above the table's centre)")
       ->type_name("CAM.json");
-  cmd->add_option("--lighting", f->lighting, "lighting preset: " + lighting_names())->capture_default_str();
+  cmd->add_option("--lighting", f->lighting, "lighting preset: " + lighting_names())->type_name("PRESET")->capture_default_str();
   cmd->add_option("--table-color", f->table_color, "colour of the table top: #rrggbb or a colour name (default " +
                       model::to_hex(physics::CameraRenderOptions{}.table_color) + ")")
       ->type_name("C");
   cmd->add_flag("--no-noise", f->no_noise, "ideal images: no sensor noise, dropouts or holes (depth still in depth_scale units)");
   cmd->add_option("--gl", f->gl,
                   "OpenGL backend: auto (the MOG_GL environment variable when set, else EGL, then OSMesa), egl or osmesa")
+      ->type_name("BACKEND")
       ->capture_default_str();
   cmd->callback([&ctx, &action, f] {
     action = [&ctx, f] {

@@ -500,14 +500,14 @@ class CameraRenderer:
 
     def __init__(self, lighting: Lighting = "overhead", table_color: Optional[str] = None, noise: bool = True,
                  gl: GlBackend = "auto") -> None: ...
-    def render(self, scene: Scene, camera: Optional[Camera] = None,
+    def render(self, scene: Scene, camera: Union[None, Camera, dict] = None,
                seed: int = 0) -> tuple[ColorImage, DepthImage, Camera]: ...
     @property
     def backend(self) -> str: ...
     @property
     def gl_renderer(self) -> str: ...
 
-def render_rgbd(scene: Scene, camera: Optional[Camera] = None, seed: int = 0, lighting: Lighting = "overhead",
+def render_rgbd(scene: Scene, camera: Union[None, Camera, dict] = None, seed: int = 0, lighting: Lighting = "overhead",
                 table_color: Optional[str] = None, noise: bool = True,
                 gl: GlBackend = "auto") -> tuple[ColorImage, DepthImage, Camera]:
     """One frame of the picking cell's camera, as `mog camera render`."""

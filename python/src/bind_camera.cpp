@@ -57,7 +57,15 @@ std::shared_ptr<Renderer> make_renderer(const std::string& lighting, const py::o
 
 // (color H x W x 3 uint8, depth H x W uint16, camera).
 py::tuple render(Renderer& r, const model::Scene& scene, const py::object& camera_arg, const py::handle& seed_value) {
-  const model::CameraModel camera = camera_arg.is_none() ? model::overhead_camera() : py::cast<model::CameraModel>(camera_arg);
+  model::CameraModel camera = model::overhead_camera();
+  if (py::isinstance<model::CameraModel>(camera_arg)) {
+    camera = py::cast<model::CameraModel>(camera_arg);
+  } else if (py::isinstance<py::dict>(camera_arg)) {
+    camera = io::camera_from_json(to_json(camera_arg, "camera"), "camera");
+  } else if (!camera_arg.is_none()) {
+    throw InputError("camera", {}, "must be a mog.Camera, a dict of the camera file's fields or None, got " +
+                                       py::cast<std::string>(py::str(py::type::of(camera_arg).attr("__name__"))));
+  }
   const std::uint64_t seed = seed_arg(seed_value);
   model::RgbdFrame frame;
   {
@@ -151,7 +159,8 @@ void bind_camera(py::module_& m) {
             return render(r, *scene, camera, seed);
           },
           py::arg("scene"), py::arg("camera") = py::none(), py::arg("seed") = 0,
-          "The frame `camera` (None: Camera.default()) takes of the table `scene` (true poses):\n"
+          "The frame `camera` (a Camera, a dict of its fields, or None: Camera.default()) takes of\n"
+          "the table `scene` (true poses):\n"
           "(color, depth, camera) with color an H x W x 3 uint8 array (R, G, B) and depth an H x W\n"
           "uint16 array in units of camera.depth_scale (0: no reading). The same seed, the same frame.")
       .def_property_readonly("backend", [](const Renderer& r) { return std::string(physics::to_string(r.renderer.backend())); },

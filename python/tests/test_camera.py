@@ -66,6 +66,10 @@ def test_render_gives_numpy_images_of_the_camera(table, renderer):
     assert color.shape == (480, 640, 3) and color.dtype == np.uint8
     assert depth.shape == (480, 640) and depth.dtype == np.uint16
     assert cam == camera
+    # a dict of the camera file's fields does as well; anything else is refused.
+    assert np.array_equal(renderer.render(table, camera.to_dict())[1], renderer.render(table, camera)[1])
+    with pytest.raises(mog.InputError, match="camera: must be a mog.Camera"):
+        renderer.render(table, "overhead")
     assert renderer.backend in ("egl", "osmesa")
     assert renderer.gl_renderer
     # straight down from 0.85 m, the table between x = 0.24 and 0.3 m (no object there) is 850 mm away.

@@ -246,7 +246,8 @@ struct CameraRenderer::Impl {
     mj_camlight(model.get(), data.get());
   }
 
-  // MuJoCo's image of `view` from the camera's pose (GL current): colour and metric depth.
+  // MuJoCo's image of `view` from the camera's pose (GL current, the engine lock held
+  // shared): colour and metric depth.
   detail::MetricImage draw(const model::CameraModel& camera, const detail::PinholeView& view) {
     mjvOption option;
     mjv_defaultOption(&option);
@@ -259,7 +260,6 @@ struct CameraRenderer::Impl {
     std::vector<unsigned char> rgb(3 * static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
     std::vector<float> depth(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
     {
-      const std::shared_lock<std::shared_mutex> lock(detail::engine_mutex());
       renderer_call("mjv_updateScene",
                     [&] { mjv_updateScene(model.get(), data.get(), &option, &perturb, &free_camera, mjCAT_ALL, &scene); });
       // the camera: OpenCV's axes (x right, y down, z forward) as OpenGL's eye (looking
@@ -355,6 +355,8 @@ model::RgbdFrame CameraRenderer::render(const model::Scene& table, const model::
       for (std::size_t i = 0; i < to.size(); ++i) to[i] = i;
       m.stats.compiled = true;
     }
+    // as simulations do: no compile swaps MuJoCo's error handlers meanwhile.
+    const std::shared_lock<std::shared_mutex> lock(detail::engine_mutex());
     m.ensure_buffer(view.width, view.height);
     m.place(table, to);
     const auto drawing = std::chrono::steady_clock::now();
