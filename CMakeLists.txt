@@ -42,7 +42,9 @@ find_package(CLI11 2.1 REQUIRED)
 find_package(mujoco 2.2 REQUIRED)
 include(MogMujocoTarget)
 # Debian's per-module OpenCV packages carry no CMake package: cmake/FindOpenCV.cmake.
+# (imgcodecs: only the PNG codec's tests use it, as an independent encoder and decoder.)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(PNG 1.6 REQUIRED)
 find_package(Threads REQUIRED)
 
 # the Python module and any installed consumer link these static libraries into shared

@@ -25,6 +25,7 @@ packages=(
   parallel                              # GNU parallel: experiments in shards on every core
   libxgboost-dev                        # fitting the predicted ranking's model (experiment fit-ranking)
   libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-calib3d-dev  # perception: images, contours, undistortion
+  libpng-dev                            # RGB-D frames' PNG files
   libegl-dev libosmesa6-dev libgl1-mesa-dri  # the cell's camera: MuJoCo's renderer offscreen, in software
   ccache                                # compiler cache for repeated builds
 )

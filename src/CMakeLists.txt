@@ -30,10 +30,12 @@ mog_module(model DEPS mog::geom SOURCES
   model/observation.cpp
   model/camera.cpp)
 
-# images: OpenCV's codecs and image processing, private to src/perception.
+# images, private to src/perception: OpenCV's image processing and geometry, libpng for the
+# PNG codec (OpenCV's imgcodecs would load GDAL and some 130 libraries into every process:
+# perception/png_codec.cpp).
 mog_module(perception DEPS mog::model SOURCES
   perception/png_codec.cpp)
-target_link_libraries(mog_perception PRIVATE opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
+target_link_libraries(mog_perception PRIVATE opencv_core opencv_imgproc opencv_calib3d PNG::PNG)
 
 mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/builtin_success_model.cpp
   ${PROJECT_SOURCE_DIR}/data/models/success_model.txt mog::grasp builtin_success_model_text)

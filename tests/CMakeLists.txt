@@ -58,7 +58,7 @@ mog_test(physics_model_cache_test physics/model_cache_test.cpp DEPS mog::physics
 target_include_directories(physics_model_cache_test PRIVATE ${PROJECT_SOURCE_DIR}/src/physics)
 mog_test(viz_replay_page_test viz/replay_page_test.cpp DEPS mog::viz)
 mog_test(viz_picking_replay_test viz/picking_replay_test.cpp DEPS mog::viz)
-# perception's own tests make PNGs of every kind with OpenCV.
+# the PNG codec's tests check it against OpenCV's, and make PNGs of every kind with it.
 mog_test(perception_png_codec_test perception/png_codec_test.cpp DEPS mog::perception opencv_core opencv_imgcodecs)
 mog_test(io_camera_json_test io/camera_json_test.cpp DEPS mog::io)
 mog_test(io_rgbd_files_test io/rgbd_files_test.cpp DEPS mog::io)

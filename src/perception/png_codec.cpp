@@ -1,11 +1,17 @@
 #include "mog/perception/png_codec.hpp"
 
+// libpng itself, not OpenCV's imgcodecs: Debian's imgcodecs pulls in GDAL, GDCM and some
+// 130 shared libraries, whose loading made every mog process (and `import mog`) start about
+// 0.1 s of CPU (0.4 s of wall time on a busy machine) slower; libpng is what imgcodecs
+// decodes PNGs with.
+
+#include <png.h>
+
+#include <bit>
+#include <csetjmp>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
-
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "mog/model/input_error.hpp"
 
@@ -72,19 +78,142 @@ std::string kind(const PngHeader& h) {
   return std::to_string(h.bit_depth) + "-bit " + type;
 }
 
-cv::Mat decode(std::string_view png, const std::string& source, const PngHeader& h) {
-  cv::Mat image;
+// libpng's input: the bytes in memory.
+struct Source {
+  const unsigned char* data = nullptr;
+  std::size_t size = 0;
+  std::size_t at = 0;
+};
+
+// libpng's output: appended to a string (a failed allocation is noted, not thrown
+// through libpng's C frames).
+struct Sink {
+  std::string* out = nullptr;
+  bool failed = false;
+};
+
+struct ErrorText {
+  char text[200] = "";
+};
+
+void read_bytes(png_structp png, png_bytep out, std::size_t n) {
+  auto* s = static_cast<Source*>(png_get_io_ptr(png));
+  if (n > s->size - s->at) png_error(png, "the data ends early");
+  std::memcpy(out, s->data + s->at, n);
+  s->at += n;
+}
+
+void write_bytes(png_structp png, png_bytep data, std::size_t n) {
+  auto* s = static_cast<Sink*>(png_get_io_ptr(png));
+  if (s->failed) return;
   try {
-    const cv::Mat bytes(1, static_cast<int>(png.size()), CV_8UC1, const_cast<char*>(png.data()));
-    image = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception&) {
-    image.release();
+    s->out->append(reinterpret_cast<const char*>(data), n);
+  } catch (...) {
+    s->failed = true;
   }
-  if (image.empty()) throw InputError(source, {}, "is a truncated or corrupt PNG image (" + kind(h) + ")");
-  if (image.cols != static_cast<int>(h.width) || image.rows != static_cast<int>(h.height)) {
-    throw InputError(source, {}, "is a corrupt PNG image: its header and its data disagree on the size");
+}
+
+void flush_nothing(png_structp) {}
+
+[[noreturn]] void on_error(png_structp png, png_const_charp message) {
+  auto* e = static_cast<ErrorText*>(png_get_error_ptr(png));
+  std::snprintf(e->text, sizeof e->text, "%s", message);
+  png_longjmp(png, 1);
+}
+
+// libpng's warnings (a bad ancillary chunk's CRC, ...) are not the user's concern: nothing
+// is printed on standard error.
+void on_warning(png_structp, png_const_charp) {}
+
+// Reads the whole image into `rows` (one pointer per row, each `row_bytes` long): 8-bit RGB
+// (palettes expanded, alpha stripped) or, with `depth`, 16-bit grey in the host's byte
+// order. No transformation of the values (no gamma). libpng reports errors by longjmp, so
+// nothing here has a destructor; false with `error` set on failure.
+bool read_rows(Source* src, bool depth, png_bytep* rows, std::size_t row_bytes, ErrorText* error) {
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, error, on_error, on_warning);
+  if (png == nullptr) return false;
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr) {
+    png_destroy_read_struct(&png, nullptr, nullptr);
+    return false;
   }
-  return image;
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  png_set_read_fn(png, src, read_bytes);
+  png_read_info(png, info);
+  if (depth) {
+    if (std::endian::native == std::endian::little) png_set_swap(png);
+  } else {
+    if (png_get_color_type(png, info) == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+    png_set_strip_alpha(png);
+  }
+  png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  if (png_get_rowbytes(png, info) != row_bytes) png_error(png, "its rows do not have the size its header says");
+  png_read_image(png, rows);
+  png_read_end(png, nullptr);
+  png_destroy_read_struct(&png, &info, nullptr);
+  return true;
+}
+
+// Writes an 8-bit RGB or (with `depth`) a 16-bit grey image of host-order values.
+bool write_rows(Sink* sink, int width, int height, bool depth, png_bytep* rows, ErrorText* error) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, error, on_error, on_warning);
+  if (png == nullptr) return false;
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr) {
+    png_destroy_write_struct(&png, nullptr);
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_set_write_fn(png, sink, write_bytes, flush_nothing);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), depth ? 16 : 8,
+               depth ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  // zlib level 3: most of level 9's size at a fraction of its time.
+  png_set_compression_level(png, 3);
+  png_write_info(png, info);
+  if (depth && std::endian::native == std::endian::little) png_set_swap(png);
+  png_write_image(png, rows);
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+// decodes into `pixels` (width * height * channels values of T) or throws naming `source`.
+template <typename T>
+void decode(std::string_view png, const std::string& source, const PngHeader& h, bool depth, std::size_t channels,
+            std::vector<T>& pixels) {
+  const std::size_t row_values = static_cast<std::size_t>(h.width) * channels;
+  pixels.assign(row_values * h.height, T{});
+  std::vector<png_bytep> rows(h.height);
+  for (std::size_t r = 0; r < rows.size(); ++r) rows[r] = reinterpret_cast<png_bytep>(pixels.data() + r * row_values);
+  Source src{reinterpret_cast<const unsigned char*>(png.data()), png.size(), 0};
+  ErrorText error;
+  if (!read_rows(&src, depth, rows.data(), row_values * sizeof(T), &error)) {
+    throw InputError(source, {},
+                     "is a truncated or corrupt PNG image (" + kind(h) + (error.text[0] != '\0' ? ": " + std::string(error.text) : "") + ")");
+  }
+}
+
+template <typename T>
+std::string encode(int width, int height, bool depth, std::size_t channels, const std::vector<T>& pixels) {
+  const std::size_t row_values = static_cast<std::size_t>(width) * channels;
+  std::vector<png_bytep> rows(static_cast<std::size_t>(height));
+  // libpng reads the rows without changing them (its transformations work on a copy).
+  for (std::size_t r = 0; r < rows.size(); ++r) rows[r] = reinterpret_cast<png_bytep>(const_cast<T*>(pixels.data() + r * row_values));
+  std::string out;
+  Sink sink{&out};
+  ErrorText error;
+  if (!write_rows(&sink, width, height, depth, rows.data(), &error) || sink.failed) {
+    throw std::runtime_error("libpng could not encode a PNG image: " + std::string(sink.failed ? "out of memory" : error.text));
+  }
+  return out;
 }
 
 }  // namespace
@@ -92,21 +221,13 @@ cv::Mat decode(std::string_view png, const std::string& source, const PngHeader&
 ColorImage decode_color_png(std::string_view png, const std::string& source) {
   const PngHeader h = read_header(png, source);
   const bool colour = h.color_type == 2 || h.color_type == 6 || h.color_type == 3;
-  if (!colour || h.bit_depth != 8) throw InputError(source, {}, "colour must be an 8-bit RGB PNG, got " + kind(h));
-  const cv::Mat image = decode(png, source, h);
-  cv::Mat rgb;
-  if (image.type() == CV_8UC3) {
-    cv::cvtColor(image, rgb, cv::COLOR_BGR2RGB);
-  } else if (image.type() == CV_8UC4) {
-    cv::cvtColor(image, rgb, cv::COLOR_BGRA2RGB);
-  } else {
-    throw InputError(source, {}, "colour must be an 8-bit RGB PNG, got " + kind(h) + " decoding to " +
-                                     std::to_string(image.channels()) + " channels");
+  if (!colour || (h.bit_depth != 8 && h.color_type != 3)) {
+    throw InputError(source, {}, "colour must be an 8-bit RGB PNG, got " + kind(h));
   }
   ColorImage out;
-  out.width = rgb.cols;
-  out.height = rgb.rows;
-  out.rgb.assign(rgb.data, rgb.data + rgb.total() * 3);
+  out.width = static_cast<int>(h.width);
+  out.height = static_cast<int>(h.height);
+  decode(png, source, h, false, 3, out.rgb);
   return out;
 }
 
@@ -117,16 +238,10 @@ DepthImage decode_depth_png(std::string_view png, const std::string& source) {
                      "depth must be a 16-bit single-channel PNG, got " +
                          (h.color_type == 0 ? std::to_string(h.bit_depth) + "-bit" : kind(h)));
   }
-  const cv::Mat image = decode(png, source, h);
-  if (image.type() != CV_16UC1) throw InputError(source, {}, "depth must be a 16-bit single-channel PNG, got " + kind(h));
   DepthImage out;
-  out.width = image.cols;
-  out.height = image.rows;
-  out.depth.resize(image.total());
-  for (int r = 0; r < image.rows; ++r) {
-    std::memcpy(out.depth.data() + static_cast<std::size_t>(r) * static_cast<std::size_t>(image.cols), image.ptr<std::uint16_t>(r),
-                static_cast<std::size_t>(image.cols) * sizeof(std::uint16_t));
-  }
+  out.width = static_cast<int>(h.width);
+  out.height = static_cast<int>(h.height);
+  decode(png, source, h, true, 1, out.depth);
   return out;
 }
 
@@ -140,25 +255,16 @@ void check_size(int width, int height, std::size_t values, std::size_t per_pixel
   }
 }
 
-std::string encode(const cv::Mat& image) {
-  std::vector<std::uint8_t> bytes;
-  if (!cv::imencode(".png", image, bytes)) throw std::runtime_error("OpenCV could not encode a PNG image");
-  return {bytes.begin(), bytes.end()};
-}
-
 }  // namespace
 
 std::string encode_color_png(int width, int height, const std::vector<std::uint8_t>& rgb) {
   check_size(width, height, rgb.size(), 3, "encode_color_png");
-  const cv::Mat view(height, width, CV_8UC3, const_cast<std::uint8_t*>(rgb.data()));
-  cv::Mat bgr;
-  cv::cvtColor(view, bgr, cv::COLOR_RGB2BGR);
-  return encode(bgr);
+  return encode(width, height, false, 3, rgb);
 }
 
 std::string encode_depth_png(int width, int height, const std::vector<std::uint16_t>& depth) {
   check_size(width, height, depth.size(), 1, "encode_depth_png");
-  return encode(cv::Mat(height, width, CV_16UC1, const_cast<std::uint16_t*>(depth.data())));
+  return encode(width, height, true, 1, depth);
 }
 
 }  // namespace mog::perception

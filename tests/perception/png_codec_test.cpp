@@ -1,4 +1,5 @@
-// PNG round trips of colour and depth images, and the kinds of PNG each refuses.
+// PNG round trips of colour and depth images, agreement with OpenCV's codec (an
+// independent implementation), and the kinds of PNG each refuses.
 
 #include "mog/perception/png_codec.hpp"
 
@@ -59,6 +60,33 @@ TEST(PngCodec, DepthRoundTripKeepsSixteenBits) {
   EXPECT_EQ(back.width, w);
   EXPECT_EQ(back.height, h);
   EXPECT_EQ(back.depth, depth);
+}
+
+TEST(PngCodec, AgreesWithOpenCvsCodecBothWays) {
+  const int w = 33;
+  const int h = 17;
+  const std::vector<std::uint8_t> rgb = pattern_rgb(w, h);
+  std::vector<std::uint16_t> depth(static_cast<std::size_t>(w * h));
+  for (std::size_t i = 0; i < depth.size(); ++i) depth[i] = static_cast<std::uint16_t>(i * 40503 % 65536);
+  // ours written, OpenCV's read.
+  const std::string c = encode_color_png(w, h, rgb);
+  const cv::Mat bgr = cv::imdecode(cv::Mat(1, static_cast<int>(c.size()), CV_8UC1, const_cast<char*>(c.data())), cv::IMREAD_UNCHANGED);
+  const std::string d = encode_depth_png(w, h, depth);
+  const cv::Mat grey = cv::imdecode(cv::Mat(1, static_cast<int>(d.size()), CV_8UC1, const_cast<char*>(d.data())), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(bgr.type(), CV_8UC3);
+  ASSERT_EQ(grey.type(), CV_16UC1);
+  for (int r = 0; r < h; ++r) {
+    for (int k = 0; k < w; ++k) {
+      const std::size_t i = static_cast<std::size_t>(r * w + k);
+      EXPECT_EQ(bgr.at<cv::Vec3b>(r, k)[2], rgb[3 * i]);
+      EXPECT_EQ(bgr.at<cv::Vec3b>(r, k)[1], rgb[3 * i + 1]);
+      EXPECT_EQ(bgr.at<cv::Vec3b>(r, k)[0], rgb[3 * i + 2]);
+      EXPECT_EQ(grey.at<std::uint16_t>(r, k), depth[i]);
+    }
+  }
+  // OpenCV's written, ours read.
+  EXPECT_EQ(decode_color_png(png_of(bgr), "c.png").rgb, rgb);
+  EXPECT_EQ(decode_depth_png(png_of(grey), "d.png").depth, depth);
 }
 
 TEST(PngCodec, RgbaLosesItsAlpha) {
