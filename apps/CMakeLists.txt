@@ -15,6 +15,8 @@ add_library(mog_cli_lib STATIC
   mog/cmd_experiment.cpp)
 target_include_directories(mog_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/mog)
 target_link_libraries(mog_cli_lib PUBLIC mog::io mog::viz mog::plan mog::experiments CLI11::CLI11)
+# the version has one source, project(VERSION) in the top-level CMakeLists.txt.
+target_compile_definitions(mog_cli_lib PRIVATE MOG_VERSION="${PROJECT_VERSION}")
 mog_warnings(mog_cli_lib)
 
 add_executable(mog_cli mog/main.cpp)

@@ -1,4 +1,4 @@
-# One static library per module (see ARCHITECTURE.md), each with a mog:: alias.
+# One static library per module (see docs/architecture.md), each with a mog:: alias.
 
 function(mog_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})

@@ -17,6 +17,11 @@
 
 namespace mog::cli {
 
+namespace {
+// MOG_VERSION is CMake's project(VERSION), defined by apps/CMakeLists.txt.
+constexpr const char* kVersionLine = "mog " MOG_VERSION;
+}  // namespace
+
 model::ObjectLibrary Context::library() const { return io::load_library(library_files); }
 
 model::Scene Context::scene(const std::string& path, const model::ObjectLibrary& lib) const {
@@ -178,7 +183,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                "mog"};
   app.require_subcommand(1);
   app.fallthrough();
-  app.set_version_flag("--version", "mog 0.1.0");
+  app.set_version_flag("--version", kVersionLine);
   Context ctx;
   ctx.out = &out;
   ctx.err = &err;
@@ -205,7 +210,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       out << app.help("", CLI::AppFormatMode::All);
       return kExitOk;
     } catch (const CLI::CallForVersion&) {
-      out << "mog 0.1.0\n";
+      out << kVersionLine << '\n';
       return kExitOk;
     } catch (const CLI::ParseError& e) {
       // CLI11 says "A subcommand is required" for a misspelt command: name it instead.
