@@ -27,10 +27,14 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the module and the tests")
 endif()
 
-# repeated builds (the sanitizer pass, a second clone, CI) reuse compiled objects.
+# repeated builds (a second clone, the next CI run, the fresh-machine check) reuse
+# compiled objects. Paths under the checkout count relative to it (CCACHE_BASEDIR), and
+# builds with debug information hash their folder relative to it too (the prefix map),
+# so a clone anywhere else hits the same cache entries.
 find_program(MOG_CCACHE ccache)
 if(MOG_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${MOG_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} ${MOG_CCACHE})
+  add_compile_options(-fdebug-prefix-map=${PROJECT_SOURCE_DIR}=.)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)

@@ -4,13 +4,14 @@
 # bit-identical across builds and machines of the same architecture.
 add_compile_options(-ffp-contract=off)
 
-if(MOG_FUZZ)
-  # coverage instrumentation everywhere; the fuzz target itself links libFuzzer.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
-elseif(MOG_SANITIZE)
+if(MOG_SANITIZE OR MOG_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(MOG_FUZZ)
+  # coverage instrumentation everywhere; the fuzz target itself links libFuzzer. The
+  # tests of such a build run on the same instrumented code (scripts/test.sh).
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # mog_warnings(<target>): warnings (and, with MOG_WERROR, errors) on mog's own code only.

@@ -27,6 +27,7 @@ packages=(
   libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-calib3d-dev  # perception: images, contours, undistortion
   libegl-dev libosmesa6-dev libgl1-mesa-dri  # the cell's camera: MuJoCo's renderer offscreen, in software
   ccache                                # compiler cache for repeated builds
+  clang libclang-rt-dev                 # the tests' second build: clang's sanitizers and libFuzzer
 )
 
 missing=()

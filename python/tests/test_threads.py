@@ -1,7 +1,9 @@
 """The GIL is released while mog plans, simulates and picks: other Python threads keep running,
 and several plans run at once with the answers of one at a time."""
 
+import contextlib
 import re
+import sys
 import threading
 import time
 
@@ -13,60 +15,79 @@ GRASP = (0.003646, -0.009775, 1.795196)
 SEVEN = str(__import__("conftest").SCENES / "seven_thin.json")
 
 
-def python_runs_during(call):
-    """Runs call() in a thread while this thread counts how often it got to run Python
-    code in the middle half of the call. With the GIL held by the call, it cannot."""
-    span = {}
-    done = threading.Event()
+@contextlib.contextmanager
+def no_preemption():
+    """Python threads switch only where one gives the GIL up (a blocking call, or C++
+    code that releases it), never on the interpreter's timer."""
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(1e6)
+    try:
+        yield
+    finally:
+        sys.setswitchinterval(interval)
+
+
+def python_ran_inside(call):
+    """Whether this thread ran Python code while another thread was inside call().
+
+    The worker signals that it is about to call and then calls; without preemption it
+    keeps the GIL from the signal into the call, so this thread, woken by the signal,
+    runs only if the call gives the GIL up, and then sees the call unfinished. No clock
+    is read: the answer does not depend on the machine's speed or load. (A call that
+    released the GIL and then returned before this thread was scheduled at all would be
+    missed; python_runs_during tries again.)"""
+    about_to_call = threading.Event()
+    state = {"finished": False}
 
     def worker():
-        span["start"] = time.perf_counter()
+        about_to_call.set()
         call()
-        span["end"] = time.perf_counter()
-        done.set()
+        state["finished"] = True
 
-    ticks = []
-    t = threading.Thread(target=worker)
-    t.start()
-    while not done.is_set():
-        ticks.append(time.perf_counter())
-    t.join()
-    start, end = span["start"], span["end"]
-    quarter = (end - start) / 4
-    inside = [x for x in ticks if start + quarter < x < end - quarter]
-    return len(inside), end - start
+    with no_preemption():
+        t = threading.Thread(target=worker)
+        t.start()
+        about_to_call.wait()
+        ran_inside = not state["finished"]
+        t.join()
+    assert state["finished"]
+    return ran_inside
+
+
+def python_runs_during(call, attempts=3):
+    """Whether this thread ran Python code inside call() in any of a few attempts: a
+    call that holds the GIL never lets it, whatever the number of attempts."""
+    return any(python_ran_inside(call) for _ in range(attempts))
 
 
 def test_the_probe_sees_a_held_gil():
     # the regular expression engine keeps the GIL for the whole match: nothing else runs.
-    inside, seconds = python_runs_during(lambda: re.match(r"(a+)+$", "a" * 21 + "b"))
-    assert seconds > 0.02
-    assert inside == 0
+    assert not python_runs_during(lambda: re.match(r"(a+)+$", "a" * 21 + "b"))
+
+
+def test_the_probe_sees_a_released_gil():
+    # time.sleep gives the GIL up.
+    assert python_runs_during(lambda: time.sleep(0.05))
 
 
 def test_plan_releases_the_gil():
     scene = mog.Scene.load(SEVEN)
-    inside, seconds = python_runs_during(lambda: mog.plan(scene, method="rand-phys", seed=1))
-    assert seconds > 0.02, "the plan was too short to observe"
-    assert inside > 0, f"no Python ran during {seconds:.3f} s of planning"
+    assert python_runs_during(lambda: mog.plan(scene, method="rand-phys", seed=1)), "no Python ran during planning"
 
 
 def test_simulate_releases_the_gil(scene):
-    inside, seconds = python_runs_during(lambda: mog.simulate(scene, GRASP, frames=True))
-    assert inside > 0, f"no Python ran during {seconds:.3f} s of simulation"
+    assert python_runs_during(lambda: mog.simulate(scene, GRASP, frames=True)), "no Python ran during the simulation"
 
 
 def test_pick_releases_the_gil():
     table = mog.Scene.generate("paper-table", seed=1, objects=6)
-    inside, seconds = python_runs_during(lambda: mog.pick(table, max_attempts=2))
-    assert seconds > 0.02, "the run was too short to observe"
-    assert inside > 0, f"no Python ran during {seconds:.3f} s of picking"
+    assert python_runs_during(lambda: mog.pick(table, max_attempts=2)), "no Python ran during picking"
 
 
 def test_candidates_release_the_gil():
     scene = mog.Scene.load(SEVEN)
-    inside, seconds = python_runs_during(lambda: mog.candidates(scene, positions=3000, orientations=36))
-    assert inside > 0, f"no Python ran during {seconds:.3f} s of candidate generation"
+    assert python_runs_during(lambda: mog.candidates(scene, positions=3000, orientations=36)), \
+        "no Python ran during candidate generation"
 
 
 def test_parallel_plans_give_the_sequential_answers():

@@ -198,7 +198,7 @@ TEST_F(Cli, BadFlagsExitTwo) {
 TEST_F(Cli, HelpAndVersionExitZero) {
   EXPECT_EQ(mog({"--help"}).code, 0);
   EXPECT_THAT(mog({"render", "--help"}).out, HasSubstr("--grasp"));
-  EXPECT_THAT(mog({"--version"}).out, HasSubstr("mog 0.1.0"));
+  EXPECT_EQ(mog({"--version"}).out, "mog " MOG_VERSION "\n");  // CMake's project(VERSION)
 }
 
 TEST_F(Cli, RenderWritesParsableSvg) {

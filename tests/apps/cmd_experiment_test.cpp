@@ -1,6 +1,6 @@
 // mog experiment with --shard, --results and merge: shards merge to the unsharded run,
-// resume skips finished scenes, and a run SIGKILLed at random moments, then resumed until
-// done, gives the uninterrupted run's results and never leaves a corrupt record.
+// resume skips finished scenes, and a run SIGKILLed mid-run again and again, then resumed
+// until done, gives the uninterrupted run's results and never leaves a corrupt record.
 
 #include <fcntl.h>
 #include <signal.h>
@@ -10,9 +10,9 @@
 
 #include <chrono>
 #include <filesystem>
-#include <random>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -165,31 +165,53 @@ int wait_for(pid_t pid, Clock::duration limit) {
   }
 }
 
-TEST_F(ExperimentCli, KilledAtRandomMomentsThenResumedGivesTheUninterruptedRun) {
+std::uintmax_t size_of(const std::string& file) {
+  std::error_code ec;
+  const std::uintmax_t n = fs::file_size(file, ec);
+  return ec ? 0 : n;
+}
+
+// waits until the child has written past `bytes` of `file` (it has begun to record a
+// scene) or has ended; its exit status, or -1 if it is still running.
+int wait_for_growth(pid_t pid, const std::string& file, std::uintmax_t bytes) {
+  for (;;) {
+    int status = 0;
+    if (::waitpid(pid, &status, WNOHANG) == pid) return status;
+    if (size_of(file) > bytes) return -1;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+}
+
+// The kills come at moments the run's own progress defines, not a clock, so the test is
+// the same on a fast machine and a loaded one: the first run is killed as soon as it is
+// started (before any record), each of the next four the moment it starts writing a
+// record past those it resumed (a kill in the middle of the run, at most one write
+// apart from a torn line), then a run goes to the end.
+TEST_F(ExperimentCli, KilledMidRunThenResumedGivesTheUninterruptedRun) {
   const std::vector<std::string> args{"experiment", "conditions", "--objects", "2,5", "--combinations", "1",
                                       "--scenes", "3", "--quiet"};
-  const Clock::time_point t0 = Clock::now();
   const pid_t ref = spawn(args + std::vector<std::string>{"--out", path("reference.json")});
   ASSERT_GT(ref, 0);
   const int ref_status = wait_for(ref, std::chrono::minutes(5));
   ASSERT_TRUE(WIFEXITED(ref_status) && WEXITSTATUS(ref_status) == 0);
-  const auto full = Clock::now() - t0;
 
   const std::string dir = path("results");
   const std::string records = dir + "/records.jsonl";
-  std::mt19937_64 rng(20221);
-  // up to 10 kills, each within the first quarter of a whole run's time (a run then gets
-  // through 1.5 scenes at most, so at least 3 kills come before the end); then a run to
-  // the end.
-  std::uniform_int_distribution<long> delay_us(0, std::chrono::duration_cast<std::chrono::microseconds>(full).count() / 4);
+  constexpr std::size_t kKills = 5;
   std::size_t kills = 0, mid_run_kills = 0, torn = 0, recorded = 0;
   for (std::size_t attempt = 0;; ++attempt) {
-    ASSERT_LT(attempt, 60u) << "no run finished";
+    ASSERT_LT(attempt, 20u) << "no run finished";
+    // the bytes of the records already complete: a resumed run cuts a torn line off.
+    const std::uintmax_t complete = io::read_json_lines(records).complete_bytes;
     const pid_t pid = spawn(args + std::vector<std::string>{"--results", dir, "--out", path("resumed.json")});
     ASSERT_GT(pid, 0);
-    const int status = wait_for(pid, attempt < 10 ? Clock::duration(std::chrono::microseconds(delay_us(rng))) : std::chrono::minutes(5));
+    const int status = attempt == 0       ? -1
+                       : attempt < kKills ? wait_for_growth(pid, records, complete)
+                                          : wait_for(pid, std::chrono::minutes(5));
     if (status != -1) {
       ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
+      // only the last run may end by itself: each one before records at least a scene.
+      EXPECT_EQ(attempt, kKills) << "a run ended before its kill";
       break;
     }
     ASSERT_EQ(::kill(pid, SIGKILL), 0);
@@ -208,9 +230,8 @@ TEST_F(ExperimentCli, KilledAtRandomMomentsThenResumedGivesTheUninterruptedRun) 
     mid_run_kills += recorded > 0 && recorded < 6 ? 1 : 0;
   }
   std::cout << "[ killed " << kills << " times, " << mid_run_kills << " with some scenes recorded (" << torn
-            << " torn last lines); a whole run takes "
-            << std::chrono::duration_cast<std::chrono::milliseconds>(full).count() << " ms ]\n";
-  EXPECT_GE(kills, 3u);
+            << " torn last lines) ]\n";
+  EXPECT_EQ(kills, kKills);
   EXPECT_GE(mid_run_kills, 1u);
   EXPECT_EQ(io::read_json_lines(records).values.size(), 6u);
   EXPECT_EQ(io::parse_json(io::read_text_file(path("resumed.json")), "resumed.json"),

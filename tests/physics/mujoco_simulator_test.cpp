@@ -3,7 +3,6 @@
 
 #include "mog/physics/mujoco_simulator.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <thread>
@@ -77,8 +76,9 @@ TEST_F(Physics, SingleBoxCentredIsGraspedAndLifted) {
   EXPECT_EQ(r.held, std::vector<std::size_t>{0});
   EXPECT_NEAR(r.final_gap_m, 0.025, 5e-4);
   EXPECT_TRUE(r.gap_criterion_met);
-  EXPECT_LT(r.wall_time_s, 5.0);
+  // a check's cost in steps (97 today); its wall time is bench/simulation_bench.cpp's.
   EXPECT_GT(r.steps, 50u);
+  EXPECT_LT(r.steps, 200u);
 }
 
 // the kinematic lift (the default): the gripper follows the minimum-jerk profile to the
@@ -353,11 +353,15 @@ TEST(PhysicsFaults, AbsurdForceIsInconclusiveAndBounded) {
   model::Gripper g;
   g.force_n = 1e9;
   const model::Scene s = model::Scene::make({obj("cube", "small_yellow_cube", 0, 0, 0)}, g);
-  const auto start = std::chrono::steady_clock::now();
-  const SimulationResult r = make_mujoco_simulator(s)->simulate({0, 0, 0}, all(s));
+  const PhysicsOptions o;
+  const SimulationResult r = make_mujoco_simulator(s, o)->simulate({0, 0, 0}, all(s));
   EXPECT_EQ(r.verdict, Verdict::inconclusive);
   EXPECT_FALSE(r.reason.empty());
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 30.0);
+  // bounded in simulated time and steps (not in wall time, which is the machine's): it
+  // never runs past the longest close, lift and hold.
+  EXPECT_LE(r.sim_time_s, o.max_close_duration_s + o.lift_duration_s + o.hold_duration_s + 1e-9);
+  EXPECT_LE(r.steps, static_cast<std::size_t>(std::ceil(o.max_close_duration_s / o.timestep_s +
+                                                        (o.lift_duration_s + o.hold_duration_s) / o.lift_timestep_s)) + 1);
 }
 
 TEST(PhysicsFaults, TinyMassIsInconclusive) {
