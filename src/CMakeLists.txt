@@ -121,6 +121,8 @@ mog_module(pick DEPS mog::plan SOURCES
   pick/object_groups.cpp
   pick/observation.cpp
   pick/picking.cpp
+  pick/picker.cpp
+  pick/simulated_cell.cpp
   pick/robot.cpp)
 target_link_libraries(mog_experiments PRIVATE Threads::Threads)
 

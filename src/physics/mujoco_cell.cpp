@@ -88,7 +88,10 @@ class MujocoCell final : public PickingCell {
 
   const model::Scene& table() const override { return table_; }
   const CellOptions& options() const override { return options_; }
-  Execution execute(const grasp::Grasp& g, bool record_frames) override;
+  Execution execute(const grasp::Grasp& g, bool record_frames) override {
+    return execute_with(g, {options_.lift_height_m, options_.layout.bin.center}, record_frames);
+  }
+  Execution execute_with(const grasp::Grasp& g, const ArmMotion& motion, bool record_frames) override;
 
  private:
   // the table after an attempt from the final poses of its objects; fills `e`.
@@ -98,7 +101,7 @@ class MujocoCell final : public PickingCell {
   model::Scene table_;
 };
 
-Execution MujocoCell::execute(const grasp::Grasp& g, bool record_frames) {
+Execution MujocoCell::execute_with(const grasp::Grasp& g, const ArmMotion& motion, bool record_frames) {
   const auto wall_start = std::chrono::steady_clock::now();
   Execution e;
   const auto done = [&]() -> Execution {
@@ -107,6 +110,10 @@ Execution MujocoCell::execute(const grasp::Grasp& g, bool record_frames) {
   };
   if (!std::isfinite(g.x) || !std::isfinite(g.y) || !std::isfinite(g.theta)) {
     throw std::invalid_argument("execute: the grasp must be finite");
+  }
+  if (!std::isfinite(motion.lift_height_m) || motion.lift_height_m <= 0.0 || motion.lift_height_m > 2.0 ||
+      !std::isfinite(motion.drop_m.x) || !std::isfinite(motion.drop_m.y)) {
+    throw std::invalid_argument("execute: the lift must be in (0, 2] m and the drop point finite");
   }
   if (table_.size() == 0) {
     e.outcome = AttemptOutcome::missed;
@@ -143,10 +150,10 @@ Execution MujocoCell::execute(const grasp::Grasp& g, bool record_frames) {
     const mjModel* m = world.lift_model();
     const std::vector<double> z0 = world.heights(run);
     const CellOptions& o = options_;
-    const double lift_time = detail::minimum_jerk_duration(o.lift_height_m, o.arm_speed_mps, o.arm_acceleration_mps2);
-    const double rise = world.lift(run, m, o.lift_height_m, lift_time, o.hold_s);
+    const double lift_time = detail::minimum_jerk_duration(motion.lift_height_m, o.arm_speed_mps, o.arm_acceleration_mps2);
+    const double rise = world.lift(run, m, motion.lift_height_m, lift_time, o.hold_s);
     for (const std::size_t i : world.risen(run, rise, z0)) lifted[i] = true;
-    const geom::Vec2 to_bin = o.layout.bin.center - geom::Vec2{g.x, g.y};
+    const geom::Vec2 to_bin = motion.drop_m - geom::Vec2{g.x, g.y};
     const double carry_time = detail::minimum_jerk_duration(geom::norm(to_bin), o.arm_speed_mps, o.arm_acceleration_mps2);
     world.carry(run, m, to_bin, carry_time, o.hold_s);
     // objects dropped on the way come to rest before the jaws open over the bin.

@@ -2,13 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <map>
-#include <set>
-#include <stdexcept>
 
 #include "mog/model/input_error.hpp"
-#include "mog/pick/object_groups.hpp"
+#include "mog/pick/cell.hpp"
+#include "mog/pick/picker.hpp"
+#include "mog/pick/simulated_cell.hpp"
 
 namespace mog::pick {
 
@@ -56,173 +54,51 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-void check_options(const PickingOptions& o) {
-  const bool ok = std::isfinite(o.motion_time_s) && o.motion_time_s >= 0.0 && o.motion_time_s <= 3600.0 &&
-                  o.max_attempts >= 1 && std::isfinite(o.time_limit_s) && o.time_limit_s >= 0.0;
-  if (!ok) throw std::invalid_argument("PickingOptions: motion time, attempt limit or time limit out of range");
-}
-
-std::vector<std::string> ids_of(const model::Scene& s, const ObjectGroup& g) {
-  std::vector<std::string> ids;
-  ids.reserve(g.size());
-  for (const std::size_t i : g) ids.push_back(s.object(i).id());
-  std::sort(ids.begin(), ids.end());
-  return ids;
-}
-
-// what the planner tries this attempt, in order: ranked groups, or the objects in a
-// random order.
-std::vector<ObjectGroup> what_to_try(const model::Scene& seen, PickMode mode, model::Rng& draws) {
-  std::vector<ObjectGroup> order;
-  if (mode == PickMode::multi) {
-    order = create_object_groups(seen, group_radius(seen.gripper()));
-    rank_object_groups(order);
-    return order;
-  }
-  std::vector<std::size_t> objects(seen.size());
-  for (std::size_t i = 0; i < objects.size(); ++i) objects[i] = i;
-  draws.shuffle(std::span<std::size_t>(objects));
-  for (const std::size_t i : objects) order.push_back({i});
-  return order;
-}
-
-// the table changed between two observations when an object appeared, vanished, or moved
-// beyond what the camera's noise explains.
-class ChangeDetector {
- public:
-  explicit ChangeDetector(const model::PoseSigma& noise)
-      : distance_m_(1e-3 + 4.0 * std::sqrt(2.0) * noise.xy_m),
-        angle_rad_(0.0174532925199432958 + 4.0 * std::sqrt(2.0) * noise.theta_rad) {}
-
-  // true when `seen` differs from the last observation given (and remembers it).
-  bool changed(const model::Scene& seen) {
-    std::map<std::string, geom::Pose2> now;
-    for (const model::SceneObject& o : seen.objects()) now.emplace(o.id(), o.pose());
-    bool changed = now.size() != last_.size();
-    for (const auto& [id, p] : now) {
-      const auto it = last_.find(id);
-      if (it == last_.end()) {
-        changed = true;
-        break;
-      }
-      const geom::Pose2& q = it->second;
-      if (std::hypot(p.x - q.x, p.y - q.y) > distance_m_ || std::abs(model::wrap_angle(p.theta - q.theta)) > angle_rad_) {
-        changed = true;
-        break;
-      }
+// Alg. 1 between a cell and a picker: observe, step, execute, report, until no step.
+void drive(Cell& cell, Picker& picker, const AttemptCallback& on_attempt) {
+  std::size_t announced = 0;
+  const auto announce = [&] {
+    for (; announced < picker.attempts().size(); ++announced) {
+      const AttemptRecord& a = picker.attempts()[announced];
+      if (on_attempt) on_attempt(a, a.objects_after);
     }
-    last_ = std::move(now);
-    return changed;
+  };
+  for (;;) {
+    std::optional<model::ResolvedObservation> obs;
+    try {
+      obs = cell.observe();
+    } catch (const InputError& e) {
+      picker.observation_failed(std::string("the camera's observations overlap beyond the tolerance: ") + e.what());
+      return;
+    }
+    const std::optional<Step> step = picker.next(*obs);
+    announce();
+    if (!step) return;
+    picker.report(*step, cell.execute(*step));
+    announce();
   }
-
- private:
-  double distance_m_;
-  double angle_rad_;
-  std::map<std::string, geom::Pose2> last_;
-};
-
-std::string joined(const std::vector<std::string>& ids) {
-  std::string s;
-  for (const std::string& id : ids) s += (s.empty() ? "" : ", ") + id;
-  return s;
 }
 
 }  // namespace
 
-PickingResult run_picking(physics::PickingCell& cell, const PickingOptions& o, const AttemptCallback& on_attempt) {
-  check_options(o);
+PickingResult run_picking(Cell& cell, const PickingOptions& o, const AttemptCallback& on_attempt) {
   const auto wall_start = Clock::now();
-  PickingResult result;
-  result.mode = o.mode;
-  result.objects_total = cell.table().size();
-  model::Rng camera_rng(o.seed);
-  model::Rng draw_rng(o.seed ^ 0x5851f42d4c957f2dull);
-  ChangeDetector detector(o.camera.noise);
-  // groups whose grasp failed since the table last changed: planning them again on the
-  // same table would give the same failed grasp.
-  std::set<std::vector<std::string>> failed;
-  double attempt_time = 0.0;
+  Picker picker(o);
+  drive(cell, picker, on_attempt);
+  PickingResult result = picker.result();
+  result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  return result;
+}
 
-  for (;;) {
-    if (cell.table().size() == 0) {
-      result.stop = StopReason::table_clear;
-      result.stop_detail = "the table is clear";
-      break;
-    }
-    if (result.attempts.size() >= o.max_attempts) {
-      result.stop = StopReason::attempt_limit;
-      result.stop_detail = "stopped after " + std::to_string(o.max_attempts) + " attempts";
-      break;
-    }
-    if (o.time_limit_s > 0.0 && attempt_time >= o.time_limit_s) {
-      result.stop = StopReason::time_limit;
-      result.stop_detail = "stopped after the time limit of " + std::to_string(o.time_limit_s) + " s";
-      break;
-    }
-    std::optional<model::ResolvedObservation> obs;
-    try {
-      obs = observe(cell.table(), o.camera, camera_rng);
-    } catch (const InputError& e) {
-      result.stop = StopReason::observation;
-      result.stop_detail = std::string("the camera's observations overlap beyond the tolerance: ") + e.what();
-      break;
-    }
-    const model::Scene& seen = obs->scene;
-    if (detector.changed(seen)) failed.clear();
-
-    AttemptRecord a;
-    a.index = result.attempts.size() + 1;
-    a.objects_before = seen.size();
-    a.observation_adjustment_m = obs->max_adjustment_m;
-    std::optional<plan::PlanResult> plan;
-    std::vector<std::string> plan_ids;
-    std::size_t skipped = 0;
-    for (const ObjectGroup& g : what_to_try(seen, o.mode, draw_rng)) {
-      std::vector<std::string> ids = ids_of(seen, g);
-      if (failed.contains(ids)) {
-        ++skipped;
-        continue;
-      }
-      plan::PlanResult r = plan::plan_grasp(seen, g, o.planner, o.planner_physics);
-      ++a.groups_planned;
-      a.simulations += r.simulated;
-      a.planning_time_s += r.planning_time_s;
-      if (r.found) {
-        plan = std::move(r);
-        plan_ids = std::move(ids);
-        break;
-      }
-    }
-    if (!plan) {
-      result.final_planning_time_s = a.planning_time_s;
-      result.stop = StopReason::no_grasp;
-      result.stop_detail = "the planner found no grasp for any of the " + std::to_string(a.groups_planned) +
-                           (o.mode == PickMode::multi ? " groups" : " objects") + " on the table";
-      if (skipped > 0) {
-        result.stop_detail += " (" + std::to_string(skipped) + " more skipped: their grasps failed on this table)";
-      }
-      break;
-    }
-    a.group = plan_ids;
-    a.grasp = *plan->grasp;
-    a.motion_time_s = o.motion_time_s;
-    if (o.record) {
-      a.table = cell.table();
-      a.observed = seen;
-    }
-    a.execution = cell.execute(a.grasp, o.record);
-    a.objects_after = cell.table().size();
-    attempt_time += a.planning_time_s + a.motion_time_s;
-    result.picked.insert(result.picked.end(), a.execution.picked.begin(), a.execution.picked.end());
-    result.fell_off.insert(result.fell_off.end(), a.execution.fell_off.begin(), a.execution.fell_off.end());
-    if (a.execution.outcome != physics::AttemptOutcome::picked) failed.insert(plan_ids);
-    result.attempts.push_back(std::move(a));
-    if (on_attempt) on_attempt(result.attempts.back(), cell.table().size());
-  }
-
+PickingResult run_picking(physics::PickingCell& cell, const PickingOptions& o, const AttemptCallback& on_attempt) {
+  const auto wall_start = Clock::now();
+  Picker picker(o);
+  SimulatedCell sim(cell, o);
+  drive(sim, picker, on_attempt);
+  PickingResult result = picker.state().result;
+  // the objects left are the cell's: the camera may have given up after the last attempt.
   for (const model::SceneObject& obj : cell.table().objects()) result.objects_left.push_back(obj.id());
-  if (!result.objects_left.empty()) result.stop_detail += "; left on the table: " + joined(result.objects_left);
-  if (!result.fell_off.empty()) result.stop_detail += "; fell off the table: " + joined(result.fell_off);
+  result.stop_detail += end_detail(result.objects_left, result.fell_off);
   if (o.record) result.final_table = cell.table();
   result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   return result;

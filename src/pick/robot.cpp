@@ -1,5 +1,7 @@
 #include "mog/pick/robot.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <numbers>
 
@@ -86,6 +88,14 @@ void validate_robot(const Robot& r, const std::string& source) {
     throw InputError(source, "bin_drop",
                      "lies " + num(dist) + " m from the robot's base, beyond its reach of " + num(r.reach_m) + " m");
   }
+  for (const auto& [name, field] : {std::pair{&r.base_frame, "base_frame"}, std::pair{&r.tool_frame, "tool_frame"}}) {
+    const bool ok = !name->empty() && name->size() <= 256 && std::all_of(name->begin(), name->end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '/' || c == '-';
+    });
+    if (!ok) {
+      throw InputError(source, field, "must be a frame name of letters, digits, '_', '/' and '-', got \"" + *name + "\"");
+    }
+  }
 }
 
 RobotGrasp to_robot_frame(const grasp::Grasp& g_T, const model::Gripper& gripper, double plate_bottom_m,
@@ -123,8 +133,9 @@ RobotGrasp to_robot_frame(const grasp::Grasp& g_T, const model::Gripper& gripper
   const double n = std::sqrt(x_B.x * x_B.x + x_B.y * x_B.y + x_B.z * x_B.z);
   x_B = (1.0 / n) * x_B;
   out.drop_pose = flange(frame(x_B, cross(z_B, x_B), z_B, drop_B), robot.tcp_offset_m);
-  out.pre_grasp_approach = {"tool", {0.0, 0.0, 1.0}, robot.approach_distance_m, 0.5 * robot.approach_distance_m};
-  out.post_grasp_retreat = {"base", up_B, robot.lift_height_m, 0.5 * robot.lift_height_m};
+  out.frame_id = robot.base_frame;
+  out.pre_grasp_approach = {robot.tool_frame, {0.0, 0.0, 1.0}, robot.approach_distance_m, 0.5 * robot.approach_distance_m};
+  out.post_grasp_retreat = {robot.base_frame, up_B, robot.lift_height_m, 0.5 * robot.lift_height_m};
   out.pre_grasp_opening_m = gripper.opening_m;
   out.grasp_opening_m = 0.0;
   out.grasp_force_n = gripper.force_n;
@@ -143,6 +154,11 @@ grasp::Grasp from_robot_frame(const Pose3& grasp_pose_B, const Robot& robot) {
   if (theta < 0.0) theta += std::numbers::pi;
   if (theta >= std::numbers::pi) theta -= std::numbers::pi;
   return {tcp.x, tcp.y, theta};
+}
+
+model::Vec3 tcp_position(const Pose3& flange_pose_B, const Robot& robot) {
+  const Vec3 z = column(rotation_of(flange_pose_B.orientation), 2);
+  return flange_pose_B.position + robot.tcp_offset_m * z;
 }
 
 Transform3 rotation_of(const std::array<double, 4>& q) {

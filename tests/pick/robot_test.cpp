@@ -79,7 +79,9 @@ TEST(Robot, ApproachAxisPointsDownIntoTheTableAndClosingAxisAlongTheta) {
   EXPECT_NEAR(post_T.y, flange_T.y, 1e-12);
   EXPECT_DOUBLE_EQ(rg.pre_grasp_opening_m, 0.075);
   EXPECT_DOUBLE_EQ(rg.grasp_force_n, 100.0);
-  EXPECT_EQ(rg.pre_grasp_approach.frame_id, "tool");
+  EXPECT_EQ(rg.pre_grasp_approach.frame_id, r.tool_frame);
+  EXPECT_EQ(rg.post_grasp_retreat.frame_id, r.base_frame);
+  EXPECT_EQ(rg.frame_id, "base_link");
   EXPECT_DOUBLE_EQ(rg.pre_grasp_approach.direction.z, 1.0);
 }
 

@@ -2,8 +2,10 @@
 // A small seeded random generator whose stream is the same on every platform and
 // standard library (std::uniform_*_distribution is not), so seeded results reproduce.
 
+#include <array>
 #include <cstdint>
 #include <span>
+#include <stdexcept>
 #include <utility>
 
 namespace mog::model {
@@ -20,6 +22,20 @@ class Rng {
       s = z ^ (z >> 31);
     }
   }
+
+  /// The four words of the generator's state, to save a stream and resume it later.
+  using State = std::array<std::uint64_t, 4>;
+
+  /// The generator at a saved state (state()): it continues that stream. The all-zero
+  /// state, which xoshiro never reaches, is refused: std::invalid_argument.
+  static Rng from_state(const State& s) {
+    if (s == State{}) throw std::invalid_argument("Rng::from_state: the all-zero state");
+    Rng r(0);
+    r.state_ = s;
+    return r;
+  }
+
+  [[nodiscard]] State state() const { return state_; }
 
   /// Next 64 random bits.
   std::uint64_t next() {
@@ -54,7 +70,7 @@ class Rng {
 
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-  std::uint64_t state_[4] = {};
+  State state_{};
 };
 
 }  // namespace mog::model

@@ -92,6 +92,12 @@ struct Execution {
   std::vector<Frame> frames;
 };
 
+/// How the arm moves an attempt's load (table frame, m), as a robot-frame step says.
+struct ArmMotion {
+  double lift_height_m = 0.10;   ///< straight up after closing
+  geom::Vec2 drop_m{0.45, 0.0};  ///< where the load is carried, over the bin
+};
+
 /// The cell. Not copyable; one thread at a time.
 class PickingCell {
  public:
@@ -110,6 +116,13 @@ class PickingCell {
   /// throws for a broken simulation: that is the inconclusive outcome and the table
   /// stays as it was.
   virtual Execution execute(const grasp::Grasp& g, bool record_frames = false) = 0;
+  /// execute() with the lift and carry of `motion` in place of the options' lift height
+  /// and the bin's centre. This default, for cells that do not model the arm's path,
+  /// ignores `motion`.
+  virtual Execution execute_with(const grasp::Grasp& g, const ArmMotion& motion, bool record_frames) {
+    static_cast<void>(motion);
+    return execute(g, record_frames);
+  }
   [[nodiscard]] virtual const CellOptions& options() const = 0;
 };
 

@@ -12,6 +12,7 @@
 
 #include "mog/physics/picking_cell.hpp"
 #include "mog/pick/observation.hpp"
+#include "mog/pick/robot.hpp"
 #include "mog/plan/grasp_planner.hpp"
 
 namespace mog::pick {
@@ -55,6 +56,9 @@ struct PickingOptions {
   std::uint64_t seed = 0;
   /// Keep each attempt's table and the cell's frames (for replays).
   bool record = false;
+  /// The robot that executes the grasps: with one, each step also gives its grasp in the
+  /// robot's base frame, and the simulated cell executes that (docs/robot.md).
+  std::optional<Robot> robot;
 };
 
 /// One attempt: a planned grasp executed in the cell.
@@ -70,6 +74,8 @@ struct AttemptRecord {
   std::size_t objects_after = 0;
   double observation_adjustment_m = 0.0; ///< largest pose change resolving the observation
   physics::Execution execution;          ///< what the cell did
+  /// The grasp in the robot's base frame, when the run has a robot.
+  std::optional<RobotGrasp> robot;
   /// With record: the true table and the observation the attempt was planned on.
   std::optional<model::Scene> table;
   std::optional<model::Scene> observed;
@@ -113,11 +119,19 @@ PickingMetrics compute_metrics(const PickingResult& r);
 /// Called after each attempt with the record and the objects left on the table.
 using AttemptCallback = std::function<void(const AttemptRecord&, std::size_t objects_left)>;
 
-/// Runs Alg. 1 (or the baseline) until the table is clear or a limit is reached. The
-/// planner sees only the camera's observations of the cell, never its true state.
-/// Deterministic for a seed (timings aside), whatever planner.threads is. Throws
-/// std::invalid_argument for options out of range.
+/// Runs Alg. 1 (or the baseline) until the table is clear or a limit is reached: a
+/// Picker (pick/picker.hpp) driving the cell through its camera (SimulatedCell, seeded by
+/// options.seed). The planner sees only the camera's observations of the cell, never its
+/// true state. Deterministic for a seed (timings aside), whatever planner.threads is.
+/// Throws std::invalid_argument for options out of range.
 PickingResult run_picking(physics::PickingCell& cell, const PickingOptions& options,
                           const AttemptCallback& on_attempt = {});
+
+class Cell;
+
+/// The same loop on any camera and arm (pick/cell.hpp), e.g. a user's robot: the objects
+/// left are those of the last observation. `on_attempt` is called as each attempt is
+/// settled, with its objects_after.
+PickingResult run_picking(Cell& cell, const PickingOptions& options, const AttemptCallback& on_attempt = {});
 
 }  // namespace mog::pick

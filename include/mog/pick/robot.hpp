@@ -45,18 +45,24 @@ struct Robot {
   double neutral_yaw_rad = 0.0;
   /// How far from the base origin the TCP can go (m): a UR5's 0.85 m.
   double reach_m = 0.85;
+  /// The names of the base frame and of the flange frame, for the frame_id of the
+  /// robot-frame poses and moves: a UR's "base_link" and "tool0" (whose z axis points
+  /// out of the flange, as F's).
+  std::string base_frame = "base_link";
+  std::string tool_frame = "tool0";
 };
 
 /// Throws InputError naming `source`, the field and the value when base_from_table is not
 /// a rigid transform, a distance is not finite or out of range (tcp offset [0, 1] m,
-/// approach and lift (0, 1] m, reach (0, 5] m), the yaw is not finite, or the bin's drop
-/// point lies below the table or beyond the reach.
+/// approach and lift (0, 1] m, reach (0, 5] m), the yaw is not finite, the bin's drop
+/// point lies below the table or beyond the reach, or a frame name is empty or holds
+/// other than letters, digits, '_', '/' and '-'.
 void validate_robot(const Robot& robot, const std::string& source);
 
 /// A straight move of the gripper, as moveit_msgs/GripperTranslation: a unit direction
 /// in a named frame and a distance (m).
 struct GripperTranslation {
-  std::string frame_id;      ///< "tool" (the TCP frame) or "base"
+  std::string frame_id;      ///< Robot::tool_frame (axes of the TCP and the flange) or Robot::base_frame
   model::Vec3 direction;     ///< unit vector
   double desired_distance_m = 0.0;
   double min_distance_m = 0.0;
@@ -65,6 +71,7 @@ struct GripperTranslation {
 /// A grasp as the robot executes it. Poses are the flange's (MoveIt's grasp_pose is the
 /// pose of the end effector's parent link) in the base frame; `tcp` the TCP's.
 struct RobotGrasp {
+  std::string frame_id;               ///< the base frame's name (Robot::base_frame), of every pose
   grasp::Grasp grasp_T;               ///< the table-frame grasp, theta chosen by the neutral yaw
   double wrist_yaw_rad = 0.0;         ///< the tool x axis' angle in the base frame
   Pose3 pre_grasp_pose;               ///< above the grasp by the approach distance
@@ -89,6 +96,10 @@ RobotGrasp to_robot_frame(const grasp::Grasp& g_T, const model::Gripper& gripper
 /// the TCP and theta of the tool's y axis, in [0, pi) (a grasp at theta equals one at
 /// theta + pi).
 grasp::Grasp from_robot_frame(const Pose3& grasp_pose_B, const Robot& robot);
+
+/// The TCP's position (base frame, m) when the flange is at `flange_pose_B`: tcp_offset
+/// along the flange's z axis.
+model::Vec3 tcp_position(const Pose3& flange_pose_B, const Robot& robot);
 
 /// The rotation of a unit quaternion (x, y, z, w) as a transform without translation, and
 /// the quaternion (w >= 0) of a transform's rotation.

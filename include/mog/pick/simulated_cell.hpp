@@ -1,0 +1,41 @@
+#pragma once
+// The simulated picking cell behind its camera, as a Cell: what run_picking drives, and
+// what stands in for a robot in mog.pick(cell=...) and examples/python/robot_loop.py.
+
+#include <optional>
+
+#include "mog/model/rng.hpp"
+#include "mog/physics/picking_cell.hpp"
+#include "mog/pick/cell.hpp"
+
+namespace mog::pick {
+
+/// The camera of a run's options over a physics::PickingCell. With options.robot the cell
+/// executes what a robot is sent: the grasp is the step's grasp_pose mapped back to the
+/// table frame (from_robot_frame), the gripper rises by the retreat's distance, and the
+/// load goes to the drop pose; without a robot it executes the step's table-frame grasp.
+class SimulatedCell final : public Cell {
+ public:
+  /// The camera's noise is drawn from options.seed, as run_picking's. Throws InputError
+  /// (source "robot") for an invalid robot or a drop point outside the plant's bin
+  /// (path "bin_drop"). `plant` must outlive the cell.
+  SimulatedCell(physics::PickingCell& plant, const PickingOptions& options);
+
+  /// observe() of the plant's true table with the options' camera.
+  model::ResolvedObservation observe() override;
+  /// Executes `step` in the plant (see the class). Throws InputError (source "step") when
+  /// the cell has a robot and the step has no robot-frame poses.
+  StepReport execute(const Step& step) override;
+
+  [[nodiscard]] physics::PickingCell& plant() { return plant_; }
+  [[nodiscard]] const std::optional<Robot>& robot() const { return robot_; }
+
+ private:
+  physics::PickingCell& plant_;
+  CameraOptions camera_;
+  model::Rng camera_rng_;
+  std::optional<Robot> robot_;
+  bool record_ = false;
+};
+
+}  // namespace mog::pick

@@ -1,0 +1,321 @@
+#include "mog/pick/picker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "mog/grasp/grasp.hpp"
+#include "mog/model/input_error.hpp"
+#include "mog/pick/object_groups.hpp"
+
+namespace mog::pick {
+
+StepReport StepReport::picked(std::vector<std::string> ids) {
+  StepReport r;
+  r.execution.outcome = ids.empty() ? physics::AttemptOutcome::missed : physics::AttemptOutcome::picked;
+  if (ids.empty()) r.execution.reason = "the robot reported that nothing reached the bin";
+  r.execution.picked = std::move(ids);
+  return r;
+}
+
+StepReport StepReport::success() {
+  StepReport r;
+  r.execution.outcome = physics::AttemptOutcome::picked;
+  r.picked_known = false;
+  return r;
+}
+
+StepReport StepReport::failed() { return picked({}); }
+
+namespace {
+
+void check_options(const PickingOptions& o) {
+  const bool ok = std::isfinite(o.motion_time_s) && o.motion_time_s >= 0.0 && o.motion_time_s <= 3600.0 &&
+                  o.max_attempts >= 1 && std::isfinite(o.time_limit_s) && o.time_limit_s >= 0.0;
+  if (!ok) throw std::invalid_argument("PickingOptions: motion time, attempt limit or time limit out of range");
+  if (o.robot) validate_robot(*o.robot, "robot");
+}
+
+std::vector<std::string> ids_of(const model::Scene& s, const ObjectGroup& g) {
+  std::vector<std::string> ids;
+  ids.reserve(g.size());
+  for (const std::size_t i : g) ids.push_back(s.object(i).id());
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+// what the planner tries this attempt, in order: ranked groups, or the objects in a
+// random order.
+std::vector<ObjectGroup> what_to_try(const model::Scene& seen, PickMode mode, model::Rng& draws) {
+  std::vector<ObjectGroup> order;
+  if (mode == PickMode::multi) {
+    order = create_object_groups(seen, group_radius(seen.gripper()));
+    rank_object_groups(order);
+    return order;
+  }
+  std::vector<std::size_t> objects(seen.size());
+  for (std::size_t i = 0; i < objects.size(); ++i) objects[i] = i;
+  draws.shuffle(std::span<std::size_t>(objects));
+  for (const std::size_t i : objects) order.push_back({i});
+  return order;
+}
+
+// the table changed between two observations when an object appeared, vanished, or moved
+// beyond what the camera's noise explains.
+class ChangeDetector {
+ public:
+  ChangeDetector(const model::PoseSigma& noise, std::map<std::string, geom::Pose2>& last)
+      : distance_m_(1e-3 + 4.0 * std::sqrt(2.0) * noise.xy_m),
+        angle_rad_(0.0174532925199432958 + 4.0 * std::sqrt(2.0) * noise.theta_rad),
+        last_(last) {}
+
+  // true when `seen` differs from the last observation given (and remembers it).
+  bool changed(const model::Scene& seen) {
+    std::map<std::string, geom::Pose2> now;
+    for (const model::SceneObject& o : seen.objects()) now.emplace(o.id(), o.pose());
+    bool changed = now.size() != last_.size();
+    for (const auto& [id, p] : now) {
+      const auto it = last_.find(id);
+      if (it == last_.end()) {
+        changed = true;
+        break;
+      }
+      const geom::Pose2& q = it->second;
+      if (std::hypot(p.x - q.x, p.y - q.y) > distance_m_ || std::abs(model::wrap_angle(p.theta - q.theta)) > angle_rad_) {
+        changed = true;
+        break;
+      }
+    }
+    last_ = std::move(now);
+    return changed;
+  }
+
+ private:
+  double distance_m_;
+  double angle_rad_;
+  std::map<std::string, geom::Pose2>& last_;
+};
+
+// the time of the attempts so far: planning + motion, summed in attempt order.
+double attempt_time(const std::vector<AttemptRecord>& attempts) {
+  double t = 0.0;
+  for (const AttemptRecord& a : attempts) t += a.planning_time_s + a.motion_time_s;
+  return t;
+}
+
+}  // namespace
+
+std::string end_detail(const std::vector<std::string>& objects_left, const std::vector<std::string>& fell_off) {
+  const auto joined = [](const std::vector<std::string>& ids) {
+    std::string s;
+    for (const std::string& id : ids) s += (s.empty() ? "" : ", ") + id;
+    return s;
+  };
+  std::string s;
+  if (!objects_left.empty()) s += "; left on the table: " + joined(objects_left);
+  if (!fell_off.empty()) s += "; fell off the table: " + joined(fell_off);
+  return s;
+}
+
+Step step_of(const AttemptRecord& a) {
+  Step s;
+  s.attempt = a.index;
+  s.group = a.group;
+  s.grasp = a.grasp;
+  s.robot = a.robot;
+  s.groups_planned = a.groups_planned;
+  s.simulations = a.simulations;
+  s.planning_time_s = a.planning_time_s;
+  s.objects_seen = a.objects_before;
+  return s;
+}
+
+Picker::Picker(const PickingOptions& options) : draws_(options.seed ^ 0x5851f42d4c957f2dull) {
+  check_options(options);
+  state_.options = options;
+  state_.result.mode = options.mode;
+  state_.draws = draws_.state();
+}
+
+Picker::Picker(PickerState state) : state_(std::move(state)), draws_(model::Rng::from_state(state_.draws)) {
+  check_options(state_.options);
+  state_.result.mode = state_.options.mode;
+}
+
+std::optional<Step> Picker::pending() const {
+  if (!state_.pending) return std::nullopt;
+  return step_of(*state_.pending);
+}
+
+bool Picker::at_limit() const {
+  const PickingOptions& o = state_.options;
+  return state_.result.attempts.size() >= o.max_attempts ||
+         (o.time_limit_s > 0.0 && attempt_time(state_.result.attempts) >= o.time_limit_s);
+}
+
+void Picker::settle(AttemptRecord a) {
+  PickingResult& result = state_.result;
+  result.picked.insert(result.picked.end(), a.execution.picked.begin(), a.execution.picked.end());
+  result.fell_off.insert(result.fell_off.end(), a.execution.fell_off.begin(), a.execution.fell_off.end());
+  if (a.execution.outcome != physics::AttemptOutcome::picked) state_.failed.insert(a.group);
+  result.attempts.push_back(std::move(a));
+  state_.pending.reset();
+  state_.pending_report = PendingReport::none;
+}
+
+void Picker::settle_pending(const model::Scene& seen) {
+  if (!state_.pending) return;
+  AttemptRecord a = std::move(*state_.pending);
+  // what the step did, as the table now shows it: the objects gone since it was planned.
+  std::vector<std::string> gone;
+  for (const auto& [id, pose] : state_.last_planned) {
+    if (!seen.find(id)) gone.push_back(id);
+  }
+  physics::Execution& e = a.execution;
+  e.picked = std::move(gone);
+  if (state_.pending_report == PendingReport::success || !e.picked.empty()) {
+    e.outcome = physics::AttemptOutcome::picked;
+  } else {
+    e.outcome = physics::AttemptOutcome::missed;
+    e.reason = "no object was gone from the table after the step";
+  }
+  a.objects_after = seen.size();
+  settle(std::move(a));
+}
+
+void Picker::report(const Step& step, StepReport outcome) {
+  if (!state_.pending) throw InputError("report", {}, "no step is waiting for its outcome");
+  AttemptRecord& a = *state_.pending;
+  if (step.attempt != a.index || step.group != a.group) {
+    throw InputError("report", "attempt",
+                     "the step reported is attempt " + std::to_string(step.attempt) + ", the step waiting is attempt " +
+                         std::to_string(a.index));
+  }
+  if (state_.pending_report != PendingReport::none) {
+    throw InputError("report", {}, "attempt " + std::to_string(a.index) + " was reported already");
+  }
+  for (const std::string& id : outcome.execution.picked) {
+    if (!state_.last_planned.contains(id)) {
+      throw InputError("report", "picked",
+                       "object \"" + id + "\" was not on the table when attempt " + std::to_string(a.index) +
+                           " was planned");
+    }
+  }
+  if (outcome.table && state_.options.record) a.table = std::move(outcome.table);
+  if (!outcome.picked_known) {
+    state_.pending_report = PendingReport::success;
+    return;
+  }
+  a.execution = std::move(outcome.execution);
+  const std::size_t gone = a.execution.picked.size() + a.execution.fell_off.size();
+  a.objects_after = a.objects_before - std::min(gone, a.objects_before);
+  settle(std::move(a));
+}
+
+std::optional<Step> Picker::stop(StopReason reason, std::string detail) {
+  state_.stopped = true;
+  state_.result.stop = reason;
+  state_.result.stop_detail = std::move(detail);
+  return std::nullopt;
+}
+
+void Picker::observation_failed(const std::string& detail) {
+  const PickingOptions& o = state_.options;
+  if (state_.result.attempts.size() >= o.max_attempts) {
+    stop(StopReason::attempt_limit, "stopped after " + std::to_string(o.max_attempts) + " attempts");
+  } else if (o.time_limit_s > 0.0 && attempt_time(state_.result.attempts) >= o.time_limit_s) {
+    stop(StopReason::time_limit, "stopped after the time limit of " + std::to_string(o.time_limit_s) + " s");
+  } else {
+    stop(StopReason::observation, detail);
+  }
+}
+
+std::optional<Step> Picker::next(const model::Scene& seen) {
+  model::ResolvedObservation obs{seen, {}, {}, 0.0, 0};
+  return next(obs);
+}
+
+std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
+  const PickingOptions& o = state_.options;
+  const model::Scene& seen = obs.scene;
+  settle_pending(seen);
+  if (!state_.started) {
+    state_.started = true;
+    state_.result.objects_total = seen.size();
+  }
+  state_.on_table.clear();
+  for (const model::SceneObject& obj : seen.objects()) state_.on_table.push_back(obj.id());
+  state_.stopped = false;
+  state_.result.final_planning_time_s = 0.0;
+
+  if (seen.size() == 0) return stop(StopReason::table_clear, "the table is clear");
+  if (state_.result.attempts.size() >= o.max_attempts) {
+    return stop(StopReason::attempt_limit, "stopped after " + std::to_string(o.max_attempts) + " attempts");
+  }
+  if (o.time_limit_s > 0.0 && attempt_time(state_.result.attempts) >= o.time_limit_s) {
+    return stop(StopReason::time_limit, "stopped after the time limit of " + std::to_string(o.time_limit_s) + " s");
+  }
+  // groups whose grasp failed since the table last changed: planning them again on the
+  // same table would give the same failed grasp.
+  std::set<std::vector<std::string>>& failed = state_.failed;
+  if (ChangeDetector(o.camera.noise, state_.last_planned).changed(seen)) failed.clear();
+
+  AttemptRecord a;
+  a.index = state_.result.attempts.size() + 1;
+  a.objects_before = seen.size();
+  a.observation_adjustment_m = obs.max_adjustment_m;
+  std::optional<plan::PlanResult> plan;
+  std::vector<std::string> plan_ids;
+  ObjectGroup plan_group;
+  std::size_t skipped = 0;
+  for (const ObjectGroup& g : what_to_try(seen, o.mode, draws_)) {
+    std::vector<std::string> ids = ids_of(seen, g);
+    if (failed.contains(ids)) {
+      ++skipped;
+      continue;
+    }
+    plan::PlanResult r = plan::plan_grasp(seen, g, o.planner, o.planner_physics);
+    ++a.groups_planned;
+    a.simulations += r.simulated;
+    a.planning_time_s += r.planning_time_s;
+    if (r.found) {
+      plan = std::move(r);
+      plan_ids = std::move(ids);
+      plan_group = g;
+      break;
+    }
+  }
+  state_.draws = draws_.state();
+  if (!plan) {
+    state_.result.final_planning_time_s = a.planning_time_s;
+    std::string detail = "the planner found no grasp for any of the " + std::to_string(a.groups_planned) +
+                         (o.mode == PickMode::multi ? " groups" : " objects") + " on the table";
+    if (skipped > 0) {
+      detail += " (" + std::to_string(skipped) + " more skipped: their grasps failed on this table)";
+    }
+    return stop(StopReason::no_grasp, std::move(detail));
+  }
+  a.group = plan_ids;
+  a.grasp = *plan->grasp;
+  a.motion_time_s = o.motion_time_s;
+  if (o.robot) {
+    a.robot = to_robot_frame(a.grasp, seen.gripper(), grasp::plate_bottom_height(seen, plan_group), *o.robot);
+  }
+  if (o.record) a.observed = seen;
+  state_.pending = std::move(a);
+  state_.pending_report = PendingReport::none;
+  return step_of(*state_.pending);
+}
+
+PickingResult Picker::result() const {
+  PickingResult r = state_.result;
+  r.objects_left = state_.on_table;
+  if (!state_.stopped) {
+    r.stop_detail = state_.pending ? "attempt " + std::to_string(state_.pending->index) + " waits for its outcome"
+                                   : "the run goes on";
+  }
+  r.stop_detail += end_detail(r.objects_left, r.fell_off);
+  return r;
+}
+
+}  // namespace mog::pick

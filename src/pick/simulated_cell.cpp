@@ -1,0 +1,44 @@
+#include "mog/pick/simulated_cell.hpp"
+
+#include "mog/model/input_error.hpp"
+#include "mog/model/scene.hpp"
+
+namespace mog::pick {
+
+SimulatedCell::SimulatedCell(physics::PickingCell& plant, const PickingOptions& options)
+    : plant_(plant), camera_(options.camera), camera_rng_(options.seed), robot_(options.robot), record_(options.record) {
+  if (!robot_) return;
+  validate_robot(*robot_, "robot");
+  const physics::Rect& bin = plant_.options().layout.bin;
+  if (!bin.contains({robot_->bin_drop_T.x, robot_->bin_drop_T.y})) {
+    throw InputError("robot", "bin_drop",
+                     "the drop point (" + format_number(robot_->bin_drop_T.x) + ", " + format_number(robot_->bin_drop_T.y) +
+                         ") m lies outside the cell's bin (" + format_number(bin.size_x_m) + " x " +
+                         format_number(bin.size_y_m) + " m centred on (" + format_number(bin.center.x) + ", " +
+                         format_number(bin.center.y) + "))");
+  }
+}
+
+model::ResolvedObservation SimulatedCell::observe() { return pick::observe(plant_.table(), camera_, camera_rng_); }
+
+StepReport SimulatedCell::execute(const Step& step) {
+  StepReport r;
+  if (record_) r.table = plant_.table();
+  if (!robot_) {
+    r.execution = plant_.execute(step.grasp, record_);
+    return r;
+  }
+  if (!step.robot) throw InputError("step", "grasp_pose", "the cell has a robot: the step must give its robot-frame poses");
+  // what the robot is sent: the flange's grasp pose, the retreat, the drop pose.
+  const RobotGrasp& rg = *step.robot;
+  const grasp::Grasp g = from_robot_frame(rg.grasp_pose, *robot_);
+  const model::Transform3 X_TB = model::inverse_rigid(robot_->base_from_table);
+  const model::Vec3 drop_T = model::transform_point(X_TB, tcp_position(rg.drop_pose, *robot_));
+  physics::ArmMotion motion;
+  motion.lift_height_m = rg.post_grasp_retreat.desired_distance_m;
+  motion.drop_m = {drop_T.x, drop_T.y};
+  r.execution = plant_.execute_with(g, motion, record_);
+  return r;
+}
+
+}  // namespace mog::pick
