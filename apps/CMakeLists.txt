@@ -12,6 +12,7 @@ add_library(mog_cli_lib STATIC
   mog/cmd_check.cpp
   mog/cmd_candidates.cpp
   mog/cmd_plan.cpp
+  mog/cmd_next.cpp
   mog/cmd_experiment.cpp)
 target_include_directories(mog_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/mog)
 target_link_libraries(mog_cli_lib PUBLIC mog::io mog::viz mog::plan mog::experiments CLI11::CLI11)

@@ -61,6 +61,8 @@ mog_module(io DEPS mog::model mog::grasp mog::plan mog::pick nlohmann_json::nloh
   io/grasp_json.cpp
   io/plan_json.cpp
   io/pick_json.cpp
+  io/robot_json.cpp
+  io/picker_json.cpp
   io/json_lines.cpp
   io/results_folder.cpp
   io/options_json.cpp

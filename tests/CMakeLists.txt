@@ -53,6 +53,7 @@ mog_test(viz_bar_chart_test viz/bar_chart_test.cpp DEPS mog::viz LibXml2::LibXml
 mog_test(pick_object_groups_test pick/object_groups_test.cpp DEPS mog::pick mog::io)
 mog_test(pick_picking_test pick/picking_test.cpp DEPS mog::pick mog::io)
 mog_test(pick_robot_test pick/robot_test.cpp DEPS mog::pick)
+mog_test(pick_picker_test pick/picker_test.cpp DEPS mog::pick mog::io)
 mog_test(physics_picking_cell_test physics/picking_cell_test.cpp DEPS mog::physics mog::io mujoco::mujoco)
 target_include_directories(physics_picking_cell_test PRIVATE ${PROJECT_SOURCE_DIR}/src/physics)
 mog_test(physics_model_cache_test physics/model_cache_test.cpp DEPS mog::physics mog::io mujoco::mujoco)

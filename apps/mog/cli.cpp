@@ -36,15 +36,18 @@ ObservedScene Context::observe(const std::string& path, const model::ObjectLibra
   ObservedScene s{path.empty() ? io::parse_observation(io::default_scene_text(), "<default scene>", lib, options)
                                : io::load_observation(path, lib, options),
                   options.overlap_tolerance_m};
-  if (err != nullptr) {
-    for (const model::PoseAdjustment& a : s.resolved.adjustments) {
-      char mm[32];
-      std::snprintf(mm, sizeof mm, "%.3f mm", 1e3 * a.distance_m);
-      *err << "mog: note: moved object \"" << s.resolved.scene.object(a.index).id() << "\" by " << mm
-           << " to separate overlapping objects\n";
-    }
-  }
+  note_adjustments(s.resolved);
   return s;
+}
+
+void Context::note_adjustments(const model::ResolvedObservation& resolved) const {
+  if (err == nullptr) return;
+  for (const model::PoseAdjustment& a : resolved.adjustments) {
+    char mm[32];
+    std::snprintf(mm, sizeof mm, "%.3f mm", 1e3 * a.distance_m);
+    *err << "mog: note: moved object \"" << resolved.scene.object(a.index).id() << "\" by " << mm
+         << " to separate overlapping objects\n";
+  }
 }
 
 void ObservedScene::report_into(io::Json& result) const {
@@ -192,6 +195,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_check_command(app, ctx, action);
   add_candidates_command(app, ctx, action);
   add_plan_command(app, ctx, action);
+  add_next_command(app, ctx, action);
   add_pick_command(app, ctx, action);
   add_experiment_command(app, ctx, action);
   add_demo_command(app, ctx, action);

@@ -11,6 +11,7 @@
 #include "mog/io/json_write.hpp"
 #include "mog/io/parse_text.hpp"
 #include "mog/io/pick_json.hpp"
+#include "mog/io/robot_json.hpp"
 #include "mog/io/scene_json.hpp"
 #include "mog/model/input_error.hpp"
 #include "mog/viz/picking_render.hpp"
@@ -22,6 +23,7 @@ namespace {
 
 struct PickFlags {
   std::string scene;
+  std::string robot;
   PickRunFlags run;
   std::string replay;
   std::string html;
@@ -30,7 +32,7 @@ struct PickFlags {
 
 }  // namespace
 
-void add_pick_run_flags(CLI::App& cmd, PickRunFlags& f, bool one_run) {
+void add_pick_run_flags(CLI::App& cmd, PickRunFlags& f, bool one_run, bool plant) {
   if (one_run) {
     cmd.add_option("--mode", f.mode, "multi: the paper's picking system (largest groups first); single: one random object per attempt")
         ->check(CLI::IsMember({"multi", "single"}))
@@ -40,7 +42,10 @@ void add_pick_run_flags(CLI::App& cmd, PickRunFlags& f, bool one_run) {
         ->capture_default_str();
   }
   cmd.add_option("--pose-noise", f.pose_noise,
-                 "the camera's pose error in the cell: standard deviations of x and y (m) and of the yaw (rad)")
+                 plant ? "the camera's pose error in the cell: standard deviations of x and y (m) and of the yaw (rad)"
+                       : "the camera's pose error: standard deviations of x and y (m) and of the yaw (rad); the table "
+                         "changed when an object moved beyond what it explains, and observations may overlap by what it "
+                         "explains")
       ->type_name("SXY,STH")
       ->capture_default_str();
   cmd.add_option("--motion-time", f.motion_time_s, "the arm's motion time per attempt (s), added to planning time for PPH")
@@ -52,18 +57,20 @@ void add_pick_run_flags(CLI::App& cmd, PickRunFlags& f, bool one_run) {
   cmd.add_option("--time-limit", f.time_limit_s, "stop once the attempts' planning + motion time reaches this (s); 0: none")
       ->check(CLI::Range(0.0, 1e7))
       ->capture_default_str();
-  cmd.add_option("--plant-object-friction", f.object_friction, "the cell's friction between objects")
-      ->check(CLI::Range(0.0, 5.0))
-      ->capture_default_str();
-  cmd.add_option("--plant-table-friction", f.table_friction, "the cell's friction between objects and the table")
-      ->check(CLI::Range(0.0, 5.0))
-      ->capture_default_str();
-  cmd.add_option("--plant-jaw-friction", f.jaw_friction, "the cell's friction between the jaw pads and objects")
-      ->check(CLI::Range(0.0, 5.0))
-      ->capture_default_str();
-  cmd.add_option("--arm-speed", f.arm_speed_mps, "the cell's arm: peak speed of the lift and carry (m/s)")
-      ->check(CLI::Range(0.01, 5.0))
-      ->capture_default_str();
+  if (plant) {
+    cmd.add_option("--plant-object-friction", f.object_friction, "the cell's friction between objects")
+        ->check(CLI::Range(0.0, 5.0))
+        ->capture_default_str();
+    cmd.add_option("--plant-table-friction", f.table_friction, "the cell's friction between objects and the table")
+        ->check(CLI::Range(0.0, 5.0))
+        ->capture_default_str();
+    cmd.add_option("--plant-jaw-friction", f.jaw_friction, "the cell's friction between the jaw pads and objects")
+        ->check(CLI::Range(0.0, 5.0))
+        ->capture_default_str();
+    cmd.add_option("--arm-speed", f.arm_speed_mps, "the cell's arm: peak speed of the lift and carry (m/s)")
+        ->check(CLI::Range(0.01, 5.0))
+        ->capture_default_str();
+  }
   add_ranking_flag(cmd, f.ranking,
                    "the planner's order of candidates: predicted (mog's) or area (the paper's: total area)");
   cmd.add_option("--pose-sigma", f.pose_sigma,
@@ -72,6 +79,13 @@ void add_pick_run_flags(CLI::App& cmd, PickRunFlags& f, bool one_run) {
       ->type_name("SXY,STH");
   add_candidate_flags(cmd, f.candidates);
   add_physics_flags(cmd, f.physics);
+}
+
+void add_robot_flag(CLI::App& cmd, std::string& file) {
+  cmd.add_option("--robot", file,
+                 "the robot block (JSON: base_from_table, the TCP offset, approach, lift, bin drop, neutral yaw; "
+                 "docs/robot.md): each step also gives its grasp as poses in the robot's base frame")
+      ->type_name("FILE");
 }
 
 pick::PickingOptions picking_options(const PickRunFlags& f) {
@@ -143,6 +157,7 @@ void add_pick_command(CLI::App& app, Context& ctx, Action& action) {
   auto f = std::make_shared<PickFlags>();
   cmd->add_option("--scene", f->scene, "the table (default: the built-in 33-object paper table)")->type_name("FILE");
   add_pick_run_flags(*cmd, f->run, true);
+  add_robot_flag(*cmd, f->robot);
   cmd->add_option("--replay", f->replay, "write an SVG of the table before each attempt into this folder")->type_name("DIR");
   cmd->add_option("--html", f->html, "write the run as a replay page (one HTML file, no network needed): an episode per attempt")
       ->type_name("FILE.html");
@@ -154,6 +169,7 @@ void add_pick_command(CLI::App& app, Context& ctx, Action& action) {
                                                   : io::load_scene(f->scene, lib);
       pick::PickingOptions options = picking_options(f->run);
       options.record = !f->replay.empty() || !f->html.empty();
+      if (!f->robot.empty()) options.robot = io::load_robot(f->robot);
       const physics::CellOptions cell = cell_options(f->run);
       if (!f->replay.empty()) io::ensure_writable_directory(f->replay);
       if (!f->html.empty()) io::ensure_writable_file(f->html);

@@ -64,6 +64,8 @@ struct Context {
   /// noted on `err`, one line each.
   [[nodiscard]] ObservedScene observe(const std::string& path, const model::ObjectLibrary& library,
                                       const ObservationFlags& flags) const;
+  /// Notes each object the observation's resolution moved on `err`, one line each.
+  void note_adjustments(const model::ResolvedObservation& resolved) const;
   /// Writes a result document to `out`, pretty-printed.
   void print(const io::Json& result) const;
 };
@@ -118,8 +120,11 @@ struct PickRunFlags {
   PhysicsFlags physics;
 };
 /// The flags of `flags`; --mode and --threads only for `one_run` (mog pick): an
-/// experiment runs both modes, and its --threads runs tables at once.
-void add_pick_run_flags(CLI::App& cmd, PickRunFlags& flags, bool one_run);
+/// experiment runs both modes, and its --threads runs tables at once. The simulated
+/// cell's flags (--plant-*, --arm-speed) only with `plant` (not for mog next).
+void add_pick_run_flags(CLI::App& cmd, PickRunFlags& flags, bool one_run, bool plant = true);
+/// --robot FILE: the robot block (io/robot_json.hpp).
+void add_robot_flag(CLI::App& cmd, std::string& file);
 /// The run's options; throws InputError for a bad --pose-noise or --seed.
 pick::PickingOptions picking_options(const PickRunFlags& flags);
 physics::CellOptions cell_options(const PickRunFlags& flags);
@@ -171,6 +176,7 @@ void add_demo_command(CLI::App& app, Context& ctx, Action& action);
 void add_check_command(CLI::App& app, Context& ctx, Action& action);
 void add_candidates_command(CLI::App& app, Context& ctx, Action& action);
 void add_plan_command(CLI::App& app, Context& ctx, Action& action);
+void add_next_command(CLI::App& app, Context& ctx, Action& action);
 void add_experiment_command(CLI::App& app, Context& ctx, Action& action);
 /// --objects of the protocol experiments: object counts 2 to 7, "2,3,4". Throws InputError.
 std::vector<std::size_t> parse_object_counts(const std::string& text);

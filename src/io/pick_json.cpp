@@ -3,6 +3,8 @@
 #include "mog/grasp/ranking.hpp"
 #include "mog/io/grasp_json.hpp"
 #include "mog/io/options_json.hpp"
+#include "mog/io/robot_json.hpp"
+#include "mog/model/input_error.hpp"
 
 namespace mog::io {
 
@@ -23,6 +25,76 @@ Json execution_to_json(const physics::Execution& e) {
   return j;
 }
 
+physics::AttemptOutcome outcome_from_json(const Json& j, const std::string& path) {
+  const std::string name = require_string(j, path);
+  for (const physics::AttemptOutcome o : {physics::AttemptOutcome::picked, physics::AttemptOutcome::missed,
+                                          physics::AttemptOutcome::jaws_landed, physics::AttemptOutcome::inconclusive}) {
+    if (name == physics::to_string(o)) return o;
+  }
+  throw InputError({}, path, "unknown outcome " + brief(j) + " (picked, missed, jaws_landed, inconclusive)");
+}
+
+namespace {
+
+std::vector<std::string> ids_from_json(const Json& j, const std::string& path) {
+  const Json& a = require_array(j, path);
+  std::vector<std::string> ids;
+  ids.reserve(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) ids.push_back(require_string(a[i], path_index(path, i)));
+  return ids;
+}
+
+std::size_t size_from_json(const Json& j, const std::string& path) { return static_cast<std::size_t>(require_uint(j, path)); }
+
+}  // namespace
+
+physics::Execution execution_from_json(const Json& j, const std::string& path) {
+  require_object(j, path);
+  reject_unknown_keys(j,
+                      {"outcome", "reason", "picked", "dropped", "fell_off", "moved", "adjusted", "max_adjustment",
+                       "simulated_objects", "steps", "sim_time_s", "wall_time_s"},
+                      path);
+  physics::Execution e;
+  e.outcome = outcome_from_json(require_field(j, "outcome", path), path_key(path, "outcome"));
+  const auto at = [&](const char* key) { return path_key(path, key); };
+  if (const Json* v = optional_field(j, "reason")) e.reason = require_string(*v, at("reason"));
+  for (const auto& [key, ids] : {std::pair{"picked", &e.picked}, std::pair{"dropped", &e.dropped},
+                                 std::pair{"fell_off", &e.fell_off}, std::pair{"moved", &e.moved},
+                                 std::pair{"adjusted", &e.adjusted}}) {
+    if (const Json* v = optional_field(j, key)) *ids = ids_from_json(*v, at(key));
+  }
+  for (const auto& [key, value] : {std::pair{"max_adjustment", &e.max_adjustment_m}, std::pair{"sim_time_s", &e.sim_time_s},
+                                   std::pair{"wall_time_s", &e.wall_time_s}}) {
+    if (const Json* v = optional_field(j, key)) *value = require_number(*v, at(key));
+  }
+  if (const Json* v = optional_field(j, "simulated_objects")) e.simulated_objects = size_from_json(*v, at("simulated_objects"));
+  if (const Json* v = optional_field(j, "steps")) e.steps = size_from_json(*v, at("steps"));
+  return e;
+}
+
+pick::AttemptRecord attempt_from_json(const Json& j, const std::string& path) {
+  require_object(j, path);
+  const auto at = [&](const char* key) { return path_key(path, key); };
+  const auto field = [&](const char* key) -> const Json& { return require_field(j, key, path); };
+  pick::AttemptRecord a;
+  a.index = size_from_json(field("attempt"), at("attempt"));
+  a.group = ids_from_json(field("group"), at("group"));
+  const Json& g = require_array(field("grasp"), at("grasp"));
+  if (g.size() != 3) throw InputError({}, at("grasp"), "must be [x, y, theta] (m, m, rad), got " + brief(g));
+  a.grasp = {require_number(g[0], path_index(at("grasp"), 0)), require_number(g[1], path_index(at("grasp"), 1)),
+             require_number(g[2], path_index(at("grasp"), 2))};
+  a.planning_time_s = require_number(field("planning_time_s"), at("planning_time_s"));
+  a.motion_time_s = require_number(field("motion_time_s"), at("motion_time_s"));
+  a.groups_planned = size_from_json(field("groups_planned"), at("groups_planned"));
+  a.simulations = size_from_json(field("simulations"), at("simulations"));
+  a.objects_before = size_from_json(field("objects_before"), at("objects_before"));
+  a.objects_after = size_from_json(field("objects_after"), at("objects_after"));
+  a.observation_adjustment_m = require_number(field("observation_adjustment"), at("observation_adjustment"));
+  a.execution = execution_from_json(field("execution"), at("execution"));
+  if (has_robot_grasp(j)) a.robot = read_robot_grasp(j, path);
+  return a;
+}
+
 Json attempt_to_json(const pick::AttemptRecord& a) {
   Json j = Json::object();
   j["attempt"] = a.index;
@@ -40,6 +112,7 @@ Json attempt_to_json(const pick::AttemptRecord& a) {
   j["objects_after"] = a.objects_after;
   j["observation_adjustment"] = a.observation_adjustment_m;
   j["execution"] = execution_to_json(a.execution);
+  if (a.robot) write_robot_grasp(j, *a.robot, a.group);
   return j;
 }
 
@@ -93,6 +166,7 @@ Json picking_options_to_json(const pick::PickingOptions& o) {
   if (o.planner.pose_sigma) {
     j["planner"]["pose_sigma"] = pose_sigma_to_json(*o.planner.pose_sigma);
   }
+  if (o.robot) j["robot"] = robot_to_json(*o.robot);
   return j;
 }
 

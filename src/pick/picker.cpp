@@ -137,10 +137,12 @@ Picker::Picker(const PickingOptions& options) : draws_(options.seed ^ 0x5851f42d
   state_.draws = draws_.state();
 }
 
-Picker::Picker(PickerState state) : state_(std::move(state)), draws_(model::Rng::from_state(state_.draws)) {
+Picker::Picker(Resume, PickerState state) : state_(std::move(state)), draws_(model::Rng::from_state(state_.draws)) {
   check_options(state_.options);
   state_.result.mode = state_.options.mode;
 }
+
+Picker Picker::from_state(PickerState state) { return Picker(Resume{}, std::move(state)); }
 
 std::optional<Step> Picker::pending() const {
   if (!state_.pending) return std::nullopt;

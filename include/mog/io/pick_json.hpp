@@ -10,10 +10,20 @@ namespace mog::io {
 /// simulated_objects, steps, sim_time_s, wall_time_s.
 Json execution_to_json(const physics::Execution& e);
 
+/// The inverse, frames aside; every field but outcome may be absent (a robot's report
+/// says little more than that). Throws InputError (no source) naming the field.
+physics::Execution execution_from_json(const Json& j, const std::string& path);
+
+/// The outcome of its name (to_string), or InputError naming `path`.
+physics::AttemptOutcome outcome_from_json(const Json& j, const std::string& path);
+
 /// attempt, group, grasp, objects_picked (count), picked (ids), outcome, reason,
 /// planning_time_s, motion_time_s, groups_planned, simulations, objects_before,
-/// objects_after, observation_adjustment, execution.
+/// objects_after, observation_adjustment, execution; with a robot-frame grasp its fields
+/// (io/robot_json.hpp).
 Json attempt_to_json(const pick::AttemptRecord& a);
+/// The inverse, recorded tables and frames aside. Throws InputError (no source).
+pick::AttemptRecord attempt_from_json(const Json& j, const std::string& path);
 
 /// The metrics under the names of the paper and of `mog pick`: attempts,
 /// successful_attempts, success_rate_percent, objects_total, objects_picked,
@@ -28,7 +38,7 @@ Json picking_to_json(const pick::PickingResult& r, bool attempts_log = true);
 
 /// The options a run was made with (for experiment files): mode, seed, motion_time_s,
 /// max_attempts, time_limit_s, pose_noise [xy, theta], overlap_tolerance, planner
-/// {method, positions, orientations, criterion}.
+/// {method, positions, orientations, criterion}, and the robot block when there is one.
 Json picking_options_to_json(const pick::PickingOptions& o);
 
 }  // namespace mog::io

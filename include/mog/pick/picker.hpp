@@ -82,7 +82,7 @@ class Picker {
   /// and InputError (source "robot") for an invalid robot.
   explicit Picker(const PickingOptions& options);
   /// Resumes a run at a state from state(); the same checks.
-  explicit Picker(PickerState state);
+  static Picker from_state(PickerState state);
 
   /// Alg. 1's next step on an observation: first settles a step still waiting for its
   /// outcome by what the observation shows (the objects gone from the table were picked;
@@ -119,6 +119,8 @@ class Picker {
   [[nodiscard]] const PickerState& state() const { return state_; }
 
  private:
+  struct Resume {};
+  Picker(Resume, PickerState state);
   void settle(AttemptRecord a);
   void settle_pending(const model::Scene& seen);
   std::optional<Step> stop(StopReason reason, std::string detail);
