@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
+#include <vector>
 
 #include "commands.hpp"
 #include "mog/io/file_io.hpp"
@@ -27,11 +28,33 @@ struct NextFlags {
   PickRunFlags run;
 };
 
-// the flags that set the run's options: fixed once a state file holds them.
-constexpr const char* kOptionFlags[] = {"--mode",      "--threads",   "--pose-noise", "--motion-time", "--max-attempts",
-                                        "--time-limit", "--ranking",  "--pose-sigma", "--positions",   "--orientations",
-                                        "--scheme",     "--seed",     "--physics",    "--criterion",   "--object-model",
-                                        "--robot"};
+// the flags that set the run's options, and the fields of the options' JSON each sets:
+// fixed once a state file holds them.
+struct OptionFlag {
+  const char* flag;
+  std::vector<const char*> fields;  // JSON pointers into picking_options_state_to_json
+};
+const std::vector<OptionFlag>& option_flags() {
+  static const std::vector<OptionFlag> flags{
+      {"--mode", {"/mode"}},
+      {"--threads", {"/planner/threads"}},
+      {"--pose-noise", {"/camera"}},
+      {"--motion-time", {"/motion_time_s"}},
+      {"--max-attempts", {"/max_attempts"}},
+      {"--time-limit", {"/time_limit_s"}},
+      {"--ranking", {"/planner/ranking"}},
+      {"--pose-sigma", {"/planner/pose_sigma"}},
+      {"--positions", {"/planner/candidates/positions"}},
+      {"--orientations", {"/planner/candidates/orientations"}},
+      {"--scheme", {"/planner/candidates/scheme"}},
+      {"--seed", {"/seed", "/planner/seed", "/planner/candidates/seed"}},
+      {"--physics", {"/planner_physics"}},
+      {"--criterion", {"/planner_physics/criterion"}},
+      {"--object-model", {"/planner_physics/hollow_objects"}},
+      {"--robot", {"/robot"}},
+  };
+  return flags;
+}
 
 pick::PickingOptions options_of(const NextFlags& f) {
   pick::PickingOptions o = picking_options(f.run);
@@ -50,14 +73,18 @@ pick::Picker picker_of(const CLI::App& cmd, const NextFlags& f) {
     if (!e.source().empty()) throw;
     throw e.with_source(f.state);
   }
-  for (const char* flag : kOptionFlags) {
-    if (cmd.count(flag) == 0) continue;
-    if (io::picking_options_state_to_json(options_of(f)) != io::picking_options_state_to_json(state.options)) {
-      throw InputError(flag, {},
-                       "differs from the options the state file " + f.state +
-                           " holds (they are fixed when it is made): drop the option flags, or start a new state file");
+  const io::Json given = io::picking_options_state_to_json(options_of(f));
+  const io::Json held = io::picking_options_state_to_json(state.options);
+  for (const OptionFlag& o : option_flags()) {
+    if (cmd.count(o.flag) == 0) continue;
+    for (const char* field : o.fields) {
+      const io::Json::json_pointer at(field);
+      if (given[at] != held[at]) {
+        throw InputError(o.flag, {},
+                         "differs from the options the state file " + f.state +
+                             " holds (they are fixed when it is made): drop the flag, or start a new state file");
+      }
     }
-    break;
   }
   try {
     return pick::Picker::from_state(std::move(state));

@@ -14,6 +14,7 @@
 #include "mog/io/robot_json.hpp"
 #include "mog/io/scene_json.hpp"
 #include "mog/model/input_error.hpp"
+#include "mog/pick/simulated_cell.hpp"
 #include "mog/viz/picking_render.hpp"
 #include "mog/viz/picking_replay.hpp"
 
@@ -169,8 +170,11 @@ void add_pick_command(CLI::App& app, Context& ctx, Action& action) {
                                                   : io::load_scene(f->scene, lib);
       pick::PickingOptions options = picking_options(f->run);
       options.record = !f->replay.empty() || !f->html.empty();
-      if (!f->robot.empty()) options.robot = io::load_robot(f->robot);
       const physics::CellOptions cell = cell_options(f->run);
+      if (!f->robot.empty()) {
+        options.robot = io::load_robot(f->robot);
+        pick::validate_drop_over_bin(*options.robot, cell.layout, f->robot);
+      }
       if (!f->replay.empty()) io::ensure_writable_directory(f->replay);
       if (!f->html.empty()) io::ensure_writable_file(f->html);
       const pick::PickingResult r = run_pick(table, options, cell, f->quiet ? nullptr : ctx.err);

@@ -5,18 +5,22 @@
 
 namespace mog::pick {
 
-SimulatedCell::SimulatedCell(physics::PickingCell& plant, const PickingOptions& options)
-    : plant_(plant), camera_(options.camera), camera_rng_(options.seed), robot_(options.robot), record_(options.record) {
-  if (!robot_) return;
-  validate_robot(*robot_, "robot");
-  const physics::Rect& bin = plant_.options().layout.bin;
-  if (!bin.contains({robot_->bin_drop_T.x, robot_->bin_drop_T.y})) {
-    throw InputError("robot", "bin_drop",
-                     "the drop point (" + format_number(robot_->bin_drop_T.x) + ", " + format_number(robot_->bin_drop_T.y) +
+void validate_drop_over_bin(const Robot& robot, const physics::CellLayout& layout, const std::string& source) {
+  const physics::Rect& bin = layout.bin;
+  if (!bin.contains({robot.bin_drop_T.x, robot.bin_drop_T.y})) {
+    throw InputError(source, "bin_drop",
+                     "the drop point (" + format_number(robot.bin_drop_T.x) + ", " + format_number(robot.bin_drop_T.y) +
                          ") m lies outside the cell's bin (" + format_number(bin.size_x_m) + " x " +
                          format_number(bin.size_y_m) + " m centred on (" + format_number(bin.center.x) + ", " +
                          format_number(bin.center.y) + "))");
   }
+}
+
+SimulatedCell::SimulatedCell(physics::PickingCell& plant, const PickingOptions& options)
+    : plant_(plant), camera_(options.camera), camera_rng_(options.seed), robot_(options.robot), record_(options.record) {
+  if (!robot_) return;
+  validate_robot(*robot_, "robot");
+  validate_drop_over_bin(*robot_, plant_.options().layout, "robot");
 }
 
 model::ResolvedObservation SimulatedCell::observe() { return pick::observe(plant_.table(), camera_, camera_rng_); }

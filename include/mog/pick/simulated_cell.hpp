@@ -10,6 +10,10 @@
 
 namespace mog::pick {
 
+/// Throws InputError naming `source` and "bin_drop" unless the robot's drop point lies
+/// over the cell's bin (x, y of the table frame).
+void validate_drop_over_bin(const Robot& robot, const physics::CellLayout& layout, const std::string& source);
+
 /// The camera of a run's options over a physics::PickingCell. With options.robot the cell
 /// executes what a robot is sent: the grasp is the step's grasp_pose mapped back to the
 /// table frame (from_robot_frame), the gripper rises by the retreat's distance, and the
