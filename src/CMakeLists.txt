@@ -68,6 +68,8 @@ mog_module(io DEPS mog::model mog::grasp mog::plan mog::pick mog::perception nlo
   io/grasp_json.cpp
   io/plan_json.cpp
   io/pick_json.cpp
+  io/robot_json.cpp
+  io/picker_json.cpp
   io/json_lines.cpp
   io/results_folder.cpp
   io/options_json.cpp
@@ -137,6 +139,8 @@ mog_module(pick DEPS mog::plan SOURCES
   pick/object_groups.cpp
   pick/observation.cpp
   pick/picking.cpp
+  pick/picker.cpp
+  pick/simulated_cell.cpp
   pick/robot.cpp)
 target_link_libraries(mog_experiments PRIVATE Threads::Threads)
 
