@@ -3,12 +3,36 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
-#include "mog/model/pose_noise.hpp"
 
 namespace mog::physics::detail {
 
 namespace {
+
+// standard normal draws, both of each Box-Muller pair used (model::standard_normal uses
+// one): a noisy frame takes a million of them.
+class NormalDraws {
+ public:
+  explicit NormalDraws(model::Rng& rng) : rng_(rng) {}
+  double next() {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    // 1 - u lies in (0, 1], so the log is finite.
+    const double r = std::sqrt(-2.0 * std::log(1.0 - rng_.uniform()));
+    const double a = 2.0 * std::numbers::pi * rng_.uniform();
+    spare_ = r * std::sin(a);
+    has_spare_ = true;
+    return r * std::cos(a);
+  }
+
+ private:
+  model::Rng& rng_;
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
 
 std::size_t index(const MetricImage& im, int u, int v) {
   return static_cast<std::size_t>(v) * static_cast<std::size_t>(im.width) + static_cast<std::size_t>(u);
@@ -99,17 +123,19 @@ void add_depth_noise(MetricImage& im, const DepthNoise& o, model::Rng& rng) {
       }
     }
   }
+  NormalDraws normal(rng);
   for (double& z : im.z_m) {
     if (z <= 0.0) continue;
-    z += o.sigma_at_1m_m * z * z * model::standard_normal(rng);
+    z += o.sigma_at_1m_m * z * z * normal.next();
     if (z < o.min_range_m || z > o.max_range_m) z = 0.0;
   }
 }
 
 void add_color_noise(MetricImage& im, const ColorNoise& o, model::Rng& rng) {
   if (o.sigma_levels <= 0.0) return;
+  NormalDraws normal(rng);
   for (std::uint8_t& c : im.rgb) {
-    const double x = c + o.sigma_levels * model::standard_normal(rng);
+    const double x = c + o.sigma_levels * normal.next();
     c = static_cast<std::uint8_t>(std::clamp(std::lround(x), 0L, 255L));
   }
 }
