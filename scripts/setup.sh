@@ -28,6 +28,7 @@ packages=(
   libpng-dev                            # RGB-D frames' PNG files
   libegl-dev libosmesa6-dev libgl1-mesa-dri  # the cell's camera: MuJoCo's renderer offscreen, in software
   ccache                                # compiler cache for repeated builds
+  clang libclang-rt-dev                 # the tests' second build: clang's sanitizers and libFuzzer
 )
 
 missing=()
