@@ -28,3 +28,11 @@ mog_warnings(check_phases)
 add_executable(physics_whatif physics_whatif.cpp)
 target_link_libraries(physics_whatif PRIVATE mog::experiments mog::io)
 mog_warnings(physics_whatif)
+
+# perception's accuracy on ray-cast frames of paper tables (docs/perception.md); needs the
+# tests' frame source.
+if(TARGET mog_synthetic_frames)
+  add_executable(perception_accuracy perception_accuracy.cpp)
+  target_link_libraries(perception_accuracy PRIVATE mog::perception mog::experiments mog::io mog_synthetic_frames)
+  mog_warnings(perception_accuracy)
+endif()

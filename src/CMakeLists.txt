@@ -30,6 +30,18 @@ mog_module(model DEPS mog::geom SOURCES
   model/observation.cpp
   model/camera.cpp)
 
+# Perception: OpenCV stays private to it (as MuJoCo to physics).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+mog_module(perception DEPS mog::model SOURCES
+  perception/table_plane.cpp
+  perception/shape_types.cpp
+  perception/footprint_search.cpp
+  perception/pose_refinement.cpp
+  perception/assignment.cpp
+  perception/perceiver.cpp)
+target_link_libraries(mog_perception PRIVATE ${OpenCV_LIBS})
+target_include_directories(mog_perception SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
 mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/builtin_success_model.cpp
   ${PROJECT_SOURCE_DIR}/data/models/success_model.txt mog::grasp builtin_success_model_text)
 

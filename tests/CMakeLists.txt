@@ -99,3 +99,10 @@ add_test(NAME scripts_figures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/figure
 add_test(NAME slurm_smoke COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm-smoke.sh $<TARGET_FILE:mog_cli>)
 set_tests_properties(scripts_parallel_experiment scripts_figures PROPERTIES LABELS scripts TIMEOUT 300)
 set_tests_properties(slurm_smoke PROPERTIES LABELS "scripts;slurm" TIMEOUT 600 SKIP_RETURN_CODE 77)
+
+# perception: frames from an independent CPU ray-caster (tests/perception/synthetic_frames).
+add_library(mog_synthetic_frames STATIC perception/synthetic_frames.cpp)
+target_link_libraries(mog_synthetic_frames PUBLIC mog::model)
+target_include_directories(mog_synthetic_frames PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/perception)
+mog_warnings(mog_synthetic_frames)
+mog_test(perception_table_plane_test perception/table_plane_test.cpp DEPS mog::perception mog::io mog_synthetic_frames)

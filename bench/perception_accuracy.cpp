@@ -1,0 +1,222 @@
+// Accuracy of perception on frames of the paper's picking tables (sec. 7.4) whose truth
+// is known: objects found and identified, centroid and footprint (Hausdorff) errors, the
+// calibration of the reported pose sigmas, and the time per frame. Frames come from the
+// CPU ray-caster of the tests (tests/perception/synthetic_frames), noisy, over camera
+// heights, tilts, yaws, lights and table colours (docs/perception.md, "Measurements").
+//
+//   perception_accuracy [--tables N] [--first-seed S] [--variant NAME|all] [--expect]
+//                       [--scatter] [--quiet]
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "mog/experiments/paper_table.hpp"
+#include "mog/geom/polygon_ops.hpp"
+#include "mog/io/library_json.hpp"
+#include "mog/model/camera.hpp"
+#include "mog/perception/perceive.hpp"
+#include "mog/perception/shape_types.hpp"
+#include "synthetic_frames.hpp"
+
+namespace {
+
+using namespace mog;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+struct Variant {
+  std::string name;
+  double height_m = 0.85;
+  double tilt_rad = 0.0;
+  double yaw_rad = 0.0;
+  model::Vec3 light{0.3, -0.25, 1.0};
+  double ambient = 0.45;
+  double diffuse = 0.55;
+  model::Rgb table{200, 196, 188};
+  bool distorted = false;
+};
+
+std::vector<Variant> variants() {
+  std::vector<Variant> v;
+  v.push_back({.name = "overhead-0.85"});
+  v.push_back({.name = "low-0.75", .height_m = 0.75});
+  v.push_back({.name = "high-0.95", .height_m = 0.95});
+  v.push_back({.name = "tilt8-yaw30", .tilt_rad = 8.0 * kDeg, .yaw_rad = 30.0 * kDeg});
+  v.push_back({.name = "dim-side-light", .light = {1.0, 0.2, 0.5}, .ambient = 0.25, .diffuse = 0.45});
+  v.push_back({.name = "wood-table", .table = {150, 111, 70}});
+  v.push_back({.name = "dark-table", .table = {60, 62, 66}});
+  v.push_back({.name = "distorted", .distorted = true});
+  return v;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto i = static_cast<std::size_t>(std::min<double>(static_cast<double>(v.size() - 1), q * static_cast<double>(v.size() - 1) + 0.5));
+  return v[i];
+}
+
+double hausdorff(const geom::ConvexPolygon& a, const geom::ConvexPolygon& b) {
+  double h = 0.0;
+  for (const geom::Vec2 v : a.vertices()) h = std::max(h, geom::distance(b.vertices(), v));
+  for (const geom::Vec2 v : b.vertices()) h = std::max(h, geom::distance(a.vertices(), v));
+  return h;
+}
+
+struct Totals {
+  std::size_t objects = 0, found = 0, identified = 0, false_positives = 0, frames = 0;
+  std::vector<double> centroid, haus, time;
+  std::size_t axis_n = 0, axis_in2 = 0, theta_n = 0, theta_in2 = 0;
+};
+
+void run_variant(const Variant& var, std::size_t tables, std::uint64_t first_seed, bool expect, bool scatter,
+                 bool quiet, Totals& all) {
+  const model::ObjectLibrary& lib = io::builtin_library();
+  const std::vector<perception::ShapeType> types = perception::shape_types(lib.shapes());
+  Totals t;
+  for (std::size_t k = 0; k < tables; ++k) {
+    const std::uint64_t seed = first_seed + k;
+    experiments::PaperTableOptions po;
+    if (scatter) po.layout = experiments::ClusterLayout::scatter;
+    const model::Scene truth = experiments::paper_table(lib, seed, po);
+    model::CameraModel cam = model::tilted(model::overhead_camera(var.height_m), var.tilt_rad, var.yaw_rad);
+    if (var.distorted) cam.D = {0.08, -0.15, 0.0005, -0.0008, 0.05};
+    perception::testing::SyntheticOptions so;
+    so.noise = true;
+    so.seed = seed * 7919 + 13;
+    so.light_direction = var.light;
+    so.ambient = var.ambient;
+    so.diffuse = var.diffuse;
+    so.table_color = var.table;
+    const model::RgbdFrame frame = perception::testing::render_synthetic(truth, cam, so);
+    const auto t0 = std::chrono::steady_clock::now();
+    const perception::PerceptionResult r = perception::perceive(frame, lib, {}, expect ? &truth : nullptr);
+    t.time.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    ++t.frames;
+    const model::Scene& est = r.perception.scene;
+    std::vector<char> used(est.size(), 0);
+    for (const model::SceneObject& o : truth.objects()) {
+      ++t.objects;
+      // the estimate overlapping it most (more than half its area)
+      std::size_t best = est.size();
+      double best_ov = 0.5 * o.footprint().area();
+      for (std::size_t j = 0; j < est.size(); ++j) {
+        if (used[j]) continue;
+        const double ov = geom::intersection_area(o.footprint().vertices(), est.object(j).footprint().vertices());
+        if (ov > best_ov) {
+          best_ov = ov;
+          best = j;
+        }
+      }
+      if (best == est.size()) {
+        if (!quiet) std::printf("  seed %llu: %s not found\n", static_cast<unsigned long long>(seed), o.id().c_str());
+        continue;
+      }
+      used[best] = 1;
+      ++t.found;
+      const model::SceneObject& e = est.object(best);
+      const std::size_t tt = perception::find_type(types, o.shape().name);
+      const std::size_t te = perception::find_type(types, e.shape().name);
+      if (tt != te) {
+        if (!quiet) {
+          std::printf("  seed %llu: %s taken for %s\n", static_cast<unsigned long long>(seed), o.id().c_str(),
+                      e.shape().name.c_str());
+        }
+        continue;
+      }
+      ++t.identified;
+      const geom::Vec2 d = e.footprint().centroid() - o.footprint().centroid();
+      t.centroid.push_back(geom::norm(d));
+      t.haus.push_back(hausdorff(e.footprint(), o.footprint()));
+      const model::PoseSigma s = *e.pose_sigma();
+      t.axis_n += 2;
+      t.axis_in2 += (std::abs(d.x) <= 2.0 * s.xy_m ? 1u : 0u) + (std::abs(d.y) <= 2.0 * s.xy_m ? 1u : 0u);
+      // the yaw error modulo the footprint's symmetry, of the type frames
+      const double period = types[tt].period_rad();
+      const double dth = std::remainder(e.pose().theta - o.pose().theta +
+                                            (types[te].type_from_member[0].theta - types[tt].type_from_member[0].theta),
+                                        period);
+      ++t.theta_n;
+      t.theta_in2 += std::abs(dth) <= 2.0 * s.theta_rad ? 1u : 0u;
+      if (!quiet && geom::norm(d) > 0.003) {
+        std::printf("  seed %llu: %s off by %.1f mm (sigma %.1f mm)\n", static_cast<unsigned long long>(seed),
+                    o.id().c_str(), 1e3 * geom::norm(d), 1e3 * s.xy_m);
+      }
+    }
+    for (const char u : used) t.false_positives += u ? 0 : 1;
+  }
+  auto pct = [](std::size_t a, std::size_t b) { return b > 0 ? 100.0 * static_cast<double>(a) / static_cast<double>(b) : 0.0; };
+  std::printf("%-16s frames %3zu objects %4zu found %6.2f %% identified %6.2f %% false %3zu | centroid mm median %.2f p95 %.2f | "
+              "hausdorff mm median %.2f p95 %.2f | within 2 sigma xy %.1f %% theta %.1f %% | time s median %.3f p95 %.3f\n",
+              var.name.c_str(), t.frames, t.objects, pct(t.found, t.objects), pct(t.identified, t.objects), t.false_positives,
+              1e3 * percentile(t.centroid, 0.5), 1e3 * percentile(t.centroid, 0.95), 1e3 * percentile(t.haus, 0.5),
+              1e3 * percentile(t.haus, 0.95), pct(t.axis_in2, t.axis_n), pct(t.theta_in2, t.theta_n),
+              percentile(t.time, 0.5), percentile(t.time, 0.95));
+  std::fflush(stdout);
+  all.objects += t.objects;
+  all.found += t.found;
+  all.identified += t.identified;
+  all.false_positives += t.false_positives;
+  all.frames += t.frames;
+  all.centroid.insert(all.centroid.end(), t.centroid.begin(), t.centroid.end());
+  all.haus.insert(all.haus.end(), t.haus.begin(), t.haus.end());
+  all.time.insert(all.time.end(), t.time.begin(), t.time.end());
+  all.axis_n += t.axis_n;
+  all.axis_in2 += t.axis_in2;
+  all.theta_n += t.theta_n;
+  all.theta_in2 += t.theta_in2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::size_t tables = 10;
+  std::uint64_t first_seed = 1;
+  std::string which = "all";
+  bool expect = false, scatter = false, quiet = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--tables" && i + 1 < argc) {
+      tables = std::stoul(argv[++i]);
+    } else if (a == "--first-seed" && i + 1 < argc) {
+      first_seed = std::stoull(argv[++i]);
+    } else if (a == "--variant" && i + 1 < argc) {
+      which = argv[++i];
+    } else if (a == "--expect") {
+      expect = true;
+    } else if (a == "--scatter") {
+      scatter = true;
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else {
+      std::fprintf(stderr, "usage: perception_accuracy [--tables N] [--first-seed S] [--variant NAME|all] [--expect] [--scatter] [--quiet]\n");
+      return 2;
+    }
+  }
+  Totals all;
+  bool any = false;
+  for (const Variant& v : variants()) {
+    if (which != "all" && which != v.name) continue;
+    any = true;
+    run_variant(v, tables, first_seed, expect, scatter, quiet, all);
+  }
+  if (!any) {
+    std::fprintf(stderr, "unknown variant %s\n", which.c_str());
+    return 2;
+  }
+  Variant total{.name = "all"};
+  (void)total;
+  auto pct = [](std::size_t a, std::size_t b) { return b > 0 ? 100.0 * static_cast<double>(a) / static_cast<double>(b) : 0.0; };
+  std::printf("%-16s frames %3zu objects %4zu found %6.2f %% identified %6.2f %% false %3zu | centroid mm median %.2f p95 %.2f | "
+              "hausdorff mm median %.2f p95 %.2f | within 2 sigma xy %.1f %% theta %.1f %% | time s median %.3f p95 %.3f\n",
+              "all", all.frames, all.objects, pct(all.found, all.objects), pct(all.identified, all.objects),
+              all.false_positives, 1e3 * percentile(all.centroid, 0.5), 1e3 * percentile(all.centroid, 0.95),
+              1e3 * percentile(all.haus, 0.5), 1e3 * percentile(all.haus, 0.95), pct(all.axis_in2, all.axis_n),
+              pct(all.theta_in2, all.theta_n), percentile(all.time, 0.5), percentile(all.time, 0.95));
+  return 0;
+}

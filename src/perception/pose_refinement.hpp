@@ -1,0 +1,56 @@
+#pragma once
+// Internal: the continuous refinement of the footprints placed in a blob against the
+// points of the frame, at sub-cell precision, and the curvature of the fit at its
+// optimum (docs/perception.md, "Method", step 4).
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "mog/geom/pose2.hpp"
+#include "mog/perception/shape_types.hpp"
+
+namespace mog::perception::detail {
+
+/// What a point says about footprints.
+enum class PointKind : std::uint8_t {
+  free,    ///< the table, or an object of another colour: no footprint of this blob covers it
+  object,  ///< a point of this blob's objects at height h
+};
+
+struct RefinePoint {
+  double x = 0.0;  ///< table frame (m)
+  double y = 0.0;
+  double h = 0.0;  ///< height above the plane (m)
+  PointKind kind = PointKind::free;
+};
+
+/// One footprint being refined: type frame pose X_WT.
+struct RefineObject {
+  const ShapeType* type = nullptr;
+  geom::Pose2 pose;
+  /// Results: the fit's covariance diagonal from its curvature (m^2, m^2, rad^2; large
+  /// when a direction is unconstrained) and the rms of the violating points' distances.
+  double var_x = 0.0;
+  double var_y = 0.0;
+  double var_theta = 0.0;
+  double boundary_rms_m = 0.0;
+  double measured_height_m = 0.0;
+};
+
+struct RefineOptions {
+  double softness_m = 0.0008;        ///< half-width of the loss's quadratic zone
+  double height_tolerance_m = 0.003; ///< a point within this of the type's height is on its top
+  double low_margin_m = 0.001;       ///< points below the top may lie this deep inside
+  double overlap_weight = 20.0;      ///< per (penetration / softness)^2
+  int sweeps = 3;
+  int iterations = 120;              ///< Nelder-Mead iterations per object and sweep
+};
+
+/// Refines `objects` (all of one neighbourhood; each moves with the others fixed, in
+/// sweeps) against `points`; `others` are fixed footprints nearby (world frame) that
+/// they must not overlap.
+void refine_poses(std::span<const RefinePoint> points, std::vector<RefineObject>& objects,
+                  std::span<const geom::ConvexPolygon> others, const RefineOptions& options);
+
+}  // namespace mog::perception::detail
