@@ -6,9 +6,11 @@
 //
 //   perception_accuracy [--tables N] [--first-seed S] [--variant NAME|all] [--expect]
 //                       [--scatter] [--quiet]
+//                       [--overlays DIR]   (each frame's estimate over its colour image, the truth in white)
+//                       [--crop X Y W H]   (of the overlays, 4 times larger)
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -20,6 +22,7 @@
 #include "mog/geom/polygon_ops.hpp"
 #include "mog/io/library_json.hpp"
 #include "mog/model/camera.hpp"
+#include "mog/perception/overlay.hpp"
 #include "mog/perception/perceive.hpp"
 #include "mog/perception/shape_types.hpp"
 #include "synthetic_frames.hpp"
@@ -68,6 +71,28 @@ double hausdorff(const geom::ConvexPolygon& a, const geom::ConvexPolygon& b) {
   return h;
 }
 
+void write_file(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
+    std::fwrite(bytes.data(), 1, bytes.size(), f);
+    std::fclose(f);
+  }
+}
+
+// A 4x crop of the overlay around a table point, for a look at a failure.
+void failure_crop(const std::string& dir, const std::string& name, const model::RgbdFrame& frame,
+                  const perception::Perception& p, const model::Scene& truth, geom::Vec2 at) {
+  if (dir.empty()) return;
+  const model::Vec3 c = model::transform_point(model::inverse_rigid(p.plane.table_from_camera), {at.x, at.y, 0.0});
+  const auto uv = model::project(frame.camera, c);
+  perception::OverlayOptions o;
+  o.scale = 4;
+  o.crop_x = static_cast<int>(uv[0]) - 50;
+  o.crop_y = static_cast<int>(uv[1]) - 40;
+  o.crop_width = 100;
+  o.crop_height = 80;
+  write_file(dir + "/" + name + ".png", perception::overlay_png(frame, p, &truth, o));
+}
+
 struct Totals {
   std::size_t objects = 0, found = 0, identified = 0, false_positives = 0, frames = 0;
   std::vector<double> centroid, haus, time;
@@ -75,7 +100,7 @@ struct Totals {
 };
 
 void run_variant(const Variant& var, std::size_t tables, std::uint64_t first_seed, bool expect, bool scatter,
-                 bool quiet, Totals& all) {
+                 bool quiet, const std::string& overlay_dir, const perception::OverlayOptions& overlay, Totals& all) {
   const model::ObjectLibrary& lib = io::builtin_library();
   const std::vector<perception::ShapeType> types = perception::shape_types(lib.shapes());
   Totals t;
@@ -94,10 +119,21 @@ void run_variant(const Variant& var, std::size_t tables, std::uint64_t first_see
     so.diffuse = var.diffuse;
     so.table_color = var.table;
     const model::RgbdFrame frame = perception::testing::render_synthetic(truth, cam, so);
-    const auto t0 = std::chrono::steady_clock::now();
+    // processor time of this (single-threaded) process: the machine may be shared
+    const std::clock_t c0 = std::clock();
     const perception::PerceptionResult r = perception::perceive(frame, lib, {}, expect ? &truth : nullptr);
-    t.time.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    t.time.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
     ++t.frames;
+    if (!quiet) {
+      std::printf("  seed %llu: points %.3f s, grid %.3f s, search %.3f s, refinement %.3f s, total %.3f s\n",
+                  static_cast<unsigned long long>(seed), r.timings.points_s, r.timings.grid_s, r.timings.identification_s,
+                  r.timings.refinement_s, r.timings.total_s);
+    }
+    if (!overlay_dir.empty()) {
+      const std::vector<std::uint8_t> png = perception::overlay_png(frame, r.perception, &truth, overlay);
+      const std::string path = overlay_dir + "/" + var.name + "-" + std::to_string(seed) + ".png";
+      write_file(path, png);
+    }
     const model::Scene& est = r.perception.scene;
     std::vector<char> used(est.size(), 0);
     for (const model::SceneObject& o : truth.objects()) {
@@ -115,6 +151,8 @@ void run_variant(const Variant& var, std::size_t tables, std::uint64_t first_see
       }
       if (best == est.size()) {
         if (!quiet) std::printf("  seed %llu: %s not found\n", static_cast<unsigned long long>(seed), o.id().c_str());
+        failure_crop(overlay_dir, var.name + "-" + std::to_string(seed) + "-" + o.id() + "-missed", frame, r.perception,
+                     truth, o.footprint().centroid());
         continue;
       }
       used[best] = 1;
@@ -127,6 +165,8 @@ void run_variant(const Variant& var, std::size_t tables, std::uint64_t first_see
           std::printf("  seed %llu: %s taken for %s\n", static_cast<unsigned long long>(seed), o.id().c_str(),
                       e.shape().name.c_str());
         }
+        failure_crop(overlay_dir, var.name + "-" + std::to_string(seed) + "-" + o.id() + "-as-" + e.shape().name, frame,
+                     r.perception, truth, o.footprint().centroid());
         continue;
       }
       ++t.identified;
@@ -152,7 +192,7 @@ void run_variant(const Variant& var, std::size_t tables, std::uint64_t first_see
   }
   auto pct = [](std::size_t a, std::size_t b) { return b > 0 ? 100.0 * static_cast<double>(a) / static_cast<double>(b) : 0.0; };
   std::printf("%-16s frames %3zu objects %4zu found %6.2f %% identified %6.2f %% false %3zu | centroid mm median %.2f p95 %.2f | "
-              "hausdorff mm median %.2f p95 %.2f | within 2 sigma xy %.1f %% theta %.1f %% | time s median %.3f p95 %.3f\n",
+              "hausdorff mm median %.2f p95 %.2f | within 2 sigma xy %.1f %% theta %.1f %% | cpu s median %.3f p95 %.3f\n",
               var.name.c_str(), t.frames, t.objects, pct(t.found, t.objects), pct(t.identified, t.objects), t.false_positives,
               1e3 * percentile(t.centroid, 0.5), 1e3 * percentile(t.centroid, 0.95), 1e3 * percentile(t.haus, 0.5),
               1e3 * percentile(t.haus, 0.95), pct(t.axis_in2, t.axis_n), pct(t.theta_in2, t.theta_n),
@@ -179,6 +219,8 @@ int main(int argc, char** argv) {
   std::uint64_t first_seed = 1;
   std::string which = "all";
   bool expect = false, scatter = false, quiet = false;
+  std::string overlay_dir;
+  perception::OverlayOptions overlay;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--tables" && i + 1 < argc) {
@@ -191,6 +233,14 @@ int main(int argc, char** argv) {
       expect = true;
     } else if (a == "--scatter") {
       scatter = true;
+    } else if (a == "--overlays" && i + 1 < argc) {
+      overlay_dir = argv[++i];
+    } else if (a == "--crop" && i + 4 < argc) {
+      overlay.crop_x = std::stoi(argv[++i]);
+      overlay.crop_y = std::stoi(argv[++i]);
+      overlay.crop_width = std::stoi(argv[++i]);
+      overlay.crop_height = std::stoi(argv[++i]);
+      overlay.scale = 4;
     } else if (a == "--quiet") {
       quiet = true;
     } else {
@@ -203,7 +253,7 @@ int main(int argc, char** argv) {
   for (const Variant& v : variants()) {
     if (which != "all" && which != v.name) continue;
     any = true;
-    run_variant(v, tables, first_seed, expect, scatter, quiet, all);
+    run_variant(v, tables, first_seed, expect, scatter, quiet, overlay_dir, overlay, all);
   }
   if (!any) {
     std::fprintf(stderr, "unknown variant %s\n", which.c_str());
@@ -213,7 +263,7 @@ int main(int argc, char** argv) {
   (void)total;
   auto pct = [](std::size_t a, std::size_t b) { return b > 0 ? 100.0 * static_cast<double>(a) / static_cast<double>(b) : 0.0; };
   std::printf("%-16s frames %3zu objects %4zu found %6.2f %% identified %6.2f %% false %3zu | centroid mm median %.2f p95 %.2f | "
-              "hausdorff mm median %.2f p95 %.2f | within 2 sigma xy %.1f %% theta %.1f %% | time s median %.3f p95 %.3f\n",
+              "hausdorff mm median %.2f p95 %.2f | within 2 sigma xy %.1f %% theta %.1f %% | cpu s median %.3f p95 %.3f\n",
               "all", all.frames, all.objects, pct(all.found, all.objects), pct(all.identified, all.objects),
               all.false_positives, 1e3 * percentile(all.centroid, 0.5), 1e3 * percentile(all.centroid, 0.95),
               1e3 * percentile(all.haus, 0.5), 1e3 * percentile(all.haus, 0.95), pct(all.axis_in2, all.axis_n),

@@ -38,7 +38,8 @@ mog_module(perception DEPS mog::model SOURCES
   perception/footprint_search.cpp
   perception/pose_refinement.cpp
   perception/assignment.cpp
-  perception/perceiver.cpp)
+  perception/perceiver.cpp
+  perception/overlay.cpp)
 target_link_libraries(mog_perception PRIVATE ${OpenCV_LIBS})
 target_include_directories(mog_perception SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <cstdio>
+#include <cstdlib>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -430,8 +432,9 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
           }
         }
         if (count == 0) continue;
-        std::nth_element(hs.begin(), hs.begin() + static_cast<std::ptrdiff_t>(count / 2), hs.begin() + static_cast<std::ptrdiff_t>(count));
-        hh = hs[count / 2];
+        // a hole among object pixels is mostly a depth edge (a gap between neighbours, a
+        // wall): it takes the lowest neighbour's height, so that it never hides a valley
+        hh = *std::min_element(hs.begin(), hs.begin() + static_cast<std::ptrdiff_t>(count));
       }
       const double t = (hh - origin.z) / d.z;
       fp.x[i] = origin.x + t * d.x;
@@ -479,6 +482,7 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
     g.cols = std::max(1, static_cast<int>(std::ceil((max_x - min_x) / g.cell)));
     g.rows = std::max(1, static_cast<int>(std::ceil((max_y - min_y) / g.cell)));
     cv::Mat n_obj(g.rows, g.cols, CV_32S, cv::Scalar(0)), n_tab(g.rows, g.cols, CV_32S, cv::Scalar(0));
+    cv::Mat n_real(g.rows, g.cols, CV_32S, cv::Scalar(0));
     cv::Mat sum_h(g.rows, g.cols, CV_32F, cv::Scalar(0.0f)), max_h(g.rows, g.cols, CV_32F, cv::Scalar(-1.0f));
     g.color = cv::Mat(g.rows, g.cols, CV_8S, cv::Scalar(-1));
     // cell -> points index (counting sort)
@@ -493,7 +497,12 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
       ++cell_start[static_cast<std::size_t>(cell_of_pixel[i]) + 1];
       if (fp.cls[i] == PixelClass::object) {
         ++n_obj.at<std::int32_t>(r, c);
-        sum_h.at<float>(r, c) += static_cast<float>(fp.h[i]);
+        // filled holes count as occupied but do not set the cell's height (below: a cell
+        // of filled holes only is an edge, lower than any top)
+        if (fp.filled[i] == 0) {
+          ++n_real.at<std::int32_t>(r, c);
+          sum_h.at<float>(r, c) += static_cast<float>(fp.h[i]);
+        }
         if (fp.h[i] > static_cast<double>(max_h.at<float>(r, c))) {
           max_h.at<float>(r, c) = static_cast<float>(fp.h[i]);
           g.color.at<std::int8_t>(r, c) = fp.color[i];
@@ -519,7 +528,9 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
         const int nt = n_tab.at<std::int32_t>(r, c);
         if (no > 0 && no >= nt) {
           g.label.at<std::uint8_t>(r, c) = detail::kObject;
-          g.height.at<float>(r, c) = sum_h.at<float>(r, c) / static_cast<float>(no);
+          const int nr = n_real.at<std::int32_t>(r, c);
+          g.height.at<float>(r, c) = nr > 0 ? sum_h.at<float>(r, c) / static_cast<float>(nr)
+                                            : static_cast<float>(opt.min_object_height_m);
         } else if (nt > 0) {
           g.label.at<std::uint8_t>(r, c) = detail::kTable;
         }
@@ -603,6 +614,10 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
       if (type_colour[t] == blobs[b].color) ids.push_back(t);
     }
     std::vector<detail::Placement> found = detail::search_blob(g, blobs, b, all_types, ids, *tmpl, height_tol);
+    if (std::getenv("MOG_DBG")) {
+      std::fprintf(stderr, "blob %zu colour %d cells %zu top %.4f types %zu candidates %zu\n", b, blobs[b].color, blobs[b].cells, blobs[b].top_height_m, ids.size(), found.size());
+      for (std::size_t q = 0; q < std::min<std::size_t>(found.size(), 400); ++q) if (true) std::fprintf(stderr, "   %s %.4f %.4f %.3f score %.1f area %.1f\n", all_types[found[q].type].name().c_str(), found[q].pose.x, found[q].pose.y, found[q].pose.theta, found[q].score, tmpl->area_cells(found[q].type));
+    }
     pool.insert(pool.end(), found.begin(), found.end());
   }
   const std::size_t unlimited = std::numeric_limits<std::size_t>::max();
