@@ -119,7 +119,7 @@ std::vector<std::size_t> angle_hypotheses(const ShapeType& t, const FootprintTem
   std::vector<char> take(n, 0);
   std::size_t peaks = 0;
   for (const std::size_t k : order) {
-    if (peaks == 6 || votes[k] <= 0.0) break;
+    if (peaks == 5 || votes[k] <= 0.0) break;
     if (take[k]) continue;
     take[k] = 1;
     take[(k + 1) % n] = 1;
@@ -143,30 +143,30 @@ FootprintTemplates::FootprintTemplates(std::span<const ShapeType> types, double 
     const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(period / angle_step_rad - 1e-9)));
     const double step = period / static_cast<double>(n);
     const int hs = static_cast<int>(std::ceil((t.radius_m + band_m + cell_) / cell_));
-    const int s = 2 * hs + 1;
-    std::vector<cv::Mat> mats;
+    std::vector<SparseTemplate> mats;
     std::vector<double> angs;
     double area = 0.0;
     for (std::size_t k = 0; k < n; ++k) {
       const double a = static_cast<double>(k) * step;
       const geom::ConvexPolygon p = t.footprint.transformed({0.0, 0.0, a});
-      cv::Mat m(s, s, CV_32FC3, cv::Scalar::all(0.0));
+      SparseTemplate st;
+      st.half = hs;
       double sum_in = 0.0;
-      for (int r = 0; r < s; ++r) {
-        auto* row = m.ptr<cv::Vec3f>(r);
-        for (int c = 0; c < s; ++c) {
-          const Vec2 q{(c - hs) * cell_, (r - hs) * cell_};
+      for (int r = -hs; r <= hs; ++r) {
+        for (int c = -hs; c <= hs; ++c) {
+          const Vec2 q{c * cell_, r * cell_};
           const double sd = signed_distance(p.vertices(), q);
           const double in = soft(0.5 + sd / cell_);
           const double core = soft(0.5 + (sd - band_m) / cell_);
           const double outer = soft(0.5 + (sd + band_m) / cell_);
-          row[c] = cv::Vec3f(static_cast<float>(core), static_cast<float>(in - core),
-                             static_cast<float>(ring_weight * (outer - in)));
           sum_in += in;
+          if (outer <= 0.0) continue;
+          st.taps.push_back({c, r, static_cast<float>(core), static_cast<float>(in - core),
+                             static_cast<float>(ring_weight * (outer - in))});
         }
       }
       area = sum_in;
-      mats.push_back(m);
+      mats.push_back(std::move(st));
       angs.push_back(a);
     }
     templates_.push_back(std::move(mats));
@@ -176,15 +176,45 @@ FootprintTemplates::FootprintTemplates(std::span<const ShapeType> types, double 
 }
 
 std::vector<Placement> search_blob(const Grid& g, std::span<const Blob> blobs, std::size_t b,
-                                   std::span<const ShapeType> types, std::span<const std::size_t> type_ids,
+                                   std::span<const ShapeType> types, std::span<const std::size_t> type_ids_all,
                                    const FootprintTemplates& templates, double tol) {
   std::vector<Placement> out;
-  if (type_ids.empty()) return out;
+  if (type_ids_all.empty()) return out;
   const double c2 = templates.coarse_cell();
   const int factor = std::max(1, static_cast<int>(std::lround(c2 / g.cell)));
+  const int label = static_cast<int>(b) + 1;
+  const cv::Rect grid_rect(0, 0, g.cols, g.rows);
+
+  // open: the blob reaches unknown cells (the view's edge, a large hole), so it may be
+  // part of a larger footprint and centroids may lie outside it
+  std::size_t unknown_near = 0;
+  {
+    const cv::Rect near = cv::Rect(blobs[b].box.x - 4, blobs[b].box.y - 4, blobs[b].box.width + 8, blobs[b].box.height + 8);
+    if ((near & grid_rect) != near) unknown_near = blobs[b].cells;
+    const cv::Rect in = near & grid_rect;
+    for (int r = in.y; r < in.y + in.height; ++r) {
+      for (int c = in.x; c < in.x + in.width; ++c) {
+        if (g.label.at<std::uint8_t>(r, c) == kUnknown) ++unknown_near;
+      }
+    }
+  }
+  const bool open = static_cast<double>(unknown_near) > 0.02 * static_cast<double>(blobs[b].cells);
+  // types too large for a closed blob are not sought
+  const double blob_area = static_cast<double>(blobs[b].cells) * g.cell * g.cell;
+  std::vector<std::size_t> type_ids;
+  for (const std::size_t t : type_ids_all) {
+    if (open || types[t].footprint.area() <= 1.35 * blob_area + 5e-5) type_ids.push_back(t);
+  }
+  if (type_ids.empty()) return out;
+
+  int half = 0;
   double radius = 0.0;
-  for (const std::size_t t : type_ids) radius = std::max(radius, types[t].radius_m);
-  const int pad = static_cast<int>(std::ceil((radius + 0.006) / g.cell));
+  for (const std::size_t t : type_ids) {
+    half = std::max(half, templates.tmpl(t, 0).half);
+    radius = std::max(radius, types[t].radius_m);
+  }
+  const int reach = open ? static_cast<int>(std::ceil(0.6 * radius / c2)) : 1;  // coarse cells
+  const int pad = (half + reach + 2) * factor;
   cv::Rect region = blobs[b].box;
   region.x -= pad;
   region.y -= pad;
@@ -192,9 +222,34 @@ std::vector<Placement> search_blob(const Grid& g, std::span<const Blob> blobs, s
   region.height += 2 * pad;
   region.width += (factor - region.width % factor) % factor;
   region.height += (factor - region.height % factor) % factor;
-  // the part inside the grid; the rest stays unknown (zeros)
-  const cv::Rect inside = region & cv::Rect(0, 0, g.cols, g.rows);
+  const cv::Rect inside = region & grid_rect;
   if (inside.area() == 0) return out;
+  const int wc = region.width / factor;
+  const int hc = region.height / factor;
+
+  // centres worth scoring: a footprint's centroid lies at least its centre depth inside
+  // it, so inside the blob (with unknown cells, when open) by about as much; `depth` is
+  // each coarse cell's largest distance to the outside (m)
+  cv::Mat depth(hc, wc, CV_32F, cv::Scalar(0.0f));
+  {
+    cv::Mat mask(region.height, region.width, CV_8U, cv::Scalar(open ? 255 : 0));
+    for (int r = inside.y; r < inside.y + inside.height; ++r) {
+      for (int c = inside.x; c < inside.x + inside.width; ++c) {
+        const bool in = g.blob.at<std::int32_t>(r, c) == label || (open && g.label.at<std::uint8_t>(r, c) == kUnknown);
+        mask.at<std::uint8_t>(r - region.y, c - region.x) = in ? 255 : 0;
+      }
+    }
+    cv::Mat dist;
+    cv::distanceTransform(mask, dist, cv::DIST_L2, cv::DIST_MASK_5);
+    for (int r = 0; r < region.height; ++r) {
+      const float* d = dist.ptr<float>(r);
+      float* out_row = depth.ptr<float>(r / factor);
+      for (int c = 0; c < region.width; ++c) {
+        out_row[c / factor] = std::max(out_row[c / factor], d[c] * static_cast<float>(g.cell));
+      }
+    }
+  }
+  (void)reach;
 
   // the blob's outlines, and those of its tops without its low cells (gaps between
   // neighbours)
@@ -205,14 +260,13 @@ std::vector<Placement> search_blob(const Grid& g, std::span<const Blob> blobs, s
     const auto low = static_cast<float>(0.6 * blobs[b].top_height_m);
     for (int r = 0; r < inside.height; ++r) {
       for (int c = 0; c < inside.width; ++c) {
-        if (g.blob.at<std::int32_t>(inside.y + r, inside.x + c) != static_cast<int>(b) + 1) continue;
+        if (g.blob.at<std::int32_t>(inside.y + r, inside.x + c) != label) continue;
         mask.at<std::uint8_t>(r, c) = 1;
         if (g.height.at<float>(inside.y + r, inside.x + c) >= low) tops.at<std::uint8_t>(r, c) = 1;
       }
     }
     outline_segments(mask, segments);
     outline_segments(tops, segments);
-
   }
 
   std::vector<double> heights;
@@ -221,70 +275,88 @@ std::vector<Placement> search_blob(const Grid& g, std::span<const Blob> blobs, s
     for (const double h : heights) seen = seen || std::abs(h - types[t].height_m) < 1e-6;
     if (!seen) heights.push_back(types[t].height_m);
   }
+  const double x0 = g.x0 + region.x * g.cell;
+  const double y0 = g.y0 + region.y * g.cell;
+  cv::Mat res(hc, wc, CV_32F);
   for (const double h : heights) {
     cv::Mat fine(region.height, region.width, CV_32FC3, cv::Scalar(0.0f, 0.0f, 0.5f));
-    evidence_maps(g, inside, static_cast<int>(b) + 1, h, tol)
+    evidence_maps(g, inside, label, h, tol)
         .copyTo(fine(cv::Rect(inside.x - region.x, inside.y - region.y, inside.width, inside.height)));
     cv::Mat coarse;
-    cv::resize(fine, coarse, cv::Size(region.width / factor, region.height / factor), 0.0, 0.0, cv::INTER_AREA);
-    const double x0 = g.x0 + region.x * g.cell;
-    const double y0 = g.y0 + region.y * g.cell;
+    cv::resize(fine, coarse, cv::Size(wc, hc), 0.0, 0.0, cv::INTER_AREA);
     for (const std::size_t t : type_ids) {
       if (std::abs(types[t].height_m - h) > 1e-6) continue;
       const double area = templates.area_cells(t);
+      // the centroid's distance to the footprint's outline, less a margin for ragged blobs
+      double centre_depth = std::numeric_limits<double>::infinity();
+      {
+        const auto v = types[t].footprint.vertices();
+        for (std::size_t e = 0; e < v.size(); ++e) {
+          const Vec2 d = v[(e + 1) % v.size()] - v[e];
+          centre_depth = std::min(centre_depth, std::abs(geom::cross(d, Vec2{} - v[e])) / geom::norm(d));
+        }
+      }
+      const auto min_depth = static_cast<float>(centre_depth - 0.0025);
+      const int th = templates.tmpl(t, 0).half;
+      std::vector<cv::Point> centre_cells;
+      for (int r = th; r < hc - th; ++r) {
+        const float* d = depth.ptr<float>(r);
+        for (int c = th; c < wc - th; ++c) {
+          if (d[c] > 0.0f && d[c] >= min_depth) centre_cells.emplace_back(c, r);
+        }
+      }
+      if (centre_cells.empty()) continue;
       for (const std::size_t k : angle_hypotheses(types[t], templates, t, segments)) {
-        const cv::Mat& tm = templates.tmpl(t, k);
-        if (coarse.cols < tm.cols || coarse.rows < tm.rows) continue;
-        cv::Mat res;
-        cv::matchTemplate(coarse, tm, res, cv::TM_CCORR);
-        const int hs = (tm.cols - 1) / 2;
+        const SparseTemplate& st = templates.tmpl(t, k);
+        res.setTo(cv::Scalar(-1e9));
+        for (const cv::Point& p : centre_cells) {
+          float sum = 0.0f;
+          for (const SparseTemplate::Tap& tap : st.taps) {
+            const cv::Vec3f& m = coarse.ptr<cv::Vec3f>(p.y + tap.dy)[p.x + tap.dx];
+            sum += tap.core * m[0] + tap.band * m[1] + tap.ring * m[2];
+          }
+          res.at<float>(p.y, p.x) = sum;
+        }
         struct Peak {
           float v;
           int x, y;
         };
         std::vector<Peak> peaks;
-        const auto thr = static_cast<float>(std::getenv("MOG_DBG") ? 0.0 : 0.35 * area);
-        for (int y = 0; y < res.rows; ++y) {
-          const float* row = res.ptr<float>(y);
-          for (int x = 0; x < res.cols; ++x) {
-            const float v = row[x];
-            if (v < thr) continue;
-            bool peak = true;
-            for (int dy = -1; dy <= 1 && peak; ++dy) {
-              for (int dx = -1; dx <= 1; ++dx) {
-                if ((dx == 0 && dy == 0) || y + dy < 0 || x + dx < 0 || y + dy >= res.rows || x + dx >= res.cols) {
-                  continue;
-                }
-                const float u = res.at<float>(y + dy, x + dx);
-                // ties go to the first in scan order
-                if (u > v || (u == v && (dy < 0 || (dy == 0 && dx < 0)))) {
-                  peak = false;
-                  break;
-                }
+        const auto thr = static_cast<float>(0.35 * area);
+        for (const cv::Point& p : centre_cells) {
+          const float v = res.at<float>(p.y, p.x);
+          if (v < thr) continue;
+          bool peak = true;
+          for (int dy = -1; dy <= 1 && peak; ++dy) {
+            for (int dx = -1; dx <= 1; ++dx) {
+              if (dx == 0 && dy == 0) continue;
+              const float u = res.at<float>(p.y + dy, p.x + dx);
+              // ties go to the first in scan order
+              if (u > v || (u == v && (dy < 0 || (dy == 0 && dx < 0)))) {
+                peak = false;
+                break;
               }
             }
-            if (peak) peaks.push_back({v, x, y});
           }
+          if (peak) peaks.push_back({v, p.x, p.y});
         }
-        std::sort(peaks.begin(), peaks.end(), [](const Peak& a, const Peak& p) {
-          return a.v != p.v ? a.v > p.v : (a.y != p.y ? a.y < p.y : a.x < p.x);
+        std::sort(peaks.begin(), peaks.end(), [](const Peak& a, const Peak& q) {
+          return a.v != q.v ? a.v > q.v : (a.y != q.y ? a.y < q.y : a.x < q.x);
         });
         if (peaks.size() > 4) peaks.resize(4);
         for (const Peak& p : peaks) {
           // parabolic sub-cell peak
           auto sub = [&](int x, int y, int dx, int dy) {
-            const int xa = x - dx, ya = y - dy, xb = x + dx, yb = y + dy;
-            if (xa < 0 || ya < 0 || xb >= res.cols || yb >= res.rows) return 0.0;
-            const double l = res.at<float>(ya, xa), c = res.at<float>(y, x), r = res.at<float>(yb, xb);
+            const double l = res.at<float>(y - dy, x - dx), c = res.at<float>(y, x), r = res.at<float>(y + dy, x + dx);
+            if (l < -1e8 || r < -1e8) return 0.0;
             const double den = l - 2.0 * c + r;
             return den < 0.0 ? std::clamp(0.5 * (l - r) / den, -0.5, 0.5) : 0.0;
           };
-          const double sx = sub(p.x, p.y, 1, 0);
-          const double sy = sub(p.x, p.y, 0, 1);
           Placement pl;
           pl.type = t;
           pl.blob = b;
-          pl.pose = {x0 + (p.x + hs + 0.5 + sx) * c2, y0 + (p.y + hs + 0.5 + sy) * c2, templates.angle(t, k)};
+          pl.pose = {x0 + (p.x + 0.5 + sub(p.x, p.y, 1, 0)) * c2, y0 + (p.y + 0.5 + sub(p.x, p.y, 0, 1)) * c2,
+                     templates.angle(t, k)};
           pl.score = p.v;
           out.push_back(pl);
         }

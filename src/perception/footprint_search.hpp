@@ -15,22 +15,35 @@
 
 namespace mog::perception::detail {
 
-/// Rasterised footprints of every type at every search angle, at the coarse cell:
-/// three channels (core, inner band, outer ring), soft-edged.
+/// One rasterised footprint: its non-zero cells relative to the centroid's cell, with
+/// the weights of the three channels (core, inner band, outer ring), soft-edged.
+struct SparseTemplate {
+  struct Tap {
+    int dx = 0;
+    int dy = 0;
+    float core = 0.0f;
+    float band = 0.0f;
+    float ring = 0.0f;
+  };
+  int half = 0;  ///< taps lie within +-half cells
+  std::vector<Tap> taps;
+};
+
+/// Rasterised footprints of every type at every search angle, at the coarse cell.
 class FootprintTemplates {
  public:
   FootprintTemplates(std::span<const ShapeType> types, double coarse_cell_m, double band_m, double angle_step_rad,
                      double ring_weight);
   [[nodiscard]] std::size_t angles(std::size_t type) const { return templates_[type].size(); }
   [[nodiscard]] double angle(std::size_t type, std::size_t k) const { return angles_[type][k]; }
-  [[nodiscard]] const cv::Mat& tmpl(std::size_t type, std::size_t k) const { return templates_[type][k]; }
+  [[nodiscard]] const SparseTemplate& tmpl(std::size_t type, std::size_t k) const { return templates_[type][k]; }
   /// The footprint's area in coarse cells.
   [[nodiscard]] double area_cells(std::size_t type) const { return areas_[type]; }
   [[nodiscard]] double coarse_cell() const { return cell_; }
 
  private:
   double cell_ = 0.002;
-  std::vector<std::vector<cv::Mat>> templates_;
+  std::vector<std::vector<SparseTemplate>> templates_;
   std::vector<std::vector<double>> angles_;
   std::vector<double> areas_;
 };
