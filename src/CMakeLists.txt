@@ -28,6 +28,7 @@ mog_module(model DEPS mog::geom SOURCES
   model/scene.cpp
   model/pose_noise.cpp
   model/observation.cpp
+  model/transform3.cpp
   model/camera.cpp)
 
 # Perception: OpenCV stays private to it (as MuJoCo to physics).
@@ -107,7 +108,8 @@ mog_module(experiments DEPS mog::plan mog::pick mog::io mog::viz SOURCES
   experiments/records.cpp
   experiments/registry.cpp
   experiments/ranking_fit.cpp
-  experiments/robustness_experiment.cpp)
+  experiments/robustness_experiment.cpp
+  experiments/perception_metrics.cpp)
 
 # Debian's MuJoCo 2.2.2 package exports /usr/include/libqhull_r/, which exists only with
 # libqhull-dev; MuJoCo's public headers need none of it, so drop the dangling path.
@@ -132,7 +134,8 @@ target_link_libraries(mog_plan PRIVATE Threads::Threads)
 mog_module(pick DEPS mog::plan SOURCES
   pick/object_groups.cpp
   pick/observation.cpp
-  pick/picking.cpp)
+  pick/picking.cpp
+  pick/robot.cpp)
 target_link_libraries(mog_experiments PRIVATE Threads::Threads)
 
 # XGBoost (Debian's libxgboost-dev) fits the predicted ranking's model; only the fitting
