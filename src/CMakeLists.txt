@@ -31,9 +31,16 @@ mog_module(model DEPS mog::geom SOURCES
   model/transform3.cpp
   model/camera.cpp)
 
-# images: OpenCV's codecs and image processing, private to src/perception.
+# images: OpenCV's codecs and image processing, private to src/perception (as MuJoCo to physics).
 mog_module(perception DEPS mog::model SOURCES
-  perception/png_codec.cpp)
+  perception/png_codec.cpp
+  perception/table_plane.cpp
+  perception/shape_types.cpp
+  perception/footprint_search.cpp
+  perception/pose_refinement.cpp
+  perception/assignment.cpp
+  perception/perceiver.cpp
+  perception/overlay.cpp)
 target_link_libraries(mog_perception PRIVATE opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
 
 mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/builtin_success_model.cpp
