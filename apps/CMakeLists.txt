@@ -6,6 +6,7 @@ add_library(mog_cli_lib STATIC
   mog/cmd_scene_generate.cpp
   mog/cmd_pick.cpp
   mog/cmd_experiment_picking.cpp
+  mog/cmd_experiment_perception.cpp
   mog/cmd_experiment_verdicts.cpp
   mog/cmd_render.cpp
   mog/cmd_demo.cpp

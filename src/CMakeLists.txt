@@ -76,6 +76,7 @@ mog_module(io DEPS mog::model mog::grasp mog::plan mog::pick mog::perception nlo
   io/json_lines.cpp
   io/results_folder.cpp
   io/options_json.cpp
+  io/rgbd_camera_json.cpp
   io/camera_json.cpp
   io/rgbd_files.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
@@ -110,7 +111,8 @@ mog_module(experiments DEPS mog::plan mog::pick mog::io mog::viz SOURCES
   experiments/registry.cpp
   experiments/ranking_fit.cpp
   experiments/robustness_experiment.cpp
-  experiments/perception_metrics.cpp)
+  experiments/perception_metrics.cpp
+  experiments/perception_experiment.cpp)
 
 # Debian's MuJoCo 2.2.2 package exports /usr/include/libqhull_r/, which exists only with
 # libqhull-dev; MuJoCo's public headers need none of it, so drop the dangling path.
@@ -138,9 +140,10 @@ mog_module(plan DEPS mog::physics SOURCES
   plan/grasp_verifier.cpp)
 target_link_libraries(mog_plan PRIVATE Threads::Threads)
 
-mog_module(pick DEPS mog::plan SOURCES
+mog_module(pick DEPS mog::plan mog::perception SOURCES
   pick/object_groups.cpp
   pick/observation.cpp
+  pick/cell_observer.cpp
   pick/picking.cpp
   pick/robot.cpp)
 target_link_libraries(mog_experiments PRIVATE Threads::Threads)

@@ -351,6 +351,7 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
   });
 
   add_picking_experiment_command(*exp, ctx, action);
+  add_perception_experiment_command(*exp, ctx, action);
   add_verdicts_command(*exp, ctx, action);
   add_scenes_command(*exp, ctx, action);
 }

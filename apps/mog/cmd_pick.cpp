@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "mog/io/camera_json.hpp"
 #include "mog/io/file_io.hpp"
 #include "mog/io/json_write.hpp"
 #include "mog/io/parse_text.hpp"
@@ -28,7 +29,51 @@ struct PickFlags {
   bool quiet = false;
 };
 
+bool noise_zero(const std::vector<double>& noise) { return noise[0] == 0.0 && noise[1] == 0.0; }
+
+std::string lighting_names() {
+  std::string names;
+  for (const std::string_view n : physics::lighting_preset_names()) names += (names.empty() ? "" : ", ") + std::string(n);
+  return names;
+}
+
 }  // namespace
+
+void add_camera_look_flags(CLI::App& cmd, CameraLookFlags& f) {
+  cmd.add_option("--camera", f.camera, "the RGB-D camera's file (default: `mog camera default`, 0.85 m above the table's centre)")
+      ->type_name("CAM.json");
+  cmd.add_option("--lighting", f.lighting, "the cell's lighting preset: " + lighting_names())->capture_default_str();
+  cmd.add_option("--table-color", f.table_color, "colour of the table top: #rrggbb or a colour name (default " +
+                     model::to_hex(physics::CameraRenderOptions{}.table_color) + ")")
+      ->type_name("C");
+  cmd.add_flag("--no-noise", f.no_noise, "ideal images: no sensor noise, dropouts or holes (depth still in depth_scale units)");
+  cmd.add_option("--gl", f.gl, "OpenGL backend: auto (the MOG_GL environment variable when set, else EGL, then OSMesa), egl or osmesa")
+      ->capture_default_str();
+}
+
+physics::CameraRenderOptions camera_render_options(const CameraLookFlags& f) {
+  physics::CameraRenderOptions o;
+  const std::optional<physics::Lighting> lighting = physics::lighting_preset(f.lighting);
+  if (!lighting) throw InputError("--lighting", {}, "must be one of " + lighting_names() + ", got \"" + f.lighting + "\"");
+  o.lighting = *lighting;
+  if (!f.table_color.empty()) {
+    const std::optional<model::Rgb> c = model::parse_color(f.table_color);
+    if (!c) {
+      throw InputError("--table-color", {},
+                       "must be #rrggbb or one of " + std::string(model::color_names()) + ", got \"" + f.table_color + "\"");
+    }
+    o.table_color = *c;
+  }
+  o.noise = !f.no_noise;
+  const std::optional<physics::GlBackend> gl = physics::parse_gl_backend(f.gl);
+  if (!gl) throw InputError("--gl", {}, "must be auto, egl or osmesa, got \"" + f.gl + "\"");
+  o.backend = *gl;
+  return o;
+}
+
+model::CameraModel camera_of(const CameraLookFlags& f) {
+  return f.camera.empty() ? model::overhead_camera() : io::load_camera(f.camera);
+}
 
 void add_pick_run_flags(CLI::App& cmd, PickRunFlags& f, bool one_run) {
   if (one_run) {
@@ -43,6 +88,12 @@ void add_pick_run_flags(CLI::App& cmd, PickRunFlags& f, bool one_run) {
                  "the camera's pose error in the cell: standard deviations of x and y (m) and of the yaw (rad)")
       ->type_name("SXY,STH")
       ->capture_default_str();
+  cmd.add_option("--perception", f.perception,
+                 "the cell's camera: pose-noise (the true poses plus --pose-noise) or rgbd (a rendered RGB-D frame of the "
+                 "table, perceived; the planner told each object's perceived pose sigma)")
+      ->check(CLI::IsMember({"pose-noise", "rgbd"}))
+      ->capture_default_str();
+  add_camera_look_flags(cmd, f.look);
   cmd.add_option("--motion-time", f.motion_time_s, "the arm's motion time per attempt (s), added to planning time for PPH")
       ->check(CLI::Range(0.0, 3600.0))
       ->capture_default_str();
@@ -88,6 +139,12 @@ pick::PickingOptions picking_options(const PickRunFlags& f) {
   o.camera.noise = {noise[0], noise[1]};
   model::validate_pose_sigma(o.camera.noise, "--pose-noise");
   o.camera.resolve = pick::camera_observation_options(o.camera.noise);
+  o.camera.kind = *pick::parse_camera_kind(f.perception);
+  if (o.camera.kind == pick::CameraKind::rgbd) {
+    if (!noise_zero(noise)) throw InputError("--pose-noise", {}, "is the other camera model; give it without --perception rgbd");
+    o.camera.rgbd.camera = camera_of(f.look);
+    o.camera.rgbd.render = camera_render_options(f.look);
+  }
   o.motion_time_s = f.motion_time_s;
   o.max_attempts = f.max_attempts;
   o.time_limit_s = f.time_limit_s;
@@ -111,6 +168,13 @@ void write_replay(const std::string& dir, const pick::PickingResult& r, const ph
     const std::string path = (std::filesystem::path(dir) / name).string();
     io::write_file_atomic(path, viz::render_attempt_svg(*a.table, a, layout));
     files.push_back(path);
+    if (!a.overlay_png.empty()) {
+      // what the RGB-D camera saw, the estimate drawn over it (the true table in thin lines)
+      std::snprintf(name, sizeof name, "attempt_%03zu_frame.png", a.index);
+      const std::string png = (std::filesystem::path(dir) / name).string();
+      io::write_file_atomic(png, std::string_view(reinterpret_cast<const char*>(a.overlay_png.data()), a.overlay_png.size()));
+      files.push_back(png);
+    }
   }
   const std::string path = (std::filesystem::path(dir) / "final.svg").string();
   io::write_file_atomic(path, viz::render_final_table_svg(*r.final_table, r, layout));

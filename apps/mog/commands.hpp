@@ -15,6 +15,7 @@
 #include "mog/io/json_read.hpp"
 #include "mog/io/parse_text.hpp"
 #include "mog/physics/grasp_simulator.hpp"
+#include "mog/physics/camera_renderer.hpp"
 #include "mog/physics/picking_cell.hpp"
 #include "mog/pick/picking.hpp"
 #include "mog/model/object_shape.hpp"
@@ -100,6 +101,22 @@ struct PhysicsFlags {
 void add_physics_flags(CLI::App& cmd, PhysicsFlags& flags);
 physics::PhysicsOptions physics_options(const PhysicsFlags& flags);
 
+/// How the cell's RGB-D camera sees its table: --camera, --lighting, --table-color,
+/// --no-noise, --gl (mog camera render, and picking runs with --perception rgbd).
+struct CameraLookFlags {
+  std::string camera;                 ///< camera JSON file; empty: model::overhead_camera()
+  std::string lighting = "overhead";
+  std::string table_color;            ///< empty: the renderer's default
+  bool no_noise = false;
+  std::string gl = "auto";
+};
+/// Adds the flags; `what` says in the help which run they are for.
+void add_camera_look_flags(CLI::App& cmd, CameraLookFlags& flags);
+/// The render options of the flags; throws InputError naming the flag.
+physics::CameraRenderOptions camera_render_options(const CameraLookFlags& flags);
+/// The camera of the flags: the file, or the default overhead camera.
+model::CameraModel camera_of(const CameraLookFlags& flags);
+
 /// Flags of a picking run, shared by pick, demo and experiment picking.
 struct PickRunFlags {
   std::string mode = "multi";
@@ -114,6 +131,8 @@ struct PickRunFlags {
   double arm_speed_mps = 0.5;
   std::string ranking = "predicted";
   std::string pose_sigma;  ///< the planner's --pose-sigma; empty: none
+  std::string perception = "pose-noise";  ///< --perception: the cell's camera model
+  CameraLookFlags look;    ///< the RGB-D camera's view and the cell's look
   CandidateFlags candidates;
   PhysicsFlags physics;
 };
@@ -192,5 +211,6 @@ void add_verdicts_command(CLI::App& experiment, Context& ctx, Action& action);
 void add_scenes_command(CLI::App& experiment, Context& ctx, Action& action);
 /// `experiment picking`, registered on the `experiment` subcommand.
 void add_picking_experiment_command(CLI::App& experiment, Context& ctx, Action& action);
+void add_perception_experiment_command(CLI::App& experiment, Context& ctx, Action& action);
 
 }  // namespace mog::cli

@@ -6,6 +6,7 @@
 #include "mog/grasp/ranking.hpp"
 #include "mog/io/library_json.hpp"
 #include "mog/io/options_json.hpp"
+#include "mog/io/rgbd_camera_json.hpp"
 #include "mog/model/input_error.hpp"
 
 namespace mog::experiments {
@@ -114,6 +115,9 @@ io::Json picking_experiment_options_to_json(const PickingExperimentOptions& o, c
   if (c.picking.planner.pose_sigma) {
     picking["pose_sigma"] = io::pose_sigma_to_json(*c.picking.planner.pose_sigma);
   }
+  if (c.picking.camera.kind == pick::CameraKind::rgbd) {
+    picking["perception"] = io::rgbd_camera_options_to_json(c.picking.camera.rgbd);
+  }
   picking["candidates"] = io::candidate_options_to_json(c.picking.planner.candidates);
   picking["planner_physics"] = io::physics_options_to_json(c.picking.planner_physics);
   io::Json cell = numbers_to_json(cell_numbers(c.cell));
@@ -162,6 +166,10 @@ PickingExperimentOptions picking_experiment_options_from_json(const io::Json& j,
   }
   if (const io::Json* v = io::optional_field(picking, "pose_sigma")) {
     o.picking.planner.pose_sigma = io::pose_sigma_from_json(*v, path_key(pp, "pose_sigma"));
+  }
+  if (const io::Json* v = io::optional_field(picking, "perception")) {
+    o.picking.camera.kind = pick::CameraKind::rgbd;
+    o.picking.camera.rgbd = io::rgbd_camera_options_from_json(*v, path_key(pp, "perception"));
   }
   o.picking.planner.candidates =
       io::candidate_options_from_json(io::require_field(picking, "candidates", pp), path_key(pp, "candidates"));

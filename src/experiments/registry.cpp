@@ -3,6 +3,7 @@
 #include <array>
 
 #include "mog/experiments/figures.hpp"
+#include "mog/experiments/perception_experiment.hpp"
 #include "mog/experiments/picking_records.hpp"
 #include "mog/experiments/records.hpp"
 #include "mog/experiments/report.hpp"
@@ -31,6 +32,16 @@ ExperimentOutputs planning_outputs(const io::Json& options, std::span<const Scen
   return out;
 }
 
+ExperimentOutputs perception_outputs(const io::Json& options, std::span<const SceneRecords> scenes) {
+  const std::vector<PerceptionTableRecord> records = perception_records(scenes);
+  ExperimentOutputs out;
+  out.summary = perception_summary_to_json(perception_summary(records), options);
+  out.document = out.summary;
+  out.csv = perception_to_csv(records);
+  out.plot_svg = perception_plot_svg(records);
+  return out;
+}
+
 ExperimentOutputs picking_outputs(const io::Json& options, std::span<const SceneRecords> scenes) {
   const PickingExperimentResult r = picking_from_records(picking_experiment_options_from_json(options, "options"), scenes);
   ExperimentOutputs out;
@@ -45,6 +56,7 @@ constexpr std::array kKinds{
     ExperimentKind{"conditions", &conditions_outputs},
     ExperimentKind{"planning", &planning_outputs},
     ExperimentKind{"picking", &picking_outputs},
+    ExperimentKind{"perception", &perception_outputs},
 };
 
 }  // namespace

@@ -1,10 +1,12 @@
 #include "mog/io/pick_json.hpp"
 
 #include "mog/grasp/ranking.hpp"
+#include "mog/io/rgbd_camera_json.hpp"
 #include "mog/io/grasp_json.hpp"
 #include "mog/io/options_json.hpp"
 
 namespace mog::io {
+
 
 Json execution_to_json(const physics::Execution& e) {
   Json j = Json::object();
@@ -39,6 +41,15 @@ Json attempt_to_json(const pick::AttemptRecord& a) {
   j["objects_before"] = a.objects_before;
   j["objects_after"] = a.objects_after;
   j["observation_adjustment"] = a.observation_adjustment_m;
+  if (a.perception) {
+    const pick::PerceptionReport& p = *a.perception;
+    j["perception"] = Json{{"found", p.found},
+                           {"missing", p.missing},
+                           {"unexpected", p.unexpected},
+                           {"unexplained_share", p.unexplained_share},
+                           {"render_time_s", p.render_s},
+                           {"perception_time_s", p.perceive_s}};
+  }
   j["execution"] = execution_to_json(a.execution);
   return j;
 }
@@ -85,6 +96,7 @@ Json picking_options_to_json(const pick::PickingOptions& o) {
   j["time_limit_s"] = o.time_limit_s;
   j["pose_noise"] = pose_sigma_to_json(o.camera.noise);
   j["overlap_tolerance"] = o.camera.resolve.overlap_tolerance_m;
+  if (o.camera.kind == pick::CameraKind::rgbd) j["perception"] = rgbd_camera_options_to_json(o.camera.rgbd);
   j["planner"] = Json{{"method", std::string(plan::to_string(o.planner.method))},
                       {"positions", o.planner.candidates.num_positions},
                       {"orientations", o.planner.candidates.num_orientations},

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "mog/model/input_error.hpp"
+#include "mog/pick/cell_observer.hpp"
 #include "mog/pick/object_groups.hpp"
 
 namespace mog::pick {
@@ -135,9 +136,10 @@ PickingResult run_picking(physics::PickingCell& cell, const PickingOptions& o, c
   PickingResult result;
   result.mode = o.mode;
   result.objects_total = cell.table().size();
-  model::Rng camera_rng(o.seed);
+  CellObserver camera(o.camera, cell.table(), o.seed);
   model::Rng draw_rng(o.seed ^ 0x5851f42d4c957f2dull);
-  ChangeDetector detector(o.camera.noise);
+  ChangeDetector detector(camera.change_tolerance());
+  std::optional<model::Scene> last_seen;
   // groups whose grasp failed since the table last changed: planning them again on the
   // same table would give the same failed grasp.
   std::set<std::vector<std::string>> failed;
@@ -159,21 +161,25 @@ PickingResult run_picking(physics::PickingCell& cell, const PickingOptions& o, c
       result.stop_detail = "stopped after the time limit of " + std::to_string(o.time_limit_s) + " s";
       break;
     }
-    std::optional<model::ResolvedObservation> obs;
+    std::optional<CellObservation> obs;
     try {
-      obs = observe(cell.table(), o.camera, camera_rng);
+      obs = camera.observe(cell.table(), last_seen ? &*last_seen : nullptr, o.record);
     } catch (const InputError& e) {
       result.stop = StopReason::observation;
-      result.stop_detail = std::string("the camera's observations overlap beyond the tolerance: ") + e.what();
+      result.stop_detail = o.camera.kind == CameraKind::rgbd
+                               ? std::string("perception refused the camera's frame: ") + e.what()
+                               : std::string("the camera's observations overlap beyond the tolerance: ") + e.what();
       break;
     }
-    const model::Scene& seen = obs->scene;
+    const model::Scene& seen = obs->observation.scene;
+    last_seen = seen;
     if (detector.changed(seen)) failed.clear();
 
     AttemptRecord a;
     a.index = result.attempts.size() + 1;
     a.objects_before = seen.size();
-    a.observation_adjustment_m = obs->max_adjustment_m;
+    a.observation_adjustment_m = obs->observation.max_adjustment_m;
+    a.perception = obs->perception;
     std::optional<plan::PlanResult> plan;
     std::vector<std::string> plan_ids;
     std::size_t skipped = 0;
@@ -209,6 +215,7 @@ PickingResult run_picking(physics::PickingCell& cell, const PickingOptions& o, c
     if (o.record) {
       a.table = cell.table();
       a.observed = seen;
+      a.overlay_png = std::move(obs->overlay_png);
     }
     a.execution = cell.execute(a.grasp, o.record);
     a.objects_after = cell.table().size();

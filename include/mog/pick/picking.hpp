@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mog/physics/picking_cell.hpp"
+#include "mog/pick/cell_observer.hpp"
 #include "mog/pick/observation.hpp"
 #include "mog/plan/grasp_planner.hpp"
 
@@ -30,7 +31,7 @@ enum class StopReason : std::uint8_t {
   no_grasp,        ///< the planner found no grasp for any group (or object) on the table
   attempt_limit,   ///< max_attempts reached
   time_limit,      ///< the attempts' time reached time_limit_s
-  observation,     ///< the camera's observations kept overlapping beyond the tolerance
+  observation,     ///< the camera's observations kept overlapping beyond the tolerance, or perception refused a frame
 };
 
 /// "table_clear", "no_grasp", "attempt_limit", "time_limit", "observation".
@@ -73,6 +74,10 @@ struct AttemptRecord {
   /// With record: the true table and the observation the attempt was planned on.
   std::optional<model::Scene> table;
   std::optional<model::Scene> observed;
+  /// With the RGB-D camera: what perception made of the attempt's frame, and (with
+  /// record) the estimate drawn over the frame, PNG bytes.
+  std::optional<PerceptionReport> perception;
+  std::vector<std::uint8_t> overlay_png;
 };
 
 /// A whole run.
