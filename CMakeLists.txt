@@ -27,10 +27,14 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the module and the tests")
 endif()
 
-# repeated builds (the sanitizer pass, a second clone, CI) reuse compiled objects.
+# repeated builds (a second clone, the next CI run, the fresh-machine check) reuse
+# compiled objects. Paths under the checkout count relative to it (CCACHE_BASEDIR), and
+# builds with debug information hash their folder relative to it too (the prefix map),
+# so a clone anywhere else hits the same cache entries.
 find_program(MOG_CCACHE ccache)
 if(MOG_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${MOG_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} ${MOG_CCACHE})
+  add_compile_options(-fdebug-prefix-map=${PROJECT_SOURCE_DIR}=.)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
@@ -42,7 +46,9 @@ find_package(CLI11 2.1 REQUIRED)
 find_package(mujoco 2.2 REQUIRED)
 include(MogMujocoTarget)
 # Debian's per-module OpenCV packages carry no CMake package: cmake/FindOpenCV.cmake.
+# (imgcodecs: only the PNG codec's tests use it, as an independent encoder and decoder.)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(PNG 1.6 REQUIRED)
 find_package(Threads REQUIRED)
 
 # the Python module and any installed consumer link these static libraries into shared

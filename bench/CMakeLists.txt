@@ -36,3 +36,7 @@ if(TARGET mog_synthetic_frames)
   target_link_libraries(perception_accuracy PRIVATE mog::perception mog::experiments mog::io mog_synthetic_frames)
   mog_warnings(perception_accuracy)
 endif()
+# the cell's camera: time per frame in software OpenGL (docs/perception.md).
+add_executable(bench_camera camera_bench.cpp)
+target_link_libraries(bench_camera PRIVATE mog::physics mog::io benchmark::benchmark)
+mog_warnings(bench_camera)

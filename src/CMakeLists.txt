@@ -1,4 +1,4 @@
-# One static library per module (see ARCHITECTURE.md), each with a mog:: alias.
+# One static library per module (see docs/architecture.md), each with a mog:: alias.
 
 function(mog_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
@@ -31,7 +31,9 @@ mog_module(model DEPS mog::geom SOURCES
   model/transform3.cpp
   model/camera.cpp)
 
-# images: OpenCV's codecs and image processing, private to src/perception (as MuJoCo to physics).
+# images, private to src/perception: OpenCV's image processing and geometry, libpng for the
+# PNG codec (OpenCV's imgcodecs would load GDAL and some 130 libraries into every process:
+# perception/png_codec.cpp).
 mog_module(perception DEPS mog::model SOURCES
   perception/png_codec.cpp
   perception/table_plane.cpp
@@ -41,7 +43,7 @@ mog_module(perception DEPS mog::model SOURCES
   perception/assignment.cpp
   perception/perceiver.cpp
   perception/overlay.cpp)
-target_link_libraries(mog_perception PRIVATE opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
+target_link_libraries(mog_perception PRIVATE opencv_core opencv_imgproc opencv_calib3d PNG::PNG)
 
 mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/builtin_success_model.cpp
   ${PROJECT_SOURCE_DIR}/data/models/success_model.txt mog::grasp builtin_success_model_text)
@@ -73,6 +75,8 @@ mog_module(io DEPS mog::model mog::grasp mog::plan mog::pick mog::perception nlo
   io/grasp_json.cpp
   io/plan_json.cpp
   io/pick_json.cpp
+  io/robot_json.cpp
+  io/picker_json.cpp
   io/json_lines.cpp
   io/results_folder.cpp
   io/options_json.cpp
@@ -145,6 +149,8 @@ mog_module(pick DEPS mog::plan mog::perception SOURCES
   pick/observation.cpp
   pick/cell_observer.cpp
   pick/picking.cpp
+  pick/picker.cpp
+  pick/simulated_cell.cpp
   pick/robot.cpp)
 target_link_libraries(mog_experiments PRIVATE Threads::Threads)
 

@@ -96,7 +96,7 @@ CellObservation CellObserver::observe(const model::Scene& truth, const model::Sc
 }
 
 model::PoseSigma CellObserver::change_tolerance() const {
-  return impl_->options.kind == CameraKind::rgbd ? model::kCameraPoseSigma : impl_->options.noise;
+  return pick::change_tolerance(impl_->options);
 }
 
 }  // namespace mog::pick

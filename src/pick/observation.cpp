@@ -15,6 +15,10 @@ std::optional<CameraKind> parse_camera_kind(std::string_view text) {
   return std::nullopt;
 }
 
+model::PoseSigma change_tolerance(const CameraOptions& camera) {
+  return camera.kind == CameraKind::rgbd ? model::kCameraPoseSigma : camera.noise;
+}
+
 model::ObservationOptions camera_observation_options(const model::PoseSigma& noise) {
   model::ObservationOptions o;
   o.overlap_tolerance_m = std::max(o.overlap_tolerance_m, model::overlap_tolerance_for(noise));

@@ -50,6 +50,11 @@ struct CameraOptions {
   RgbdCameraOptions rgbd;
 };
 
+/// The pose uncertainty that explains a camera's changes between observations of an
+/// unchanged table: its noise, or 1 mm and 1 degree (model::kCameraPoseSigma) for the
+/// RGB-D camera, whose perception errors measure below that (docs/perception.md).
+model::PoseSigma change_tolerance(const CameraOptions& camera);
+
 /// The observation options for a camera of error `noise`: the default tolerance, or the
 /// one that follows from the noise when that is larger.
 model::ObservationOptions camera_observation_options(const model::PoseSigma& noise);
