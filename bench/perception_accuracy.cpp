@@ -8,6 +8,8 @@
 //                       [--scatter] [--quiet]
 //                       [--overlays DIR]   (each frame's estimate over its colour image, the truth in white)
 //                       [--crop X Y W H]   (of the overlays, 4 times larger)
+//                       [--errors FILE]    (per identified object: variant seed id dx dy dyaw sigma_xy sigma_theta confidence)
+//                       [--sigma-scale K] [--min-sigma-xy M] [--min-sigma-theta RAD]
 
 #include <algorithm>
 #include <ctime>
@@ -19,6 +21,7 @@
 #include <vector>
 
 #include "mog/experiments/paper_table.hpp"
+#include "mog/experiments/perception_metrics.hpp"
 #include "mog/geom/polygon_ops.hpp"
 #include "mog/io/library_json.hpp"
 #include "mog/model/camera.hpp"
@@ -64,13 +67,6 @@ double percentile(std::vector<double> v, double q) {
   return v[i];
 }
 
-double hausdorff(const geom::ConvexPolygon& a, const geom::ConvexPolygon& b) {
-  double h = 0.0;
-  for (const geom::Vec2 v : a.vertices()) h = std::max(h, geom::distance(b.vertices(), v));
-  for (const geom::Vec2 v : b.vertices()) h = std::max(h, geom::distance(a.vertices(), v));
-  return h;
-}
-
 void write_file(const std::string& path, const std::vector<std::uint8_t>& bytes) {
   if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
     std::fwrite(bytes.data(), 1, bytes.size(), f);
@@ -100,7 +96,7 @@ struct Totals {
 };
 
 void run_variant(const Variant& var, std::size_t tables, std::uint64_t first_seed, bool expect, bool scatter,
-                 bool quiet, const std::string& overlay_dir, const perception::OverlayOptions& overlay, Totals& all) {
+                 bool quiet, const perception::PerceptionOptions& popt, std::FILE* errors, const std::string& overlay_dir, const perception::OverlayOptions& overlay, Totals& all) {
   const model::ObjectLibrary& lib = io::builtin_library();
   const std::vector<perception::ShapeType> types = perception::shape_types(lib.shapes());
   Totals t;
@@ -121,7 +117,7 @@ void run_variant(const Variant& var, std::size_t tables, std::uint64_t first_see
     const model::RgbdFrame frame = perception::testing::render_synthetic(truth, cam, so);
     // processor time of this (single-threaded) process: the machine may be shared
     const std::clock_t c0 = std::clock();
-    const perception::PerceptionResult r = perception::perceive(frame, lib, {}, expect ? &truth : nullptr);
+    const perception::PerceptionResult r = perception::perceive(frame, lib, popt, expect ? &truth : nullptr);
     t.time.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
     ++t.frames;
     if (!quiet) {
@@ -135,32 +131,19 @@ void run_variant(const Variant& var, std::size_t tables, std::uint64_t first_see
       write_file(path, png);
     }
     const model::Scene& est = r.perception.scene;
-    std::vector<char> used(est.size(), 0);
-    for (const model::SceneObject& o : truth.objects()) {
+    const experiments::SceneMatch match = experiments::match_scenes(truth, est);
+    for (const experiments::ObjectMatch& m : match.objects) {
+      const model::SceneObject& o = truth.object(m.truth);
       ++t.objects;
-      // the estimate overlapping it most (more than half its area)
-      std::size_t best = est.size();
-      double best_ov = 0.5 * o.footprint().area();
-      for (std::size_t j = 0; j < est.size(); ++j) {
-        if (used[j]) continue;
-        const double ov = geom::intersection_area(o.footprint().vertices(), est.object(j).footprint().vertices());
-        if (ov > best_ov) {
-          best_ov = ov;
-          best = j;
-        }
-      }
-      if (best == est.size()) {
+      if (!m.estimate) {
         if (!quiet) std::printf("  seed %llu: %s not found\n", static_cast<unsigned long long>(seed), o.id().c_str());
         failure_crop(overlay_dir, var.name + "-" + std::to_string(seed) + "-" + o.id() + "-missed", frame, r.perception,
                      truth, o.footprint().centroid());
         continue;
       }
-      used[best] = 1;
       ++t.found;
-      const model::SceneObject& e = est.object(best);
-      const std::size_t tt = perception::find_type(types, o.shape().name);
-      const std::size_t te = perception::find_type(types, e.shape().name);
-      if (tt != te) {
+      const model::SceneObject& e = est.object(*m.estimate);
+      if (!m.identified) {
         if (!quiet) {
           std::printf("  seed %llu: %s taken for %s\n", static_cast<unsigned long long>(seed), o.id().c_str(),
                       e.shape().name.c_str());
@@ -170,25 +153,30 @@ void run_variant(const Variant& var, std::size_t tables, std::uint64_t first_see
         continue;
       }
       ++t.identified;
-      const geom::Vec2 d = e.footprint().centroid() - o.footprint().centroid();
-      t.centroid.push_back(geom::norm(d));
-      t.haus.push_back(hausdorff(e.footprint(), o.footprint()));
-      const model::PoseSigma s = *e.pose_sigma();
+      if (errors != nullptr) {
+        std::fprintf(errors, "%s %llu %s %.6g %.6g %.6g %.6g %.6g %.4f\n", var.name.c_str(),
+                     static_cast<unsigned long long>(seed), o.id().c_str(), m.dx_m, m.dy_m,
+                     std::remainder(e.pose().theta - o.pose().theta,
+                                    types[perception::find_type(types, o.shape().name)].period_rad()),
+                     m.sigma->xy_m, m.sigma->theta_rad, *e.confidence());
+      }
+      t.centroid.push_back(m.centroid_error_m);
+      t.haus.push_back(m.hausdorff_m);
+      const model::PoseSigma s = *m.sigma;
       t.axis_n += 2;
-      t.axis_in2 += (std::abs(d.x) <= 2.0 * s.xy_m ? 1u : 0u) + (std::abs(d.y) <= 2.0 * s.xy_m ? 1u : 0u);
-      // the yaw error modulo the footprint's symmetry, of the type frames
-      const double period = types[tt].period_rad();
-      const double dth = std::remainder(e.pose().theta - o.pose().theta +
-                                            (types[te].type_from_member[0].theta - types[tt].type_from_member[0].theta),
-                                        period);
+      t.axis_in2 += (std::abs(m.dx_m) <= 2.0 * s.xy_m ? 1u : 0u) + (std::abs(m.dy_m) <= 2.0 * s.xy_m ? 1u : 0u);
+      // the yaw error modulo the symmetry the camera can see (the hexagons are within
+      // 0.3 mm of regular: perception::kPerceivedSymmetryTolerance)
+      const double period = types[perception::find_type(types, o.shape().name)].period_rad();
+      const double yaw = std::remainder(e.pose().theta - o.pose().theta, period);
       ++t.theta_n;
-      t.theta_in2 += std::abs(dth) <= 2.0 * s.theta_rad ? 1u : 0u;
-      if (!quiet && geom::norm(d) > 0.003) {
+      t.theta_in2 += std::abs(yaw) <= 2.0 * s.theta_rad ? 1u : 0u;
+      if (!quiet && m.centroid_error_m > 0.003) {
         std::printf("  seed %llu: %s off by %.1f mm (sigma %.1f mm)\n", static_cast<unsigned long long>(seed),
-                    o.id().c_str(), 1e3 * geom::norm(d), 1e3 * s.xy_m);
+                    o.id().c_str(), 1e3 * m.centroid_error_m, 1e3 * s.xy_m);
       }
     }
-    for (const char u : used) t.false_positives += u ? 0 : 1;
+    t.false_positives += match.spurious.size();
   }
   auto pct = [](std::size_t a, std::size_t b) { return b > 0 ? 100.0 * static_cast<double>(a) / static_cast<double>(b) : 0.0; };
   std::printf("%-16s frames %3zu objects %4zu found %6.2f %% identified %6.2f %% false %3zu | centroid mm median %.2f p95 %.2f | "
@@ -221,6 +209,8 @@ int main(int argc, char** argv) {
   bool expect = false, scatter = false, quiet = false;
   std::string overlay_dir;
   perception::OverlayOptions overlay;
+  perception::PerceptionOptions popt;
+  std::FILE* errors = nullptr;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--tables" && i + 1 < argc) {
@@ -241,6 +231,14 @@ int main(int argc, char** argv) {
       overlay.crop_width = std::stoi(argv[++i]);
       overlay.crop_height = std::stoi(argv[++i]);
       overlay.scale = 4;
+    } else if (a == "--sigma-scale" && i + 1 < argc) {
+      popt.sigma_scale = std::stod(argv[++i]);
+    } else if (a == "--min-sigma-xy" && i + 1 < argc) {
+      popt.min_sigma_xy_m = std::stod(argv[++i]);
+    } else if (a == "--min-sigma-theta" && i + 1 < argc) {
+      popt.min_sigma_theta_rad = std::stod(argv[++i]);
+    } else if (a == "--errors" && i + 1 < argc) {
+      errors = std::fopen(argv[++i], "w");
     } else if (a == "--quiet") {
       quiet = true;
     } else {
@@ -253,7 +251,7 @@ int main(int argc, char** argv) {
   for (const Variant& v : variants()) {
     if (which != "all" && which != v.name) continue;
     any = true;
-    run_variant(v, tables, first_seed, expect, scatter, quiet, overlay_dir, overlay, all);
+    run_variant(v, tables, first_seed, expect, scatter, quiet, popt, errors, overlay_dir, overlay, all);
   }
   if (!any) {
     std::fprintf(stderr, "unknown variant %s\n", which.c_str());
@@ -268,5 +266,6 @@ int main(int argc, char** argv) {
               all.false_positives, 1e3 * percentile(all.centroid, 0.5), 1e3 * percentile(all.centroid, 0.95),
               1e3 * percentile(all.haus, 0.5), 1e3 * percentile(all.haus, 0.95), pct(all.axis_in2, all.axis_n),
               pct(all.theta_in2, all.theta_n), percentile(all.time, 0.5), percentile(all.time, 0.95));
+  if (errors != nullptr) std::fclose(errors);
   return 0;
 }

@@ -28,6 +28,9 @@ struct FramePoints {
   std::vector<PixelClass> cls;
   std::vector<std::int8_t> color;     ///< colour class of object pixels, -1 unknown
   std::vector<std::uint8_t> filled;   ///< 1: no depth reading, the point placed from colour
+  /// 1: an object pixel much darker than the object pixels around it: a wall in shade or
+  /// a gap between touching neighbours (their tops are lit alike)
+  std::vector<std::uint8_t> dark;
   std::size_t objects = 0;            ///< object pixels
 };
 
@@ -46,6 +49,7 @@ struct Grid {
   cv::Mat height;  ///< CV_32F mean height of the cell's object points (m)
   cv::Mat color;   ///< CV_8S colour class, -1 none
   cv::Mat blob;    ///< CV_32S blob index + 1, 0 none
+  cv::Mat edge;    ///< CV_8U 1: an object cell holding a dark pixel (an edge, not a top)
 
   [[nodiscard]] geom::Vec2 centre(int col, int row) const {
     return {x0 + (col + 0.5) * cell, y0 + (row + 0.5) * cell};

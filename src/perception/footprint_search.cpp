@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <cstdlib>
-#include <cstdio>
 
 #include <opencv2/imgproc.hpp>
 
@@ -40,11 +38,15 @@ cv::Mat evidence_maps(const Grid& g, const cv::Rect& region, int blob_label, dou
     const auto* lab = g.label.ptr<std::uint8_t>(gr);
     const auto* bl = g.blob.ptr<std::int32_t>(gr);
     const auto* hh = g.height.ptr<float>(gr);
+    const auto* ed = g.edge.ptr<std::uint8_t>(gr);
     auto* out = m.ptr<cv::Vec3f>(r);
     for (int c = 0; c < region.width; ++c) {
       const int gc = region.x + c;
       cv::Vec3f v(0.0f, 0.0f, 0.0f);
-      if (bl[gc] == blob_label) {
+      if (bl[gc] == blob_label && ed[gc] != 0) {
+        // a dark cell: a gap or a wall, evidence of an outline
+        v = {-2.0f, 1.0f, 1.0f};
+      } else if (bl[gc] == blob_label) {
         const double ch = hh[gc];
         const bool top = std::abs(ch - h) <= tol;
         const bool tall = ch > h + tol;
@@ -81,8 +83,10 @@ void outline_segments(const cv::Mat& mask, std::vector<Segment>& out) {
     const float* x = gx.ptr<float>(r);
     const float* y = gy.ptr<float>(r);
     for (int c = 0; c < f.cols; ++c) {
-      const double m = std::hypot(static_cast<double>(x[c]), static_cast<double>(y[c]));
-      if (m < 0.3) continue;
+      const double gxc = x[c], gyc = y[c];
+      const double m2 = gxc * gxc + gyc * gyc;
+      if (m2 < 0.09) continue;
+      const double m = std::sqrt(m2);
       out.push_back({std::atan2(static_cast<double>(y[c]), static_cast<double>(x[c])) + 0.5 * 3.141592653589793, m});
     }
   }
@@ -343,7 +347,7 @@ std::vector<Placement> search_blob(const Grid& g, std::span<const Blob> blobs, s
         std::sort(peaks.begin(), peaks.end(), [](const Peak& a, const Peak& q) {
           return a.v != q.v ? a.v > q.v : (a.y != q.y ? a.y < q.y : a.x < q.x);
         });
-        if (peaks.size() > 4) peaks.resize(4);
+        if (peaks.size() > 8) peaks.resize(8);
         for (const Peak& p : peaks) {
           // parabolic sub-cell peak
           auto sub = [&](int x, int y, int dx, int dy) {
@@ -368,6 +372,11 @@ std::vector<Placement> search_blob(const Grid& g, std::span<const Blob> blobs, s
 
 namespace {
 
+// Largest penetration (m) of two chosen footprints: the coarse search's position and
+// angle errors (a 2 mm cell, a 3 degree step) let true neighbours 1 mm apart overlap by
+// about this much before refinement.
+constexpr double kMaxSearchOverlap = 0.0025;
+
 // One greedy explanation of a set of candidates: repeatedly the best one (its score less
 // three times its overlap with those already chosen, in coarse cells: the overlapped cells
 // turn from explained to wrongly covered) while it scores at least half its visible area.
@@ -389,7 +398,12 @@ struct Greedy {
       const double ov = geom::intersection_area(polys[i].vertices(), sel.vertices());
       if (ov <= 0.0) continue;
       adjusted[i] -= 3.0 * ov / cell2;
-      if (ov > 0.3 * std::min(polys[i].area(), sel.area())) alive[i] = 0;
+      // solid objects do not overlap: beyond the search's own error (a coarse cell and an
+      // angle step), a candidate that overlaps a chosen one is out
+      if (ov > 0.3 * std::min(polys[i].area(), sel.area()) ||
+          geom::minimum_translation(sel.vertices(), polys[i].vertices()).depth_m > kMaxSearchOverlap) {
+        alive[i] = 0;
+      }
     }
   }
 
@@ -418,12 +432,18 @@ struct Greedy {
       take(first);
     }
     for (;;) {
+      // the best fit next: the highest score per footprint cell (a true piece's outline
+      // lies on edges; a larger footprint laid over several pieces has its outline on
+      // their tops), so that tilings of small pieces are not broken up by large ones
       std::size_t best = pool.size();
+      double best_quality = 0.0;
       for (std::size_t i = 0; i < pool.size(); ++i) {
         if (!alive[i] || remaining[pool[i].type] == 0) continue;
-        if (best < pool.size() && adjusted[i] <= adjusted[best]) continue;
+        const double quality = adjusted[i] / templates.area_cells(pool[i].type);
+        if (best < pool.size() && quality <= best_quality) continue;
         if (!acceptable(i, adjusted[i])) continue;
         best = i;
+        best_quality = quality;
       }
       if (best == pool.size()) return total;
       take(best);
@@ -464,9 +484,25 @@ void choose_placements(std::vector<Placement> pool, std::span<const ShapeType> t
     std::vector<std::size_t> order(sub.size());
     for (std::size_t i = 0; i < sub.size(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t c) { return adjusted[a] > adjusted[c]; });
+    // the best of each type first: a type whose copies tile the blob may never be the
+    // strongest single candidate (two bars side by side hold a shorter, wider block)
+    // (the three best places of each, 3 mm apart or more: the best place of a bar among
+    // two touching ones straddles both)
     std::vector<std::size_t> firsts;
     for (const std::size_t i : order) {
-      if (firsts.size() == 8) break;
+      if (!alive[i] || remaining[sub[i].type] == 0) continue;
+      std::size_t same = 0;
+      bool near = false;
+      for (const std::size_t f : firsts) {
+        if (sub[f].type != sub[i].type) continue;
+        ++same;
+        near = near || geom::norm(sub[f].pose.position() - sub[i].pose.position()) < 0.003;
+      }
+      if (same < 3 && !near) firsts.push_back(i);
+    }
+    const std::size_t per_type = firsts.size();
+    for (const std::size_t i : order) {
+      if (firsts.size() >= per_type + 6) break;
       if (!alive[i] || remaining[sub[i].type] == 0) continue;
       bool distinct = true;
       for (const std::size_t f : firsts) {

@@ -3,8 +3,6 @@
 #include <cmath>
 #include <limits>
 #include <set>
-#include <cstdio>
-#include <cstdlib>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -47,9 +45,13 @@ double distance(const Chroma& a, const Chroma& b) { return std::hypot(a.r - b.r,
 // Coarse search cell: twice the grid's (m); band of the footprint templates (m).
 constexpr double kCoarseFactor = 2.0;
 constexpr double kBand = 0.0015;
-constexpr double kRingWeight = 0.5;
+constexpr double kRingWeight = 1.0;
 // A hole pixel's point comes from the object pixels within this many pixels.
 constexpr int kFillWindow = 2;
+// Dark pixels: below this share of the mean brightness of the object pixels in a window
+// of this many pixels around them.
+constexpr double kDarkShare = 0.8;
+constexpr int kDarkWindow = 9;
 // Unknown grid cells take the label of a known cell this near (cells).
 constexpr double kGridFillCells = 2.0;
 
@@ -291,30 +293,14 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
   std::unique_ptr<detail::FootprintTemplates> extra_templates;
   std::vector<std::size_t> expected_type;  // per expected object
   if (expected != nullptr) {
-    std::vector<model::ObjectShape> extra;
+    const std::size_t library_types = all_types.size();
     for (const model::SceneObject& o : expected->objects()) {
       std::size_t t = o.shape().name.empty() ? all_types.size() : find_type(all_types, o.shape().name);
-      if (t == all_types.size()) {
-        for (std::size_t k = 0; k < all_types.size(); ++k) {
-          geom::Pose2 X;
-          if (all_types[k].color == o.shape().color &&
-              std::abs(all_types[k].height_m - o.shape().height_m) <= kShapeMatchTolerance &&
-              match_footprints(all_types[k].footprint, o.shape().footprint, X)) {
-            all_types[k].members.push_back(o.shape());
-            all_types[k].type_from_member.push_back(X);
-            t = k;
-            break;
-          }
-        }
-      }
-      if (t == all_types.size()) {
-        std::vector<ShapeType> one = shape_types(std::span<const model::ObjectShape>(&o.shape(), 1));
-        all_types.push_back(std::move(one.front()));
-        extra.push_back(o.shape());
-      }
+      if (t == all_types.size()) t = add_to_types(all_types, o.shape());
       expected_type.push_back(t);
     }
-    if (!extra.empty()) {
+    const bool extra = all_types.size() > library_types;
+    if (extra) {
       extra_templates = std::make_unique<detail::FootprintTemplates>(
           all_types, kCoarseFactor * opt.cell_size_m, kBand, opt.search_angle_step_rad, kRingWeight);
       tmpl = extra_templates.get();
@@ -448,6 +434,27 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
   for (std::size_t i = 0; i < n; ++i) {
     if (fp.cls[i] == PixelClass::object && fp.filled[i] == 0) ++fp.objects;
   }
+  // dark object pixels: below kDarkShare of the mean brightness of the object pixels of
+  // their colour around them (tops are flat and lit alike; a gap or a wall is not)
+  fp.dark.assign(n, 0);
+  if (fp.objects > 0) {
+    cv::Mat bright(H, W, CV_32F, cv::Scalar(0.0f)), mask(H, W, CV_32F, cv::Scalar(0.0f));
+    for (std::size_t i = 0; i < n; ++i) {
+      if (fp.cls[i] != PixelClass::object) continue;
+      const std::uint8_t* c = &frame.color[3 * i];
+      reinterpret_cast<float*>(bright.data)[i] = static_cast<float>(c[0] + c[1] + c[2]);
+      reinterpret_cast<float*>(mask.data)[i] = 1.0f;
+    }
+    cv::Mat sum_b, sum_m;
+    cv::boxFilter(bright, sum_b, CV_32F, cv::Size(kDarkWindow, kDarkWindow), cv::Point(-1, -1), false);
+    cv::boxFilter(mask, sum_m, CV_32F, cv::Size(kDarkWindow, kDarkWindow), cv::Point(-1, -1), false);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (fp.cls[i] != PixelClass::object) continue;
+      const float m = reinterpret_cast<const float*>(sum_m.data)[i];
+      const float mean = reinterpret_cast<const float*>(sum_b.data)[i] / std::max(1.0f, m);
+      if (reinterpret_cast<const float*>(bright.data)[i] < static_cast<float>(kDarkShare) * mean) fp.dark[i] = 1;
+    }
+  }
   PerceptionTimings timings;
   timings.points_s = seconds_since(t_start);
   const Clock::time_point t_grid = Clock::now();
@@ -519,6 +526,11 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
         if (cell_of_pixel[i] < 0) continue;
         cell_index[fill[static_cast<std::size_t>(cell_of_pixel[i])]++] = static_cast<std::uint32_t>(i);
       }
+    }
+    g.edge = cv::Mat(g.rows, g.cols, CV_8U, cv::Scalar(0));
+    for (std::size_t i = 0; i < n; ++i) {
+      if (cell_of_pixel[i] < 0 || fp.dark[i] == 0 || fp.cls[i] != PixelClass::object) continue;
+      g.edge.data[cell_of_pixel[i]] = 1;
     }
     g.label = cv::Mat(g.rows, g.cols, CV_8U, cv::Scalar(detail::kUnknown));
     g.height = cv::Mat(g.rows, g.cols, CV_32F, cv::Scalar(0.0f));
@@ -614,10 +626,6 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
       if (type_colour[t] == blobs[b].color) ids.push_back(t);
     }
     std::vector<detail::Placement> found = detail::search_blob(g, blobs, b, all_types, ids, *tmpl, height_tol);
-    if (std::getenv("MOG_DBG")) {
-      std::fprintf(stderr, "blob %zu colour %d cells %zu top %.4f types %zu candidates %zu\n", b, blobs[b].color, blobs[b].cells, blobs[b].top_height_m, ids.size(), found.size());
-      for (std::size_t q = 0; q < std::min<std::size_t>(found.size(), 400); ++q) if (true) std::fprintf(stderr, "   %s %.4f %.4f %.3f score %.1f area %.1f\n", all_types[found[q].type].name().c_str(), found[q].pose.x, found[q].pose.y, found[q].pose.theta, found[q].score, tmpl->area_cells(found[q].type));
-    }
     pool.insert(pool.end(), found.begin(), found.end());
   }
   const std::size_t unlimited = std::numeric_limits<std::size_t>::max();
@@ -662,7 +670,9 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
         for (std::uint32_t k = cell_start[cell]; k < cell_start[cell + 1]; ++k) {
           const std::uint32_t i = cell_index[k];
           detail::RefinePoint p{fp.x[i], fp.y[i], fp.h[i], detail::PointKind::free};
-          if (fp.cls[i] == PixelClass::object && (bl == static_cast<int>(b) + 1 || bl == 0)) p.kind = detail::PointKind::object;
+          if (fp.cls[i] == PixelClass::object && (bl == static_cast<int>(b) + 1 || bl == 0)) {
+            p.kind = fp.dark[i] != 0 ? detail::PointKind::edge : detail::PointKind::object;
+          }
           pts.push_back(p);
         }
       }

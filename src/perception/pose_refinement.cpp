@@ -224,11 +224,17 @@ Problem problem_for(std::span<const RefinePoint> points, std::vector<RefineObjec
   for (const geom::ConvexPolygon& o : others) {
     if (geom::distance(o.vertices(), c) <= reach) pr.blockers.push_back(o);
   }
+  const Edges self = edges_of(t, objects[i].pose);
   for (std::size_t k = 0; k < points.size(); ++k) {
     const RefinePoint& p = points[k];
     if (std::abs(p.x - c.x) > reach || std::abs(p.y - c.y) > reach) continue;
+    // points deep inside or far outside weigh nothing for moves of a few millimetres
+    const double s0 = signed_distance(self, p.x, p.y);
+    if (s0 > 0.005 || s0 < -0.005) continue;
     std::uint8_t role = 0;
-    if (p.kind == PointKind::object) {
+    if (p.kind == PointKind::edge) {
+      role = 2;
+    } else if (p.kind == PointKind::object) {
       if (p.h > t.height_m + opt.height_tolerance_m) {
         role = 3;
       } else if (p.h >= t.height_m - opt.height_tolerance_m) {

@@ -16,6 +16,7 @@ namespace mog::perception::detail {
 enum class PointKind : std::uint8_t {
   free,    ///< the table, or an object of another colour: no footprint of this blob covers it
   object,  ///< a point of this blob's objects at height h
+  edge,    ///< a dark point of this blob: a wall or a gap, never deep inside a footprint
 };
 
 struct RefinePoint {
@@ -43,7 +44,7 @@ struct RefineOptions {
   double height_tolerance_m = 0.003; ///< a point within this of the type's height is on its top
   double low_margin_m = 0.001;       ///< points below the top may lie this deep inside
   double overlap_weight = 20.0;      ///< per (penetration / softness)^2
-  int sweeps = 3;
+  int sweeps = 2;
   int iterations = 120;              ///< Nelder-Mead iterations per object and sweep
 };
 

@@ -1,8 +1,7 @@
 #pragma once
-// Shape types: library shapes a camera cannot tell apart. Shapes with the same footprint
-// (up to a rotation and a translation of their object frames), height and colour are one
-// type (gr_1 to gr_4 are one green bar); perception finds types and names them after
-// their members.
+// Shape types: library shapes a camera cannot tell apart (model::same_type: the same
+// footprint, height and colour; gr_1 to gr_4 are one green bar). Perception finds types
+// and names them after their members.
 
 #include <cstddef>
 #include <span>
@@ -16,19 +15,24 @@
 
 namespace mog::perception {
 
+/// Footprints that a rotation maps onto themselves to within this (m) look the same to
+/// an overhead camera of 1.5 mm pixels: their yaw is perceived modulo that rotation.
+inline constexpr double kPerceivedSymmetryTolerance = 6e-4;
+
 /// One type of indistinguishable shapes.
 struct ShapeType {
   /// The member shapes (library order). Each is a copy of the library's shape.
   std::vector<model::ObjectShape> members;
   /// X_TS per member: its object frame in the type's frame, whose origin is the
-  /// footprint's centroid and whose axes are the first member's.
+  /// footprint's centroid and whose axes are the members' own.
   std::vector<geom::Pose2> type_from_member;
   /// The footprint in the type frame (centroid at the origin).
   geom::ConvexPolygon footprint;
   double height_m = 0.0;
   model::Rgb color;
-  /// Rotations about the centroid that map the footprint onto itself (1: none, 2: a
-  /// rectangle, 4: a square, ...); the yaw is defined modulo 2 pi / symmetry.
+  /// Rotations about the centroid that map the footprint onto itself to within
+  /// kPerceivedSymmetryTolerance (1: none, 2: a rectangle, 4: a square, 6: the paper's
+  /// hexagons, 0.2-0.3 mm from regular); the camera sees the yaw modulo 2 pi / symmetry.
   int symmetry = 1;
   /// Largest distance of a vertex from the centroid (m).
   double radius_m = 0.0;
@@ -40,16 +44,12 @@ struct ShapeType {
   [[nodiscard]] geom::Pose2 member_pose(std::size_t m, const geom::Pose2& X_WT) const;
 };
 
-/// Lengths (m) within which two footprints or heights are the same.
-inline constexpr double kShapeMatchTolerance = 2e-4;
-
-/// The rotation and translation X_AB that puts footprint `b` (its own frame) onto
-/// footprint `a` (same vertex set within `tolerance_m`), or false when none does.
-bool match_footprints(const geom::ConvexPolygon& a, const geom::ConvexPolygon& b, geom::Pose2& X_AB,
-                      double tolerance_m = kShapeMatchTolerance);
-
-/// The library's shapes grouped into types, in the order of their first members.
+/// The shapes grouped into types (model::same_type), in the order of their first members.
 std::vector<ShapeType> shape_types(std::span<const model::ObjectShape> shapes);
+
+/// Adds `shape` to the type it belongs to, or as a new type at the end; returns the
+/// type's index.
+std::size_t add_to_types(std::vector<ShapeType>& types, const model::ObjectShape& shape);
 
 /// Index of the type holding the shape named `name`, or types.size().
 std::size_t find_type(std::span<const ShapeType> types, const std::string& name);
