@@ -33,6 +33,6 @@ mog_warnings(physics_whatif)
 # tests' frame source.
 if(TARGET mog_synthetic_frames)
   add_executable(perception_accuracy perception_accuracy.cpp)
-  target_link_libraries(perception_accuracy PRIVATE mog::perception mog::experiments mog::io mog_synthetic_frames)
+  target_link_libraries(perception_accuracy PRIVATE mog::perception mog::physics mog::experiments mog::io mog_synthetic_frames)
   mog_warnings(perception_accuracy)
 endif()

@@ -9,13 +9,14 @@
 //                       [--overlays DIR]   (each frame's estimate over its colour image, the truth in white)
 //                       [--crop X Y W H]   (of the overlays, 4 times larger)
 //                       [--errors FILE]    (per identified object: variant seed id dx dy dyaw sigma_xy sigma_theta confidence)
-//                       [--sigma-scale K] [--min-sigma-xy M] [--min-sigma-theta RAD]
+//                       [--sigma-scales KXY KTHETA] [--min-sigma-xy M] [--min-sigma-theta RAD]
 
 #include <algorithm>
 #include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -28,6 +29,7 @@
 #include "mog/perception/overlay.hpp"
 #include "mog/perception/perceive.hpp"
 #include "mog/perception/shape_types.hpp"
+#include "mog/physics/camera_renderer.hpp"
 #include "synthetic_frames.hpp"
 
 namespace {
@@ -45,6 +47,9 @@ struct Variant {
   double diffuse = 0.55;
   model::Rgb table{200, 196, 188};
   bool distorted = false;
+  /// the frame from MuJoCo's renderer (physics::CameraRenderer, this lighting preset)
+  /// rather than the ray-caster
+  std::string mujoco_lighting;
 };
 
 std::vector<Variant> variants() {
@@ -57,6 +62,10 @@ std::vector<Variant> variants() {
   v.push_back({.name = "wood-table", .table = {150, 111, 70}});
   v.push_back({.name = "dark-table", .table = {60, 62, 66}});
   v.push_back({.name = "distorted", .distorted = true});
+  v.push_back({.name = "mujoco-overhead", .mujoco_lighting = "overhead"});
+  v.push_back({.name = "mujoco-window", .tilt_rad = 6.0 * kDeg, .yaw_rad = 20.0 * kDeg, .mujoco_lighting = "window"});
+  v.push_back({.name = "mujoco-dim-0.95", .height_m = 0.95, .mujoco_lighting = "dim"});
+  v.push_back({.name = "mujoco-flat-0.75", .height_m = 0.75, .distorted = true, .mujoco_lighting = "flat"});
   return v;
 }
 
@@ -99,6 +108,7 @@ void run_variant(const Variant& var, std::size_t tables, std::uint64_t first_see
                  bool quiet, const perception::PerceptionOptions& popt, std::FILE* errors, const std::string& overlay_dir, const perception::OverlayOptions& overlay, Totals& all) {
   const model::ObjectLibrary& lib = io::builtin_library();
   const std::vector<perception::ShapeType> types = perception::shape_types(lib.shapes());
+  std::unique_ptr<physics::CameraRenderer> renderer;
   Totals t;
   for (std::size_t k = 0; k < tables; ++k) {
     const std::uint64_t seed = first_seed + k;
@@ -114,7 +124,17 @@ void run_variant(const Variant& var, std::size_t tables, std::uint64_t first_see
     so.ambient = var.ambient;
     so.diffuse = var.diffuse;
     so.table_color = var.table;
-    const model::RgbdFrame frame = perception::testing::render_synthetic(truth, cam, so);
+    model::RgbdFrame frame;
+    if (var.mujoco_lighting.empty()) {
+      frame = perception::testing::render_synthetic(truth, cam, so);
+    } else {
+      if (!renderer) {
+        physics::CameraRenderOptions ro;
+        ro.lighting = *physics::lighting_preset(var.mujoco_lighting);
+        renderer = std::make_unique<physics::CameraRenderer>(ro);
+      }
+      frame = renderer->render(truth, cam, so.seed);
+    }
     // processor time of this (single-threaded) process: the machine may be shared
     const std::clock_t c0 = std::clock();
     const perception::PerceptionResult r = perception::perceive(frame, lib, popt, expect ? &truth : nullptr);
@@ -231,8 +251,9 @@ int main(int argc, char** argv) {
       overlay.crop_width = std::stoi(argv[++i]);
       overlay.crop_height = std::stoi(argv[++i]);
       overlay.scale = 4;
-    } else if (a == "--sigma-scale" && i + 1 < argc) {
-      popt.sigma_scale = std::stod(argv[++i]);
+    } else if (a == "--sigma-scales" && i + 2 < argc) {
+      popt.sigma_xy_scale = std::stod(argv[++i]);
+      popt.sigma_theta_scale = std::stod(argv[++i]);
     } else if (a == "--min-sigma-xy" && i + 1 < argc) {
       popt.min_sigma_xy_m = std::stod(argv[++i]);
     } else if (a == "--min-sigma-theta" && i + 1 < argc) {

@@ -1,9 +1,10 @@
 #include "mog/perception/overlay.hpp"
 
+#include "mog/perception/png_codec.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace mog::perception {
@@ -72,13 +73,9 @@ OverlayImage draw_overlay(const model::RgbdFrame& frame, const Perception& perce
 
 std::vector<std::uint8_t> overlay_png(const model::RgbdFrame& frame, const Perception& perception,
                                       const model::Scene* reference, const OverlayOptions& options) {
-  OverlayImage o = draw_overlay(frame, perception, reference, options);
-  cv::Mat img(o.height, o.width, CV_8UC3, o.rgb.data());
-  cv::Mat bgr;
-  cv::cvtColor(img, bgr, cv::COLOR_RGB2BGR);
-  std::vector<std::uint8_t> out;
-  if (!cv::imencode(".png", bgr, out)) throw std::runtime_error("overlay_png: PNG encoding failed");
-  return out;
+  const OverlayImage o = draw_overlay(frame, perception, reference, options);
+  const std::string png = encode_color_png(o.width, o.height, o.rgb);
+  return {png.begin(), png.end()};
 }
 
 }  // namespace mog::perception

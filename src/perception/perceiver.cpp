@@ -418,9 +418,16 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
           }
         }
         if (count == 0) continue;
-        // a hole among object pixels is mostly a depth edge (a gap between neighbours, a
-        // wall): it takes the lowest neighbour's height, so that it never hides a valley
-        hh = *std::min_element(hs.begin(), hs.begin() + static_cast<std::ptrdiff_t>(count));
+        // only a hole inside a top (its neighbours all at one height) is filled, at their
+        // median height; at a depth edge (a wall, a gap, the top's outline) the height of
+        // the hole is unknown, and a guess would move its point sideways along its ray
+        // by millimetres
+        const auto [lo, hi] = std::minmax_element(hs.begin(), hs.begin() + static_cast<std::ptrdiff_t>(count));
+        const double z_here = origin.z - *hi;
+        if (*hi - *lo > std::max(0.003, 3.0 * k_noise * z_here * z_here)) continue;
+        std::nth_element(hs.begin(), hs.begin() + static_cast<std::ptrdiff_t>(count / 2),
+                         hs.begin() + static_cast<std::ptrdiff_t>(count));
+        hh = hs[count / 2];
       }
       const double t = (hh - origin.z) / d.z;
       fp.x[i] = origin.x + t * d.x;
@@ -702,11 +709,12 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
     const detail::RefineObject& r = refined[i];
     const ShapeType& t = all_types[chosen[i].type];
     Found f{chosen[i].type, {r.pose.x, r.pose.y, model::wrap_angle(r.pose.theta)}, {}, 0.0, {}, chosen[i].expected};
-    const double s2 = opt.sigma_scale * opt.sigma_scale;
+    const double kxy = opt.sigma_xy_scale * opt.sigma_xy_scale;
+    const double kth = opt.sigma_theta_scale * opt.sigma_theta_scale;
     f.sigma.xy_m = std::min(model::kMaxPoseSigmaXy,
-                            std::sqrt(opt.min_sigma_xy_m * opt.min_sigma_xy_m + s2 * std::max(r.var_x, r.var_y)));
+                            std::sqrt(opt.min_sigma_xy_m * opt.min_sigma_xy_m + kxy * std::max(r.var_x, r.var_y)));
     f.sigma.theta_rad = std::min(model::kMaxPoseSigmaTheta, std::sqrt(opt.min_sigma_theta_rad * opt.min_sigma_theta_rad +
-                                                                     s2 * r.var_theta));
+                                                                     kth * r.var_theta));
     f.evidence.visible_share = view.visible_share(t, f.pose);
     // support: the footprint's known cells that are occupied
     const geom::ConvexPolygon poly = t.footprint.transformed(f.pose);

@@ -33,12 +33,13 @@ struct PerceptionOptions {
   /// Angle step (rad) of the coarse search of a footprint's yaw (over its rotational
   /// symmetry): 3 degrees.
   double search_angle_step_rad = 0.05235987755982988;
-  /// Pose standard deviations are never below these (m, rad): the estimate's floor from
-  /// calibration effects the fit's curvature cannot see (docs/perception.md).
-  double min_sigma_xy_m = 0.0003;
+  /// The reported pose sigma: sqrt(floor^2 + (scale * s)^2), s from the curvature of the
+  /// refinement's fit at its optimum; floors (m, rad) and scales measured so that about
+  /// 95 % of true errors lie within 2 sigma (docs/perception.md, "Measurements").
+  double min_sigma_xy_m = 0.0001;
+  double sigma_xy_scale = 1.2;
   double min_sigma_theta_rad = 0.004;
-  /// The fit's curvature-based sigma is multiplied by this (measured calibration).
-  double sigma_scale = 1.0;
+  double sigma_theta_scale = 0.8;
   /// A pixel whose colour is within this chromaticity distance of the table's (plus the
   /// table's own spread) is table when its depth is missing.
   double table_color_distance = 0.04;
