@@ -35,7 +35,14 @@ mog_module(model DEPS mog::geom SOURCES
 # PNG codec (OpenCV's imgcodecs would load GDAL and some 130 libraries into every process:
 # perception/png_codec.cpp).
 mog_module(perception DEPS mog::model SOURCES
-  perception/png_codec.cpp)
+  perception/png_codec.cpp
+  perception/table_plane.cpp
+  perception/shape_types.cpp
+  perception/footprint_search.cpp
+  perception/pose_refinement.cpp
+  perception/assignment.cpp
+  perception/perceiver.cpp
+  perception/overlay.cpp)
 target_link_libraries(mog_perception PRIVATE opencv_core opencv_imgproc opencv_calib3d PNG::PNG)
 
 mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/builtin_success_model.cpp
@@ -73,6 +80,7 @@ mog_module(io DEPS mog::model mog::grasp mog::plan mog::pick mog::perception nlo
   io/json_lines.cpp
   io/results_folder.cpp
   io/options_json.cpp
+  io/rgbd_camera_json.cpp
   io/camera_json.cpp
   io/rgbd_files.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
@@ -107,7 +115,8 @@ mog_module(experiments DEPS mog::plan mog::pick mog::io mog::viz SOURCES
   experiments/registry.cpp
   experiments/ranking_fit.cpp
   experiments/robustness_experiment.cpp
-  experiments/perception_metrics.cpp)
+  experiments/perception_metrics.cpp
+  experiments/perception_experiment.cpp)
 
 # Debian's MuJoCo 2.2.2 package exports /usr/include/libqhull_r/, which exists only with
 # libqhull-dev; MuJoCo's public headers need none of it, so drop the dangling path.
@@ -135,9 +144,10 @@ mog_module(plan DEPS mog::physics SOURCES
   plan/grasp_verifier.cpp)
 target_link_libraries(mog_plan PRIVATE Threads::Threads)
 
-mog_module(pick DEPS mog::plan SOURCES
+mog_module(pick DEPS mog::plan mog::perception SOURCES
   pick/object_groups.cpp
   pick/observation.cpp
+  pick/cell_observer.cpp
   pick/picking.cpp
   pick/picker.cpp
   pick/simulated_cell.cpp

@@ -204,6 +204,8 @@ void Picker::report(const Step& step, StepReport outcome) {
     }
   }
   if (outcome.table && state_.options.record) a.table = std::move(outcome.table);
+  a.perception = std::move(outcome.perception);
+  if (state_.options.record) a.overlay_png = std::move(outcome.overlay_png);
   if (!outcome.picked_known) {
     state_.pending_report = PendingReport::success;
     return;
@@ -260,7 +262,7 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
   // groups whose grasp failed since the table last changed: planning them again on the
   // same table would give the same failed grasp.
   std::set<std::vector<std::string>>& failed = state_.failed;
-  if (ChangeDetector(o.camera.noise, state_.last_planned).changed(seen)) failed.clear();
+  if (ChangeDetector(change_tolerance(o.camera), state_.last_planned).changed(seen)) failed.clear();
 
   AttemptRecord a;
   a.index = state_.result.attempts.size() + 1;

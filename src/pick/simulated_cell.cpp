@@ -17,17 +17,28 @@ void validate_drop_over_bin(const Robot& robot, const physics::CellLayout& layou
 }
 
 SimulatedCell::SimulatedCell(physics::PickingCell& plant, const PickingOptions& options)
-    : plant_(plant), camera_(options.camera), camera_rng_(options.seed), robot_(options.robot), record_(options.record) {
+    : plant_(plant),
+      camera_(std::make_unique<CellObserver>(options.camera, plant.table(), options.seed)),
+      robot_(options.robot),
+      record_(options.record) {
   if (!robot_) return;
   validate_robot(*robot_, "robot");
   validate_drop_over_bin(*robot_, plant_.options().layout, "robot");
 }
 
-model::ResolvedObservation SimulatedCell::observe() { return pick::observe(plant_.table(), camera_, camera_rng_); }
+model::ResolvedObservation SimulatedCell::observe() {
+  CellObservation seen = camera_->observe(plant_.table(), last_seen_ ? &*last_seen_ : nullptr, record_);
+  last_seen_ = seen.observation.scene;
+  last_perception_ = std::move(seen.perception);
+  last_overlay_png_ = std::move(seen.overlay_png);
+  return std::move(seen.observation);
+}
 
 StepReport SimulatedCell::execute(const Step& step) {
   StepReport r;
   if (record_) r.table = plant_.table();
+  r.perception = last_perception_;
+  r.overlay_png = last_overlay_png_;
   if (!robot_) {
     r.execution = plant_.execute(step.grasp, record_);
     return r;

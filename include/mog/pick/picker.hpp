@@ -16,6 +16,7 @@
 #include "mog/model/observation.hpp"
 #include "mog/model/rng.hpp"
 #include "mog/pick/picking.hpp"
+#include "mog/pick/cell_observer.hpp"
 
 namespace mog::pick {
 
@@ -42,6 +43,10 @@ struct StepReport {
   bool picked_known = true;
   /// The true table before the step: a simulated cell's, with PickingOptions::record.
   std::optional<model::Scene> table;
+  /// A simulated cell's RGB-D camera: what perception made of the step's frame, and with
+  /// record the estimate drawn over it (PNG bytes).
+  std::optional<PerceptionReport> perception;
+  std::vector<std::uint8_t> overlay_png;
 
   /// These objects reached the bin (none: the step failed).
   static StepReport picked(std::vector<std::string> ids);
