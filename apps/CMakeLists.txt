@@ -13,7 +13,8 @@ add_library(mog_cli_lib STATIC
   mog/cmd_candidates.cpp
   mog/cmd_plan.cpp
   mog/cmd_experiment.cpp
-  mog/cmd_camera.cpp)
+  mog/cmd_camera.cpp
+  mog/cmd_perceive.cpp)
 target_include_directories(mog_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/mog)
 target_link_libraries(mog_cli_lib PUBLIC mog::io mog::viz mog::plan mog::experiments CLI11::CLI11)
 mog_warnings(mog_cli_lib)

@@ -76,6 +76,7 @@ mog_module(io DEPS mog::model mog::grasp mog::plan mog::pick mog::perception nlo
   io/json_lines.cpp
   io/results_folder.cpp
   io/options_json.cpp
+  io/perception_json.cpp
   io/camera_json.cpp
   io/rgbd_files.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
@@ -85,8 +86,9 @@ mog_module(io DEPS mog::model mog::grasp mog::plan mog::pick mog::perception nlo
 mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/replay_page_template.cpp
   ${PROJECT_SOURCE_DIR}/src/viz/replay_page.html mog::viz replay_page_template)
 
-mog_module(viz DEPS mog::model mog::grasp mog::physics mog::pick mog::io SOURCES
+mog_module(viz DEPS mog::model mog::grasp mog::physics mog::pick mog::io mog::perception SOURCES
   viz/svg.cpp
+  viz/perception_overlay.cpp
   viz/scene_render.cpp
   viz/bar_chart.cpp
   viz/picking_render.cpp

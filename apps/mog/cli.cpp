@@ -197,6 +197,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_experiment_command(app, ctx, action);
   add_demo_command(app, ctx, action);
   add_camera_command(app, ctx, action);
+  add_perceive_command(app, ctx, action);
   try {
     try {
       app.parse(argc, argv);

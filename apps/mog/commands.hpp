@@ -173,6 +173,7 @@ void add_candidates_command(CLI::App& app, Context& ctx, Action& action);
 void add_plan_command(CLI::App& app, Context& ctx, Action& action);
 void add_experiment_command(CLI::App& app, Context& ctx, Action& action);
 void add_camera_command(CLI::App& app, Context& ctx, Action& action);
+void add_perceive_command(CLI::App& app, Context& ctx, Action& action);
 /// --objects of the protocol experiments: object counts 2 to 7, "2,3,4". Throws InputError.
 std::vector<std::size_t> parse_object_counts(const std::string& text);
 /// The protocol experiments' shared options (object counts, combinations, scenes, seed,

@@ -141,6 +141,7 @@ using PickingPtr = std::shared_ptr<const Picking>;
 void bind_errors(py::module_& m);
 void bind_scene(py::module_& m);
 void bind_results(py::module_& m);
+void bind_perception(py::module_& m);
 void bind_planning(py::module_& m);
 void bind_picking(py::module_& m);
 

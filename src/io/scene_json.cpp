@@ -123,7 +123,8 @@ struct SceneParts {
 
 SceneParts read_scene_parts(const Json& doc, const model::ObjectLibrary& library) {
   require_object(doc, "(document)");
-  reject_unknown_keys(doc, {"objects", "gripper", "name", "description"}, "");
+  // "perception": what `mog perceive` says of the frame (io/perception_json.hpp), not read
+  reject_unknown_keys(doc, {"objects", "gripper", "name", "description", "perception"}, "");
   for (const char* key : {"name", "description"}) {
     if (const Json* v = optional_field(doc, key)) require_string(*v, key);
   }

@@ -1,11 +1,11 @@
 #include "mog/perception/overlay.hpp"
 
-#include "mog/perception/png_codec.hpp"
-
 #include <cmath>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
+
+#include "mog/perception/png_codec.hpp"
 
 namespace mog::perception {
 
@@ -13,21 +13,42 @@ namespace {
 
 // Pixels of a polygon at height z (table frame), or false when a corner is behind the camera.
 bool project_ring(const model::CameraModel& cam, const model::Transform3& camera_from_table,
-                  const geom::ConvexPolygon& ring, double z, const cv::Point2d& origin, double scale,
-                  std::vector<cv::Point>& out) {
+                  const geom::ConvexPolygon& ring, double z, std::vector<std::array<double, 2>>& out) {
   out.clear();
   for (const geom::Vec2 v : ring.vertices()) {
     const model::Vec3 p = model::transform_point(camera_from_table, {v.x, v.y, z});
     if (p.z <= 1e-3) return false;
-    const auto uv = model::project(cam, p);
-    // 4 bits of sub-pixel precision for cv::polylines
-    out.emplace_back(static_cast<int>(std::lround(((uv[0] + 0.5 - origin.x) * scale - 0.5) * 16.0)),
-                     static_cast<int>(std::lround(((uv[1] + 0.5 - origin.y) * scale - 0.5) * 16.0)));
+    out.push_back(model::project(cam, p));
   }
   return true;
 }
 
 }  // namespace
+
+std::vector<OverlayOutline> overlay_outlines(const model::CameraModel& cam, const Perception& perception,
+                                             const model::Scene* reference) {
+  const model::Transform3 camera_from_table = model::inverse_rigid(perception.plane.table_from_camera);
+  std::vector<OverlayOutline> out;
+  OverlayOutline o;
+  if (reference != nullptr) {
+    for (const model::SceneObject& r : reference->objects()) {
+      o = {OverlayOutline::Kind::reference, r.id(), {}, {}};
+      if (project_ring(cam, camera_from_table, r.footprint(), r.shape().height_m, o.pixels)) out.push_back(o);
+    }
+  }
+  for (const model::SceneObject& e : perception.scene.objects()) {
+    o = {OverlayOutline::Kind::bottom, e.id(), {}, {}};
+    if (project_ring(cam, camera_from_table, e.footprint(), 0.0, o.pixels)) out.push_back(o);
+    o = {OverlayOutline::Kind::top, e.id(), {}, {}};
+    if (project_ring(cam, camera_from_table, e.footprint(), e.shape().height_m, o.pixels)) {
+      const geom::Vec2 c = e.footprint().centroid();
+      const model::Vec3 p = model::transform_point(camera_from_table, {c.x, c.y, e.shape().height_m});
+      o.label = model::project(cam, p);
+      out.push_back(o);
+    }
+  }
+  return out;
+}
 
 OverlayImage draw_overlay(const model::RgbdFrame& frame, const Perception& perception, const model::Scene* reference,
                           const OverlayOptions& options) {
@@ -42,31 +63,27 @@ OverlayImage draw_overlay(const model::RgbdFrame& frame, const Perception& perce
   }
   cv::Mat img;
   cv::resize(whole(crop), img, cv::Size(), options.scale, options.scale, cv::INTER_NEAREST);
-  const cv::Point2d origin(crop.x, crop.y);
   const double scale = options.scale;
-  const model::Transform3 camera_from_table = model::inverse_rigid(perception.plane.table_from_camera);
-  std::vector<cv::Point> pts;
-  if (reference != nullptr) {
-    for (const model::SceneObject& o : reference->objects()) {
-      if (project_ring(cam, camera_from_table, o.footprint(), o.shape().height_m, origin, scale, pts)) {
-        cv::polylines(img, pts, true, cv::Scalar(255, 255, 255), 1, cv::LINE_AA, 4);
-      }
-    }
+  // image pixel (u, v) to the drawing's, with 4 bits of sub-pixel precision
+  auto at = [&](const std::array<double, 2>& uv) {
+    return cv::Point(static_cast<int>(std::lround(((uv[0] + 0.5 - crop.x) * scale - 0.5) * 16.0)),
+                     static_cast<int>(std::lround(((uv[1] + 0.5 - crop.y) * scale - 0.5) * 16.0)));
+  };
+  const std::vector<OverlayOutline> outlines = overlay_outlines(cam, perception, reference);
+  for (const OverlayOutline& o : outlines) {
+    std::vector<cv::Point> pts;
+    for (const auto& uv : o.pixels) pts.push_back(at(uv));
+    const cv::Scalar colour = o.kind == OverlayOutline::Kind::reference ? cv::Scalar(255, 255, 255)
+                              : o.kind == OverlayOutline::Kind::bottom  ? cv::Scalar(0, 0, 0)
+                                                                        : cv::Scalar(0, 255, 255);
+    cv::polylines(img, pts, true, colour, 1, cv::LINE_AA, 4);
   }
-  for (const model::SceneObject& o : perception.scene.objects()) {
-    if (project_ring(cam, camera_from_table, o.footprint(), 0.0, origin, scale, pts)) {
-      cv::polylines(img, pts, true, cv::Scalar(0, 0, 0), 1, cv::LINE_AA, 4);
-    }
-    if (project_ring(cam, camera_from_table, o.footprint(), o.shape().height_m, origin, scale, pts)) {
-      cv::polylines(img, pts, true, cv::Scalar(0, 255, 255), 1, cv::LINE_AA, 4);
-      const geom::Vec2 c = o.footprint().centroid();
-      const model::Vec3 p = model::transform_point(camera_from_table, {c.x, c.y, o.shape().height_m});
-      const auto uv = model::project(cam, p);
-      const cv::Point at(static_cast<int>((uv[0] - origin.x) * scale) - 3 * static_cast<int>(o.id().size()),
-                         static_cast<int>((uv[1] - origin.y) * scale) + 3);
-      cv::putText(img, o.id(), at, cv::FONT_HERSHEY_PLAIN, 0.7, cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
-      cv::putText(img, o.id(), at, cv::FONT_HERSHEY_PLAIN, 0.7, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
-    }
+  for (const OverlayOutline& o : outlines) {
+    if (o.kind != OverlayOutline::Kind::top) continue;
+    const cv::Point c = at(o.label);
+    const cv::Point where(c.x / 16 - 3 * static_cast<int>(o.id.size()), c.y / 16 + 3);
+    cv::putText(img, o.id, where, cv::FONT_HERSHEY_PLAIN, 0.7, cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
+    cv::putText(img, o.id, where, cv::FONT_HERSHEY_PLAIN, 0.7, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   }
   return {img.cols, img.rows, std::vector<std::uint8_t>(img.data, img.data + img.total() * 3)};
 }

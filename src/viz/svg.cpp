@@ -1,6 +1,7 @@
 #include "mog/viz/svg.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 
 namespace mog::viz {
@@ -81,6 +82,29 @@ void SvgDocument::caption(double x_px, double y_px, std::string_view s, double s
 void SvgDocument::swatch(double x_px, double y_px, double size_px, std::string_view fill) {
   body_ += "<rect x=\"" + fmt(x_px) + "\" y=\"" + fmt(y_px) + "\" width=\"" + fmt(size_px) + "\" height=\"" +
            fmt(size_px) + "\" fill=\"" + xml_escape(fill) + "\"/>\n";
+}
+
+void SvgDocument::image(double x_px, double y_px, double width_px, double height_px, std::string_view png) {
+  static constexpr char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string b64;
+  b64.reserve((png.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < png.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, png.size() - i);
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      v = (v << 8) | (k < n ? static_cast<std::uint8_t>(png[i + k]) : 0u);
+    }
+    for (std::size_t k = 0; k < 4; ++k) b64 += k <= n ? kDigits[(v >> (18 - 6 * k)) & 63u] : '=';
+  }
+  body_ += "<image x=\"" + fmt(x_px) + "\" y=\"" + fmt(y_px) + "\" width=\"" + fmt(width_px) + "\" height=\"" +
+           fmt(height_px) + "\" href=\"data:image/png;base64," + b64 + "\"/>\n";
+}
+
+void SvgDocument::outline_px(std::span<const geom::Vec2> ring_px, std::string_view stroke, double stroke_px, bool dashed) {
+  std::string pts;
+  for (const geom::Vec2& p : ring_px) pts += fmt(p.x) + "," + fmt(p.y) + " ";
+  body_ += "<polygon points=\"" + pts + "\" fill=\"none\" stroke=\"" + xml_escape(stroke) + "\" stroke-width=\"" +
+           fmt(stroke_px) + "\"" + (dashed ? " stroke-dasharray=\"4 3\"" : "") + "/>\n";
 }
 
 void SvgDocument::scale_bar(double length_m, std::string_view label) {

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mog/experiments/perception_metrics.hpp"
 #include "mog/geom/polygon_ops.hpp"
 #include "mog/io/library_json.hpp"
 #include "mog/model/input_error.hpp"
@@ -44,13 +45,6 @@ const model::SceneObject* estimate_of(const model::Scene& est, const model::Scen
   return best;
 }
 
-double hausdorff(const geom::ConvexPolygon& a, const geom::ConvexPolygon& b) {
-  double h = 0.0;
-  for (const geom::Vec2 v : a.vertices()) h = std::max(h, geom::distance(b.vertices(), v));
-  for (const geom::Vec2 v : b.vertices()) h = std::max(h, geom::distance(a.vertices(), v));
-  return h;
-}
-
 // Every true object found as its own type, its footprint within `tol` (Hausdorff).
 void expect_all_found(const model::Scene& truth, const Perception& p, double tol, const std::string& what) {
   EXPECT_EQ(p.scene.size(), truth.size()) << what;
@@ -58,7 +52,7 @@ void expect_all_found(const model::Scene& truth, const Perception& p, double tol
     const model::SceneObject* e = estimate_of(p.scene, t);
     ASSERT_NE(e, nullptr) << what << ": " << t.id() << " not found";
     EXPECT_TRUE(model::same_type(e->shape(), t.shape())) << what << ": " << t.id() << " taken for " << e->shape().name;
-    EXPECT_LT(hausdorff(e->footprint(), t.footprint()), tol) << what << ": " << t.id();
+    EXPECT_LT(experiments::hausdorff_distance(e->footprint(), t.footprint()), tol) << what << ": " << t.id();
     ASSERT_TRUE(e->pose_sigma().has_value());
     ASSERT_TRUE(e->confidence().has_value());
     EXPECT_GT(*e->confidence(), 0.5) << what << ": " << t.id();

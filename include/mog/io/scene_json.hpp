@@ -11,7 +11,9 @@
 // names a library `shape`, or gives inline `vertices` (object frame, any order, convex)
 // and `height`, never both. The optional `gripper` block starts from `preset` (default
 // robotiq-2f85) and overrides any of opening, plate_thickness, plate_length,
-// plate_height (m) and force (N). Optional top-level "name" and "description" strings.
+// plate_height (m) and force (N). Optional top-level "name" and "description" strings, and
+// a "perception" block (what `mog perceive` says of its frame, io/perception_json.hpp),
+// which scene readers skip.
 // An observed object may carry what its observer says of it (`mog perceive` writes
 // both): "pose_sigma": [xy, theta] (m, rad), the standard deviations of its pose, which
 // the planner uses in place of a scene-wide --pose-sigma, and "confidence" in [0, 1].

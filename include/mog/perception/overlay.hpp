@@ -3,7 +3,9 @@
 // outlines projected into the image through the corrected camera, and its id; and
 // optionally a reference scene (the expected or true objects) in thin outlines.
 
+#include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "mog/model/rgbd_frame.hpp"
@@ -11,6 +13,27 @@
 #include "mog/perception/perceive.hpp"
 
 namespace mog::perception {
+
+/// One outline of the overlay in image pixels (x right, y down; pixel (0, 0) the centre
+/// of the top-left pixel).
+struct OverlayOutline {
+  enum class Kind : std::uint8_t {
+    reference,  ///< a reference object's top
+    bottom,     ///< an estimated object's footprint on the table
+    top,        ///< an estimated object's top face
+  };
+  Kind kind = Kind::top;
+  std::string id;
+  std::vector<std::array<double, 2>> pixels;
+  std::array<double, 2> label{};  ///< the top's centroid, for the id (top outlines)
+};
+
+/// The outlines of the overlay: the reference objects' tops, then each estimated
+/// object's bottom and top, projected through the corrected camera
+/// (perception.plane.table_from_camera); outlines with a corner behind the camera are
+/// left out.
+std::vector<OverlayOutline> overlay_outlines(const model::CameraModel& camera, const Perception& perception,
+                                             const model::Scene* reference = nullptr);
 
 /// What part of the image is drawn, and how large.
 struct OverlayOptions {

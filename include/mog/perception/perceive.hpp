@@ -37,9 +37,9 @@ struct PerceptionOptions {
   /// refinement's fit at its optimum; floors (m, rad) and scales measured so that about
   /// 95 % of true errors lie within 2 sigma (docs/perception.md, "Measurements").
   double min_sigma_xy_m = 0.0001;
-  double sigma_xy_scale = 1.2;
+  double sigma_xy_scale = 0.8;
   double min_sigma_theta_rad = 0.004;
-  double sigma_theta_scale = 0.8;
+  double sigma_theta_scale = 1.0;
   /// A pixel whose colour is within this chromaticity distance of the table's (plus the
   /// table's own spread) is table when its depth is missing.
   double table_color_distance = 0.04;

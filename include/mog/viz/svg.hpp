@@ -35,6 +35,10 @@ class SvgDocument {
   void caption(double x_px, double y_px, std::string_view s, double size_px, std::string_view color = "#333");
   /// A filled square at pixel coordinates (legends).
   void swatch(double x_px, double y_px, double size_px, std::string_view fill);
+  /// An embedded PNG image (its file's bytes) covering the box at pixel coordinates.
+  void image(double x_px, double y_px, double width_px, double height_px, std::string_view png);
+  /// A closed outline at pixel coordinates (x right, y down).
+  void outline_px(std::span<const geom::Vec2> ring_px, std::string_view stroke, double stroke_px, bool dashed = false);
   /// A scale bar of `length_m` in the lower left corner.
   void scale_bar(double length_m, std::string_view label);
 
