@@ -11,6 +11,9 @@
 #include <gtest/gtest.h>
 
 #include "cli.hpp"
+#include "mog/io/camera_json.hpp"
+#include "mog/model/camera.hpp"
+#include "mog/perception/png_codec.hpp"
 
 namespace mog::cli {
 namespace {
@@ -41,6 +44,13 @@ void write_inputs(const fs::path& d) {
       R"({"objects": [{"id": "a", "vertices": [[0,0],[0.02,0],[0.02,0.02],[0.01,0.005],[0,0.02]], "height": 0.02, "pose": [0,0,0]}]})");
   put("offtable.json", R"({"objects": [{"id": "a", "shape": "small_yellow_cube", "pose": [0.5, 0, 0]}]})");
   put("badlib.json", R"({"objects": [{"name": "x", "vertices": [[0,0],[1,0]], "height": 0.01}]})");
+  // an RGB-D frame of the default camera: a grey colour image, depth all 0
+  const model::CameraModel cam = model::overhead_camera();
+  put("camera.json", io::camera_to_json(cam).dump());
+  const std::size_t n = static_cast<std::size_t>(cam.width * cam.height);
+  put("color.png", perception::encode_color_png(cam.width, cam.height, std::vector<std::uint8_t>(3 * n, 128)));
+  put("small.png", perception::encode_color_png(32, 24, std::vector<std::uint8_t>(3 * 32 * 24, 128)));
+  put("zero_depth.png", perception::encode_depth_png(cam.width, cam.height, std::vector<std::uint16_t>(n, 0)));
 }
 
 class HostileInput : public ::testing::TestWithParam<Case> {};
@@ -71,6 +81,26 @@ TEST_P(HostileInput, ExitsTwoWithAMessageAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(
     EveryCommand, HostileInput,
     ::testing::Values(
+        // perceive
+        Case{"perceive_missing_color",
+             {"perceive", "--color", "$D/nope.png", "--depth", "$D/zero_depth.png", "--camera", "$D/camera.json"},
+             "nope.png"},
+        Case{"perceive_colour_as_depth",
+             {"perceive", "--color", "$D/color.png", "--depth", "$D/color.png", "--camera", "$D/camera.json"},
+             "16-bit"},
+        Case{"perceive_no_depth_reading",
+             {"perceive", "--color", "$D/color.png", "--depth", "$D/zero_depth.png", "--camera", "$D/camera.json"},
+             "zero_depth.png: pixels: has no depth reading"},
+        Case{"perceive_sizes_disagree",
+             {"perceive", "--color", "$D/small.png", "--depth", "$D/zero_depth.png", "--camera", "$D/camera.json"},
+             "small.png"},
+        Case{"perceive_bad_camera",
+             {"perceive", "--color", "$D/color.png", "--depth", "$D/zero_depth.png", "--camera", "$D/good.json"},
+             "good.json"},
+        Case{"perceive_bad_overlay",
+             {"perceive", "--color", "$D/color.png", "--depth", "$D/zero_depth.png", "--camera", "$D/camera.json",
+              "--overlay", "$D/out.txt"},
+             "--overlay"},
         // scene validate
         Case{"validate_missing_file", {"scene", "validate", "$D/nope.json"}, "nope.json: cannot open"},
         Case{"validate_folder", {"scene", "validate", "$D"}, "is a directory"},
