@@ -16,4 +16,5 @@ PYBIND11_MODULE(_mog, m) {
   mog::python::bind_planning(m);
   mog::python::bind_picking(m);
   mog::python::bind_camera(m);
+  mog::python::bind_perception(m);
 }

@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include "cli.hpp"
+#include "mog/io/camera_json.hpp"
+#include "mog/model/camera.hpp"
 #include "mog/perception/png_codec.hpp"
 
 namespace mog::cli {
@@ -66,6 +68,13 @@ void write_inputs(const fs::path& d) {
                                "\x44\xae\x42\x60\x82",
                                71));
   put("notpng.png", "just text");
+  // an RGB-D frame of the default camera: a grey colour image, depth all 0
+  const model::CameraModel cam = model::overhead_camera();
+  put("camera.json", io::camera_to_json(cam).dump());
+  const std::size_t n = static_cast<std::size_t>(cam.width * cam.height);
+  put("frame_color.png", perception::encode_color_png(cam.width, cam.height, std::vector<std::uint8_t>(3 * n, 128)));
+  put("small.png", perception::encode_color_png(32, 24, std::vector<std::uint8_t>(3 * 32 * 24, 128)));
+  put("zero_depth.png", perception::encode_depth_png(cam.width, cam.height, std::vector<std::uint16_t>(n, 0)));
 }
 
 class HostileInput : public ::testing::TestWithParam<Case> {};
@@ -96,6 +105,26 @@ TEST_P(HostileInput, ExitsTwoWithAMessageAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(
     EveryCommand, HostileInput,
     ::testing::Values(
+        // perceive
+        Case{"perceive_missing_color",
+             {"perceive", "--color", "$D/nope.png", "--depth", "$D/zero_depth.png", "--camera", "$D/camera.json"},
+             "nope.png"},
+        Case{"perceive_colour_as_depth",
+             {"perceive", "--color", "$D/frame_color.png", "--depth", "$D/frame_color.png", "--camera", "$D/camera.json"},
+             "16-bit"},
+        Case{"perceive_no_depth_reading",
+             {"perceive", "--color", "$D/frame_color.png", "--depth", "$D/zero_depth.png", "--camera", "$D/camera.json"},
+             "zero_depth.png: pixels: has no depth reading"},
+        Case{"perceive_sizes_disagree",
+             {"perceive", "--color", "$D/small.png", "--depth", "$D/zero_depth.png", "--camera", "$D/camera.json"},
+             "small.png"},
+        Case{"perceive_bad_camera",
+             {"perceive", "--color", "$D/frame_color.png", "--depth", "$D/zero_depth.png", "--camera", "$D/good.json"},
+             "good.json"},
+        Case{"perceive_bad_overlay",
+             {"perceive", "--color", "$D/frame_color.png", "--depth", "$D/zero_depth.png", "--camera", "$D/camera.json",
+              "--overlay", "$D/out.txt"},
+             "--overlay"},
         // scene validate
         Case{"validate_missing_file", {"scene", "validate", "$D/nope.json"}, "nope.json: cannot open"},
         Case{"validate_folder", {"scene", "validate", "$D"}, "is a directory"},
