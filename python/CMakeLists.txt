@@ -19,7 +19,8 @@ pybind11_add_module(mog_python MODULE NO_EXTRAS
   src/bind_scene.cpp
   src/bind_results.cpp
   src/bind_planning.cpp
-  src/bind_picking.cpp)
+  src/bind_picking.cpp
+  src/bind_robot.cpp)
 set_target_properties(mog_python PROPERTIES OUTPUT_NAME _mog LIBRARY_OUTPUT_DIRECTORY ${MOG_PYTHON_PACKAGE_DIR})
 target_link_libraries(mog_python PRIVATE mog::io mog::plan mog::pick mog::viz mog::experiments)
 target_compile_definitions(mog_python PRIVATE MOG_VERSION="${PROJECT_VERSION}")

@@ -99,7 +99,7 @@ void add_next_command(CLI::App& app, Context& ctx, Action& action) {
   CLI::App* cmd = app.add_subcommand(
       "next", "The picking system's next step on an observed table (Alg. 1, one attempt per call), for a robot script");
   auto f = std::make_shared<NextFlags>();
-  cmd->add_option("--scene", f->scene, "the table as the camera sees it now (a scene file)")->type_name("FILE")->required();
+  cmd->add_option("--scene", f->scene, "the table as the camera sees it now (a scene file; \"objects\": [] is a clear table)")->type_name("FILE")->required();
   cmd->add_option("--state", f->state,
                   "the run's state: read when it exists (its options are the run's), written atomically after the step "
                   "(without it: a one-shot step on a fresh run)")
@@ -129,7 +129,7 @@ void add_next_command(CLI::App& app, Context& ctx, Action& action) {
           throw InputError("--report", e.path(), e.message());
         }
       }
-      const model::ResolvedObservation seen = io::load_observation(f->scene, lib, picker.options().camera.resolve);
+      const model::ResolvedObservation seen = io::load_table_observation(f->scene, lib, picker.options().camera.resolve);
       ctx.note_adjustments(seen);
       const std::optional<pick::Step> step = picker.next(seen);
       if (!f->state.empty()) {

@@ -15,6 +15,11 @@ CLI's message. Units are SI: metres, radians, newtons, seconds.
     run = mog.pick(mog.Scene.generate("paper-table", seed=3, objects=8), record=True)
     print(run.success_rate_percent, run.pph)
     open("run.html", "w").write(mog.replay_html(run))
+
+    # your own camera and robot: one step at a time, grasps in the robot's frame
+    picker = mog.Picker("multi", seed=0, robot=mog.Robot(base_from_table))
+    step = picker.next(observed_scene)       # a Step, or None (picker.stop says why)
+    picker.report(step, ["r_1", "y_1"])      # or True / False, or skip: the next scene tells
 """
 
 from mog._mog import (
@@ -27,12 +32,16 @@ from mog._mog import (
     Gripper,
     InputError,
     Library,
+    Picker,
     Picking,
     Plan,
+    Robot,
     Scene,
     SceneObject,
     Shape,
+    SimulatedCell,
     Simulation,
+    Step,
     __version__,
     candidates,
     check,
@@ -53,12 +62,16 @@ __all__ = [
     "Gripper",
     "InputError",
     "Library",
+    "Picker",
     "Picking",
     "Plan",
+    "Robot",
     "Scene",
     "SceneObject",
     "Shape",
+    "SimulatedCell",
     "Simulation",
+    "Step",
     "__version__",
     "candidates",
     "check",

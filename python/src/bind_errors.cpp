@@ -7,6 +7,26 @@
 
 namespace mog::python {
 
+namespace {
+
+// mog.InputError with its parts, for `e`.
+py::object error_instance(const py::handle& type, const InputError& e) {
+  py::object instance = py::reinterpret_borrow<py::object>(type)(e.what());
+  instance.attr("source") = e.source();
+  instance.attr("path") = e.path();
+  instance.attr("message") = e.message();
+  return instance;
+}
+
+}  // namespace
+
+void raise_input_error(const InputError& e) {
+  const py::object type = py::module_::import("mog._mog").attr("InputError");
+  const py::object instance = error_instance(type, e);
+  PyErr_SetObject(type.ptr(), instance.ptr());
+  throw py::error_already_set();
+}
+
 void bind_errors(py::module_& m) {
   static py::exception<InputError> error(m, "InputError", PyExc_ValueError);
   error.doc() =
@@ -18,10 +38,7 @@ void bind_errors(py::module_& m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const InputError& e) {
-      py::object instance = py::reinterpret_borrow<py::object>(error.ptr())(e.what());
-      instance.attr("source") = e.source();
-      instance.attr("path") = e.path();
-      instance.attr("message") = e.message();
+      const py::object instance = error_instance(error.ptr(), e);
       PyErr_SetObject(error.ptr(), instance.ptr());
     }
   });

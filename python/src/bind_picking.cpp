@@ -13,6 +13,7 @@
 #include "mog/io/scene_json.hpp"
 #include "mog/model/input_error.hpp"
 #include "mog/model/pose_noise.hpp"
+#include "mog/pick/simulated_cell.hpp"
 
 namespace mog::python {
 
@@ -56,6 +57,39 @@ model::PoseSigma pose_noise_arg(const py::handle& noise) {
 }
 
 }  // namespace
+
+pick::PickingOptions picking_options_arg(const std::string& mode, const py::object& seed, const py::object& pose_noise,
+                                         double motion_time, std::int64_t max_attempts, double time_limit, std::int64_t threads,
+                                         std::int64_t positions, std::int64_t orientations, const std::string& scheme,
+                                         const std::string& criterion, const std::string& ranking, const py::object& pose_sigma) {
+  pick::PickingOptions o;
+  const auto parsed = pick::parse_pick_mode(mode);
+  if (!parsed) throw InputError("mode", {}, "unknown mode \"" + mode + "\" (known: multi, single)");
+  o.mode = *parsed;
+  o.planner.candidates = candidate_options_arg(positions, orientations, scheme, seed);
+  o.planner.seed = o.planner.candidates.seed;
+  o.planner.threads = ranged_count("threads", threads, 1, 256);
+  o.planner.ranking = ranking_arg(ranking);
+  o.planner.pose_sigma = pose_sigma_arg(pose_sigma);
+  o.planner_physics.criterion = criterion_arg(criterion);
+  o.seed = o.planner.candidates.seed;
+  o.camera.noise = pose_noise_arg(pose_noise);
+  o.camera.resolve = pick::camera_observation_options(o.camera.noise);
+  o.motion_time_s = ranged("motion_time", motion_time, 0.0, 3600.0);
+  o.max_attempts = ranged_count("max_attempts", max_attempts, 1, 100000);
+  o.time_limit_s = ranged("time_limit", time_limit, 0.0, 1e7);
+  return o;
+}
+
+physics::CellOptions cell_options_arg(double object_friction, double table_friction, double jaw_friction, double arm_speed) {
+  physics::CellOptions c = physics::default_cell_options();
+  c.physics.object_friction = ranged("plant_object_friction", object_friction, 0.0, 5.0);
+  c.physics.object_lift_friction = c.physics.object_friction;
+  c.physics.table_friction = ranged("plant_table_friction", table_friction, 0.0, 5.0);
+  c.physics.jaw_friction = ranged("plant_jaw_friction", jaw_friction, 0.0, 5.0);
+  c.arm_speed_mps = ranged("arm_speed", arm_speed, 0.01, 5.0);
+  return c;
+}
 
 void bind_picking(py::module_& m) {
   py::class_<ExecutionRef>(m, "Execution", "What the picking cell did with one grasp: the 'execution' of an attempt.")
@@ -191,39 +225,37 @@ void bind_picking(py::module_& m) {
          const py::object& pose_noise, double motion_time, std::int64_t max_attempts, double time_limit, std::int64_t threads,
          std::int64_t positions, std::int64_t orientations, const std::string& scheme, const std::string& criterion_name,
          double object_friction, double table_friction, double jaw_friction, double arm_speed, bool record,
-         const std::string& ranking, const py::object& pose_sigma) {
+         const std::string& ranking, const py::object& pose_sigma, const py::object& cell, const py::object& robot) {
         // the checks and ranges of `mog pick`'s flags, named by the keywords.
+        auto p = std::make_shared<Picking>();
+        pick::PickingOptions& o = p->options;
+        o = picking_options_arg(mode, seed, pose_noise, motion_time, max_attempts, time_limit, threads, positions, orientations,
+                                scheme, criterion_name, ranking, pose_sigma);
+        if (!robot.is_none()) o.robot = robot.cast<pick::Robot>();
+        const physics::CellOptions cell_options = cell_options_arg(object_friction, table_friction, jaw_friction, arm_speed);
+        p->layout = cell_options.layout;
+        if (!cell.is_none()) {
+          // a user's camera and arm: the simulated cell's settings are not theirs.
+          if (scene_arg) throw InputError("scene", {}, "cannot be combined with cell= (the cell holds the table)");
+          if (record) throw InputError("record", {}, "needs the simulated cell's true table: not with cell=");
+          const physics::CellOptions defaults = physics::default_cell_options();
+          if (cell_options.physics.object_friction != defaults.physics.object_friction ||
+              cell_options.physics.table_friction != defaults.physics.table_friction ||
+              cell_options.physics.jaw_friction != defaults.physics.jaw_friction ||
+              cell_options.arm_speed_mps != defaults.arm_speed_mps) {
+            throw InputError("cell", {}, "plant_*_friction and arm_speed set the simulated cell: give them to mog.SimulatedCell");
+          }
+          p->result = run_on_cell(cell, o);
+          return p;
+        }
         const ScenePtr table = scene_arg ? ScenePtr(scene_arg)
                                          : std::make_shared<const model::Scene>(io::parse_scene(
                                                io::default_table_text(), "<default table>", io::builtin_library()));
-        auto p = std::make_shared<Picking>();
-        pick::PickingOptions& o = p->options;
-        const auto parsed = pick::parse_pick_mode(mode);
-        if (!parsed) throw InputError("mode", {}, "unknown mode \"" + mode + "\" (known: multi, single)");
-        o.mode = *parsed;
-        o.planner.candidates = candidate_options_arg(positions, orientations, scheme, seed);
-        o.planner.seed = o.planner.candidates.seed;
-        o.planner.threads = ranged_count("threads", threads, 1, 256);
-        o.planner.ranking = ranking_arg(ranking);
-        o.planner.pose_sigma = pose_sigma_arg(pose_sigma);
-        o.planner_physics.criterion = criterion_arg(criterion_name);
-        o.seed = o.planner.candidates.seed;
-        o.camera.noise = pose_noise_arg(pose_noise);
-        o.camera.resolve = pick::camera_observation_options(o.camera.noise);
-        o.motion_time_s = ranged("motion_time", motion_time, 0.0, 3600.0);
-        o.max_attempts = ranged_count("max_attempts", max_attempts, 1, 100000);
-        o.time_limit_s = ranged("time_limit", time_limit, 0.0, 1e7);
+        if (o.robot) pick::validate_drop_over_bin(*o.robot, cell_options.layout, "robot");
         o.record = record;
-        physics::CellOptions cell = physics::default_cell_options();
-        cell.physics.object_friction = ranged("plant_object_friction", object_friction, 0.0, 5.0);
-        cell.physics.object_lift_friction = cell.physics.object_friction;
-        cell.physics.table_friction = ranged("plant_table_friction", table_friction, 0.0, 5.0);
-        cell.physics.jaw_friction = ranged("plant_jaw_friction", jaw_friction, 0.0, 5.0);
-        cell.arm_speed_mps = ranged("arm_speed", arm_speed, 0.01, 5.0);
-        p->layout = cell.layout;
         {
           py::gil_scoped_release release;
-          const std::unique_ptr<physics::PickingCell> plant = physics::make_mujoco_cell(*table, cell);
+          const std::unique_ptr<physics::PickingCell> plant = physics::make_mujoco_cell(*table, cell_options);
           p->result = pick::run_picking(*plant, o);
         }
         return p;
@@ -233,7 +265,7 @@ void bind_picking(py::module_& m) {
       py::arg("positions") = 70, py::arg("orientations") = 7, py::arg("scheme") = "grid", py::arg("criterion") = "lift",
       py::arg("plant_object_friction") = 0.3, py::arg("plant_table_friction") = 0.3, py::arg("plant_jaw_friction") = 0.8,
       py::arg("arm_speed") = 0.5, py::arg("record") = false, py::arg("ranking") = "predicted",
-      py::arg("pose_sigma") = py::none(),
+      py::arg("pose_sigma") = py::none(), py::arg("cell") = py::none(), py::arg("robot") = py::none(),
       "Clears the table `scene` (None: the built-in 33-object paper table) in the simulated picking\n"
       "cell, as `mog pick`: mode 'multi' (the paper's picking system, Alg. 1: the largest object\n"
       "groups first) or 'single' (the baseline). seed: the camera's noise, the baseline's draws and\n"
@@ -243,7 +275,12 @@ void bind_picking(py::module_& m) {
       "planner's; ranking: the planner's 'predicted' (mog's) or 'area' (the paper's); pose_sigma:\n"
       "(sxy, stheta) told to the planner (m, rad), which then ranks and verifies on perturbed\n"
       "copies; plant_*_friction, arm_speed (m/s): the cell's. record=True keeps each attempt's\n"
-      "table, observation and frames (for replay_html). The GIL is released while it runs.");
+      "table, observation and frames (for replay_html). robot: a mog.Robot; each attempt then\n"
+      "also gives its grasp in the robot's base frame, and the cell executes that. cell: your own\n"
+      "camera and arm instead of the simulated cell, an object with observe() -> Scene (or a scene\n"
+      "dict) and execute(step: Step) -> outcome (True/False, 'picked'/'failed', a list of the ids\n"
+      "that reached the bin, a dict like Execution.to_dict(), or None: the next observation\n"
+      "tells); the same loop and metrics run on it. The GIL is released while planning.");
 }
 
 }  // namespace mog::python

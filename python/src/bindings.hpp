@@ -18,6 +18,7 @@
 #include "mog/model/scene.hpp"
 #include "mog/physics/grasp_simulator.hpp"
 #include "mog/physics/picking_cell.hpp"
+#include "mog/model/input_error.hpp"
 #include "mog/pick/picking.hpp"
 #include "mog/plan/grasp_planner.hpp"
 
@@ -138,10 +139,30 @@ struct Picking {
 };
 using PickingPtr = std::shared_ptr<const Picking>;
 
+/// The picking options of mog.pick's and mog.Picker's keywords, checked as `mog pick`
+/// checks its flags (errors name the keywords).
+pick::PickingOptions picking_options_arg(const std::string& mode, const py::object& seed, const py::object& pose_noise,
+                                         double motion_time, std::int64_t max_attempts, double time_limit, std::int64_t threads,
+                                         std::int64_t positions, std::int64_t orientations, const std::string& scheme,
+                                         const std::string& criterion, const std::string& ranking, const py::object& pose_sigma);
+
+/// The simulated cell's options of the keywords plant_*_friction and arm_speed (m/s),
+/// checked as `mog pick` checks its flags.
+physics::CellOptions cell_options_arg(double object_friction, double table_friction, double jaw_friction, double arm_speed);
+
+/// mog.pick(cell=...): the picking loop (pick::run_picking) on a Python object's observe()
+/// and execute(step). Called with the GIL held; releases it while planning.
+pick::PickingResult run_on_cell(const py::object& cell, const pick::PickingOptions& options);
+
+/// Raises `e` as mog.InputError in Python (py::error_already_set), so that it passes
+/// through C++ code that would take an InputError for its own.
+[[noreturn]] void raise_input_error(const InputError& e);
+
 void bind_errors(py::module_& m);
 void bind_scene(py::module_& m);
 void bind_results(py::module_& m);
 void bind_planning(py::module_& m);
 void bind_picking(py::module_& m);
+void bind_robot(py::module_& m);
 
 }  // namespace mog::python

@@ -15,4 +15,5 @@ PYBIND11_MODULE(_mog, m) {
   mog::python::bind_results(m);
   mog::python::bind_planning(m);
   mog::python::bind_picking(m);
+  mog::python::bind_robot(m);
 }

@@ -10,7 +10,7 @@ import mog
 
 STUBS = Path(mog.__file__).with_name("__init__.pyi")
 ALIASES = {"FloatArray", "GraspLike", "GroupLike", "Criterion", "Method", "Scheme", "Reason", "Verdict", "PickMode",
-           "Outcome", "Preset", "Layout", "Ranking"}
+           "Outcome", "Preset", "Layout", "Ranking", "StepOutcome"}
 
 
 def stub_tree():

@@ -26,7 +26,7 @@ std::string frame_of(const Json& stamped, const std::string& path) {
   return require_string(require_field(header, "frame_id", path_key(path, "header")), path_key(path_key(path, "header"), "frame_id"));
 }
 
-pick::Pose3 pose_from_json(const Json& stamped, const std::string& path) {
+pick::Pose3 read_pose(const Json& stamped, const std::string& path) {
   require_object(stamped, path);
   reject_unknown_keys(stamped, {"header", "pose"}, path);
   frame_of(stamped, path);
@@ -153,6 +153,8 @@ pick::Robot load_robot(const std::string& file) {
   }
 }
 
+pick::Pose3 pose_stamped_from_json(const Json& j, const std::string& path) { return read_pose(j, path); }
+
 Json pose_stamped_to_json(const pick::Pose3& p, const std::string& frame_id) {
   const auto& q = p.orientation;
   return Json{{"header", Json{{"frame_id", frame_id}}},
@@ -181,7 +183,7 @@ bool has_robot_grasp(const Json& j) { return j.is_object() && j.contains("grasp_
 pick::RobotGrasp read_robot_grasp(const Json& j, const std::string& path) {
   require_object(j, path);
   pick::RobotGrasp g;
-  const auto pose = [&](const char* key) { return pose_from_json(require_field(j, key, path), path_key(path, key)); };
+  const auto pose = [&](const char* key) { return read_pose(require_field(j, key, path), path_key(path, key)); };
   g.grasp_pose = pose("grasp_pose");
   g.frame_id = frame_of(require_field(j, "grasp_pose", path), path_key(path, "grasp_pose"));
   g.pre_grasp_pose = pose("pre_grasp_pose");

@@ -121,14 +121,14 @@ struct SceneParts {
   model::Gripper gripper;
 };
 
-SceneParts read_scene_parts(const Json& doc, const model::ObjectLibrary& library) {
+SceneParts read_scene_parts(const Json& doc, const model::ObjectLibrary& library, bool allow_empty = false) {
   require_object(doc, "(document)");
   reject_unknown_keys(doc, {"objects", "gripper", "name", "description"}, "");
   for (const char* key : {"name", "description"}) {
     if (const Json* v = optional_field(doc, key)) require_string(*v, key);
   }
   const Json& objects = require_array(require_field(doc, "objects", ""), "objects");
-  if (objects.empty()) throw InputError({}, "objects", "is empty; a scene needs at least one object");
+  if (objects.empty() && !allow_empty) throw InputError({}, "objects", "is empty; a scene needs at least one object");
   if (objects.size() > model::kMaxSceneObjects) {
     throw InputError({}, "objects",
                      "has " + std::to_string(objects.size()) + " objects, at most " +
@@ -181,6 +181,21 @@ model::ResolvedObservation observation_from_json(const Json& doc, const std::str
     SceneParts parts = read_scene_parts(doc, library);
     return model::resolve_observation(std::move(parts.objects), std::move(parts.gripper), options);
   });
+}
+
+model::ResolvedObservation table_observation_from_json(const Json& doc, const std::string& source,
+                                                       const model::ObjectLibrary& library,
+                                                       const model::ObservationOptions& options) {
+  return attributed(source, [&] {
+    SceneParts parts = read_scene_parts(doc, library, true);
+    return model::resolve_observation(std::move(parts.objects), std::move(parts.gripper), options);
+  });
+}
+
+model::ResolvedObservation load_table_observation(const std::string& path, const model::ObjectLibrary& library,
+                                                  const model::ObservationOptions& options) {
+  const std::string source = path == "-" ? "<stdin>" : path;
+  return table_observation_from_json(parse_json(read_text_file(path), source), source, library, options);
 }
 
 model::ResolvedObservation load_observation(const std::string& path, const model::ObjectLibrary& library,

@@ -74,7 +74,7 @@ void drive(Cell& cell, Picker& picker, const AttemptCallback& on_attempt) {
     const std::optional<Step> step = picker.next(*obs);
     announce();
     if (!step) return;
-    picker.report(*step, cell.execute(*step));
+    if (std::optional<StepReport> report = cell.execute(*step)) picker.report(*step, std::move(*report));
     announce();
   }
 }

@@ -25,7 +25,7 @@ SimulatedCell::SimulatedCell(physics::PickingCell& plant, const PickingOptions& 
 
 model::ResolvedObservation SimulatedCell::observe() { return pick::observe(plant_.table(), camera_, camera_rng_); }
 
-StepReport SimulatedCell::execute(const Step& step) {
+std::optional<StepReport> SimulatedCell::execute(const Step& step) {
   StepReport r;
   if (record_) r.table = plant_.table();
   if (!robot_) {

@@ -40,7 +40,7 @@ class ScriptedRobot final : public Cell {
  public:
   explicit ScriptedRobot(model::Scene t, bool fail = false) : table_(std::move(t)), fail_(fail) {}
   model::ResolvedObservation observe() override { return {table_, {}, {}, 0.0, 0}; }
-  StepReport execute(const Step& step) override {
+  std::optional<StepReport> execute(const Step& step) override {
     const grasp::GraspGeometry geo = grasp::grasp_geometry(step.grasp, table_.gripper());
     std::vector<model::SceneObject> left;
     std::vector<std::string> picked;
@@ -93,7 +93,7 @@ TEST(Picker, DrivenByHandGivesRunPickingsRun) {
   Picker picker(o);
   while (const std::optional<Step> step = picker.next(cell.observe())) {
     EXPECT_EQ(picker.pending()->attempt, step->attempt);
-    picker.report(*step, cell.execute(*step));
+    picker.report(*step, *cell.execute(*step));
   }
   const PickingResult by_hand = picker.result();
   EXPECT_EQ(untimed(by_hand), untimed(loop));
@@ -188,7 +188,7 @@ TEST(Picker, ResumedFromItsStateItTakesTheSameSteps) {
   Picker picker(o);
   const std::optional<Step> first = picker.next(cell.observe());
   ASSERT_TRUE(first);
-  picker.report(*first, cell.execute(*first));
+  picker.report(*first, *cell.execute(*first));
   Picker resumed = Picker::from_state(picker.state());
   // the single mode's random stream goes on where it was: the same next object.
   const std::optional<Step> a = picker.next(cell.observe());
@@ -206,7 +206,7 @@ TEST(Picker, AtALimitNoObservationGivesAStep) {
   Picker picker(o);
   const std::optional<Step> step = picker.next(cell.observe());
   ASSERT_TRUE(step);
-  picker.report(*step, cell.execute(*step));
+  picker.report(*step, *cell.execute(*step));
   EXPECT_TRUE(picker.at_limit());
   // a camera that gives up at the limit: the limit stopped the run first.
   picker.observation_failed("the camera gave up");

@@ -39,6 +39,8 @@ pick::Robot load_robot(const std::string& file);
 /// geometry_msgs/PoseStamped: {"header": {"frame_id"}, "pose": {"position": {x, y, z},
 /// "orientation": {x, y, z, w}}}.
 Json pose_stamped_to_json(const pick::Pose3& pose, const std::string& frame_id);
+/// The pose of a PoseStamped at `path` (its frame_id is not checked). Throws InputError.
+pick::Pose3 pose_stamped_from_json(const Json& j, const std::string& path);
 
 /// Writes the moveit_msgs/Grasp fields of `g` (and the other robot-frame fields above)
 /// into the object `j`; allowed_touch_objects is `group`.

@@ -57,6 +57,16 @@ model::ResolvedObservation observation_from_json(const Json& doc, const std::str
 model::ResolvedObservation load_observation(const std::string& path, const model::ObjectLibrary& library,
                                             const model::ObservationOptions& options = {});
 
+/// observation_from_json of a camera over a picking table, where an empty "objects" list is
+/// a clear table (a scene without objects), not an error.
+model::ResolvedObservation table_observation_from_json(const Json& doc, const std::string& source,
+                                                       const model::ObjectLibrary& library,
+                                                       const model::ObservationOptions& options = {});
+
+/// read_text_file + table_observation_from_json.
+model::ResolvedObservation load_table_observation(const std::string& path, const model::ObjectLibrary& library,
+                                                  const model::ObservationOptions& options = {});
+
 /// What resolving an observation changed: {"overlap_tolerance": m, "overlaps":
 /// [{"objects": [id, id], "depth": m}], "adjusted": [{"id", "observed": pose, "resolved":
 /// pose, "distance": m}], "max_adjustment": m}; poses [x, y, theta] (m, m, rad).

@@ -3,6 +3,8 @@
 // either the simulated cell (SimulatedCell) or a user's robot (Python's
 // mog.pick(cell=...)).
 
+#include <optional>
+
 #include "mog/model/observation.hpp"
 #include "mog/pick/picker.hpp"
 
@@ -20,8 +22,9 @@ class Cell {
   /// The table as the camera sees it now (poses in the table frame). Throws InputError
   /// when the camera gives no valid observation: the run stops (StopReason::observation).
   virtual model::ResolvedObservation observe() = 0;
-  /// Executes `step` and says what it did.
-  virtual StepReport execute(const Step& step) = 0;
+  /// Executes `step` and says what it did; nothing when the arm cannot tell (the next
+  /// observation then shows it).
+  virtual std::optional<StepReport> execute(const Step& step) = 0;
 };
 
 }  // namespace mog::pick

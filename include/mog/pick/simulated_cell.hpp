@@ -29,7 +29,7 @@ class SimulatedCell final : public Cell {
   model::ResolvedObservation observe() override;
   /// Executes `step` in the plant (see the class). Throws InputError (source "step") when
   /// the cell has a robot and the step has no robot-frame poses.
-  StepReport execute(const Step& step) override;
+  std::optional<StepReport> execute(const Step& step) override;
 
   [[nodiscard]] physics::PickingCell& plant() { return plant_; }
   [[nodiscard]] const std::optional<Robot>& robot() const { return robot_; }
