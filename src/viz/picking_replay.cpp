@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "mog/grasp/conditions.hpp"
+#include "mog/grasp/grasp.hpp"
 #include "mog/model/scene.hpp"
 
 namespace mog::viz {
@@ -103,6 +104,25 @@ std::vector<std::string> attempt_fates(const model::Scene& table, const pick::At
   return fates;
 }
 
+std::pair<std::vector<ReplayFrame>, double> approach_frames(const model::Scene& table, double from_m, double to_m,
+                                                            const PickingReplayOptions& o) {
+  const double d = std::max(0.0, from_m - to_m);
+  // a minimum-jerk move of d peaks at 1.875 d / T in speed and 5.77 d / T^2 in acceleration.
+  const double duration = d <= 0.0 ? 0.0 : std::max(1.875 * d / o.arm_speed_mps, std::sqrt(5.7735026919 * d / o.arm_acceleration_mps2));
+  const double interval = o.carry_frame_interval_s > 0.0 ? o.carry_frame_interval_s : 0.01;
+  const auto steps = static_cast<std::size_t>(std::ceil(duration / interval - 1e-9));
+  std::vector<ReplayFrame> frames;
+  for (std::size_t k = 0; k <= steps; ++k) {
+    const double t = steps == 0 ? 0.0 : duration * static_cast<double>(k) / static_cast<double>(steps);
+    const double tau = duration > 0.0 ? t / duration : 1.0;
+    ReplayFrame f = still_frame(table, "approach");
+    f.time_s = t;
+    f.lift_m = from_m - d * tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
+    frames.push_back(std::move(f));
+  }
+  return {std::move(frames), duration};
+}
+
 std::vector<ReplayFrame> thin_carry_frames(std::vector<ReplayFrame> frames, double carry_interval_s) {
   if (carry_interval_s <= 0.0 || frames.size() < 3) return frames;
   std::vector<ReplayFrame> kept;
@@ -161,9 +181,26 @@ Replay picking_replay(const pick::PickingResult& run, const physics::CellLayout&
       }
     }
     ep.metrics = running_metrics(run, k + 1);
-    ep.frames = thin_carry_frames(replay_frames(a.execution.frames), options.carry_frame_interval_s);
-    // the jaws landed (or MuJoCo failed before the first frame): the open gripper over the table.
-    if (ep.frames.empty()) ep.frames.push_back(still_frame(table, "descend"));
+    // the arm's moves: the robot's, or the defaults the cell moves by.
+    ep.approach_m = a.robot ? a.robot->pre_grasp_approach.desired_distance_m : options.approach_distance_m;
+    ep.retreat_m = a.robot ? a.robot->post_grasp_retreat.desired_distance_m : options.lift_height_m;
+    std::vector<std::size_t> group;
+    for (const std::size_t i : ep.group) group.push_back(i);
+    ep.plate_bottom_m = group.empty() ? 0.0 : grasp::plate_bottom_height(table, group);
+    std::vector<ReplayFrame> cell_frames = thin_carry_frames(replay_frames(a.execution.frames), options.carry_frame_interval_s);
+    // the open jaws come down until they close, or until they meet an object's top.
+    double landing_m = 0.0;
+    if (cell_frames.empty()) {
+      for (std::size_t i = 0; i < table.size(); ++i) {
+        if (ep.fates[i] == "landed_on") landing_m = std::max(landing_m, table.object(i).shape().height_m - ep.plate_bottom_m);
+      }
+    }
+    auto [frames, descent_s] = approach_frames(table, *ep.approach_m, landing_m, options);
+    for (ReplayFrame& f : cell_frames) {
+      f.time_s += descent_s;
+      frames.push_back(std::move(f));
+    }
+    ep.frames = std::move(frames);
     replay.episodes.push_back(std::move(ep));
   }
   return replay;

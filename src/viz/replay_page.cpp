@@ -183,6 +183,11 @@ void validate_replay(const Replay& replay) {
     require(ep.observed.empty() || ep.observed.size() == n, where + "needs one observed pose per object, or none");
     require(std::all_of(ep.observed.begin(), ep.observed.end(), finite_pose), where + "an observed pose is not finite");
     require(!ep.frames.empty(), where + "no frames");
+    if (ep.approach_m) {
+      require(std::isfinite(*ep.approach_m) && *ep.approach_m >= 0.0 && std::isfinite(ep.retreat_m) && ep.retreat_m >= 0.0 &&
+                  std::isfinite(ep.plate_bottom_m) && ep.plate_bottom_m >= 0.0,
+              where + "the approach, retreat and plate height must be finite and not negative");
+    }
     require(std::isfinite(ep.grasp.x) && std::isfinite(ep.grasp.y) && std::isfinite(ep.grasp.theta),
             where + "the grasp is not finite");
     for (const ReplayMetric& m : ep.metrics) require(std::isfinite(m.value), where + "metric \"" + m.name + "\" is not finite");
@@ -263,6 +268,11 @@ io::Json replay_to_json(const Replay& replay) {
     }
     e["moving"] = std::move(moving);
     e["frames"] = std::move(frames);
+    if (ep.approach_m) {
+      e["approach"] = length(*ep.approach_m);
+      e["retreat"] = length(ep.retreat_m);
+      e["plate_bottom"] = length(ep.plate_bottom_m);
+    }
     episodes.push_back(std::move(e));
   }
   Json doc = Json::object();

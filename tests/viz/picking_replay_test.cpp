@@ -91,9 +91,19 @@ TEST(PickingReplay, JawsThatLandShowTheOpenGripperOverTheObjectsUnderThem) {
   const Replay replay = picking_replay(run, {});
   ASSERT_EQ(replay.episodes.size(), 1u);
   const ReplayEpisode& ep = replay.episodes[0];
-  ASSERT_EQ(ep.frames.size(), 1u);
-  EXPECT_EQ(ep.frames[0].phase, "descend");
-  EXPECT_EQ(ep.frames[0].left_jaw_travel_m, 0.0);
+  // the open gripper comes down from the pre-grasp height until its jaws meet the object.
+  ASSERT_GT(ep.frames.size(), 3u);
+  ASSERT_TRUE(ep.approach_m);
+  EXPECT_DOUBLE_EQ(*ep.approach_m, 0.10);
+  EXPECT_DOUBLE_EQ(ep.retreat_m, 0.10);
+  for (const ReplayFrame& f : ep.frames) {
+    EXPECT_EQ(f.phase, "approach");
+    EXPECT_EQ(f.left_jaw_travel_m, 0.0);
+  }
+  EXPECT_DOUBLE_EQ(ep.frames.front().lift_m, 0.10);
+  const double top = s.object(*s.find("thin")).shape().height_m;
+  EXPECT_NEAR(ep.frames.back().lift_m, top - ep.plate_bottom_m, 1e-12);
+  for (std::size_t k = 1; k < ep.frames.size(); ++k) EXPECT_LT(ep.frames[k].lift_m, ep.frames[k - 1].lift_m);
   EXPECT_EQ(ep.outcome, "jaws_landed");
   EXPECT_EQ(ep.reason, "the open jaws land on object thin");
   EXPECT_NO_THROW(validate_replay(replay));
@@ -222,6 +232,13 @@ TEST(PickingReplay, ARecordedRunOfTheCell) {
   ASSERT_EQ(first.execution.outcome, physics::AttemptOutcome::picked) << first.execution.reason;
   const Replay replay = picking_replay(run, cell_options.layout);
   const ReplayEpisode& ep = replay.episodes.front();
+  // it begins with the descent from the pre-grasp height, then closes, lifts and carries
+  EXPECT_EQ(ep.frames.front().phase, "approach");
+  EXPECT_DOUBLE_EQ(ep.frames.front().lift_m, 0.10);
+  const auto closing_starts = std::find_if(ep.frames.begin(), ep.frames.end(), [](const ReplayFrame& f) { return f.phase == "close"; });
+  ASSERT_NE(closing_starts, ep.frames.end());
+  EXPECT_EQ(std::prev(closing_starts)->lift_m, 0.0);
+  EXPECT_GT(closing_starts->time_s, 0.4);  // 0.1 m at the arm's limits: 0.54 s
   // the carry ends over the bin
   const ReplayFrame& last = ep.frames.back();
   const geom::Vec2 to_bin = cell_options.layout.bin.center - geom::Vec2{first.grasp.x, first.grasp.y};

@@ -356,3 +356,26 @@ def test_the_close_up_labels_the_grasped_objects(run_page, tmp_path):
     assert probes["view"]["scale"] > 2500
     group = [o for o in probes["objects"] if o["group"]]
     assert group and all(o["visible"] for o in group)
+
+
+def test_the_side_view_shows_the_descent_before_closing_and_the_lift_after(run_page, tmp_path):
+    page, data = run_page
+    ep = data["episodes"][0]
+    assert ep["approach"] == 0.1 and ep["retreat"] == 0.1 and ep["plate_bottom"] > 0
+    phases = [fr["phase"] for fr in ep["frames"]]
+    first_close = phases.index("close")
+    last_lift = len(phases) - 1 - phases[::-1].index("lift")
+    assert set(phases[:first_close]) == {"approach"}
+    heights = {}
+    for name, k in (("pre-grasp", 0), ("closing", first_close), ("lifted", last_lift)):
+        dom, shot = load(page, f"#frame={k}", tmp_path)
+        side = json.loads(element_text(dom, "probes"))["side"]
+        assert side is not None, name
+        for jaw in side["jaws"]:  # the jaws are drawn where the page says, in their colour
+            assert patch(shot, (jaw["x"], jaw["y"]), rgb(side["color"]), r=1) == 1.0, (name, jaw)
+        assert patch(shot, (side["table"]["x"], side["table"]["y"]), TABLE_COLOR, r=1) == 1.0
+        heights[name] = side["jaws"][0]["y"]
+        assert abs(side["lift"] - ep["frames"][k]["lift"]) < 1e-9
+    # page y grows downwards: the jaws come down onto the grasp, then rise with the load
+    assert heights["pre-grasp"] < heights["closing"] > heights["lifted"]
+    assert abs(heights["pre-grasp"] - heights["lifted"]) < 6  # both 0.1 m above the grasp

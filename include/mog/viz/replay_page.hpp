@@ -74,6 +74,13 @@ struct ReplayEpisode {
   std::vector<geom::Pose2> observed;
   std::vector<ReplayMetric> metrics; ///< after this episode (running totals for a run)
   std::vector<ReplayFrame> frames;   ///< at least one
+  /// The arm's straight moves of a picking attempt, for the page's side view: the open
+  /// gripper descends from `approach_m` above the grasp (its frames' lift going from
+  /// approach_m to 0), closes, rises to `retreat_m`; the plates' lower face is
+  /// `plate_bottom_m` above the table at the grasp. Unset: no side view.
+  std::optional<double> approach_m;
+  double retreat_m = 0.0;
+  double plate_bottom_m = 0.0;
 };
 
 /// The playback speeds the page offers (fractions of real time).
@@ -122,7 +129,8 @@ ReplayEpisode simulation_episode(const model::Scene& scene, const grasp::Grasp& 
 void validate_replay(const Replay& replay);
 
 /// The embedded document: {"format": "mog-replay", "version": 2, "title", "speed",
-/// "gripper", "objects", "fates", "episodes", and "cell" when set}. Frames are stored
+/// "gripper", "objects", "fates", "episodes", and "cell" when set}; an episode with an
+/// approach has "approach", "retreat" and "plate_bottom" (m). Frames are stored
 /// compactly: an episode's "poses" are its first frame, "moving" lists the objects whose
 /// pose or height changes in a later frame, and each frame holds only those. Poses,
 /// heights and gripper positions are rounded to 10 um, angles to 1e-4 rad, times to 0.1 ms
