@@ -8,12 +8,14 @@
 
 #include "commands.hpp"
 #include "mog/io/file_io.hpp"
+#include "mog/io/grasp_json.hpp"
 #include "mog/io/json_write.hpp"
 #include "mog/io/pick_json.hpp"
 #include "mog/io/picker_json.hpp"
 #include "mog/io/robot_json.hpp"
 #include "mog/io/scene_json.hpp"
 #include "mog/model/input_error.hpp"
+#include "mog/pick/object_groups.hpp"
 #include "mog/pick/picker.hpp"
 
 namespace mog::cli {
@@ -25,6 +27,7 @@ struct NextFlags {
   std::string state;
   std::string report;
   std::string robot;
+  bool groups = false;
   PickRunFlags run;
 };
 
@@ -109,6 +112,9 @@ void add_next_command(CLI::App& app, Context& ctx, Action& action) {
                   "(something did: the observation tells what) or failed; without it the observation tells")
       ->type_name("OUTCOME");
   add_robot_flag(*cmd, f->robot);
+  cmd->add_flag("--groups", f->groups,
+                "also print the observation's object groups (ids), largest first: the order Alg. 1 plans them in "
+                "(multi mode)");
   add_pick_run_flags(*cmd, f->run, true, false);
   cmd->callback([&ctx, &action, cmd, f] {
     action = [&ctx, cmd, f] {
@@ -144,6 +150,13 @@ void add_next_command(CLI::App& app, Context& ctx, Action& action) {
       j["metrics"] = io::metrics_to_json(picker.metrics());
       if (!seen.adjustments.empty()) {
         j["observation"] = io::observation_to_json(seen, picker.options().camera.resolve.overlap_tolerance_m);
+      }
+      if (f->groups) {
+        std::vector<pick::ObjectGroup> groups = pick::create_object_groups(seen.scene, pick::group_radius(seen.scene.gripper()));
+        pick::rank_object_groups(groups);
+        io::Json list = io::Json::array();
+        for (const pick::ObjectGroup& g : groups) list.push_back(io::ids_to_json(seen.scene, g));
+        j["groups"] = std::move(list);
       }
       if (!f->state.empty()) j["state"] = f->state;
       ctx.print(j);
