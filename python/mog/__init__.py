@@ -17,6 +17,11 @@ Units are SI: metres, radians, newtons, seconds.
     print(run.success_rate_percent, run.pph)
     open("run.html", "w").write(mog.replay_html(run))
     color, depth, camera = mog.render_rgbd(scene, mog.Camera.default(height=0.85), seed=1)
+
+    # your own camera and robot: one step at a time, grasps in the robot's frame
+    picker = mog.Picker("multi", seed=0, robot=mog.Robot(base_from_table))
+    step = picker.next(observed_scene)       # a Step, or None (picker.stop says why)
+    picker.report(step, ["r_1", "y_1"])      # or True / False, or skip: the next scene tells
 """
 
 from mog._mog import (
@@ -31,12 +36,16 @@ from mog._mog import (
     Gripper,
     InputError,
     Library,
+    Picker,
     Picking,
     Plan,
+    Robot,
     Scene,
     SceneObject,
     Shape,
+    SimulatedCell,
     Simulation,
+    Step,
     __version__,
     candidates,
     check,
@@ -61,12 +70,16 @@ __all__ = [
     "Gripper",
     "InputError",
     "Library",
+    "Picker",
     "Picking",
     "Plan",
+    "Robot",
     "Scene",
     "SceneObject",
     "Shape",
+    "SimulatedCell",
     "Simulation",
+    "Step",
     "__version__",
     "candidates",
     "check",

@@ -34,7 +34,7 @@ model::ResolvedObservation SimulatedCell::observe() {
   return std::move(seen.observation);
 }
 
-StepReport SimulatedCell::execute(const Step& step) {
+std::optional<StepReport> SimulatedCell::execute(const Step& step) {
   StepReport r;
   if (record_) r.table = plant_.table();
   r.perception = last_perception_;
