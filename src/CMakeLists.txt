@@ -15,10 +15,15 @@ function(mog_module name)
   mog_warnings(mog_${name})
 endfunction()
 
+find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math's Owen's T function
+
 mog_module(geom SOURCES
   geom/convex_polygon.cpp
   geom/polygon_ops.cpp
+  geom/gaussian_mass.cpp
   geom/antipodal.cpp)
+# used by sources only, so not a dependency of the installed package.
+target_link_libraries(mog_geom PRIVATE $<BUILD_INTERFACE:Boost::headers>)
 
 mog_module(model DEPS mog::geom SOURCES
   model/input_error.cpp
@@ -41,6 +46,7 @@ mog_module(grasp DEPS mog::model SOURCES
   grasp/features.cpp
   grasp/success_model.cpp
   grasp/ranking.cpp
+  grasp/landing_risk.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_success_model.cpp)
 
 mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp

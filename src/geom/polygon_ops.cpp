@@ -242,6 +242,40 @@ void intersect_convex(std::span<const Vec2> subject, std::span<const Vec2> clip,
   out.count = n;
 }
 
+void minkowski_sum(std::span<const Vec2> a, std::span<const Vec2> b, ClipBuffer& out) {
+  out.count = 0;
+  if (is_empty_ring(a) || is_empty_ring(b)) return;
+  assert(a.size() + b.size() <= kMaxClipVertices);
+  // both rings from their lowest point (then leftmost), edges merged by angle.
+  const auto lowest = [](std::span<const Vec2> r) {
+    std::size_t k = 0;
+    for (std::size_t i = 1; i < r.size(); ++i) {
+      if (r[i].y < r[k].y || (r[i].y == r[k].y && r[i].x < r[k].x)) k = i;
+    }
+    return k;
+  };
+  const std::size_t n = a.size();
+  const std::size_t m = b.size();
+  const std::size_t ia = lowest(a);
+  const std::size_t ib = lowest(b);
+  std::size_t i = 0;
+  std::size_t j = 0;
+  while (i < n || j < m) {
+    out.points[out.count++] = a[(ia + i) % n] + b[(ib + j) % m];
+    const Vec2 ea = a[(ia + i + 1) % n] - a[(ia + i) % n];
+    const Vec2 eb = b[(ib + j + 1) % m] - b[(ib + j) % m];
+    const double turn = cross(ea, eb);
+    if (j == m || (i < n && turn > 0.0)) {
+      ++i;
+    } else if (i == n || turn < 0.0) {
+      ++j;
+    } else {
+      ++i;
+      ++j;
+    }
+  }
+}
+
 double intersection_area(std::span<const Vec2> a, std::span<const Vec2> b) {
   ClipBuffer buf;
   intersect_convex(a, b, buf);

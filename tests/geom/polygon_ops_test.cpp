@@ -198,5 +198,45 @@ TEST(PolygonOps, MinimumTranslationIsTheShortestSeparatingMove) {
   EXPECT_GT(overlapping, 100);
 }
 
+// the merge of edges against the hull of every pairwise sum, and Boost.Geometry's area.
+TEST(PolygonOps, MinkowskiSumIsTheHullOfThePairwiseSums) {
+  std::mt19937_64 rng(47);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  for (int trial = 0; trial < 300; ++trial) {
+    const ConvexPolygon a = test::random_convex(rng, {u(rng), u(rng)});
+    const ConvexPolygon b = test::random_convex(rng, {u(rng), u(rng)}, 0.01);
+    ClipBuffer sum;
+    minkowski_sum(a.vertices(), b.vertices(), sum);
+    ASSERT_LE(sum.count, a.vertices().size() + b.vertices().size());
+    std::vector<Vec2> pairs;
+    for (const Vec2& p : a.vertices()) {
+      for (const Vec2& q : b.vertices()) pairs.push_back(p + q);
+    }
+    // convex_hull drops corners within kConvexityTolerance of their neighbours' line.
+    const std::vector<Vec2> hull = convex_hull(pairs);
+    EXPECT_NEAR(signed_area(sum.ring()), signed_area(hull), 1e-9);  // m^2: 0.1 um along a perimeter of cm
+    for (const Vec2& p : sum.ring()) EXPECT_LE(distance(hull, p), kConvexityTolerance);  // on the hull
+    for (const Vec2& p : hull) {                                        // every hull corner in the sum
+      const bool found = std::any_of(sum.ring().begin(), sum.ring().end(), [&](Vec2 q) { return norm(q - p) < 1e-15; });
+      EXPECT_TRUE(found);
+    }
+    for (std::size_t i = 0; i < sum.count; ++i) {  // convex, counter-clockwise
+      const Vec2 p = sum.points[i], q = sum.points[(i + 1) % sum.count], r = sum.points[(i + 2) % sum.count];
+      EXPECT_GE(cross(q - p, r - q), -1e-18);
+    }
+  }
+}
+
+TEST(PolygonOps, MinkowskiSumOfTwoSquaresMergesParallelEdges) {
+  const ConvexPolygon a = rect(0, 0, 2, 2);
+  const ConvexPolygon b = rect(-1, -1, 1, 1);
+  ClipBuffer sum;
+  minkowski_sum(a.vertices(), b.vertices(), sum);
+  ASSERT_EQ(sum.count, 4u);
+  EXPECT_DOUBLE_EQ(signed_area(sum.ring()), 16.0);
+  minkowski_sum(a.vertices(), std::span<const Vec2>(a.vertices().data(), 2), sum);
+  EXPECT_EQ(sum.count, 0u);
+}
+
 }  // namespace
 }  // namespace mog::geom

@@ -76,6 +76,12 @@ struct ClipBuffer {
 /// they only touch. Capacities: subject.size() + clip.size() <= kMaxClipVertices.
 void intersect_convex(std::span<const Vec2> subject, std::span<const Vec2> clip, ClipBuffer& out);
 
+/// The Minkowski sum {p + q : p in a, q in b} of two convex rings, written into `out`:
+/// convex and counter-clockwise, at most a.size() + b.size() points (parallel edges of
+/// the two merge into one edge, so some points may be collinear). Empty (count 0) when
+/// either ring has fewer than 3 points. Capacity: a.size() + b.size() <= kMaxClipVertices.
+void minkowski_sum(std::span<const Vec2> a, std::span<const Vec2> b, ClipBuffer& out);
+
 /// Area (m^2) of the intersection of two convex rings.
 double intersection_area(std::span<const Vec2> a, std::span<const Vec2> b);
 
