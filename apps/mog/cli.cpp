@@ -85,6 +85,15 @@ void add_pose_sigma_flag(CLI::App& cmd, std::string& text) {
       ->type_name("SXY,STH");
 }
 
+void add_landing_risk_flag(CLI::App& cmd, double& limit) {
+  cmd.add_option("--landing-risk", limit,
+                 "when poses are uncertain (--pose-sigma, or objects' own pose sigmas), skip candidates whose open "
+                 "jaws land on an object with a larger probability (1: none skipped)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->type_name("P")
+      ->capture_default_str();
+}
+
 std::optional<model::PoseSigma> pose_sigma_of(const std::string& text) {
   if (text.empty()) return std::nullopt;
   const std::size_t comma = text.find(',');
@@ -101,6 +110,7 @@ model::ObservationOptions observation_options(const ObservationFlags& f) {
   model::ObservationOptions o;
   if (!f.overlap_tolerance.empty()) {
     o.overlap_tolerance_m = io::parse_double(f.overlap_tolerance, "--overlap-tolerance");
+    o.object_sigmas = false;  // the tolerance given holds for every pair
     if (o.overlap_tolerance_m < 0.0 || o.overlap_tolerance_m > model::kMaxOverlapTolerance) {
       throw InputError("--overlap-tolerance", {},
                        "must be a length in [0, " + format_number(model::kMaxOverlapTolerance) + "] m, got " +
@@ -108,6 +118,7 @@ model::ObservationOptions observation_options(const ObservationFlags& f) {
     }
   } else if (const auto sigma = pose_sigma_of(f.pose_sigma)) {
     o.overlap_tolerance_m = model::overlap_tolerance_for(*sigma);
+    o.pose_sigma = *sigma;
   }
   return o;
 }

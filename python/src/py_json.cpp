@@ -243,8 +243,10 @@ model::Scene observed_scene(const io::Json& doc, const std::string& source, cons
                            format_number(t));
     }
     options.overlap_tolerance_m = t;
+    options.object_sigmas = false;  // the tolerance given holds for every pair
   } else if (const auto sigma = pose_sigma_arg(args.pose_sigma)) {
     options.overlap_tolerance_m = model::overlap_tolerance_for(*sigma);
+    options.pose_sigma = *sigma;
   }
   model::ResolvedObservation r = io::observation_from_json(doc, source, library, options);
   for (const model::PoseAdjustment& a : r.adjustments) {

@@ -78,6 +78,13 @@ double overlap_tolerance_for(const PoseSigma& sigma) {
   return std::max(kOverlapTolerance, kToleranceSigmas * spread);
 }
 
+double overlap_tolerance_for(const PoseSigma& a, const PoseSigma& b) {
+  const double lever2 = kToleranceLeverArm * kToleranceLeverArm;
+  const double spread = std::sqrt(a.xy_m * a.xy_m + b.xy_m * b.xy_m +
+                                  lever2 * (a.theta_rad * a.theta_rad + b.theta_rad * b.theta_rad));
+  return std::max(kOverlapTolerance, kToleranceSigmas * spread);
+}
+
 ResolvedObservation resolve_observation(std::vector<SceneObject> objects, Gripper gripper,
                                         const ObservationOptions& options) {
   const bool sane = std::isfinite(options.overlap_tolerance_m) && options.overlap_tolerance_m >= 0.0 &&
@@ -88,8 +95,14 @@ ResolvedObservation resolve_observation(std::vector<SceneObject> objects, Grippe
   validate_scene_parts(objects, gripper);
   const std::vector<OverlappingPair> observed = overlapping_pairs(objects, options.touch_tolerance_m);
   for (const OverlappingPair& p : observed) {
-    if (p.translation.depth_m > options.overlap_tolerance_m) {
-      throw overlap_error(objects, p, ", more than the overlap tolerance of " + num(options.overlap_tolerance_m) + " m");
+    const SceneObject& a = objects[p.first];
+    const SceneObject& b = objects[p.second];
+    const double tolerance = options.object_sigmas && (a.pose_sigma() || b.pose_sigma())
+                                 ? overlap_tolerance_for(a.pose_sigma().value_or(options.pose_sigma),
+                                                         b.pose_sigma().value_or(options.pose_sigma))
+                                 : options.overlap_tolerance_m;
+    if (p.translation.depth_m > tolerance) {
+      throw overlap_error(objects, p, ", more than the overlap tolerance of " + num(tolerance) + " m");
     }
   }
   std::vector<ObservedOverlap> overlaps;
@@ -139,7 +152,7 @@ ResolvedObservation resolve_observation(std::vector<SceneObject> objects, Grippe
 }
 
 std::vector<Scene> perturbed_scenes(const Scene& scene, const PoseSigma& sigma, std::size_t copies, std::uint64_t seed) {
-  const ObservationOptions separate{.overlap_tolerance_m = kMaxOverlapTolerance};
+  const ObservationOptions separate{.overlap_tolerance_m = kMaxOverlapTolerance, .object_sigmas = false};
   Rng rng(seed);
   std::vector<Scene> out;
   out.reserve(copies);
@@ -148,7 +161,12 @@ std::vector<Scene> perturbed_scenes(const Scene& scene, const PoseSigma& sigma, 
     bool made = false;
     for (std::size_t attempt = 0; attempt < kDraws && !made; ++attempt) {
       try {
-        out.push_back(resolve_observation(perturb_objects(scene.objects(), sigma, rng), scene.gripper(), separate).scene);
+        std::vector<SceneObject> drawn;
+        drawn.reserve(scene.size());
+        for (const SceneObject& o : scene.objects()) {
+          drawn.emplace_back(o.id(), o.shape(), perturb_pose(o.pose(), o.pose_sigma().value_or(sigma), rng));
+        }
+        out.push_back(resolve_observation(std::move(drawn), scene.gripper(), separate).scene);
         made = true;
       } catch (const InputError&) {
         // noise no tolerance admits, or objects that cannot be separated: draw again.

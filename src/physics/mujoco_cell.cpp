@@ -215,6 +215,7 @@ void MujocoCell::update_table(const SimulationResult& r, const std::vector<bool>
   }
   model::ObservationOptions separate;
   separate.overlap_tolerance_m = kMaxSeparation;
+  separate.object_sigmas = false;
   model::ResolvedObservation resolved = model::resolve_observation(std::move(left), table_.gripper(), separate);
   for (const model::PoseAdjustment& a : resolved.adjustments) e.adjusted.push_back(resolved.scene.object(a.index).id());
   e.max_adjustment_m = resolved.max_adjustment_m;

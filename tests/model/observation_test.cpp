@@ -172,6 +172,61 @@ TEST(Observation, ToleranceFollowsTheSigma) {
   EXPECT_NEAR(t1, 3.0 * std::sqrt(2e-6 + 2.0 * std::pow(0.025 * std::numbers::pi / 180.0, 2)), 1e-15);
   EXPECT_NEAR(overlap_tolerance_for({0.002, 2.0 * std::numbers::pi / 180.0}), 2.0 * t1, 1e-15);
   EXPECT_EQ(ObservationOptions{}.overlap_tolerance_m, t1);
+  // a pair of two sigmas: for equal ones the tolerance of either.
+  EXPECT_NEAR(overlap_tolerance_for(kCameraPoseSigma, kCameraPoseSigma), t1, 1e-15);
+  EXPECT_EQ(overlap_tolerance_for(PoseSigma{}, PoseSigma{}), kOverlapTolerance);
+  EXPECT_NEAR(overlap_tolerance_for(PoseSigma{0.003, 0.0}, PoseSigma{0.004, 0.0}), 3.0 * 0.005, 1e-15);
+}
+
+SceneObject observed(const std::string& id, double x, std::optional<PoseSigma> sigma) {
+  SceneObject o(id, box(0.02, 0.02), {x, 0.0, 0.0});
+  o.set_observation(sigma, std::nullopt);
+  return o;
+}
+
+// a pair whose objects carry their own sigmas may overlap by what those explain, more or
+// less than the scene-wide tolerance; an explicit tolerance holds for every pair.
+TEST(Observation, ObjectsOwnSigmasSetTheirPairsTolerance) {
+  const PoseSigma unsure{0.004, 0.0};  // pair tolerance 3 sqrt(2) 4 mm = 17 mm
+  const std::vector<SceneObject> deep{observed("a", 0.0, unsure), observed("b", 0.01, unsure)};  // 10 mm deep
+  EXPECT_EQ(resolve_observation(deep).adjustments.size(), 2u);
+  ObservationOptions given;
+  given.object_sigmas = false;
+  EXPECT_THROW((void)resolve_observation(deep, {}, given), InputError);
+  // sure of both: 3 mm of overlap is more than 3 sqrt(2) 0.2 mm explains.
+  const PoseSigma sure{0.0002, 0.0};
+  try {
+    (void)resolve_observation({observed("a", 0.0, sure), observed("b", 0.017, sure)});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("more than the overlap tolerance of 0.00084"));
+  }
+  // one object without a sigma counts as the scene-wide one (by default 1 mm / 1 degree).
+  ObservationOptions wide;
+  wide.pose_sigma = PoseSigma{0.004, 0.0};
+  EXPECT_EQ(resolve_observation({observed("a", 0.0, unsure), observed("b", 0.01, std::nullopt)}, {}, wide).adjustments.size(), 2u);
+  EXPECT_THROW((void)resolve_observation({observed("a", 0.0, sure), observed("b", 0.01, std::nullopt)}), InputError);
+}
+
+// copies of a scene whose objects carry their own sigmas: each moves by its own.
+TEST(Observation, PerturbedCopiesMoveEachObjectByItsOwnSigma) {
+  const Scene s = Scene::make({observed("still", 0.0, PoseSigma{}), observed("plain", 0.1, std::nullopt),
+                               observed("shaky", 0.2, PoseSigma{0.003, 0.05})});
+  const std::vector<Scene> copies = perturbed_scenes(s, kCameraPoseSigma, 20, 4);
+  double plain = 0.0, shaky = 0.0;
+  for (const Scene& c : copies) {
+    EXPECT_EQ(c.object(0).pose(), s.object(0).pose());
+    plain += std::pow(c.object(1).pose().x - 0.1, 2);
+    shaky += std::pow(c.object(2).pose().x - 0.2, 2);
+  }
+  EXPECT_GT(plain, 0.0);
+  EXPECT_GT(shaky, 4.0 * plain);  // 3 mm against 1 mm
+  // objects without a sigma of their own: the copies of before, draw for draw.
+  const Scene bare = Scene::make({SceneObject("still", box(0.02, 0.02), {0.0, 0.0, 0.0}),
+                                  SceneObject("plain", box(0.02, 0.02), {0.1, 0.0, 0.0}),
+                                  SceneObject("shaky", box(0.02, 0.02), {0.2, 0.0, 0.0})});
+  const std::vector<Scene> bare_copies = perturbed_scenes(bare, kCameraPoseSigma, 20, 4);
+  for (std::size_t k = 0; k < copies.size(); ++k) EXPECT_EQ(copies[k].object(1).pose(), bare_copies[k].object(1).pose());
 }
 
 }  // namespace

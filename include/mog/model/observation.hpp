@@ -21,6 +21,12 @@ namespace mog::model {
 /// and never below kOverlapTolerance. Measured in docs/design.md.
 double overlap_tolerance_for(const PoseSigma& sigma);
 
+/// The overlap tolerance (m) of a pair of objects whose poses have errors `a` and `b`
+/// (independent): kToleranceSigmas * sqrt(a_xy^2 + b_xy^2 + kToleranceLeverArm^2
+/// (a_theta^2 + b_theta^2)), never below kOverlapTolerance; for a = b it is
+/// overlap_tolerance_for(a).
+double overlap_tolerance_for(const PoseSigma& a, const PoseSigma& b);
+
 /// Multiple of the relative displacement's standard deviation accepted (see above).
 inline constexpr double kToleranceSigmas = 3.0;
 /// Lever arm of a yaw error (m): half the 50 mm plates, the paper's longest objects.
@@ -36,6 +42,14 @@ struct ObservationOptions {
   /// are rejected; up to it they are separated. Default: overlap_tolerance_for of
   /// kCameraPoseSigma, about 4.6 mm.
   double overlap_tolerance_m = overlap_tolerance_for(kCameraPoseSigma);
+  /// A pair in which an object carries a pose sigma of its own (an observer's estimate,
+  /// SceneObject::pose_sigma) may instead overlap by overlap_tolerance_for(the two
+  /// objects' sigmas), an object without one counting as `pose_sigma`. false: every pair
+  /// gets overlap_tolerance_m (a tolerance given explicitly).
+  bool object_sigmas = true;
+  /// The pose error of objects without a sigma of their own, for such pairs (the one
+  /// overlap_tolerance_m follows from; kCameraPoseSigma by default).
+  PoseSigma pose_sigma = kCameraPoseSigma;
   /// A pair overlapping by at most this (m) touches and is left alone: 1 nm, rounding.
   double touch_tolerance_m = 1e-9;
   /// Separated pairs end this far apart (m) along their separating axis, so the
@@ -71,7 +85,7 @@ struct ResolvedObservation {
 };
 
 /// Validates like Scene::make (ids, poses, shapes, gripper), except that objects may
-/// overlap by up to options.overlap_tolerance_m; then separates every overlapping pair
+/// overlap by up to options.overlap_tolerance_m (or their pair's tolerance, above); then separates every overlapping pair
 /// by the smallest adjustment of the positions: the translations d_i minimising
 /// sum |d_i|^2 such that each overlapping pair (i, j) is apart along its separating axis
 /// n_ij (the direction of its minimum translation): n_ij . (d_j - d_i) >= depth_ij +
@@ -87,10 +101,11 @@ ResolvedObservation resolve_observation(std::vector<SceneObject> objects, Grippe
                                         const ObservationOptions& options = {});
 
 /// Tables that could lie behind an observation: `copies` copies of `scene` with each
-/// object's pose moved by one draw of `sigma` (perturb_objects, copy after copy, from
-/// `seed`) and the overlaps this makes separated (resolve_observation without a
-/// tolerance). A draw whose objects cannot be separated is drawn again; after 100 such
-/// draws the scene itself stands in. Deterministic.
+/// object's pose moved by one draw of its own pose sigma (SceneObject::pose_sigma, an
+/// observer's estimate of it) or else of `sigma` (as perturb_objects, three draws per
+/// object, copy after copy, from `seed`) and the overlaps this makes separated
+/// (resolve_observation without a tolerance). A draw whose objects cannot be separated
+/// is drawn again; after 100 such draws the scene itself stands in. Deterministic.
 std::vector<Scene> perturbed_scenes(const Scene& scene, const PoseSigma& sigma, std::size_t copies, std::uint64_t seed);
 
 }  // namespace mog::model
