@@ -24,29 +24,32 @@ constexpr std::array<double, kRotationNodes> kWeights{
     0.24409750289493937,    0.049916406765217851,  0.0027891413212317645, 2.2345844007746569e-05};
 
 // Beyond this many sigmas of translation an object cannot reach a jaw with a
-// probability above exp(-7.5^2 / 2) = 6.6e-13 (the radial tail of the 2D normal).
+// probability above exp(-7.5^2 / 2) = 6.6e-13 (the radial tail of the 2D normal), and
+// a translation must cross a half-plane this far away with a probability below
+// Q(7.5) = 3.2e-14.
 constexpr double kReachSigmas = 7.5;
 
 // distance from p to the axis-aligned box [s0, s1] x [t0, t1] (0 inside).
 double box_distance(Vec2 p, double s0, double s1, double t0, double t1) {
   const double ds = std::max({s0 - p.x, 0.0, p.x - s1});
   const double dt = std::max({t0 - p.y, 0.0, p.y - t1});
-  return std::hypot(ds, dt);
+  return std::sqrt(ds * ds + dt * dt);
 }
 
-// whether the origin lies deeper than `depth` inside the convex ring: the objects then
-// overlap by more than `depth` (the ring is a Minkowski sum, whose inner distance is
-// the penetration depth).
-bool deeper_than(std::span<const Vec2> ring, double depth) {
+// The smallest signed distance (m) of the origin inside the convex ring's edge lines:
+// the penetration depth when > 0 (the ring is a Minkowski sum, whose inner distance is
+// how deep the objects overlap); when < 0 the origin lies outside, at least that far
+// from the ring.
+double inner_distance(std::span<const Vec2> ring) {
   const std::size_t n = ring.size();
-  if (n < 3) return false;
+  double inner = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 e = ring[(i + 1) % n] - ring[i];
-    const double len = geom::norm(e);
+    const double len = std::sqrt(geom::norm_squared(e));
     if (len == 0.0) continue;
-    if (geom::cross(e, -ring[i]) / len <= depth) return false;
+    inner = std::min(inner, geom::cross(e, -ring[i]) / len);
   }
-  return true;
+  return n < 3 ? -std::numeric_limits<double>::infinity() : inner;
 }
 
 }  // namespace
@@ -117,8 +120,13 @@ double LandingRisk::body_probability(const Body& b, Vec2 center, Vec2 axis, Jaw 
       negated[i] = {-(c.x + geom::dot(o, axis)), -(c.y + geom::dot(o, across))};
     }
     geom::minkowski_sum(box, {negated.data(), b.vertices}, sum);
-    const double mass = b.sigma.xy_m > 0.0 ? geom::gaussian_mass(sum.ring(), Vec2{}, b.sigma.xy_m)
-                                           : (deeper_than(sum.ring(), kCollisionTolerance) ? 1.0 : 0.0);
+    const double inner = inner_distance(sum.ring());
+    double mass = 0.0;
+    if (b.sigma.xy_m == 0.0) {
+      mass = inner > kCollisionTolerance ? 1.0 : 0.0;
+    } else if (inner > -kReachSigmas * b.sigma.xy_m) {  // else out of reach at this rotation
+      mass = geom::gaussian_mass(sum.ring(), Vec2{}, b.sigma.xy_m);
+    }
     p += b.weights[k] * mass;
   }
   return std::clamp(p, 0.0, 1.0);
@@ -151,6 +159,15 @@ std::vector<ObjectLanding> LandingRisk::by_object(const Grasp& g) const {
     if (l.either > 0.0) out.push_back(l);
   }
   return out;
+}
+
+void set_landing_risks(const LandingRisk& risk, CandidateSet& set, bool admissible_only, bool colliding) {
+  for (Candidate& c : set.ranked) {
+    if (!admissible_only || c.conditions.reason == Reason::admissible) c.landing_risk = risk.risk(c.grasp);
+  }
+  if (colliding) {
+    for (Candidate& c : set.colliding) c.landing_risk = risk.risk(c.grasp);
+  }
 }
 
 }  // namespace mog::grasp

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "mog/grasp/landing_risk.hpp"
+
 namespace mog::grasp {
 
 std::string_view to_string(Ranking r) {
@@ -23,16 +25,32 @@ void rank_candidates(const GraspEvaluator& ev, CandidateSet& set, const RankingO
   if (options.ranking == Ranking::area) return;
   const SuccessModel& model = options.model != nullptr ? *options.model : builtin_success_model();
   const FeatureExtractor extractor(ev);
+  const auto predicted = [&](const Candidate& c) {
+    return c.conditions.reason == Reason::admissible && !(c.landing_risk && *c.landing_risk > options.max_landing_risk);
+  };
+  // the copies only when some candidate is predicted on them: the picking system ranks
+  // many groups whose every grasp lands a jaw near a neighbour.
   std::optional<RobustnessEstimator> copies;
-  if (options.robustness && !options.robustness->sigma.exact()) copies.emplace(ev, *options.robustness);
+  // objects' own sigmas count (they override the scene-wide one in the copies).
+  const bool uncertain = options.robustness && has_pose_uncertainty(ev.scene(), options.robustness->sigma);
+  if (uncertain && std::any_of(set.ranked.begin(), set.ranked.end(), predicted)) copies.emplace(ev, *options.robustness);
   for (Candidate& c : set.ranked) {
-    if (c.conditions.reason != Reason::admissible) continue;
-    c.predicted_success = copies ? copies->expected_success(c.grasp, model) : model.predict(extractor.features(set, c));
+    if (!predicted(c)) continue;
+    if (!copies) {
+      c.predicted_success = model.predict(extractor.features(set, c));
+    } else {
+      c.predicted_success = c.landing_risk ? copies->expected_success_without_landing(c.grasp, model)
+                                           : copies->expected_success(c.grasp, model);
+    }
   }
-  // stable: equal predictions keep the A_T order; the inadmissible keep theirs, last.
-  std::stable_sort(set.ranked.begin(), set.ranked.end(), [](const Candidate& a, const Candidate& b) {
-    return a.predicted_success.value_or(-1.0) > b.predicted_success.value_or(-1.0);
-  });
+  // the chance of success: of landing in free space, then of holding. Without a landing
+  // risk the factor is exactly 1, and the order is the predicted one.
+  const auto key = [](const Candidate& c) {
+    return c.predicted_success ? *c.predicted_success * (1.0 - c.landing_risk.value_or(0.0)) : -1.0;
+  };
+  // stable: equal keys keep the A_T order; the candidates not predicted keep theirs, last.
+  std::stable_sort(set.ranked.begin(), set.ranked.end(),
+                   [&](const Candidate& a, const Candidate& b) { return key(a) > key(b); });
 }
 
 }  // namespace mog::grasp

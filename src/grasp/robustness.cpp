@@ -30,6 +30,19 @@ double RobustnessEstimator::expected_success(const Grasp& g, const SuccessModel&
   return sum / static_cast<double>(evaluators_.size());
 }
 
+double RobustnessEstimator::expected_success_without_landing(const Grasp& g, const SuccessModel& model) const {
+  std::vector<double> areas(evaluators_.empty() ? 0 : evaluators_.front().group().size());
+  double sum = 0.0;
+  std::size_t free = 0;
+  for (std::size_t k = 0; k < evaluators_.size(); ++k) {
+    const ConditionResult r = evaluators_[k].evaluate(g, areas);
+    if (r.collision) continue;
+    ++free;
+    if (r.reason == Reason::admissible) sum += model.predict(extractors_[k].features(g, r, areas));
+  }
+  return free > 0 ? sum / static_cast<double>(free) : 0.0;
+}
+
 double RobustnessEstimator::admissible_share(const Grasp& g) const {
   if (evaluators_.empty()) return 0.0;
   std::size_t admissible = 0;

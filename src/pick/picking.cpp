@@ -177,20 +177,41 @@ PickingResult run_picking(physics::PickingCell& cell, const PickingOptions& o, c
     std::optional<plan::PlanResult> plan;
     std::vector<std::string> plan_ids;
     std::size_t skipped = 0;
-    for (const ObjectGroup& g : what_to_try(seen, o.mode, draw_rng)) {
-      std::vector<std::string> ids = ids_of(seen, g);
-      if (failed.contains(ids)) {
-        ++skipped;
-        continue;
-      }
-      plan::PlanResult r = plan::plan_grasp(seen, g, o.planner, o.planner_physics);
+    // groups that had admissible grasps, all beyond the landing limit: (least risk, group).
+    std::vector<std::pair<double, ObjectGroup>> risky;
+    const auto try_group = [&](const ObjectGroup& g, const plan::PlannerOptions& planner) {
+      plan::PlanResult r = plan::plan_grasp(seen, g, planner, o.planner_physics);
       ++a.groups_planned;
       a.simulations += r.simulated;
       a.planning_time_s += r.planning_time_s;
       if (r.found) {
         plan = std::move(r);
-        plan_ids = std::move(ids);
-        break;
+        plan_ids = ids_of(seen, g);
+      } else if (r.landing_filtered > 0 && r.least_landing_risk) {
+        risky.emplace_back(*r.least_landing_risk, g);
+      }
+      return plan.has_value();
+    };
+    for (const ObjectGroup& g : what_to_try(seen, o.mode, draw_rng)) {
+      if (failed.contains(ids_of(seen, g))) {
+        ++skipped;
+        continue;
+      }
+      if (try_group(g, o.planner)) break;
+    }
+    if (!plan && !risky.empty()) {
+      // every grasp left would land a jaw near an object the camera may have misplaced:
+      // the groups whose jaws come closest to free space, without the landing limit.
+      std::stable_sort(risky.begin(), risky.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+      plan::PlannerOptions unlimited = o.planner;
+      unlimited.max_landing_risk = 1.0;
+      const std::vector<std::pair<double, ObjectGroup>> fallback = std::move(risky);
+      risky.clear();
+      for (const auto& [least, g] : fallback) {
+        if (try_group(g, unlimited)) {
+          a.landing_limit_lifted = true;
+          break;
+        }
       }
     }
     if (!plan) {
@@ -205,6 +226,7 @@ PickingResult run_picking(physics::PickingCell& cell, const PickingOptions& o, c
     }
     a.group = plan_ids;
     a.grasp = *plan->grasp;
+    a.landing_risk = plan->landing_risk;
     a.motion_time_s = o.motion_time_s;
     if (o.record) {
       a.table = cell.table();

@@ -1,11 +1,13 @@
 #include "mog/plan/grasp_planner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <exception>
 #include <stdexcept>
 #include <thread>
 
+#include "mog/grasp/landing_risk.hpp"
 #include "mog/model/rng.hpp"
 #include "mog/physics/mujoco_simulator.hpp"
 
@@ -63,6 +65,18 @@ std::vector<physics::SimulationResult> simulate_batch(const physics::GraspSimula
   return results;
 }
 
+// What a filtering method does with a candidate.
+enum class Filter : std::uint8_t { pass, conditions, landing };
+
+Filter filter_of(const grasp::Candidate& c, const PlannerOptions& o) {
+  if (c.conditions.reason != grasp::Reason::admissible) return Filter::conditions;
+  if (o.min_predicted_success > 0.0 && c.predicted_success && *c.predicted_success < o.min_predicted_success) {
+    return Filter::conditions;
+  }
+  if (c.landing_risk && *c.landing_risk > o.max_landing_risk) return Filter::landing;
+  return Filter::pass;
+}
+
 // stands in where plan_with will simulate nothing.
 class NoSimulator final : public physics::GraspSimulator {
  public:
@@ -91,6 +105,11 @@ PlanResult plan_with(const grasp::GraspEvaluator& ev, const grasp::CandidateSet&
   r.h_fmin = set.h_fmin;
   r.generated = set.generated();
   r.collision_free = set.ranked.size();
+  for (const grasp::Candidate& c : set.ranked) {
+    if (c.conditions.reason == grasp::Reason::admissible && c.landing_risk) {
+      r.least_landing_risk = std::min(r.least_landing_risk.value_or(1.0), *c.landing_risk);
+    }
+  }
 
   // the method's order over the collision-free candidates.
   std::vector<const grasp::Candidate*> order;
@@ -109,30 +128,36 @@ PlanResult plan_with(const grasp::GraspEvaluator& ev, const grasp::CandidateSet&
   }
 
   const std::size_t threads = std::max<std::size_t>(1, options.threads);
-  const bool predicted_filter = filters(options.method) && options.min_predicted_success > 0.0;
   const grasp::Candidate* best_unverified = nullptr;  // the success held on most copies so far
-  std::size_t best_held = 0, best_rank = 0, best_filtered = 0;
+  std::size_t best_held = 0, best_rank = 0;
+  std::array<std::size_t, 2> best_filtered{};
   physics::SimulationResult best_result;
-  const auto answer = [&](const grasp::Candidate* c, std::size_t rank, std::size_t filtered,
+  // skipped before a candidate: by the conditions (or the predicted filter), and of
+  // those for their landing risk.
+  using Skipped = std::array<std::size_t, 2>;
+  const auto answer = [&](const grasp::Candidate* c, std::size_t rank, Skipped filtered,
                           const physics::SimulationResult& sim_result) {
     r.found = true;
     r.grasp = c->grasp;
     r.predicted_success = c->predicted_success;
+    r.landing_risk = c->landing_risk;
     r.rank = rank;
-    r.filtered = filtered;
+    r.filtered = filtered[0];
+    r.landing_filtered = filtered[1];
     r.simulation = sim_result;
     r.planning_time_s = seconds_since(start);
   };
   std::vector<const grasp::Candidate*> batch;
   std::vector<std::size_t> batch_rank;
-  std::size_t filtered_before = 0;
-  std::vector<std::size_t> filtered_at;  // filtered count before each batch member
+  Skipped filtered_before{};
+  std::vector<Skipped> filtered_at;  // skipped before each batch member
   for (std::size_t i = 0; i <= order.size(); ++i) {
     if (i < order.size()) {
       const grasp::Candidate* c = order[i];
-      const bool unlikely = predicted_filter && c->predicted_success && *c->predicted_success < options.min_predicted_success;
-      if (filters(options.method) && (c->conditions.reason != grasp::Reason::admissible || unlikely)) {
-        ++filtered_before;
+      const Filter f = filters(options.method) ? filter_of(*c, options) : Filter::pass;
+      if (f != Filter::pass) {
+        ++filtered_before[0];
+        if (f == Filter::landing) ++filtered_before[1];
         continue;
       }
       batch.push_back(c);
@@ -179,7 +204,8 @@ PlanResult plan_with(const grasp::GraspEvaluator& ev, const grasp::CandidateSet&
     r.copies_held = best_held;
     return r;
   }
-  r.filtered = filtered_before;
+  r.filtered = filtered_before[0];
+  r.landing_filtered = filtered_before[1];
   r.planning_time_s = seconds_since(start);
   return r;
 }
@@ -189,12 +215,21 @@ PlanResult plan_grasp(const model::Scene& scene, std::vector<std::size_t> group,
   const auto start = Clock::now();
   const grasp::GraspEvaluator ev(scene, std::move(group));
   grasp::CandidateSet set = grasp::generate_candidates(ev, options.candidates);
+  // objects without a sigma of their own are off by the scene-wide one.
+  const bool uncertain = grasp::has_pose_uncertainty(scene, options.pose_sigma);
+  const model::PoseSigma scene_sigma = options.pose_sigma.value_or(model::PoseSigma{});
+  std::optional<grasp::LandingRisk> landing;
+  if (uncertain) {
+    landing.emplace(scene, options.pose_sigma);
+    // a filtering method simulates admissible candidates only; the others need every one.
+    grasp::set_landing_risks(*landing, set, filters(options.method));
+  }
   if (ranks(options.method)) {
     grasp::RankingOptions ranking{options.ranking, options.success_model, std::nullopt};
-    if (options.pose_sigma && !options.pose_sigma->exact()) {
+    if (uncertain) {
       // other copies than the verifier's, so that verification is an independent check.
-      ranking.robustness =
-          grasp::RobustnessOptions{*options.pose_sigma, options.robustness_samples, ~options.verify_seed};
+      ranking.robustness = grasp::RobustnessOptions{scene_sigma, options.robustness_samples, ~options.verify_seed};
+      if (filters(options.method)) ranking.max_landing_risk = options.max_landing_risk;
     }
     grasp::rank_candidates(ev, set, ranking);
   }
@@ -204,23 +239,26 @@ PlanResult plan_grasp(const model::Scene& scene, std::vector<std::size_t> group,
     const auto v = scene.object(i).footprint().vertices();
     focus.insert(focus.end(), v.begin(), v.end());
   }
-  // no candidate passes the filter: nothing to simulate, so no simulator to build (the
-  // picking system plans many groups that are too wide for the gripper).
+  // no candidate passes the filters: nothing to simulate, so no simulator to build (the
+  // picking system plans many groups that are too wide for the gripper, or whose every
+  // grasp would land a jaw on a neighbour).
   const bool nothing_to_simulate =
-      set.ranked.empty() || (filters(options.method) && std::none_of(set.ranked.begin(), set.ranked.end(), [](const grasp::Candidate& c) {
-        return c.conditions.reason == grasp::Reason::admissible;
+      set.ranked.empty() || (filters(options.method) && std::none_of(set.ranked.begin(), set.ranked.end(), [&](const grasp::Candidate& c) {
+        return filter_of(c, options) == Filter::pass;
       }));
   const auto setup_start = Clock::now();
   const std::unique_ptr<physics::GraspSimulator> sim =
       nothing_to_simulate ? std::make_unique<NoSimulator>(physics_options)
                           : physics::make_mujoco_simulator(scene, physics_options, focus);
   std::unique_ptr<GraspVerifier> verifier;
-  if (!nothing_to_simulate && options.pose_sigma && !options.pose_sigma->exact() && options.verify_copies > 0) {
-    verifier = make_mujoco_verifier(scene, ev.group(), *options.pose_sigma, options.verify_copies, options.verify_seed,
+  if (!nothing_to_simulate && uncertain && options.verify_copies > 0) {
+    verifier = make_mujoco_verifier(scene, ev.group(), scene_sigma, options.verify_copies, options.verify_seed,
                                     physics_options);
   }
   const double setup_time = seconds_since(setup_start);
   PlanResult r = plan_with(ev, set, *sim, options, verifier.get());
+  // methods that simulate inadmissible candidates may answer with one whose risk is not set.
+  if (landing && r.grasp && !r.landing_risk) r.landing_risk = landing->risk(*r.grasp);
   r.candidates_time_s = candidates_time;
   r.simulator_setup_time_s = setup_time;
   r.planning_time_s = seconds_since(start);

@@ -79,6 +79,45 @@ TEST_F(Ranking_, PredictedPutsAdmissibleFirstByPredictionThenTheRestByArea) {
   }
 }
 
+// with landing risks the order is by the chance of landing in free space and holding;
+// candidates beyond the limit are not predicted and go after the predicted ones.
+TEST_F(Ranking_, ALandingRiskWeighsThePrediction) {
+  const SuccessModel model = by_min_share();
+  CandidateSet plain = generate_candidates(ev_);
+  rank_candidates(ev_, plain, {.ranking = Ranking::predicted, .model = &model});
+  ASSERT_TRUE(plain.ranked[0].predicted_success.has_value());
+  const std::uint32_t best = plain.ranked[0].index;
+
+  CandidateSet set = generate_candidates(ev_);
+  for (Candidate& c : set.ranked) {
+    if (c.conditions.reason == Reason::admissible) c.landing_risk = c.index == best ? 0.9 : 0.0;
+  }
+  rank_candidates(ev_, set, {.ranking = Ranking::predicted, .model = &model});
+  EXPECT_NE(set.ranked[0].index, best);
+  const auto key = [](const Candidate& c) { return c.predicted_success.value_or(-1.0) * (1.0 - c.landing_risk.value_or(0.0)); };
+  for (std::size_t i = 1; i < set.ranked.size(); ++i) {
+    if (set.ranked[i].predicted_success) {
+      EXPECT_GE(key(set.ranked[i - 1]), key(set.ranked[i]));
+    }
+  }
+  // beyond the limit: no prediction, after every predicted candidate.
+  CandidateSet limited = generate_candidates(ev_);
+  for (Candidate& c : limited.ranked) {
+    if (c.conditions.reason == Reason::admissible) c.landing_risk = c.index == best ? 0.9 : 0.0;
+  }
+  rank_candidates(ev_, limited, {.ranking = Ranking::predicted, .model = &model, .robustness = std::nullopt, .max_landing_risk = 0.5});
+  bool seen_unpredicted = false;
+  for (const Candidate& c : limited.ranked) {
+    if (c.index == best) {
+      EXPECT_FALSE(c.predicted_success.has_value());
+    }
+    if (!c.predicted_success) seen_unpredicted = true;
+    if (seen_unpredicted) {
+      EXPECT_FALSE(c.predicted_success.has_value());
+    }
+  }
+}
+
 TEST(Ranking, Names) {
   EXPECT_EQ(parse_ranking("area"), Ranking::area);
   EXPECT_EQ(parse_ranking("predicted"), Ranking::predicted);

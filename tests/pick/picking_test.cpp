@@ -12,6 +12,7 @@
 #include "mog/geom/polygon_ops.hpp"
 #include "mog/io/library_json.hpp"
 #include "mog/io/pick_json.hpp"
+#include "mog/pick/object_groups.hpp"
 
 namespace mog::pick {
 namespace {
@@ -131,6 +132,50 @@ TEST(Picking, AFailedGraspIsNotRepeatedOnAnUnchangedTable) {
   EXPECT_EQ(std::adjacent_find(groups.begin(), groups.end()), groups.end());
   EXPECT_EQ(compute_metrics(r).success_rate_percent, 0.0);
   EXPECT_EQ(r.objects_left.size(), 6u);
+}
+
+// A row of three thin plates 1 mm apart and a lone cube, the landing limit between the
+// cube's least landing risk and that of every group of the row (whose jaws come down
+// next to a plate): the cube comes first although its group is the smallest; then no
+// grasp is within the limit, and the group closest to free space is planned without it.
+TEST(Picking, GraspsBeyondTheLandingLimitGiveWayToGroupsInFreeSpaceThenTheLimitIsLifted) {
+  const model::Scene table = model::Scene::make({obj("b1", "r_1", 0.15, -0.0045, 0.0), obj("b2", "y_1", 0.15, 0.0045, 0.0),
+                                                 obj("b3", "gr_1", 0.15, 0.0135, 0.0),
+                                                 obj("cube", "small_yellow_cube", -0.15, 0.05, 0.3)});
+  plan::PlannerOptions told;
+  told.pose_sigma = model::PoseSigma{0.004, 0.05};
+  told.verify_copies = 0;
+  told.max_landing_risk = 1.0;
+  const auto least = [&](std::vector<std::size_t> group) {
+    const plan::PlanResult r = plan::plan_grasp(table, std::move(group), told);
+    EXPECT_TRUE(r.least_landing_risk.has_value());
+    return r.least_landing_risk.value_or(0.0);
+  };
+  double row = 1.0;
+  for (const ObjectGroup& g : create_object_groups(table, group_radius(table.gripper()))) {
+    if (g != ObjectGroup{3}) row = std::min(row, least(g));
+  }
+  const double cube = least({3});
+  ASSERT_LT(cube, row);
+
+  ScriptedCell cell(table);
+  PickingOptions o;
+  o.planner = told;
+  o.planner.max_landing_risk = 0.5 * (cube + row);
+  const PickingResult r = run_picking(cell, o);
+  EXPECT_EQ(r.stop, StopReason::table_clear) << r.stop_detail;
+  ASSERT_GE(r.attempts.size(), 2u);
+  EXPECT_THAT(r.attempts.front().group, ::testing::ElementsAre("cube"));
+  ASSERT_TRUE(r.attempts.front().landing_risk.has_value());
+  EXPECT_LE(*r.attempts.front().landing_risk, o.planner.max_landing_risk);
+  EXPECT_FALSE(r.attempts.front().landing_limit_lifted);
+  const bool lifted = std::any_of(r.attempts.begin(), r.attempts.end(), [&](const AttemptRecord& a) {
+    return a.landing_limit_lifted && a.landing_risk && *a.landing_risk > o.planner.max_landing_risk;
+  });
+  EXPECT_TRUE(lifted);
+  // the attempts' log says so.
+  const io::Json j = io::picking_to_json(r);
+  EXPECT_TRUE(j["attempts_log"][0].contains("landing_risk"));
 }
 
 TEST(Picking, TheAttemptLimitStopsARun) {

@@ -181,6 +181,44 @@ TEST_F(Planner, PredictedFilterSkipsAdmissibleCandidatesPredictedToFail) {
   EXPECT_EQ(plan_with(ev_, set, all, off).simulated, 2u);
 }
 
+TEST_F(Planner, LandingFilterSkipsAdmissibleCandidatesWhoseJawsWouldLand) {
+  grasp::CandidateSet set = set_;
+  const std::vector<grasp::Grasp> adm = admissible_in_rank_order();
+  for (grasp::Candidate& c : set.ranked) {
+    if (c.conditions.reason == grasp::Reason::admissible) c.landing_risk = c.grasp == adm[0] || c.grasp == adm[1] ? 0.3 : 0.01;
+  }
+  FakeSimulator sim(sim_verdicts_of(adm[2]));
+  const PlanResult r = plan_with(ev_, set, sim, {});
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(sim.calls(), std::vector<grasp::Grasp>{adm[2]});
+  EXPECT_EQ(r.landing_filtered, 2u);
+  EXPECT_GE(r.filtered, 2u);
+  EXPECT_EQ(r.landing_risk, 0.01);
+  EXPECT_EQ(r.least_landing_risk, 0.01);
+  // without the limit the risky ones are simulated; a method that does not filter ignores it.
+  PlannerOptions unlimited;
+  unlimited.max_landing_risk = 1.0;
+  FakeSimulator all(sim_verdicts_of(adm[2]));
+  const PlanResult u = plan_with(ev_, set, all, unlimited);
+  EXPECT_EQ(u.simulated, 3u);
+  EXPECT_EQ(u.landing_filtered, 0u);
+  EXPECT_EQ(u.landing_risk, 0.01);
+  PlannerOptions rank_phys;
+  rank_phys.method = Method::rank_phys;
+  FakeSimulator unfiltered(sim_verdicts_of(adm[0]));
+  EXPECT_EQ(plan_with(ev_, set, unfiltered, rank_phys).landing_filtered, 0u);
+  // every admissible candidate beyond the limit: nothing simulated, the least risk said.
+  for (grasp::Candidate& c : set.ranked) {
+    if (c.landing_risk) c.landing_risk = 0.2;
+  }
+  FakeSimulator none(sim_verdicts_of(adm[2]));
+  const PlanResult n = plan_with(ev_, set, none, {});
+  EXPECT_FALSE(n.found);
+  EXPECT_TRUE(none.calls().empty());
+  EXPECT_EQ(n.landing_filtered, adm.size());
+  EXPECT_EQ(n.least_landing_risk, 0.2);
+}
+
 // simulators of perturbed copies that hold the grasps in `held` (one set per copy).
 std::unique_ptr<GraspVerifier> fake_verifier(std::vector<std::vector<grasp::Grasp>> held) {
   std::vector<std::unique_ptr<physics::GraspSimulator>> copies;
@@ -263,6 +301,52 @@ TEST(PlannerMujoco, WithAPoseSigmaTheAnswerIsVerifiedOnPerturbedCopies) {
   // an exact observation needs no verification.
   o.pose_sigma = model::PoseSigma{};
   EXPECT_FALSE(plan_grasp(scene, {0, 1, 2}, o).copies_held.has_value());
+}
+
+// the default scene's row of three, 2 mm / 2 degrees: with a pose sigma every admissible
+// candidate has its landing risk, and the answer's is within the limit.
+TEST(PlannerMujoco, WithAPoseSigmaCandidatesBeyondTheLandingLimitAreNotSimulated) {
+  const model::Scene scene = io::parse_scene(io::default_scene_text(), "default", io::builtin_library());
+  PlannerOptions o;
+  o.pose_sigma = model::PoseSigma{0.002, 0.035};
+  o.verify_copies = 0;
+  const PlanResult r = plan_grasp(scene, {0, 1}, o);
+  ASSERT_TRUE(r.least_landing_risk.has_value());
+  if (r.found) {
+    ASSERT_TRUE(r.landing_risk.has_value());
+    EXPECT_LE(*r.landing_risk, o.max_landing_risk);
+  }
+  // without a sigma there is no landing risk at all.
+  const PlanResult exact = plan_grasp(scene, {0, 1}, {});
+  EXPECT_FALSE(exact.landing_risk.has_value());
+  EXPECT_FALSE(exact.least_landing_risk.has_value());
+  EXPECT_EQ(exact.landing_filtered, 0u);
+}
+
+// objects that carry their own sigma make the planner careful without a scene-wide one.
+TEST(PlannerMujoco, ObjectsOwnSigmasStandInForTheSceneWideOne) {
+  const model::Scene plain = io::parse_scene(io::default_scene_text(), "default", io::builtin_library());
+  std::vector<model::SceneObject> objects(plain.objects().begin(), plain.objects().end());
+  for (model::SceneObject& o : objects) o.set_observation(model::kCameraPoseSigma, std::nullopt);
+  const model::Scene observed = model::Scene::make(objects, plain.gripper());
+  PlannerOptions own;
+  PlannerOptions told;
+  told.pose_sigma = model::kCameraPoseSigma;
+  const PlanResult a = plan_grasp(observed, {0, 1, 2}, own);
+  const PlanResult b = plan_grasp(plain, {0, 1, 2}, told);
+  ASSERT_TRUE(a.found);
+  ASSERT_TRUE(b.found);
+  EXPECT_TRUE(a.landing_risk.has_value());
+  EXPECT_TRUE(a.copies_held.has_value());  // verified on perturbed copies
+  // the same sigma, given either way, gives the same plan.
+  EXPECT_EQ(*a.grasp, *b.grasp);
+  EXPECT_EQ(a.landing_risk, b.landing_risk);
+  EXPECT_EQ(a.simulated, b.simulated);
+  // and an object's own exact sigma overrides a scene-wide one.
+  for (model::SceneObject& o : objects) o.set_observation(model::PoseSigma{}, std::nullopt);
+  const PlanResult sure = plan_grasp(model::Scene::make(objects, plain.gripper()), {0, 1, 2}, told);
+  EXPECT_FALSE(sure.landing_risk.has_value());
+  EXPECT_FALSE(sure.copies_held.has_value());
 }
 
 TEST(Methods, NamesRoundTrip) {

@@ -45,6 +45,9 @@ struct Candidate {
   /// The success probability the predicted ranking's model gives an admissible candidate
   /// (ranking.hpp); empty when not predicted.
   std::optional<double> predicted_success;
+  /// The probability that the open jaws land on an object whose true pose is not the
+  /// observed one (landing_risk.hpp); empty when no pose is uncertain or not computed.
+  std::optional<double> landing_risk;
 };
 
 /// Generated and ranked candidates for one group.

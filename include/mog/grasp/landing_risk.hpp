@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mog/geom/vec2.hpp"
+#include "mog/grasp/candidates.hpp"
 #include "mog/grasp/grasp.hpp"
 #include "mog/model/pose_sigma.hpp"
 #include "mog/model/scene.hpp"
@@ -83,5 +84,10 @@ class LandingRisk {
   const model::Scene* scene_;
   std::vector<Body> bodies_;
 };
+
+/// Sets landing_risk of the candidates of `set`: the collision-free ones (all, or only
+/// the admissible ones, which are all a filtering planner simulates) and, with
+/// `colliding`, the colliding ones too.
+void set_landing_risks(const LandingRisk& risk, CandidateSet& set, bool admissible_only, bool colliding = false);
 
 }  // namespace mog::grasp

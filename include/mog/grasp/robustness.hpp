@@ -41,6 +41,11 @@ class RobustnessEstimator {
   /// copy on which `g` is not admissible. In [0, 1).
   [[nodiscard]] double expected_success(const Grasp& g, const SuccessModel& model) const;
 
+  /// The same mean over only the copies on which the open jaws at `g` land on no object
+  /// (0 when they land on every copy): the success given that the jaws land in free
+  /// space, for a ranking that weighs the landing risk itself (landing_risk.hpp).
+  [[nodiscard]] double expected_success_without_landing(const Grasp& g, const SuccessModel& model) const;
+
   /// The share (0 to 1) of the copies on which `g` is admissible.
   [[nodiscard]] double admissible_share(const Grasp& g) const;
 

@@ -65,6 +65,12 @@ struct AttemptRecord {
   std::size_t groups_planned = 0;        ///< groups (or objects) the planner tried in this attempt
   std::size_t simulations = 0;           ///< planner simulations over those
   double planning_time_s = 0.0;          ///< planning of every group tried in this attempt
+  /// The planner's landing risk of the grasp (when told a pose sigma, or the observation
+  /// carries its own): the predicted probability that its jaws land on an object.
+  std::optional<double> landing_risk;
+  /// Whether no group had a grasp within the planner's landing limit, so that the grasp
+  /// is that of the group whose jaws came closest to free space, planned without it.
+  bool landing_limit_lifted = false;
   double motion_time_s = 0.0;
   std::size_t objects_before = 0;        ///< on the table when the attempt was planned
   std::size_t objects_after = 0;

@@ -33,6 +33,12 @@ bool filters(Method m);
 /// on 2 x 1200 protocol scenes the model was not fitted on (docs/design.md, "Ranking").
 inline constexpr double kDefaultMinPredictedSuccess = 0.01;
 
+/// The landing filter: filtering methods skip candidates whose landing risk (the
+/// probability that an open jaw comes down on an object, grasp/landing_risk.hpp) is above
+/// this. Chosen from picking runs at 1 mm / 1 degree and 2 mm / 2 degrees of camera error
+/// (docs/design.md, "Landing risk").
+inline constexpr double kDefaultMaxLandingRisk = 0.05;
+
 struct PlannerOptions {
   Method method = Method::gp;
   grasp::CandidateOptions candidates;
@@ -48,12 +54,19 @@ struct PlannerOptions {
   /// Filtering methods with the predicted ranking skip admissible candidates predicted
   /// below this success probability (0: none).
   double min_predicted_success = kDefaultMinPredictedSuccess;
-  /// The observation's pose error. When given (and not zero), the predicted ranking
-  /// averages its predictions over `robustness_samples` perturbed copies of the scene,
-  /// and a grasp that succeeds in simulation is also simulated on `verify_copies`
-  /// perturbed copies (GraspVerifier); the first that holds on all is returned, and after
-  /// `verify_candidates` successes that do not, the one that held on the most copies.
+  /// The observation's pose error, of the objects that carry no pose sigma of their own
+  /// (SceneObject::pose_sigma, which overrides it). When some pose is uncertain (this
+  /// is given and not zero, or an object's own sigma is not zero), every admissible
+  /// candidate gets its landing risk (grasp/landing_risk.hpp), filtering methods skip
+  /// those above `max_landing_risk`, the predicted ranking averages its predictions over
+  /// `robustness_samples` perturbed copies of the scene and weighs them by the chance of
+  /// landing in free space, and a grasp that succeeds in simulation is also simulated on
+  /// `verify_copies` perturbed copies (GraspVerifier); the first that holds on all is
+  /// returned, and after `verify_candidates` successes that do not, the one that held on
+  /// the most copies.
   std::optional<model::PoseSigma> pose_sigma;
+  /// Filtering methods skip candidates with a larger landing risk (1: none skipped).
+  double max_landing_risk = kDefaultMaxLandingRisk;
   std::size_t robustness_samples = 32;  ///< copies the predicted ranking averages over
   std::size_t verify_copies = 4;      ///< perturbed copies per verified grasp
   std::size_t verify_candidates = 3;  ///< successes verified before settling for the best
@@ -65,6 +78,12 @@ struct PlanResult {
   Method method = Method::gp;
   grasp::Ranking ranking = grasp::Ranking::area;  ///< of ranking methods
   std::optional<double> predicted_success;       ///< of the answer, with the predicted ranking
+  /// Of the answer, when some pose is uncertain: the probability that its open jaws land
+  /// on an object (grasp/landing_risk.hpp).
+  std::optional<double> landing_risk;
+  /// The smallest landing risk of an admissible candidate, when some pose is uncertain
+  /// and there was one: how close the group came to a grasp whose jaws land in free space.
+  std::optional<double> least_landing_risk;
   bool found = false;
   std::optional<grasp::Grasp> grasp;
   std::vector<std::size_t> group;       ///< scene indices
@@ -72,6 +91,8 @@ struct PlanResult {
   std::size_t generated = 0;            ///< candidates generated
   std::size_t collision_free = 0;       ///< of those, not in collision
   std::size_t filtered = 0;             ///< skipped by the conditions before the answer
+  /// Of `filtered`, admissible candidates skipped for their landing risk alone.
+  std::size_t landing_filtered = 0;
   std::size_t simulated = 0;            ///< simulated, up to and including the answer
   std::size_t inconclusive = 0;         ///< of those, inconclusive
   /// Of `simulated`, those on perturbed copies (pose_sigma): verification.
@@ -94,10 +115,11 @@ PlanResult plan_with(const grasp::GraspEvaluator& evaluator, const grasp::Candid
                      const physics::GraspSimulator& simulator, const PlannerOptions& options,
                      const GraspVerifier* verifier = nullptr);
 
-/// The whole planner: candidates for `group` (scene indices) of `scene` in the options'
-/// ranking, a MuJoCo simulator of the scene around the group, a verifier of perturbed
-/// copies when options.pose_sigma is given, then plan_with. planning_time_s covers all
-/// of it.
+/// The whole planner: candidates for `group` (scene indices) of `scene` with their
+/// landing risks (when some pose is uncertain) in the options' ranking, a MuJoCo
+/// simulator of the scene around the group, a verifier of perturbed copies when some
+/// pose is uncertain, then plan_with. Nothing is simulated, and no simulator built, when
+/// no candidate passes a filtering method's filters. planning_time_s covers all of it.
 PlanResult plan_grasp(const model::Scene& scene, std::vector<std::size_t> group, const PlannerOptions& options,
                       const physics::PhysicsOptions& physics_options = {});
 
