@@ -28,3 +28,8 @@ mog_warnings(check_phases)
 add_executable(physics_whatif physics_whatif.cpp)
 target_link_libraries(physics_whatif PRIVATE mog::experiments mog::io)
 mog_warnings(physics_whatif)
+
+# the landing risk's cost per candidate, and planning per attempt with it (docs/design.md).
+add_executable(bench_landing_risk landing_risk_bench.cpp)
+target_link_libraries(bench_landing_risk PRIVATE mog::pick mog::io mog::experiments benchmark::benchmark)
+mog_warnings(bench_landing_risk)

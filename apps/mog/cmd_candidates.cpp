@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "mog/grasp/landing_risk.hpp"
 #include "mog/grasp/ranking.hpp"
 #include "mog/io/grasp_json.hpp"
 
@@ -43,8 +44,12 @@ void add_candidates_command(CLI::App& app, Context& ctx, Action& action) {
       const grasp::GraspEvaluator ev(scene, group_of(scene, f->group));
       grasp::CandidateSet set = grasp::generate_candidates(ev, options);
       grasp::RankingOptions ranking{*grasp::parse_ranking(f->ranking), nullptr, std::nullopt};
-      if (const auto sigma = pose_sigma_of(f->observation.pose_sigma)) {
-        ranking.robustness = grasp::RobustnessOptions{.sigma = *sigma, .samples = 32, .seed = options.seed};
+      const std::optional<model::PoseSigma> sigma = pose_sigma_of(f->observation.pose_sigma);
+      if (grasp::has_pose_uncertainty(scene, sigma)) {
+        // every candidate's landing risk, the colliding ones' too; objects' own sigmas override --pose-sigma.
+        grasp::set_landing_risks(grasp::LandingRisk(scene, sigma), set, false, true);
+        ranking.robustness =
+            grasp::RobustnessOptions{.sigma = sigma.value_or(model::PoseSigma{}), .samples = 32, .seed = options.seed};
       }
       grasp::rank_candidates(ev, set, ranking);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

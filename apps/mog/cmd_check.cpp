@@ -7,6 +7,7 @@
 #include "mog/io/grasp_json.hpp"
 #include "mog/io/parse_text.hpp"
 #include "mog/io/plan_json.hpp"
+#include "mog/grasp/landing_risk.hpp"
 #include "mog/grasp/robustness.hpp"
 #include "mog/physics/mujoco_simulator.hpp"
 #include "mog/plan/grasp_planner.hpp"
@@ -48,8 +49,10 @@ void add_check_command(CLI::App& app, Context& ctx, Action& action) {
       const model::Scene& scene = observed.resolved.scene;
       const grasp::Grasp g = io::parse_grasp(f->grasp, "--grasp");
       const grasp::GraspEvaluator ev(scene, group_of(scene, f->group));
-      io::Json result = io::check_to_json(ev, g);
       const std::optional<model::PoseSigma> sigma = pose_sigma_of(f->observation.pose_sigma);
+      std::optional<grasp::LandingRisk> landing;
+      if (grasp::has_pose_uncertainty(scene, sigma)) landing.emplace(scene, sigma);
+      io::Json result = io::check_to_json(ev, g, landing ? &*landing : nullptr);
       if (sigma) {
         // how the conditions and the predicted success fare on tables the camera could have seen so.
         const grasp::RobustnessEstimator copies(ev, {.sigma = *sigma, .samples = kCheckCopies, .seed = 0});

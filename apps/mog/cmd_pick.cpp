@@ -70,6 +70,7 @@ void add_pick_run_flags(CLI::App& cmd, PickRunFlags& f, bool one_run) {
                  "tell the planner the camera's pose error (SXY,STH in m, rad): it ranks on perturbed copies of "
                  "each observation and verifies its grasp on a few (default: it plans on the poses as seen)")
       ->type_name("SXY,STH");
+  add_landing_risk_flag(cmd, f.landing_risk);
   add_candidate_flags(cmd, f.candidates);
   add_physics_flags(cmd, f.physics);
 }
@@ -82,6 +83,7 @@ pick::PickingOptions picking_options(const PickRunFlags& f) {
   o.planner.threads = f.threads;
   o.planner.ranking = *grasp::parse_ranking(f.ranking);
   o.planner.pose_sigma = pose_sigma_of(f.pose_sigma);
+  o.planner.max_landing_risk = f.landing_risk;
   o.planner_physics = physics_options(f.physics);
   o.seed = o.planner.candidates.seed;
   const std::vector<double> noise = io::parse_numbers(f.pose_noise, "--pose-noise", {"SXY", "STH"}, "metres, radians");

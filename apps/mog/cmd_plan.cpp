@@ -16,6 +16,7 @@ struct PlanFlags {
   std::string method = "gp";
   std::size_t threads = 1;
   std::string ranking = "predicted";
+  double landing_risk = plan::kDefaultMaxLandingRisk;
   CandidateFlags candidates;
   PhysicsFlags physics;
   ObservationFlags observation;
@@ -42,6 +43,7 @@ void add_plan_command(CLI::App& app, Context& ctx, Action& action) {
   add_physics_flags(*cmd, f->physics);
   add_overlap_flags(*cmd, f->observation);
   add_pose_sigma_flag(*cmd, f->observation.pose_sigma);
+  add_landing_risk_flag(*cmd, f->landing_risk);
   cmd->callback([&ctx, &action, f] {
     action = [&ctx, f] {
       const model::ObjectLibrary lib = ctx.library();
@@ -54,6 +56,7 @@ void add_plan_command(CLI::App& app, Context& ctx, Action& action) {
       options.threads = f->threads;
       options.ranking = *grasp::parse_ranking(f->ranking);
       options.pose_sigma = pose_sigma_of(f->observation.pose_sigma);
+      options.max_landing_risk = f->landing_risk;
       const physics::PhysicsOptions physics = physics_options(f->physics);
       const plan::PlanResult r = plan::plan_grasp(scene, group_of(scene, f->group), options, physics);
       io::Json result = io::plan_to_json(scene, r, physics.criterion);

@@ -36,6 +36,8 @@ void add_overlap_flags(CLI::App& cmd, ObservationFlags& flags);
 /// --pose-sigma SXY,STH (m, rad): the standard deviation of the observation's position
 /// (each of x and y) and yaw error.
 void add_pose_sigma_flag(CLI::App& cmd, std::string& text);
+/// --landing-risk P: the planner's landing limit (plan::PlannerOptions::max_landing_risk).
+void add_landing_risk_flag(CLI::App& cmd, double& limit);
 /// The sigma of a --pose-sigma value; nullopt when empty. Throws InputError naming the flag.
 std::optional<model::PoseSigma> pose_sigma_of(const std::string& text);
 /// The options the flags ask for: --overlap-tolerance when given, else the tolerance of
@@ -114,6 +116,7 @@ struct PickRunFlags {
   double arm_speed_mps = 0.5;
   std::string ranking = "predicted";
   std::string pose_sigma;  ///< the planner's --pose-sigma; empty: none
+  double landing_risk = plan::kDefaultMaxLandingRisk;  ///< the planner's --landing-risk
   CandidateFlags candidates;
   PhysicsFlags physics;
 };

@@ -101,6 +101,12 @@ void bind_picking(py::module_& m) {
       .def_property_readonly("reason", [](const AttemptRef& a) { return a.get().execution.reason; }, "Why nothing was picked; '' otherwise.")
       .def_property_readonly("planning_time_s", [](const AttemptRef& a) { return a.get().planning_time_s; },
                              "Planning of every group tried in this attempt (s).")
+      .def_property_readonly("landing_risk", [](const AttemptRef& a) { return a.get().landing_risk; },
+                             "With pose_sigma: the planner's probability that the grasp's open jaws land on an\n"
+                             "object; else None.")
+      .def_property_readonly("landing_limit_lifted", [](const AttemptRef& a) { return a.get().landing_limit_lifted; },
+                             "Whether no group had a grasp within the landing limit, so the grasp is that of the\n"
+                             "group closest to free space, planned without it.")
       .def_property_readonly("motion_time_s", [](const AttemptRef& a) { return a.get().motion_time_s; },
                              "The arm's motion time counted for it (s).")
       .def_property_readonly("groups_planned", [](const AttemptRef& a) { return a.get().groups_planned; },
@@ -191,7 +197,7 @@ void bind_picking(py::module_& m) {
          const py::object& pose_noise, double motion_time, std::int64_t max_attempts, double time_limit, std::int64_t threads,
          std::int64_t positions, std::int64_t orientations, const std::string& scheme, const std::string& criterion_name,
          double object_friction, double table_friction, double jaw_friction, double arm_speed, bool record,
-         const std::string& ranking, const py::object& pose_sigma) {
+         const std::string& ranking, const py::object& pose_sigma, double landing_risk) {
         // the checks and ranges of `mog pick`'s flags, named by the keywords.
         const ScenePtr table = scene_arg ? ScenePtr(scene_arg)
                                          : std::make_shared<const model::Scene>(io::parse_scene(
@@ -206,6 +212,7 @@ void bind_picking(py::module_& m) {
         o.planner.threads = ranged_count("threads", threads, 1, 256);
         o.planner.ranking = ranking_arg(ranking);
         o.planner.pose_sigma = pose_sigma_arg(pose_sigma);
+        o.planner.max_landing_risk = ranged("landing_risk", landing_risk, 0.0, 1.0);
         o.planner_physics.criterion = criterion_arg(criterion_name);
         o.seed = o.planner.candidates.seed;
         o.camera.noise = pose_noise_arg(pose_noise);
@@ -233,7 +240,7 @@ void bind_picking(py::module_& m) {
       py::arg("positions") = 70, py::arg("orientations") = 7, py::arg("scheme") = "grid", py::arg("criterion") = "lift",
       py::arg("plant_object_friction") = 0.3, py::arg("plant_table_friction") = 0.3, py::arg("plant_jaw_friction") = 0.8,
       py::arg("arm_speed") = 0.5, py::arg("record") = false, py::arg("ranking") = "predicted",
-      py::arg("pose_sigma") = py::none(),
+      py::arg("pose_sigma") = py::none(), py::arg("landing_risk") = plan::kDefaultMaxLandingRisk,
       "Clears the table `scene` (None: the built-in 33-object paper table) in the simulated picking\n"
       "cell, as `mog pick`: mode 'multi' (the paper's picking system, Alg. 1: the largest object\n"
       "groups first) or 'single' (the baseline). seed: the camera's noise, the baseline's draws and\n"
@@ -241,8 +248,9 @@ void bind_picking(py::module_& m) {
       "time per attempt for PPH (s); max_attempts, time_limit (s, 0: none); threads: planner\n"
       "simulations at once (the run does not change); positions, orientations, scheme, criterion: the\n"
       "planner's; ranking: the planner's 'predicted' (mog's) or 'area' (the paper's); pose_sigma:\n"
-      "(sxy, stheta) told to the planner (m, rad), which then ranks and verifies on perturbed\n"
-      "copies; plant_*_friction, arm_speed (m/s): the cell's. record=True keeps each attempt's\n"
+      "(sxy, stheta) told to the planner (m, rad), which then skips grasps whose jaws land on an\n"
+      "object with a probability above landing_risk and ranks and verifies on perturbed copies;\n"
+      "plant_*_friction, arm_speed (m/s): the cell's. record=True keeps each attempt's\n"
       "table, observation and frames (for replay_html). The GIL is released while it runs.");
 }
 

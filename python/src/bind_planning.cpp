@@ -8,6 +8,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "mog/grasp/landing_risk.hpp"
 #include "mog/model/input_error.hpp"
 #include "mog/physics/mujoco_simulator.hpp"
 #include "mog/viz/picking_replay.hpp"
@@ -67,9 +68,10 @@ void bind_planning(py::module_& m) {
   m.def(
       "check",
       [](const SceneArg& scene_arg, const py::object& grasp_value, const py::object& group_value, bool simulate,
-         const std::string& criterion_name) {
+         const std::string& criterion_name, const py::object& pose_sigma) {
         const GraspArgs a = grasp_args(scene_arg, grasp_value, group_value, criterion_name);
         Check c{.scene = a.scene, .grasp = a.grasp, .group = a.group};
+        c.pose_sigma = pose_sigma_arg(pose_sigma);
         {
           py::gil_scoped_release release;
           const grasp::GraspEvaluator ev(*a.scene, a.group);
@@ -77,15 +79,19 @@ void bind_planning(py::module_& m) {
           c.conditions = ev.evaluate(a.grasp, c.areas);
           c.colliding = ev.colliding_objects(a.grasp);
           c.h_fmin = ev.h_fmin();
+          if (grasp::has_pose_uncertainty(*a.scene, c.pose_sigma)) {
+            c.landing_risk = grasp::LandingRisk(*a.scene, c.pose_sigma).risk(a.grasp);
+          }
           if (simulate) c.simulation = run_simulation(a, false);
         }
         return c;
       },
       py::arg("scene"), py::arg("grasp"), py::arg("group") = py::none(), py::arg("simulate") = false,
-      py::arg("criterion") = "lift",
+      py::arg("criterion") = "lift", py::arg("pose_sigma") = py::none(),
       "The two necessary conditions and the collision check at grasp (x, y, theta) for group\n"
       "(None: every object; or ids), as `mog check`; simulate=True also simulates it in MuJoCo\n"
-      "(criterion 'lift', 'gap' or 'lift-frictionless').");
+      "(criterion 'lift', 'gap' or 'lift-frictionless'). pose_sigma: (sxy, stheta) of the poses'\n"
+      "error (m, rad; objects' own sigmas override it): then also the landing risk.");
 
   m.def(
       "candidates",
@@ -99,14 +105,19 @@ void bind_planning(py::module_& m) {
         c->options = candidate_options_arg(positions, orientations, scheme, seed);
         c->ranking = ranking_name;
         grasp::RankingOptions ranking{ranking_arg(ranking_name), nullptr, std::nullopt};
-        if (const auto sigma = pose_sigma_arg(pose_sigma)) {
-          ranking.robustness = grasp::RobustnessOptions{.sigma = *sigma, .samples = 32, .seed = c->options.seed};
+        const std::optional<model::PoseSigma> sigma = pose_sigma_arg(pose_sigma);
+        const bool uncertain = grasp::has_pose_uncertainty(*scene, sigma);
+        if (uncertain) {
+          ranking.robustness =
+              grasp::RobustnessOptions{.sigma = sigma.value_or(model::PoseSigma{}), .samples = 32, .seed = c->options.seed};
         }
         {
           py::gil_scoped_release release;
           const auto start = std::chrono::steady_clock::now();
           c->evaluator = std::make_unique<grasp::GraspEvaluator>(*scene, group);
           c->set = grasp::generate_candidates(*c->evaluator, c->options);
+          // as `mog candidates`: every candidate's landing risk, the colliding ones' too.
+          if (uncertain) grasp::set_landing_risks(grasp::LandingRisk(*scene, sigma), c->set, false, true);
           grasp::rank_candidates(*c->evaluator, c->set, ranking);
           c->time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           for (const grasp::Candidate& k : c->set.ranked) c->order.push_back(&k);
@@ -128,13 +139,16 @@ void bind_planning(py::module_& m) {
       "positions N_p (grid cells or random points, scheme 'grid' or 'random'), orientations\n"
       "N_theta evenly over [0, pi), seed for the random scheme. ranking: 'predicted' (admissible\n"
       "candidates by the success a fitted model predicts; with pose_sigma (sxy, stheta) in m and\n"
-      "rad, averaged over 32 perturbed copies of the scene) or 'area' (the paper's).");
+      "rad, averaged over 32 perturbed copies of the scene and weighed by the landing risk) or\n"
+      "'area' (the paper's). With pose_sigma (or objects' own sigmas) every candidate has its\n"
+      "landing_risk.");
 
   m.def(
       "plan",
       [](const SceneArg& scene_arg, const py::object& group_value, const std::string& method, const py::object& seed,
          std::int64_t threads, std::int64_t positions, std::int64_t orientations, const std::string& scheme,
-         const std::string& criterion_name, const std::string& ranking_name, const py::object& pose_sigma) {
+         const std::string& criterion_name, const std::string& ranking_name, const py::object& pose_sigma,
+         double landing_risk) {
         const ScenePtr scene = shared(scene_arg);
         std::vector<std::size_t> group = group_arg(*scene, group_value);
         plan::PlannerOptions options;
@@ -151,6 +165,10 @@ void bind_planning(py::module_& m) {
         options.threads = static_cast<std::size_t>(threads);
         options.ranking = ranking_arg(ranking_name);
         options.pose_sigma = pose_sigma_arg(pose_sigma);
+        if (!(landing_risk >= 0.0 && landing_risk <= 1.0)) {
+          throw InputError("landing_risk", {}, "must be a probability in [0, 1], got " + format_number(landing_risk));
+        }
+        options.max_landing_risk = landing_risk;
         physics::PhysicsOptions physics;
         physics.criterion = criterion_arg(criterion_name);
         Plan p{.scene = scene, .result = {}, .criterion = physics.criterion,
@@ -164,12 +182,14 @@ void bind_planning(py::module_& m) {
       py::arg("scene"), py::arg("group") = py::none(), py::arg("method") = "gp", py::arg("seed") = 0,
       py::arg("threads") = 1, py::arg("positions") = 70, py::arg("orientations") = 7, py::arg("scheme") = "grid",
       py::arg("criterion") = "lift", py::arg("ranking") = "predicted", py::arg("pose_sigma") = py::none(),
+      py::arg("landing_risk") = plan::kDefaultMaxLandingRisk,
       "A push-grasp of group by the paper's planner (method 'gp', Alg. 2) or a baseline\n"
       "('rand-phys', 'rank-phys', 'rand-fil-phys'), as `mog plan`. threads: simulate that many\n"
       "candidates at once (the answer does not change). ranking: 'predicted' (mog's default) or\n"
-      "'area' (the paper's). pose_sigma: (sxy, stheta) of the scene's pose error (m, rad); the\n"
-      "planner then ranks on perturbed copies and verifies its grasp on a few. The GIL is\n"
-      "released while planning.");
+      "'area' (the paper's). pose_sigma: (sxy, stheta) of the scene's pose error (m, rad; objects'\n"
+      "own sigmas override it); the planner then skips candidates whose jaws land on an object\n"
+      "with a probability above landing_risk, ranks on perturbed copies and verifies its grasp on\n"
+      "a few. The GIL is released while planning.");
 
   m.def(
       "simulate",

@@ -128,14 +128,20 @@ void bind_results(py::module_& m) {
                              "'admissible', 'collision', 'too_wide', 'area' or 'diameter'.")
       .def_property_readonly("simulation", [](const Check& c) { return c.simulation; },
                              "The Simulation when check(..., simulate=True); else None.")
+      .def_property_readonly("landing_risk", [](const Check& c) { return c.landing_risk; },
+                             "With pose_sigma (or objects' own sigmas): the probability that an open jaw lands\n"
+                             "on an object; else None.")
       .def("to_dict",
            [](const Check& c) {
              const grasp::GraspEvaluator ev(*c.scene, c.group);
-             io::Json j = io::check_to_json(ev, c.grasp);
+             std::optional<grasp::LandingRisk> landing;
+             if (c.landing_risk) landing.emplace(*c.scene, c.pose_sigma);
+             io::Json j = io::check_to_json(ev, c.grasp, landing ? &*landing : nullptr);
              if (c.simulation) j["simulation"] = io::simulation_to_json(*c.scene, c.simulation->result);
              return to_python(j);
            },
-           "The CLI's `mog check` JSON ('simulation' only when simulated).")
+           "The CLI's `mog check` JSON ('simulation' only when simulated, 'landing_risk' and\n"
+           "'landing_objects' with a pose sigma).")
       .def("__repr__", [](const Check& c) { return "<mog.Check " + std::string(grasp::to_string(c.conditions.reason)) + ">"; });
 
   py::class_<CandidateRef>(m, "Candidate", "One grasp candidate: its grasp and conditions.")
@@ -151,6 +157,9 @@ void bind_results(py::module_& m) {
       .def_property_readonly("predicted_success", [](const CandidateRef& c) { return c.get().predicted_success; },
                              "Success probability the ranking's model predicts (ranking 'predicted', admissible\n"
                              "candidates), else None.")
+      .def_property_readonly("landing_risk", [](const CandidateRef& c) { return c.get().landing_risk; },
+                             "With pose_sigma (or objects' own sigmas): the probability that an open jaw lands\n"
+                             "on an object; else None.")
       .def_property_readonly("index", [](const CandidateRef& c) { return c.get().index; },
                              "Place in generation order (position-major, then orientation).")
       .def("to_dict",
@@ -274,6 +283,13 @@ void bind_results(py::module_& m) {
            }, "'predicted' or 'area' for the ranking methods (gp, rank-phys), else None.")
       .def_property_readonly("predicted_success", [](const Plan& p) { return p.result.predicted_success; },
                              "The returned grasp's predicted success (ranking 'predicted'), else None.")
+      .def_property_readonly("landing_risk", [](const Plan& p) { return p.result.landing_risk; },
+                             "With pose_sigma (or objects' own sigmas): the returned grasp's probability that an\n"
+                             "open jaw lands on an object; else None.")
+      .def_property_readonly("least_landing_risk", [](const Plan& p) { return p.result.least_landing_risk; },
+                             "With pose_sigma: the smallest landing risk of an admissible candidate, else None.")
+      .def_property_readonly("landing_filtered", [](const Plan& p) { return p.result.landing_filtered; },
+                             "Of `filtered`, admissible candidates skipped for their landing risk.")
       .def_property_readonly("verification", [](const Plan& p) -> py::object {
              if (!p.result.copies_held) return py::none();
              py::dict d;

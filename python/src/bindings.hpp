@@ -103,6 +103,10 @@ struct Check {
   std::vector<std::size_t> colliding;  ///< scene indices
   double h_fmin = 0.0;
   std::optional<Simulation> simulation;
+  /// The scene-wide pose sigma given (objects' own sigmas override it).
+  std::optional<model::PoseSigma> pose_sigma;
+  /// When some pose is uncertain: the landing risk at the grasp.
+  std::optional<double> landing_risk;
 };
 
 /// Generated candidates in the CLI's order (ranked collision-free ones, then colliding

@@ -53,6 +53,8 @@ PickingRunRecord run_one(const PickingExperimentOptions& o, const model::ObjectL
   rec.fell_off = r.fell_off.size();
   for (const pick::AttemptRecord& a : r.attempts) {
     if (a.execution.outcome != physics::AttemptOutcome::picked) ++rec.failures[failure_kind(a.execution, scene)];
+    rec.attempts.push_back({a.landing_risk, a.execution.outcome == physics::AttemptOutcome::jaws_landed,
+                            a.landing_limit_lifted, a.planning_time_s});
   }
   rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return rec;
@@ -62,7 +64,11 @@ PickingModeSummary summarize_mode(pick::PickMode mode, const std::vector<Picking
                                   const std::vector<double>& planning_times) {
   PickingModeSummary s;
   s.mode = mode;
-  std::vector<double> success, picked, pph, attempts;
+  std::vector<double> success, picked, pph, attempts, attempt_times;
+  for (std::size_t b = 0; b + 1 < kLandingBinEdges.size(); ++b) {
+    s.landing_calibration.push_back({kLandingBinEdges[b], kLandingBinEdges[b + 1], 0, 0.0, 0});
+  }
+  s.landing_total = {0.0, 1.0, 0, 0.0, 0};
   for (const PickingRunRecord& r : records) {
     if (r.mode != mode) continue;
     ++s.tables;
@@ -75,7 +81,23 @@ PickingModeSummary summarize_mode(pick::PickMode mode, const std::vector<Picking
     s.objects_picked += r.metrics.objects_picked;
     if (r.stop == pick::StopReason::table_clear) ++s.tables_cleared;
     for (const auto& [kind, n] : r.failures) s.failures[kind] += n;
+    for (const PickingAttemptSummary& a : r.attempts) {
+      attempt_times.push_back(a.planning_time_s);
+      s.landings += a.landed ? 1 : 0;
+      s.landing_limit_lifted += a.landing_limit_lifted ? 1 : 0;
+      if (!a.landing_risk) continue;
+      const double p = *a.landing_risk;
+      // the bin holding p; the last bin also holds 1.
+      std::size_t b = 0;
+      while (b + 1 < s.landing_calibration.size() && p >= s.landing_calibration[b].hi) ++b;
+      for (LandingBin* bin : {&s.landing_calibration[b], &s.landing_total}) {
+        ++bin->attempts;
+        bin->predicted_sum += p;
+        bin->landed += a.landed ? 1 : 0;
+      }
+    }
   }
+  s.attempt_planning_time_s = summarize(attempt_times);
   s.success_rate_percent = summarize(success);
   s.picked_percent = summarize(picked);
   s.pph = summarize(pph);

@@ -112,7 +112,9 @@ io::Json picking_experiment_options_to_json(const PickingExperimentOptions& o, c
   picking["method"] = std::string(plan::to_string(c.picking.planner.method));
   picking["ranking"] = std::string(grasp::to_string(c.picking.planner.ranking));
   if (c.picking.planner.pose_sigma) {
+    // the limit decides the runs only when the planner is told a sigma.
     picking["pose_sigma"] = io::pose_sigma_to_json(*c.picking.planner.pose_sigma);
+    picking["max_landing_risk"] = c.picking.planner.max_landing_risk;
   }
   picking["candidates"] = io::candidate_options_to_json(c.picking.planner.candidates);
   picking["planner_physics"] = io::physics_options_to_json(c.picking.planner_physics);
@@ -162,6 +164,15 @@ PickingExperimentOptions picking_experiment_options_from_json(const io::Json& j,
   }
   if (const io::Json* v = io::optional_field(picking, "pose_sigma")) {
     o.picking.planner.pose_sigma = io::pose_sigma_from_json(*v, path_key(pp, "pose_sigma"));
+    // runs recorded before the landing limit existed had none.
+    o.picking.planner.max_landing_risk = 1.0;
+  }
+  if (const io::Json* v = io::optional_field(picking, "max_landing_risk")) {
+    const std::string lp = path_key(pp, "max_landing_risk");
+    o.picking.planner.max_landing_risk = io::require_number(*v, lp);
+    if (o.picking.planner.max_landing_risk < 0.0 || o.picking.planner.max_landing_risk > 1.0) {
+      throw InputError({}, lp, "a landing limit must lie in [0, 1], got " + io::brief(*v));
+    }
   }
   o.picking.planner.candidates =
       io::candidate_options_from_json(io::require_field(picking, "candidates", pp), path_key(pp, "candidates"));
@@ -194,6 +205,14 @@ io::Json picking_run_record_to_json(const PickingRunRecord& r) {
   io::Json failures = io::Json::object();
   for (const auto& [kind, n] : c.failures) failures[kind] = n;
   j["failures"] = std::move(failures);
+  io::Json log = io::Json::array();
+  for (const PickingAttemptSummary& a : c.attempts) {
+    log.push_back({{"landing_risk", a.landing_risk ? io::Json(*a.landing_risk) : io::Json(nullptr)},
+                   {"landed", a.landed},
+                   {"landing_limit_lifted", a.landing_limit_lifted},
+                   {"planning_time_s", a.planning_time_s}});
+  }
+  j["attempt_log"] = std::move(log);
   return j;
 }
 
@@ -222,6 +241,23 @@ PickingRunRecord picking_run_record_from_json(const io::Json& j, const std::stri
   const std::string fp = path_key(path, "failures");
   const io::Json& failures = io::require_object(io::require_field(j, "failures", path), fp);
   for (const auto& [kind, n] : failures.items()) r.failures[kind] = static_cast<std::size_t>(io::require_uint(n, path_key(fp, kind)));
+  // records written before the attempts were kept have none.
+  if (const io::Json* log = io::optional_field(j, "attempt_log")) {
+    const std::string lp = path_key(path, "attempt_log");
+    io::require_array(*log, lp);
+    for (std::size_t i = 0; i < log->size(); ++i) {
+      const std::string ap = path_index(lp, i);
+      const io::Json& a = io::require_object((*log)[i], ap);
+      PickingAttemptSummary s;
+      const io::Json& risk = io::require_field(a, "landing_risk", ap);
+      if (!risk.is_null()) s.landing_risk = io::require_number(risk, path_key(ap, "landing_risk"));
+      s.landed = io::require_bool(io::require_field(a, "landed", ap), path_key(ap, "landed"));
+      s.landing_limit_lifted =
+          io::require_bool(io::require_field(a, "landing_limit_lifted", ap), path_key(ap, "landing_limit_lifted"));
+      s.planning_time_s = io::require_number(io::require_field(a, "planning_time_s", ap), path_key(ap, "planning_time_s"));
+      r.attempts.push_back(s);
+    }
+  }
   return r;
 }
 

@@ -128,6 +128,16 @@ io::Json failures_to_json(const std::map<std::string, std::size_t>& failures) {
   return j;
 }
 
+io::Json landing_bin_json(const LandingBin& b) {
+  const double n = static_cast<double>(b.attempts);
+  return io::Json{{"risk", io::Json::array({b.lo, b.hi})},
+                  {"attempts", b.attempts},
+                  {"predicted_mean", b.attempts > 0 ? b.predicted_sum / n : 0.0},
+                  {"expected_landings", b.predicted_sum},
+                  {"landed", b.landed},
+                  {"landed_share", share(b.landed, b.attempts)}};
+}
+
 io::Json picking_metrics_json(const pick::PickingMetrics& m) {
   return io::Json{{"attempts", m.attempts},
                   {"successful_attempts", m.successful_attempts},
@@ -176,8 +186,17 @@ io::Json picking_to_json(const PickingExperimentResult& r, bool records) {
     m["successful_attempts"] = s.successful_attempts;
     m["objects_picked"] = s.objects_picked;
     m["planning_time_per_attempt_s"] = summary_to_json(s.planning_time_s);
+    m["attempt_planning_time_s"] = summary_to_json(s.attempt_planning_time_s);
     m["tables_cleared"] = s.tables_cleared;
     m["failed_attempts"] = failures_to_json(s.failures);
+    m["landings"] = s.landings;
+    if (s.landing_total.attempts > 0) {
+      // the planner's predicted landing risk against the landings the cell observed.
+      io::Json bins = io::Json::array();
+      for (const LandingBin& b : s.landing_calibration) bins.push_back(landing_bin_json(b));
+      m["landing_calibration"] = {{"bins", std::move(bins)}, {"all", landing_bin_json(s.landing_total)}};
+      m["landing_limit_lifted"] = s.landing_limit_lifted;
+    }
     j[std::string(pick::to_string(s.mode))] = std::move(m);
   }
   j["pph_ratio"] = r.pph_ratio;

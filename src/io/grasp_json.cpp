@@ -20,7 +20,7 @@ Json areas_to_json(const model::Scene& scene, std::span<const std::size_t> group
   return j;
 }
 
-Json check_to_json(const grasp::GraspEvaluator& ev, const grasp::Grasp& g) {
+Json check_to_json(const grasp::GraspEvaluator& ev, const grasp::Grasp& g, const grasp::LandingRisk* landing) {
   std::vector<double> areas(ev.group().size());
   const grasp::ConditionResult r = ev.evaluate(g, areas);
   Json j = Json::object();
@@ -36,6 +36,14 @@ Json check_to_json(const grasp::GraspEvaluator& ev, const grasp::Grasp& g) {
   j["area_ok"] = r.area_ok;
   j["admissible"] = r.reason == grasp::Reason::admissible;
   j["reason"] = std::string(grasp::to_string(r.reason));
+  if (landing != nullptr) {
+    j["landing_risk"] = landing->risk(g);
+    Json objects = Json::object();
+    for (const grasp::ObjectLanding& l : landing->by_object(g)) {
+      objects[ev.scene().object(l.object).id()] = Json{{"left", l.left}, {"right", l.right}};
+    }
+    j["landing_objects"] = std::move(objects);
+  }
   return j;
 }
 
@@ -47,6 +55,7 @@ Json candidate_to_json(const grasp::GraspEvaluator& ev, const grasp::CandidateSe
   j["areas"] = areas_to_json(ev.scene(), ev.group(), set.areas(c));
   j["reason"] = std::string(grasp::to_string(c.conditions.reason));
   if (c.predicted_success) j["predicted_success"] = *c.predicted_success;
+  if (c.landing_risk) j["landing_risk"] = *c.landing_risk;
   return j;
 }
 

@@ -33,6 +33,10 @@ Json attempt_to_json(const pick::AttemptRecord& a) {
   j["outcome"] = std::string(physics::to_string(a.execution.outcome));
   j["reason"] = a.execution.reason;
   j["planning_time_s"] = a.planning_time_s;
+  if (a.landing_risk) {
+    j["landing_risk"] = *a.landing_risk;
+    j["landing_limit_lifted"] = a.landing_limit_lifted;
+  }
   j["motion_time_s"] = a.motion_time_s;
   j["groups_planned"] = a.groups_planned;
   j["simulations"] = a.simulations;
@@ -92,6 +96,7 @@ Json picking_options_to_json(const pick::PickingOptions& o) {
                       {"ranking", std::string(grasp::to_string(o.planner.ranking))}};
   if (o.planner.pose_sigma) {
     j["planner"]["pose_sigma"] = pose_sigma_to_json(*o.planner.pose_sigma);
+    j["planner"]["max_landing_risk"] = o.planner.max_landing_risk;
   }
   return j;
 }

@@ -36,6 +36,12 @@ Json plan_to_json(const model::Scene& scene, const plan::PlanResult& r, physics:
   j["simulated"] = r.simulated;
   j["inconclusive"] = r.inconclusive;
   if (r.predicted_success) j["predicted_success"] = *r.predicted_success;
+  if (r.landing_risk || r.least_landing_risk) {
+    // some pose was uncertain: the answer's landing risk and what the limit skipped.
+    j["landing_risk"] = r.landing_risk ? Json(*r.landing_risk) : Json(nullptr);
+    j["least_landing_risk"] = r.least_landing_risk ? Json(*r.least_landing_risk) : Json(nullptr);
+    j["landing_filtered"] = r.landing_filtered;
+  }
   if (r.copies_held) {
     j["verification"] = Json{{"verified", r.verified},
                              {"simulations", r.verification_simulations},

@@ -3,8 +3,10 @@
 // 33-object tables, each cleared once by the multi-object picking system and once by the
 // single-object baseline, compared in success rate, percent picked and picks per hour.
 
+#include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <map>
 #include <string>
 #include <vector>
@@ -27,6 +29,15 @@ struct PickingExperimentOptions {
   std::size_t threads = 1;                  ///< a table's modes at once (up to 2); the results do not change
 };
 
+/// What an experiment keeps of one attempt: enough to set predicted landings against
+/// observed ones and to take the median planning time.
+struct PickingAttemptSummary {
+  std::optional<double> landing_risk;  ///< the planner's, when it was told a pose sigma
+  bool landed = false;                 ///< the open jaws came down on an object
+  bool landing_limit_lifted = false;   ///< no group had a grasp within the landing limit
+  double planning_time_s = 0.0;
+};
+
 /// One run: one mode on one table.
 struct PickingRunRecord {
   std::size_t table = 0;
@@ -38,7 +49,22 @@ struct PickingRunRecord {
   /// Failed attempts by "outcome: reason" (object ids left out of the reason).
   std::map<std::string, std::size_t> failures;
   double wall_time_s = 0.0;
+  /// Every attempt, in order (empty in records written before they were kept).
+  std::vector<PickingAttemptSummary> attempts;
 };
+
+/// Attempts whose predicted landing risk fell in [lo, hi), and how many landed.
+struct LandingBin {
+  double lo = 0.0;
+  double hi = 0.0;
+  std::size_t attempts = 0;
+  double predicted_sum = 0.0;  ///< sum of the predicted risks: the landings expected
+  std::size_t landed = 0;
+};
+
+/// The bins of the calibration: [0, 0.001), [0.001, 0.01), [0.01, 0.05), [0.05, 0.2),
+/// [0.2, 1] (the last includes 1).
+inline constexpr std::array<double, 6> kLandingBinEdges{0.0, 0.001, 0.01, 0.05, 0.2, 1.0};
 
 /// Per mode, over the tables.
 struct PickingModeSummary {
@@ -55,6 +81,13 @@ struct PickingModeSummary {
   double objects_per_successful_attempt = 0.0;  ///< over every table
   std::map<std::string, std::size_t> failures;  ///< summed over the tables
   std::size_t tables_cleared = 0;
+  /// Planning time of every attempt of every table (s), when the records keep attempts.
+  Summary attempt_planning_time_s;
+  /// Attempts the planner gave a landing risk, by bin of it (kLandingBinEdges), and in all.
+  std::vector<LandingBin> landing_calibration;
+  LandingBin landing_total;
+  std::size_t landings = 0;                    ///< attempts whose jaws landed on an object
+  std::size_t landing_limit_lifted = 0;        ///< attempts planned without the landing limit
 };
 
 struct PickingExperimentResult {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mog/grasp/candidates.hpp"
+#include "mog/grasp/landing_risk.hpp"
 #include "mog/io/json_read.hpp"
 
 namespace mog::io {
@@ -19,11 +20,14 @@ Json ids_to_json(const model::Scene& scene, std::span<const std::size_t> indices
 Json areas_to_json(const model::Scene& scene, std::span<const std::size_t> group, std::span<const double> areas);
 
 /// The result of `mog check`: grasp, group, collision, colliding, h0, h_fmin,
-/// diameter_ok, areas, area_ok, admissible, reason.
-Json check_to_json(const grasp::GraspEvaluator& evaluator, const grasp::Grasp& g);
+/// diameter_ok, areas, area_ok, admissible, reason; with `landing` (of the same scene,
+/// when some pose is uncertain) also landing_risk and landing_objects {id: {left,
+/// right}}, the objects that may lie under a jaw and the probability of each jaw.
+Json check_to_json(const grasp::GraspEvaluator& evaluator, const grasp::Grasp& g,
+                   const grasp::LandingRisk* landing = nullptr);
 
-/// One candidate: grasp, total_area, h0, areas, reason, and predicted_success when the
-/// predicted ranking set it.
+/// One candidate: grasp, total_area, h0, areas, reason, and predicted_success and
+/// landing_risk when the ranking and the planner set them.
 Json candidate_to_json(const grasp::GraspEvaluator& evaluator, const grasp::CandidateSet& set,
                        const grasp::Candidate& c);
 
