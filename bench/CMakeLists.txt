@@ -43,3 +43,7 @@ endif()
 add_executable(bench_camera camera_bench.cpp)
 target_link_libraries(bench_camera PRIVATE mog::physics mog::io benchmark::benchmark)
 mog_warnings(bench_camera)
+# the landing risk's cost per candidate, and planning per attempt with it (docs/design.md).
+add_executable(bench_landing_risk landing_risk_bench.cpp)
+target_link_libraries(bench_landing_risk PRIVATE mog::pick mog::io mog::experiments benchmark::benchmark)
+mog_warnings(bench_landing_risk)

@@ -135,6 +135,12 @@ void bind_picking(py::module_& m) {
       .def_property_readonly("reason", [](const AttemptRef& a) { return a.get().execution.reason; }, "Why nothing was picked; '' otherwise.")
       .def_property_readonly("planning_time_s", [](const AttemptRef& a) { return a.get().planning_time_s; },
                              "Planning of every group tried in this attempt (s).")
+      .def_property_readonly("landing_risk", [](const AttemptRef& a) { return a.get().landing_risk; },
+                             "With pose_sigma: the planner's probability that the grasp's open jaws land on an\n"
+                             "object; else None.")
+      .def_property_readonly("landing_limit_lifted", [](const AttemptRef& a) { return a.get().landing_limit_lifted; },
+                             "Whether no group had a grasp within the landing limit, so the grasp is that of the\n"
+                             "group closest to free space, planned without it.")
       .def_property_readonly("motion_time_s", [](const AttemptRef& a) { return a.get().motion_time_s; },
                              "The arm's motion time counted for it (s).")
       .def_property_readonly("groups_planned", [](const AttemptRef& a) { return a.get().groups_planned; },
@@ -225,12 +231,13 @@ void bind_picking(py::module_& m) {
          const py::object& pose_noise, double motion_time, std::int64_t max_attempts, double time_limit, std::int64_t threads,
          std::int64_t positions, std::int64_t orientations, const std::string& scheme, const std::string& criterion_name,
          double object_friction, double table_friction, double jaw_friction, double arm_speed, bool record,
-         const std::string& ranking, const py::object& pose_sigma, const py::object& cell, const py::object& robot) {
+         const std::string& ranking, const py::object& pose_sigma, double landing_risk, const py::object& cell, const py::object& robot) {
         // the checks and ranges of `mog pick`'s flags, named by the keywords.
         auto p = std::make_shared<Picking>();
         pick::PickingOptions& o = p->options;
         o = picking_options_arg(mode, seed, pose_noise, motion_time, max_attempts, time_limit, threads, positions, orientations,
                                 scheme, criterion_name, ranking, pose_sigma);
+        o.planner.max_landing_risk = ranged("landing_risk", landing_risk, 0.0, 1.0);
         if (!robot.is_none()) o.robot = robot.cast<pick::Robot>();
         const physics::CellOptions cell_options = cell_options_arg(object_friction, table_friction, jaw_friction, arm_speed);
         p->layout = cell_options.layout;
@@ -265,7 +272,7 @@ void bind_picking(py::module_& m) {
       py::arg("positions") = 70, py::arg("orientations") = 7, py::arg("scheme") = "grid", py::arg("criterion") = "lift",
       py::arg("plant_object_friction") = 0.3, py::arg("plant_table_friction") = 0.3, py::arg("plant_jaw_friction") = 0.8,
       py::arg("arm_speed") = 0.5, py::arg("record") = false, py::arg("ranking") = "predicted",
-      py::arg("pose_sigma") = py::none(), py::arg("cell") = py::none(), py::arg("robot") = py::none(),
+      py::arg("pose_sigma") = py::none(), py::arg("landing_risk") = plan::kDefaultMaxLandingRisk, py::arg("cell") = py::none(), py::arg("robot") = py::none(),
       "Clears the table `scene` (None: the built-in 33-object paper table) in the simulated picking\n"
       "cell, as `mog pick`: mode 'multi' (the paper's picking system, Alg. 1: the largest object\n"
       "groups first) or 'single' (the baseline). seed: the camera's noise, the baseline's draws and\n"
@@ -273,8 +280,8 @@ void bind_picking(py::module_& m) {
       "time per attempt for PPH (s); max_attempts, time_limit (s, 0: none); threads: planner\n"
       "simulations at once (the run does not change); positions, orientations, scheme, criterion: the\n"
       "planner's; ranking: the planner's 'predicted' (mog's) or 'area' (the paper's); pose_sigma:\n"
-      "(sxy, stheta) told to the planner (m, rad), which then ranks and verifies on perturbed\n"
-      "copies; plant_*_friction, arm_speed (m/s): the cell's. record=True keeps each attempt's\n"
+      "(sxy, stheta) told to the planner (m, rad), which then skips grasps whose jaws land on an\n"
+      "object with a probability above landing_risk and ranks and verifies on perturbed copies; plant_*_friction, arm_speed (m/s): the cell's. record=True keeps each attempt's\n"
       "table, observation and frames (for replay_html). robot: a mog.Robot; each attempt then\n"
       "also gives its grasp in the robot's base frame, and the cell executes that. cell: your own\n"
       "camera and arm instead of the simulated cell, an object with observe() -> Scene (or a scene\n"
