@@ -600,7 +600,7 @@ def pick(scene: Optional[Scene] = None, mode: PickMode = "multi", seed: int = 0,
          plant_table_friction: float = 0.3, plant_jaw_friction: float = 0.8, arm_speed: float = 0.5,
          record: bool = False, ranking: Ranking = "predicted",
          pose_sigma: Optional[tuple[float, float]] = None, landing_risk: float = 0.05, cell: Optional[object] = None,
-         robot: Optional[Robot] = None) -> Picking:
+         robot: Optional[Robot] = None, perception: str = "pose-noise", camera: Optional[Union[Camera, dict]] = None) -> Picking:
     """Clears a table in the simulated picking cell, as `mog pick`, or with your own cell."""
 
 def perceive(color: npt.NDArray[np.uint8], depth: Union[npt.NDArray[np.uint16], npt.NDArray[np.float32]],

@@ -12,6 +12,8 @@
 #include "mog/io/pick_json.hpp"
 #include "mog/io/scene_json.hpp"
 #include "mog/model/input_error.hpp"
+#include "mog/io/camera_json.hpp"
+#include "mog/model/camera.hpp"
 #include "mog/model/pose_noise.hpp"
 #include "mog/pick/simulated_cell.hpp"
 
@@ -231,13 +233,27 @@ void bind_picking(py::module_& m) {
          const py::object& pose_noise, double motion_time, std::int64_t max_attempts, double time_limit, std::int64_t threads,
          std::int64_t positions, std::int64_t orientations, const std::string& scheme, const std::string& criterion_name,
          double object_friction, double table_friction, double jaw_friction, double arm_speed, bool record,
-         const std::string& ranking, const py::object& pose_sigma, double landing_risk, const py::object& cell, const py::object& robot) {
+         const std::string& ranking, const py::object& pose_sigma, double landing_risk, const py::object& cell, const py::object& robot,
+         const std::string& perception, const py::object& camera) {
         // the checks and ranges of `mog pick`'s flags, named by the keywords.
         auto p = std::make_shared<Picking>();
         pick::PickingOptions& o = p->options;
         o = picking_options_arg(mode, seed, pose_noise, motion_time, max_attempts, time_limit, threads, positions, orientations,
                                 scheme, criterion_name, ranking, pose_sigma);
         o.planner.max_landing_risk = ranged("landing_risk", landing_risk, 0.0, 1.0);
+        const std::optional<pick::CameraKind> kind = pick::parse_camera_kind(perception);
+        if (!kind) throw InputError("perception", {}, "must be \"pose-noise\" or \"rgbd\", got \"" + perception + "\"");
+        o.camera.kind = *kind;
+        if (*kind == pick::CameraKind::rgbd) {
+          if (!o.camera.noise.exact()) throw InputError("pose_noise", {}, "is the other camera model: not with perception=\"rgbd\"");
+          if (py::isinstance<model::CameraModel>(camera)) {
+            o.camera.rgbd.camera = camera.cast<model::CameraModel>();
+          } else if (!camera.is_none()) {
+            o.camera.rgbd.camera = io::camera_from_json(to_json(camera, "camera"), "camera");
+          }
+        } else if (!camera.is_none()) {
+          throw InputError("camera", {}, "is the RGB-D camera's: give it with perception=\"rgbd\"");
+        }
         if (!robot.is_none()) o.robot = robot.cast<pick::Robot>();
         const physics::CellOptions cell_options = cell_options_arg(object_friction, table_friction, jaw_friction, arm_speed);
         p->layout = cell_options.layout;
@@ -273,6 +289,7 @@ void bind_picking(py::module_& m) {
       py::arg("plant_object_friction") = 0.3, py::arg("plant_table_friction") = 0.3, py::arg("plant_jaw_friction") = 0.8,
       py::arg("arm_speed") = 0.5, py::arg("record") = false, py::arg("ranking") = "predicted",
       py::arg("pose_sigma") = py::none(), py::arg("landing_risk") = plan::kDefaultMaxLandingRisk, py::arg("cell") = py::none(), py::arg("robot") = py::none(),
+      py::arg("perception") = "pose-noise", py::arg("camera") = py::none(),
       "Clears the table `scene` (None: the built-in 33-object paper table) in the simulated picking\n"
       "cell, as `mog pick`: mode 'multi' (the paper's picking system, Alg. 1: the largest object\n"
       "groups first) or 'single' (the baseline). seed: the camera's noise, the baseline's draws and\n"
@@ -287,7 +304,10 @@ void bind_picking(py::module_& m) {
       "camera and arm instead of the simulated cell, an object with observe() -> Scene (or a scene\n"
       "dict) and execute(step: Step) -> outcome (True/False, 'picked'/'failed', a list of the ids\n"
       "that reached the bin, a dict like Execution.to_dict(), or None: the next observation\n"
-      "tells); the same loop and metrics run on it. The GIL is released while planning.");
+      "tells); the same loop and metrics run on it. perception: 'pose-noise' (the true poses plus\n"
+      "pose_noise) or 'rgbd' (each attempt a frame of the true table rendered by the cell's camera,\n"
+      "camera a mog.Camera or dict, default 0.85 m overhead, and perceived). The GIL is released\n"
+      "while planning.");
 }
 
 }  // namespace mog::python

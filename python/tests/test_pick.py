@@ -199,3 +199,20 @@ def test_the_planner_told_the_pose_error_is_the_cli_run(table, cli_json, tmp_pat
         mog.pick(table, pose_sigma=(0.001, -1.0))
     with pytest.raises(ValueError, match="ranking"):
         mog.pick(table, ranking="luck")
+
+
+def test_picking_from_rendered_frames_is_the_cli_run(table, cli_json, tmp_path):
+    path = tmp_path / "table.json"
+    table.save(str(path))
+    run = mog.pick(table, max_attempts=2, perception="rgbd", seed=3)
+    expected = cli_json("pick", "--scene", path, "--max-attempts", 2, "--perception", "rgbd", "--seed", 3, "--quiet")
+    timing = RUN_TIMING | {"render_time_s", "perception_time_s"}
+    assert without_timing(run.to_dict(), timing) == without_timing(expected, timing)
+    assert run.options["perception"]["camera"]["width"] == 640
+    assert run.attempts >= 1 and run.successful_attempts >= 1
+    with pytest.raises(ValueError, match="^pose_noise: is the other camera model"):
+        mog.pick(table, perception="rgbd", pose_noise=(0.001, 0.01))
+    with pytest.raises(ValueError, match="^perception: must be"):
+        mog.pick(table, perception="lidar")
+    with pytest.raises(ValueError, match="^camera: is the RGB-D camera's"):
+        mog.pick(table, camera=mog.Camera.default())
