@@ -692,6 +692,47 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
       others.push_back(refined[i].type->footprint.transformed(refined[i].pose));
     }
     detail::refine_poses(pts, objs, others, ropt);
+    // rival types: pentagons and hexagons of the same colour and height and a similar
+    // size (the pink pentagon and hexagon, the two red hexagons), which the coarse search
+    // tells apart less surely than the fit on the points does
+    for (std::size_t k = 0; k < members.size(); ++k) {
+      const std::size_t t = chosen[members[k]].type;
+      std::vector<geom::ConvexPolygon> blockers = others;
+      for (std::size_t j = 0; j < objs.size(); ++j) {
+        if (j != k) blockers.push_back(objs[j].type->footprint.transformed(objs[j].pose));
+      }
+      double best_cost = -1.0;
+      for (std::size_t rival = 0; rival < all_types.size(); ++rival) {
+        const ShapeType& rt = all_types[rival];
+        const double ratio = rt.footprint.area() / all_types[t].footprint.area();
+        if (rival == t || type_colour[rival] != type_colour[t] || std::abs(rt.height_m - all_types[t].height_m) > height_tol ||
+            ratio < 0.75 || ratio > 1.33 || rt.footprint.size() < 5 || all_types[t].footprint.size() < 5) {
+          continue;
+        }
+        if (expected != nullptr && chosen[members[k]].expected) {
+          // the expected counts hold: the rival must have an expected copy left
+          const auto wanted = std::count(expected_type.begin(), expected_type.end(), rival);
+          const auto taken = std::count_if(chosen.begin(), chosen.end(), [&](const detail::Placement& c) {
+            return c.expected && c.type == rival;
+          });
+          if (taken >= wanted) continue;
+        }
+        const double rival_reach = std::max(rt.radius_m, all_types[t].radius_m) + 0.006;
+        if (best_cost < 0.0) best_cost = detail::fit_cost(pts, all_types[t], objs[k].pose, blockers, rival_reach, ropt);
+        const int starts = std::max(1, static_cast<int>(std::lround(rt.period_rad() / 0.2)));
+        for (int st = 0; st < starts; ++st) {
+          std::vector<detail::RefineObject> alt{
+              {&rt, {objs[k].pose.x, objs[k].pose.y, objs[k].pose.theta + st * rt.period_rad() / starts}}};
+          detail::refine_poses(pts, alt, blockers, ropt);
+          const double c = detail::fit_cost(pts, rt, alt[0].pose, blockers, rival_reach, ropt);
+          if (c < 0.8 * best_cost) {
+            best_cost = c;
+            objs[k] = alt[0];
+            chosen[members[k]].type = rival;
+          }
+        }
+      }
+    }
     for (std::size_t k = 0; k < members.size(); ++k) refined[members[k]] = objs[k];
   }
 

@@ -204,15 +204,18 @@ void curvature(const Problem& pr, const geom::Pose2& at, RefineObject& out) {
   }
 }
 
+// `reach_m` < 0: the type's radius and 6 mm, points near the outline only (the
+// refinement); else every point within reach_m (fit_cost).
 Problem problem_for(std::span<const RefinePoint> points, std::vector<RefineObject>& objects, std::size_t i,
-                    std::span<const geom::ConvexPolygon> others, const RefineOptions& opt) {
+                    std::span<const geom::ConvexPolygon> others, const RefineOptions& opt, double reach_m = -1.0) {
   Problem pr;
   pr.points = points;
   pr.type = objects[i].type;
   pr.opt = &opt;
   const ShapeType& t = *objects[i].type;
   const Vec2 c = objects[i].pose.position();
-  const double reach = t.radius_m + 0.006;
+  const bool band_only = reach_m < 0.0;
+  const double reach = band_only ? t.radius_m + 0.006 : reach_m;
   std::vector<Edges> neighbours;
   for (std::size_t j = 0; j < objects.size(); ++j) {
     if (j == i) continue;
@@ -230,7 +233,7 @@ Problem problem_for(std::span<const RefinePoint> points, std::vector<RefineObjec
     if (std::abs(p.x - c.x) > reach || std::abs(p.y - c.y) > reach) continue;
     // points deep inside or far outside weigh nothing for moves of a few millimetres
     const double s0 = signed_distance(self, p.x, p.y);
-    if (s0 > 0.005 || s0 < -0.005) continue;
+    if (band_only && (s0 > 0.005 || s0 < -0.005)) continue;
     std::uint8_t role = 0;
     if (p.kind == PointKind::edge) {
       role = 2;
@@ -257,6 +260,13 @@ Problem problem_for(std::span<const RefinePoint> points, std::vector<RefineObjec
 }
 
 }  // namespace
+
+double fit_cost(std::span<const RefinePoint> points, const ShapeType& type, const geom::Pose2& pose,
+                std::span<const geom::ConvexPolygon> others, double reach_m, const RefineOptions& options) {
+  std::vector<RefineObject> one{{&type, pose}};
+  const Problem pr = problem_for(points, one, 0, others, options, reach_m);
+  return pr.cost(pose);
+}
 
 void refine_poses(std::span<const RefinePoint> points, std::vector<RefineObject>& objects,
                   std::span<const geom::ConvexPolygon> others, const RefineOptions& options) {

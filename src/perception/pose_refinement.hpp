@@ -48,6 +48,13 @@ struct RefineOptions {
   int iterations = 120;              ///< Nelder-Mead iterations per object and sweep
 };
 
+/// The fit's cost of footprint `type` at `pose` over every point within `reach_m` of its
+/// centroid (the same points for any type, so that two types' costs compare): the
+/// refinement's hinge terms, `others` (fixed neighbours' footprints) covering their top
+/// points and blocking overlap.
+double fit_cost(std::span<const RefinePoint> points, const ShapeType& type, const geom::Pose2& pose,
+                std::span<const geom::ConvexPolygon> others, double reach_m, const RefineOptions& options);
+
 /// Refines `objects` (all of one neighbourhood; each moves with the others fixed, in
 /// sweeps) against `points`; `others` are fixed footprints nearby (world frame) that
 /// they must not overlap.
