@@ -253,7 +253,6 @@ std::vector<Placement> search_blob(const Grid& g, std::span<const Blob> blobs, s
       }
     }
   }
-  (void)reach;
 
   // the blob's outlines, and those of its tops without its low cells (gaps between
   // neighbours)
