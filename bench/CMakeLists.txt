@@ -39,3 +39,11 @@ if(TARGET mog_synthetic_frames)
   target_link_libraries(bench_perception PRIVATE mog::perception mog::experiments mog::io mog_synthetic_frames benchmark::benchmark)
   mog_warnings(bench_perception)
 endif()
+# the cell's camera: time per frame in software OpenGL (docs/perception.md).
+add_executable(bench_camera camera_bench.cpp)
+target_link_libraries(bench_camera PRIVATE mog::physics mog::io benchmark::benchmark)
+mog_warnings(bench_camera)
+# the landing risk's cost per candidate, and planning per attempt with it (docs/design.md).
+add_executable(bench_landing_risk landing_risk_bench.cpp)
+target_link_libraries(bench_landing_risk PRIVATE mog::pick mog::io mog::experiments benchmark::benchmark)
+mog_warnings(bench_landing_risk)

@@ -1,4 +1,4 @@
-# One static library per module (see ARCHITECTURE.md), each with a mog:: alias.
+# One static library per module (see docs/architecture.md), each with a mog:: alias.
 
 function(mog_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
@@ -15,10 +15,15 @@ function(mog_module name)
   mog_warnings(mog_${name})
 endfunction()
 
+find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math's Owen's T function
+
 mog_module(geom SOURCES
   geom/convex_polygon.cpp
   geom/polygon_ops.cpp
+  geom/gaussian_mass.cpp
   geom/antipodal.cpp)
+# used by sources only, so not a dependency of the installed package.
+target_link_libraries(mog_geom PRIVATE $<BUILD_INTERFACE:Boost::headers>)
 
 mog_module(model DEPS mog::geom SOURCES
   model/input_error.cpp
@@ -31,7 +36,9 @@ mog_module(model DEPS mog::geom SOURCES
   model/transform3.cpp
   model/camera.cpp)
 
-# images and perception: OpenCV's codecs and image processing, private to src/perception.
+# images, private to src/perception: OpenCV's image processing and geometry, libpng for the
+# PNG codec (OpenCV's imgcodecs would load GDAL and some 130 libraries into every process:
+# perception/png_codec.cpp).
 mog_module(perception DEPS mog::model SOURCES
   perception/png_codec.cpp
   perception/table_plane.cpp
@@ -41,7 +48,7 @@ mog_module(perception DEPS mog::model SOURCES
   perception/assignment.cpp
   perception/perceiver.cpp
   perception/overlay.cpp)
-target_link_libraries(mog_perception PRIVATE opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
+target_link_libraries(mog_perception PRIVATE opencv_core opencv_imgproc opencv_calib3d PNG::PNG)
 
 mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/builtin_success_model.cpp
   ${PROJECT_SOURCE_DIR}/data/models/success_model.txt mog::grasp builtin_success_model_text)
@@ -54,6 +61,7 @@ mog_module(grasp DEPS mog::model SOURCES
   grasp/features.cpp
   grasp/success_model.cpp
   grasp/ranking.cpp
+  grasp/landing_risk.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_success_model.cpp)
 
 mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/builtin_library.cpp
@@ -73,9 +81,12 @@ mog_module(io DEPS mog::model mog::grasp mog::plan mog::pick mog::perception nlo
   io/grasp_json.cpp
   io/plan_json.cpp
   io/pick_json.cpp
+  io/robot_json.cpp
+  io/picker_json.cpp
   io/json_lines.cpp
   io/results_folder.cpp
   io/options_json.cpp
+  io/rgbd_camera_json.cpp
   io/perception_json.cpp
   io/camera_json.cpp
   io/rgbd_files.cpp
@@ -112,7 +123,8 @@ mog_module(experiments DEPS mog::plan mog::pick mog::io mog::viz SOURCES
   experiments/registry.cpp
   experiments/ranking_fit.cpp
   experiments/robustness_experiment.cpp
-  experiments/perception_metrics.cpp)
+  experiments/perception_metrics.cpp
+  experiments/perception_experiment.cpp)
 
 # Debian's MuJoCo 2.2.2 package exports /usr/include/libqhull_r/, which exists only with
 # libqhull-dev; MuJoCo's public headers need none of it, so drop the dangling path.
@@ -140,10 +152,13 @@ mog_module(plan DEPS mog::physics SOURCES
   plan/grasp_verifier.cpp)
 target_link_libraries(mog_plan PRIVATE Threads::Threads)
 
-mog_module(pick DEPS mog::plan SOURCES
+mog_module(pick DEPS mog::plan mog::perception SOURCES
   pick/object_groups.cpp
   pick/observation.cpp
+  pick/cell_observer.cpp
   pick/picking.cpp
+  pick/picker.cpp
+  pick/simulated_cell.cpp
   pick/robot.cpp)
 target_link_libraries(mog_experiments PRIVATE Threads::Threads)
 

@@ -18,6 +18,11 @@
 
 namespace mog::cli {
 
+namespace {
+// MOG_VERSION is CMake's project(VERSION), defined by apps/CMakeLists.txt.
+constexpr const char* kVersionLine = "mog " MOG_VERSION;
+}  // namespace
+
 model::ObjectLibrary Context::library() const { return io::load_library(library_files); }
 
 model::Scene Context::scene(const std::string& path, const model::ObjectLibrary& lib) const {
@@ -37,15 +42,18 @@ ObservedScene Context::observe(const std::string& path, const model::ObjectLibra
   ObservedScene s{path.empty() ? io::parse_observation(io::default_scene_text(), "<default scene>", lib, options)
                                : io::load_observation(path, lib, options),
                   options.overlap_tolerance_m};
-  if (err != nullptr) {
-    for (const model::PoseAdjustment& a : s.resolved.adjustments) {
-      char mm[32];
-      std::snprintf(mm, sizeof mm, "%.3f mm", 1e3 * a.distance_m);
-      *err << "mog: note: moved object \"" << s.resolved.scene.object(a.index).id() << "\" by " << mm
-           << " to separate overlapping objects\n";
-    }
-  }
+  note_adjustments(s.resolved);
   return s;
+}
+
+void Context::note_adjustments(const model::ResolvedObservation& resolved) const {
+  if (err == nullptr) return;
+  for (const model::PoseAdjustment& a : resolved.adjustments) {
+    char mm[32];
+    std::snprintf(mm, sizeof mm, "%.3f mm", 1e3 * a.distance_m);
+    *err << "mog: note: moved object \"" << resolved.scene.object(a.index).id() << "\" by " << mm
+         << " to separate overlapping objects\n";
+  }
 }
 
 void ObservedScene::report_into(io::Json& result) const {
@@ -86,6 +94,15 @@ void add_pose_sigma_flag(CLI::App& cmd, std::string& text) {
       ->type_name("SXY,STH");
 }
 
+void add_landing_risk_flag(CLI::App& cmd, double& limit) {
+  cmd.add_option("--landing-risk", limit,
+                 "when poses are uncertain (--pose-sigma, or objects' own pose sigmas), skip candidates whose open "
+                 "jaws land on an object with a larger probability (1: none skipped)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->type_name("P")
+      ->capture_default_str();
+}
+
 std::optional<model::PoseSigma> pose_sigma_of(const std::string& text) {
   if (text.empty()) return std::nullopt;
   const std::size_t comma = text.find(',');
@@ -102,6 +119,7 @@ model::ObservationOptions observation_options(const ObservationFlags& f) {
   model::ObservationOptions o;
   if (!f.overlap_tolerance.empty()) {
     o.overlap_tolerance_m = io::parse_double(f.overlap_tolerance, "--overlap-tolerance");
+    o.object_sigmas = false;  // the tolerance given holds for every pair
     if (o.overlap_tolerance_m < 0.0 || o.overlap_tolerance_m > model::kMaxOverlapTolerance) {
       throw InputError("--overlap-tolerance", {},
                        "must be a length in [0, " + format_number(model::kMaxOverlapTolerance) + "] m, got " +
@@ -109,6 +127,7 @@ model::ObservationOptions observation_options(const ObservationFlags& f) {
     }
   } else if (const auto sigma = pose_sigma_of(f.pose_sigma)) {
     o.overlap_tolerance_m = model::overlap_tolerance_for(*sigma);
+    o.pose_sigma = *sigma;
   }
   return o;
 }
@@ -179,7 +198,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                "mog"};
   app.require_subcommand(1);
   app.fallthrough();
-  app.set_version_flag("--version", "mog 0.1.0");
+  app.set_version_flag("--version", kVersionLine);
   Context ctx;
   ctx.out = &out;
   ctx.err = &err;
@@ -193,6 +212,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_check_command(app, ctx, action);
   add_candidates_command(app, ctx, action);
   add_plan_command(app, ctx, action);
+  add_next_command(app, ctx, action);
   add_pick_command(app, ctx, action);
   add_experiment_command(app, ctx, action);
   add_demo_command(app, ctx, action);
@@ -208,7 +228,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       out << app.help("", CLI::AppFormatMode::All);
       return kExitOk;
     } catch (const CLI::CallForVersion&) {
-      out << "mog 0.1.0\n";
+      out << kVersionLine << '\n';
       return kExitOk;
     } catch (const CLI::ParseError& e) {
       // CLI11 says "A subcommand is required" for a misspelt command: name it instead.

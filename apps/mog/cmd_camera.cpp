@@ -1,7 +1,8 @@
 // mog camera: the picking cell's RGB-D camera. `camera render` writes the frame it takes
 // of a table (color.png, depth.png, camera.json); `camera default` prints its default
-// camera file.
+// camera file; `camera validate` reads a frame's files.
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 
@@ -25,6 +26,13 @@ struct CameraRenderFlags {
   std::string table_color;
   bool no_noise = false;
   std::string gl = "auto";
+};
+
+struct CameraValidateFlags {
+  std::string dir;
+  std::string color;
+  std::string depth;
+  std::string camera;
 };
 
 struct CameraDefaultFlags {
@@ -69,16 +77,17 @@ void add_render(CLI::App& parent, Context& ctx, Action& action) {
   cmd->add_option("--out", f->out, "folder for color.png, depth.png and camera.json (created if missing)")
       ->type_name("DIR")
       ->required();
-  cmd->add_option("--seed", f->seed, "seed of the sensor noise (a non-negative integer)")->capture_default_str();
+  cmd->add_option("--seed", f->seed, "seed of the sensor noise (a non-negative integer)")->type_name("N")->capture_default_str();
   cmd->add_option("--camera", f->camera, "camera JSON file (default: `mog camera default`, 0.85 m above the table's centre)")
       ->type_name("CAM.json");
-  cmd->add_option("--lighting", f->lighting, "lighting preset: " + lighting_names())->capture_default_str();
+  cmd->add_option("--lighting", f->lighting, "lighting preset: " + lighting_names())->type_name("PRESET")->capture_default_str();
   cmd->add_option("--table-color", f->table_color, "colour of the table top: #rrggbb or a colour name (default " +
                       model::to_hex(physics::CameraRenderOptions{}.table_color) + ")")
       ->type_name("C");
   cmd->add_flag("--no-noise", f->no_noise, "ideal images: no sensor noise, dropouts or holes (depth still in depth_scale units)");
   cmd->add_option("--gl", f->gl,
                   "OpenGL backend: auto (the MOG_GL environment variable when set, else EGL, then OSMesa), egl or osmesa")
+      ->type_name("BACKEND")
       ->capture_default_str();
   cmd->callback([&ctx, &action, f] {
     action = [&ctx, f] {
@@ -131,6 +140,45 @@ void add_default(CLI::App& parent, Context& ctx, Action& action) {
   });
 }
 
+void add_validate(CLI::App& parent, Context& ctx, Action& action) {
+  CLI::App* cmd = parent.add_subcommand("validate", "Read an RGB-D frame's files and print what they hold, or the error with exit code 2");
+  auto f = std::make_shared<CameraValidateFlags>();
+  cmd->add_option("DIR", f->dir, "folder holding color.png, depth.png and camera.json");
+  cmd->add_option("--color", f->color, "the colour image (default DIR/color.png)")->type_name("FILE.png");
+  cmd->add_option("--depth", f->depth, "the depth image (default DIR/depth.png)")->type_name("FILE.png");
+  cmd->add_option("--camera", f->camera, "the camera file (default DIR/camera.json)")->type_name("FILE.json");
+  cmd->callback([&ctx, &action, f] {
+    action = [&ctx, f] {
+      const auto path = [&](const std::string& given, const char* name, const char* flag) {
+        if (!given.empty()) return given;
+        if (f->dir.empty()) throw InputError(flag, {}, "is required without a frame folder DIR");
+        return (std::filesystem::path(f->dir) / name).string();
+      };
+      const std::string color = path(f->color, io::kColorFile, "--color");
+      const std::string depth = path(f->depth, io::kDepthFile, "--depth");
+      const std::string camera = path(f->camera, io::kCameraFile, "--camera");
+      const model::RgbdFrame frame = io::load_rgbd_frame(color, depth, camera);
+      std::size_t readings = 0;
+      std::uint16_t lo = 0xffff;
+      std::uint16_t hi = 0;
+      for (const std::uint16_t d : frame.depth) {
+        if (d == 0) continue;
+        ++readings;
+        lo = std::min(lo, d);
+        hi = std::max(hi, d);
+      }
+      io::Json result = io::Json::object();
+      result["color"] = color;
+      result["depth"] = depth;
+      result["camera"] = io::camera_to_json(frame.camera);
+      result["depth_readings"] = static_cast<double>(readings) / static_cast<double>(frame.pixels());
+      result["depth_range_m"] = readings == 0 ? io::Json(nullptr)
+                                              : io::Json{lo * frame.camera.depth_scale, hi * frame.camera.depth_scale};
+      ctx.print(result);
+    };
+  });
+}
+
 }  // namespace
 
 void add_camera_command(CLI::App& app, Context& ctx, Action& action) {
@@ -138,6 +186,7 @@ void add_camera_command(CLI::App& app, Context& ctx, Action& action) {
   camera->require_subcommand(1);
   add_render(*camera, ctx, action);
   add_default(*camera, ctx, action);
+  add_validate(*camera, ctx, action);
 }
 
 }  // namespace mog::cli

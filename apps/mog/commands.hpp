@@ -15,6 +15,7 @@
 #include "mog/io/json_read.hpp"
 #include "mog/io/parse_text.hpp"
 #include "mog/physics/grasp_simulator.hpp"
+#include "mog/physics/camera_renderer.hpp"
 #include "mog/physics/picking_cell.hpp"
 #include "mog/pick/picking.hpp"
 #include "mog/model/object_shape.hpp"
@@ -36,6 +37,8 @@ void add_overlap_flags(CLI::App& cmd, ObservationFlags& flags);
 /// --pose-sigma SXY,STH (m, rad): the standard deviation of the observation's position
 /// (each of x and y) and yaw error.
 void add_pose_sigma_flag(CLI::App& cmd, std::string& text);
+/// --landing-risk P: the planner's landing limit (plan::PlannerOptions::max_landing_risk).
+void add_landing_risk_flag(CLI::App& cmd, double& limit);
 /// The sigma of a --pose-sigma value; nullopt when empty. Throws InputError naming the flag.
 std::optional<model::PoseSigma> pose_sigma_of(const std::string& text);
 /// The options the flags ask for: --overlap-tolerance when given, else the tolerance of
@@ -64,6 +67,8 @@ struct Context {
   /// noted on `err`, one line each.
   [[nodiscard]] ObservedScene observe(const std::string& path, const model::ObjectLibrary& library,
                                       const ObservationFlags& flags) const;
+  /// Notes each object the observation's resolution moved on `err`, one line each.
+  void note_adjustments(const model::ResolvedObservation& resolved) const;
   /// Writes a result document to `out`, pretty-printed.
   void print(const io::Json& result) const;
 };
@@ -100,6 +105,22 @@ struct PhysicsFlags {
 void add_physics_flags(CLI::App& cmd, PhysicsFlags& flags);
 physics::PhysicsOptions physics_options(const PhysicsFlags& flags);
 
+/// How the cell's RGB-D camera sees its table: --camera, --lighting, --table-color,
+/// --no-noise, --gl (mog camera render, and picking runs with --perception rgbd).
+struct CameraLookFlags {
+  std::string camera;                 ///< camera JSON file; empty: model::overhead_camera()
+  std::string lighting = "overhead";
+  std::string table_color;            ///< empty: the renderer's default
+  bool no_noise = false;
+  std::string gl = "auto";
+};
+/// Adds the flags; `what` says in the help which run they are for.
+void add_camera_look_flags(CLI::App& cmd, CameraLookFlags& flags);
+/// The render options of the flags; throws InputError naming the flag.
+physics::CameraRenderOptions camera_render_options(const CameraLookFlags& flags);
+/// The camera of the flags: the file, or the default overhead camera.
+model::CameraModel camera_of(const CameraLookFlags& flags);
+
 /// Flags of a picking run, shared by pick, demo and experiment picking.
 struct PickRunFlags {
   std::string mode = "multi";
@@ -114,12 +135,18 @@ struct PickRunFlags {
   double arm_speed_mps = 0.5;
   std::string ranking = "predicted";
   std::string pose_sigma;  ///< the planner's --pose-sigma; empty: none
+  std::string perception = "pose-noise";  ///< --perception: the cell's camera model
+  CameraLookFlags look;    ///< the RGB-D camera's view and the cell's look
+  double landing_risk = plan::kDefaultMaxLandingRisk;  ///< the planner's --landing-risk
   CandidateFlags candidates;
   PhysicsFlags physics;
 };
 /// The flags of `flags`; --mode and --threads only for `one_run` (mog pick): an
-/// experiment runs both modes, and its --threads runs tables at once.
-void add_pick_run_flags(CLI::App& cmd, PickRunFlags& flags, bool one_run);
+/// experiment runs both modes, and its --threads runs tables at once. The simulated
+/// cell's flags (--plant-*, --arm-speed) only with `plant` (not for mog next).
+void add_pick_run_flags(CLI::App& cmd, PickRunFlags& flags, bool one_run, bool plant = true);
+/// --robot FILE: the robot block (io/robot_json.hpp).
+void add_robot_flag(CLI::App& cmd, std::string& file);
 /// The run's options; throws InputError for a bad --pose-noise or --seed.
 pick::PickingOptions picking_options(const PickRunFlags& flags);
 physics::CellOptions cell_options(const PickRunFlags& flags);
@@ -171,6 +198,7 @@ void add_demo_command(CLI::App& app, Context& ctx, Action& action);
 void add_check_command(CLI::App& app, Context& ctx, Action& action);
 void add_candidates_command(CLI::App& app, Context& ctx, Action& action);
 void add_plan_command(CLI::App& app, Context& ctx, Action& action);
+void add_next_command(CLI::App& app, Context& ctx, Action& action);
 void add_experiment_command(CLI::App& app, Context& ctx, Action& action);
 void add_camera_command(CLI::App& app, Context& ctx, Action& action);
 void add_perceive_command(CLI::App& app, Context& ctx, Action& action);
@@ -193,5 +221,6 @@ void add_verdicts_command(CLI::App& experiment, Context& ctx, Action& action);
 void add_scenes_command(CLI::App& experiment, Context& ctx, Action& action);
 /// `experiment picking`, registered on the `experiment` subcommand.
 void add_picking_experiment_command(CLI::App& experiment, Context& ctx, Action& action);
+void add_perception_experiment_command(CLI::App& experiment, Context& ctx, Action& action);
 
 }  // namespace mog::cli

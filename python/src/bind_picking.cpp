@@ -12,7 +12,10 @@
 #include "mog/io/pick_json.hpp"
 #include "mog/io/scene_json.hpp"
 #include "mog/model/input_error.hpp"
+#include "mog/io/camera_json.hpp"
+#include "mog/model/camera.hpp"
 #include "mog/model/pose_noise.hpp"
+#include "mog/pick/simulated_cell.hpp"
 
 namespace mog::python {
 
@@ -56,6 +59,39 @@ model::PoseSigma pose_noise_arg(const py::handle& noise) {
 }
 
 }  // namespace
+
+pick::PickingOptions picking_options_arg(const std::string& mode, const py::object& seed, const py::object& pose_noise,
+                                         double motion_time, std::int64_t max_attempts, double time_limit, std::int64_t threads,
+                                         std::int64_t positions, std::int64_t orientations, const std::string& scheme,
+                                         const std::string& criterion, const std::string& ranking, const py::object& pose_sigma) {
+  pick::PickingOptions o;
+  const auto parsed = pick::parse_pick_mode(mode);
+  if (!parsed) throw InputError("mode", {}, "unknown mode \"" + mode + "\" (known: multi, single)");
+  o.mode = *parsed;
+  o.planner.candidates = candidate_options_arg(positions, orientations, scheme, seed);
+  o.planner.seed = o.planner.candidates.seed;
+  o.planner.threads = ranged_count("threads", threads, 1, 256);
+  o.planner.ranking = ranking_arg(ranking);
+  o.planner.pose_sigma = pose_sigma_arg(pose_sigma);
+  o.planner_physics.criterion = criterion_arg(criterion);
+  o.seed = o.planner.candidates.seed;
+  o.camera.noise = pose_noise_arg(pose_noise);
+  o.camera.resolve = pick::camera_observation_options(o.camera.noise);
+  o.motion_time_s = ranged("motion_time", motion_time, 0.0, 3600.0);
+  o.max_attempts = ranged_count("max_attempts", max_attempts, 1, 100000);
+  o.time_limit_s = ranged("time_limit", time_limit, 0.0, 1e7);
+  return o;
+}
+
+physics::CellOptions cell_options_arg(double object_friction, double table_friction, double jaw_friction, double arm_speed) {
+  physics::CellOptions c = physics::default_cell_options();
+  c.physics.object_friction = ranged("plant_object_friction", object_friction, 0.0, 5.0);
+  c.physics.object_lift_friction = c.physics.object_friction;
+  c.physics.table_friction = ranged("plant_table_friction", table_friction, 0.0, 5.0);
+  c.physics.jaw_friction = ranged("plant_jaw_friction", jaw_friction, 0.0, 5.0);
+  c.arm_speed_mps = ranged("arm_speed", arm_speed, 0.01, 5.0);
+  return c;
+}
 
 void bind_picking(py::module_& m) {
   py::class_<ExecutionRef>(m, "Execution", "What the picking cell did with one grasp: the 'execution' of an attempt.")
@@ -101,6 +137,12 @@ void bind_picking(py::module_& m) {
       .def_property_readonly("reason", [](const AttemptRef& a) { return a.get().execution.reason; }, "Why nothing was picked; '' otherwise.")
       .def_property_readonly("planning_time_s", [](const AttemptRef& a) { return a.get().planning_time_s; },
                              "Planning of every group tried in this attempt (s).")
+      .def_property_readonly("landing_risk", [](const AttemptRef& a) { return a.get().landing_risk; },
+                             "With pose_sigma: the planner's probability that the grasp's open jaws land on an\n"
+                             "object; else None.")
+      .def_property_readonly("landing_limit_lifted", [](const AttemptRef& a) { return a.get().landing_limit_lifted; },
+                             "Whether no group had a grasp within the landing limit, so the grasp is that of the\n"
+                             "group closest to free space, planned without it.")
       .def_property_readonly("motion_time_s", [](const AttemptRef& a) { return a.get().motion_time_s; },
                              "The arm's motion time counted for it (s).")
       .def_property_readonly("groups_planned", [](const AttemptRef& a) { return a.get().groups_planned; },
@@ -191,39 +233,52 @@ void bind_picking(py::module_& m) {
          const py::object& pose_noise, double motion_time, std::int64_t max_attempts, double time_limit, std::int64_t threads,
          std::int64_t positions, std::int64_t orientations, const std::string& scheme, const std::string& criterion_name,
          double object_friction, double table_friction, double jaw_friction, double arm_speed, bool record,
-         const std::string& ranking, const py::object& pose_sigma) {
+         const std::string& ranking, const py::object& pose_sigma, double landing_risk, const py::object& cell, const py::object& robot,
+         const std::string& perception, const py::object& camera) {
         // the checks and ranges of `mog pick`'s flags, named by the keywords.
+        auto p = std::make_shared<Picking>();
+        pick::PickingOptions& o = p->options;
+        o = picking_options_arg(mode, seed, pose_noise, motion_time, max_attempts, time_limit, threads, positions, orientations,
+                                scheme, criterion_name, ranking, pose_sigma);
+        o.planner.max_landing_risk = ranged("landing_risk", landing_risk, 0.0, 1.0);
+        const std::optional<pick::CameraKind> kind = pick::parse_camera_kind(perception);
+        if (!kind) throw InputError("perception", {}, "must be \"pose-noise\" or \"rgbd\", got \"" + perception + "\"");
+        o.camera.kind = *kind;
+        if (*kind == pick::CameraKind::rgbd) {
+          if (!o.camera.noise.exact()) throw InputError("pose_noise", {}, "is the other camera model: not with perception=\"rgbd\"");
+          if (py::isinstance<model::CameraModel>(camera)) {
+            o.camera.rgbd.camera = camera.cast<model::CameraModel>();
+          } else if (!camera.is_none()) {
+            o.camera.rgbd.camera = io::camera_from_json(to_json(camera, "camera"), "camera");
+          }
+        } else if (!camera.is_none()) {
+          throw InputError("camera", {}, "is the RGB-D camera's: give it with perception=\"rgbd\"");
+        }
+        if (!robot.is_none()) o.robot = robot.cast<pick::Robot>();
+        const physics::CellOptions cell_options = cell_options_arg(object_friction, table_friction, jaw_friction, arm_speed);
+        p->layout = cell_options.layout;
+        if (!cell.is_none()) {
+          // a user's camera and arm: the simulated cell's settings are not theirs.
+          if (scene_arg) throw InputError("scene", {}, "cannot be combined with cell= (the cell holds the table)");
+          if (record) throw InputError("record", {}, "needs the simulated cell's true table: not with cell=");
+          const physics::CellOptions defaults = physics::default_cell_options();
+          if (cell_options.physics.object_friction != defaults.physics.object_friction ||
+              cell_options.physics.table_friction != defaults.physics.table_friction ||
+              cell_options.physics.jaw_friction != defaults.physics.jaw_friction ||
+              cell_options.arm_speed_mps != defaults.arm_speed_mps) {
+            throw InputError("cell", {}, "plant_*_friction and arm_speed set the simulated cell: give them to mog.SimulatedCell");
+          }
+          p->result = run_on_cell(cell, o);
+          return p;
+        }
         const ScenePtr table = scene_arg ? ScenePtr(scene_arg)
                                          : std::make_shared<const model::Scene>(io::parse_scene(
                                                io::default_table_text(), "<default table>", io::builtin_library()));
-        auto p = std::make_shared<Picking>();
-        pick::PickingOptions& o = p->options;
-        const auto parsed = pick::parse_pick_mode(mode);
-        if (!parsed) throw InputError("mode", {}, "unknown mode \"" + mode + "\" (known: multi, single)");
-        o.mode = *parsed;
-        o.planner.candidates = candidate_options_arg(positions, orientations, scheme, seed);
-        o.planner.seed = o.planner.candidates.seed;
-        o.planner.threads = ranged_count("threads", threads, 1, 256);
-        o.planner.ranking = ranking_arg(ranking);
-        o.planner.pose_sigma = pose_sigma_arg(pose_sigma);
-        o.planner_physics.criterion = criterion_arg(criterion_name);
-        o.seed = o.planner.candidates.seed;
-        o.camera.noise = pose_noise_arg(pose_noise);
-        o.camera.resolve = pick::camera_observation_options(o.camera.noise);
-        o.motion_time_s = ranged("motion_time", motion_time, 0.0, 3600.0);
-        o.max_attempts = ranged_count("max_attempts", max_attempts, 1, 100000);
-        o.time_limit_s = ranged("time_limit", time_limit, 0.0, 1e7);
+        if (o.robot) pick::validate_drop_over_bin(*o.robot, cell_options.layout, "robot");
         o.record = record;
-        physics::CellOptions cell = physics::default_cell_options();
-        cell.physics.object_friction = ranged("plant_object_friction", object_friction, 0.0, 5.0);
-        cell.physics.object_lift_friction = cell.physics.object_friction;
-        cell.physics.table_friction = ranged("plant_table_friction", table_friction, 0.0, 5.0);
-        cell.physics.jaw_friction = ranged("plant_jaw_friction", jaw_friction, 0.0, 5.0);
-        cell.arm_speed_mps = ranged("arm_speed", arm_speed, 0.01, 5.0);
-        p->layout = cell.layout;
         {
           py::gil_scoped_release release;
-          const std::unique_ptr<physics::PickingCell> plant = physics::make_mujoco_cell(*table, cell);
+          const std::unique_ptr<physics::PickingCell> plant = physics::make_mujoco_cell(*table, cell_options);
           p->result = pick::run_picking(*plant, o);
         }
         return p;
@@ -233,7 +288,8 @@ void bind_picking(py::module_& m) {
       py::arg("positions") = 70, py::arg("orientations") = 7, py::arg("scheme") = "grid", py::arg("criterion") = "lift",
       py::arg("plant_object_friction") = 0.3, py::arg("plant_table_friction") = 0.3, py::arg("plant_jaw_friction") = 0.8,
       py::arg("arm_speed") = 0.5, py::arg("record") = false, py::arg("ranking") = "predicted",
-      py::arg("pose_sigma") = py::none(),
+      py::arg("pose_sigma") = py::none(), py::arg("landing_risk") = plan::kDefaultMaxLandingRisk, py::arg("cell") = py::none(), py::arg("robot") = py::none(),
+      py::arg("perception") = "pose-noise", py::arg("camera") = py::none(),
       "Clears the table `scene` (None: the built-in 33-object paper table) in the simulated picking\n"
       "cell, as `mog pick`: mode 'multi' (the paper's picking system, Alg. 1: the largest object\n"
       "groups first) or 'single' (the baseline). seed: the camera's noise, the baseline's draws and\n"
@@ -241,9 +297,17 @@ void bind_picking(py::module_& m) {
       "time per attempt for PPH (s); max_attempts, time_limit (s, 0: none); threads: planner\n"
       "simulations at once (the run does not change); positions, orientations, scheme, criterion: the\n"
       "planner's; ranking: the planner's 'predicted' (mog's) or 'area' (the paper's); pose_sigma:\n"
-      "(sxy, stheta) told to the planner (m, rad), which then ranks and verifies on perturbed\n"
-      "copies; plant_*_friction, arm_speed (m/s): the cell's. record=True keeps each attempt's\n"
-      "table, observation and frames (for replay_html). The GIL is released while it runs.");
+      "(sxy, stheta) told to the planner (m, rad), which then skips grasps whose jaws land on an\n"
+      "object with a probability above landing_risk and ranks and verifies on perturbed copies; plant_*_friction, arm_speed (m/s): the cell's. record=True keeps each attempt's\n"
+      "table, observation and frames (for replay_html). robot: a mog.Robot; each attempt then\n"
+      "also gives its grasp in the robot's base frame, and the cell executes that. cell: your own\n"
+      "camera and arm instead of the simulated cell, an object with observe() -> Scene (or a scene\n"
+      "dict) and execute(step: Step) -> outcome (True/False, 'picked'/'failed', a list of the ids\n"
+      "that reached the bin, a dict like Execution.to_dict(), or None: the next observation\n"
+      "tells); the same loop and metrics run on it. perception: 'pose-noise' (the true poses plus\n"
+      "pose_noise) or 'rgbd' (each attempt a frame of the true table rendered by the cell's camera,\n"
+      "camera a mog.Camera or dict, default 0.85 m overhead, and perceived). The GIL is released\n"
+      "while planning.");
 }
 
 }  // namespace mog::python

@@ -15,5 +15,7 @@ PYBIND11_MODULE(_mog, m) {
   mog::python::bind_results(m);
   mog::python::bind_planning(m);
   mog::python::bind_picking(m);
+  mog::python::bind_camera(m);
   mog::python::bind_perception(m);
+  mog::python::bind_robot(m);
 }

@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "mog/physics/picking_cell.hpp"
+#include "mog/pick/cell_observer.hpp"
 #include "mog/pick/observation.hpp"
+#include "mog/pick/robot.hpp"
 #include "mog/plan/grasp_planner.hpp"
 
 namespace mog::pick {
@@ -30,7 +32,7 @@ enum class StopReason : std::uint8_t {
   no_grasp,        ///< the planner found no grasp for any group (or object) on the table
   attempt_limit,   ///< max_attempts reached
   time_limit,      ///< the attempts' time reached time_limit_s
-  observation,     ///< the camera's observations kept overlapping beyond the tolerance
+  observation,     ///< the camera's observations kept overlapping beyond the tolerance, or perception refused a frame
 };
 
 /// "table_clear", "no_grasp", "attempt_limit", "time_limit", "observation".
@@ -55,6 +57,9 @@ struct PickingOptions {
   std::uint64_t seed = 0;
   /// Keep each attempt's table and the cell's frames (for replays).
   bool record = false;
+  /// The robot that executes the grasps: with one, each step also gives its grasp in the
+  /// robot's base frame, and the simulated cell executes that (docs/robot.md).
+  std::optional<Robot> robot;
 };
 
 /// One attempt: a planned grasp executed in the cell.
@@ -65,14 +70,26 @@ struct AttemptRecord {
   std::size_t groups_planned = 0;        ///< groups (or objects) the planner tried in this attempt
   std::size_t simulations = 0;           ///< planner simulations over those
   double planning_time_s = 0.0;          ///< planning of every group tried in this attempt
+  /// The planner's landing risk of the grasp (when told a pose sigma, or the observation
+  /// carries its own): the predicted probability that its jaws land on an object.
+  std::optional<double> landing_risk;
+  /// Whether no group had a grasp within the planner's landing limit, so that the grasp
+  /// is that of the group whose jaws came closest to free space, planned without it.
+  bool landing_limit_lifted = false;
   double motion_time_s = 0.0;
   std::size_t objects_before = 0;        ///< on the table when the attempt was planned
   std::size_t objects_after = 0;
   double observation_adjustment_m = 0.0; ///< largest pose change resolving the observation
   physics::Execution execution;          ///< what the cell did
+  /// The grasp in the robot's base frame, when the run has a robot.
+  std::optional<RobotGrasp> robot;
   /// With record: the true table and the observation the attempt was planned on.
   std::optional<model::Scene> table;
   std::optional<model::Scene> observed;
+  /// With the RGB-D camera: what perception made of the attempt's frame, and (with
+  /// record) the estimate drawn over the frame, PNG bytes.
+  std::optional<PerceptionReport> perception;
+  std::vector<std::uint8_t> overlay_png;
 };
 
 /// A whole run.
@@ -113,11 +130,19 @@ PickingMetrics compute_metrics(const PickingResult& r);
 /// Called after each attempt with the record and the objects left on the table.
 using AttemptCallback = std::function<void(const AttemptRecord&, std::size_t objects_left)>;
 
-/// Runs Alg. 1 (or the baseline) until the table is clear or a limit is reached. The
-/// planner sees only the camera's observations of the cell, never its true state.
-/// Deterministic for a seed (timings aside), whatever planner.threads is. Throws
-/// std::invalid_argument for options out of range.
+/// Runs Alg. 1 (or the baseline) until the table is clear or a limit is reached: a
+/// Picker (pick/picker.hpp) driving the cell through its camera (SimulatedCell, seeded by
+/// options.seed). The planner sees only the camera's observations of the cell, never its
+/// true state. Deterministic for a seed (timings aside), whatever planner.threads is.
+/// Throws std::invalid_argument for options out of range.
 PickingResult run_picking(physics::PickingCell& cell, const PickingOptions& options,
                           const AttemptCallback& on_attempt = {});
+
+class Cell;
+
+/// The same loop on any camera and arm (pick/cell.hpp), e.g. a user's robot: the objects
+/// left are those of the last observation. `on_attempt` is called as each attempt is
+/// settled, with its objects_after.
+PickingResult run_picking(Cell& cell, const PickingOptions& options, const AttemptCallback& on_attempt = {});
 
 }  // namespace mog::pick
