@@ -43,7 +43,7 @@ std::vector<model::Scene> observed_tables() {
   camera.resolve = pick::camera_observation_options(camera.noise);
   for (std::uint64_t seed = 2022; seed < 2027; ++seed) {
     model::Rng rng(seed);
-    tables.push_back(pick::observe(experiments::paper_table(io::builtin_library(), seed), camera, rng).scene);
+    tables.push_back(pick::observe_poses(experiments::paper_table(io::builtin_library(), seed), camera, rng).scene);
   }
   return tables;
 }

@@ -92,6 +92,23 @@ pick::AttemptRecord attempt_from_json(const Json& j, const std::string& path) {
   a.objects_before = size_from_json(field("objects_before"), at("objects_before"));
   a.objects_after = size_from_json(field("objects_after"), at("objects_after"));
   a.observation_adjustment_m = require_number(field("observation_adjustment"), at("observation_adjustment"));
+  if (const Json* v = optional_field(j, "landing_risk")) {
+    a.landing_risk = require_number(*v, at("landing_risk"));
+    a.landing_limit_lifted = require_bool(field("landing_limit_lifted"), at("landing_limit_lifted"));
+  }
+  if (const Json* v = optional_field(j, "perception")) {
+    const std::string pp = at("perception");
+    require_object(*v, pp);
+    const auto pf = [&](const char* key) -> const Json& { return require_field(*v, key, pp); };
+    pick::PerceptionReport p;
+    p.found = size_from_json(pf("found"), path_key(pp, "found"));
+    p.missing = ids_from_json(pf("missing"), path_key(pp, "missing"));
+    p.unexpected = ids_from_json(pf("unexpected"), path_key(pp, "unexpected"));
+    p.unexplained_share = require_number(pf("unexplained_share"), path_key(pp, "unexplained_share"));
+    p.render_s = require_number(pf("render_time_s"), path_key(pp, "render_time_s"));
+    p.perceive_s = require_number(pf("perception_time_s"), path_key(pp, "perception_time_s"));
+    a.perception = std::move(p);
+  }
   a.execution = execution_from_json(field("execution"), at("execution"));
   if (has_robot_grasp(j)) a.robot = read_robot_grasp(j, path);
   return a;

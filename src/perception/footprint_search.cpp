@@ -47,7 +47,7 @@ cv::Mat evidence_maps(const Grid& g, const cv::Rect& region, int blob_label, dou
         // a dark cell: a gap or a wall, evidence of an outline
         v = {-2.0f, 1.0f, 1.0f};
       } else if (bl[gc] == blob_label) {
-        const double ch = hh[gc];
+        const double ch = static_cast<double>(hh[gc]);
         const bool top = std::abs(ch - h) <= tol;
         const bool tall = ch > h + tol;
         // a top cell in the ring: the outline runs through an object's top (a touching
@@ -83,7 +83,7 @@ void outline_segments(const cv::Mat& mask, std::vector<Segment>& out) {
     const float* x = gx.ptr<float>(r);
     const float* y = gy.ptr<float>(r);
     for (int c = 0; c < f.cols; ++c) {
-      const double gxc = x[c], gyc = y[c];
+      const double gxc = static_cast<double>(x[c]), gyc = static_cast<double>(y[c]);
       const double m2 = gxc * gxc + gyc * gyc;
       if (m2 < 0.09) continue;
       const double m = std::sqrt(m2);
@@ -234,7 +234,7 @@ std::vector<Placement> search_blob(const Grid& g, std::span<const Blob> blobs, s
   // centres worth scoring: a footprint's centroid lies at least its centre depth inside
   // it, so inside the blob (with unknown cells, when open) by about as much; `depth` is
   // each coarse cell's largest distance to the outside (m)
-  cv::Mat depth(hc, wc, CV_32F, cv::Scalar(0.0f));
+  cv::Mat depth(hc, wc, CV_32F, cv::Scalar(0.0));
   {
     cv::Mat mask(region.height, region.width, CV_8U, cv::Scalar(open ? 255 : 0));
     for (int r = inside.y; r < inside.y + inside.height; ++r) {
@@ -282,7 +282,7 @@ std::vector<Placement> search_blob(const Grid& g, std::span<const Blob> blobs, s
   const double y0 = g.y0 + region.y * g.cell;
   cv::Mat res(hc, wc, CV_32F);
   for (const double h : heights) {
-    cv::Mat fine(region.height, region.width, CV_32FC3, cv::Scalar(0.0f, 0.0f, 0.5f));
+    cv::Mat fine(region.height, region.width, CV_32FC3, cv::Scalar(0.0, 0.0, 0.5));
     evidence_maps(g, inside, label, h, tol)
         .copyTo(fine(cv::Rect(inside.x - region.x, inside.y - region.y, inside.width, inside.height)));
     cv::Mat coarse;
@@ -350,7 +350,8 @@ std::vector<Placement> search_blob(const Grid& g, std::span<const Blob> blobs, s
         for (const Peak& p : peaks) {
           // parabolic sub-cell peak
           auto sub = [&](int x, int y, int dx, int dy) {
-            const double l = res.at<float>(y - dy, x - dx), c = res.at<float>(y, x), r = res.at<float>(y + dy, x + dx);
+            const double l = static_cast<double>(res.at<float>(y - dy, x - dx)), c = static_cast<double>(res.at<float>(y, x)),
+                         r = static_cast<double>(res.at<float>(y + dy, x + dx));
             if (l < -1e8 || r < -1e8) return 0.0;
             const double den = l - 2.0 * c + r;
             return den < 0.0 ? std::clamp(0.5 * (l - r) / den, -0.5, 0.5) : 0.0;
@@ -360,7 +361,7 @@ std::vector<Placement> search_blob(const Grid& g, std::span<const Blob> blobs, s
           pl.blob = b;
           pl.pose = {x0 + (p.x + 0.5 + sub(p.x, p.y, 1, 0)) * c2, y0 + (p.y + 0.5 + sub(p.x, p.y, 0, 1)) * c2,
                      templates.angle(t, k)};
-          pl.score = p.v;
+          pl.score = static_cast<double>(p.v);
           out.push_back(pl);
         }
       }

@@ -245,8 +245,8 @@ Perceiver::Perceiver(const model::CameraModel& camera, const model::ObjectLibrar
     cv::undistortPoints(px, und, K, D, cv::noArray(), cv::noArray(),
                         cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 1e-9));
     for (std::size_t i = 0; i < n; ++i) {
-      m.ray_x[i] = und[i].x;
-      m.ray_y[i] = und[i].y;
+      m.ray_x[i] = static_cast<double>(und[i].x);
+      m.ray_y[i] = static_cast<double>(und[i].y);
     }
   } else {
     for (int v = 0; v < camera.height; ++v) {
@@ -445,7 +445,7 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
   // their colour around them (tops are flat and lit alike; a gap or a wall is not)
   fp.dark.assign(n, 0);
   if (fp.objects > 0) {
-    cv::Mat bright(H, W, CV_32F, cv::Scalar(0.0f)), mask(H, W, CV_32F, cv::Scalar(0.0f));
+    cv::Mat bright(H, W, CV_32F, cv::Scalar(0.0)), mask(H, W, CV_32F, cv::Scalar(0.0));
     for (std::size_t i = 0; i < n; ++i) {
       if (fp.cls[i] != PixelClass::object) continue;
       const std::uint8_t* c = &frame.color[3 * i];
@@ -497,7 +497,7 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
     g.rows = std::max(1, static_cast<int>(std::ceil((max_y - min_y) / g.cell)));
     cv::Mat n_obj(g.rows, g.cols, CV_32S, cv::Scalar(0)), n_tab(g.rows, g.cols, CV_32S, cv::Scalar(0));
     cv::Mat n_real(g.rows, g.cols, CV_32S, cv::Scalar(0));
-    cv::Mat sum_h(g.rows, g.cols, CV_32F, cv::Scalar(0.0f)), max_h(g.rows, g.cols, CV_32F, cv::Scalar(-1.0f));
+    cv::Mat sum_h(g.rows, g.cols, CV_32F, cv::Scalar(0.0)), max_h(g.rows, g.cols, CV_32F, cv::Scalar(-1.0));
     g.color = cv::Mat(g.rows, g.cols, CV_8S, cv::Scalar(-1));
     // cell -> points index (counting sort)
     const auto cells = static_cast<std::size_t>(g.rows) * static_cast<std::size_t>(g.cols);
@@ -540,7 +540,7 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
       g.edge.data[cell_of_pixel[i]] = 1;
     }
     g.label = cv::Mat(g.rows, g.cols, CV_8U, cv::Scalar(detail::kUnknown));
-    g.height = cv::Mat(g.rows, g.cols, CV_32F, cv::Scalar(0.0f));
+    g.height = cv::Mat(g.rows, g.cols, CV_32F, cv::Scalar(0.0));
     for (int r = 0; r < g.rows; ++r) {
       for (int c = 0; c < g.cols; ++c) {
         const int no = n_obj.at<std::int32_t>(r, c);
@@ -616,7 +616,7 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
           }
         }
         std::nth_element(hs.begin(), hs.begin() + static_cast<std::ptrdiff_t>(hs.size() / 2), hs.end());
-        b.top_height_m = hs[hs.size() / 2];
+        b.top_height_m = static_cast<double>(hs[hs.size() / 2]);
         blobs.push_back(b);
       }
     }

@@ -455,7 +455,11 @@ TEST_F(Cli, CandidatesByDefaultListAdmissibleOnesByPredictedSuccess) {
       EXPECT_EQ(list[i]["reason"] == "admissible", i < admissible) << i;
       EXPECT_EQ(list[i].contains("predicted_success"), i < admissible) << i;
       if (i > 0 && i < admissible) {
-        EXPECT_GE(list[i - 1]["predicted_success"].get<double>(), list[i]["predicted_success"].get<double>());
+        // the order is the chance of landing in free space, then of holding
+        const auto chance = [](const io::Json& c) {
+          return c["predicted_success"].get<double>() * (1.0 - c.value("landing_risk", 0.0));
+        };
+        EXPECT_GE(chance(list[i - 1]), chance(list[i])) << i;
       }
     }
   }

@@ -75,6 +75,10 @@ void write_inputs(const fs::path& d) {
   put("frame_color.png", perception::encode_color_png(cam.width, cam.height, std::vector<std::uint8_t>(3 * n, 128)));
   put("small.png", perception::encode_color_png(32, 24, std::vector<std::uint8_t>(3 * 32 * 24, 128)));
   put("zero_depth.png", perception::encode_depth_png(cam.width, cam.height, std::vector<std::uint16_t>(n, 0)));
+  // a frame folder with the two images and no camera.json
+  std::filesystem::create_directories(d / "no_camera");
+  put("no_camera/color.png", perception::encode_color_png(32, 24, std::vector<std::uint8_t>(32 * 24 * 3, 90)));
+  put("no_camera/depth.png", perception::encode_depth_png(32, 24, std::vector<std::uint16_t>(32 * 24, 850)));
 }
 
 class HostileInput : public ::testing::TestWithParam<Case> {};
@@ -292,7 +296,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"camera_validate_bad_camera",
              {"camera", "validate", "--color", "$D/color.png", "--depth", "$D/depth.png", "--camera", "$D/cam_k8.json"},
              "cam_k8.json: K: must be 9 numbers"},
-        Case{"camera_validate_folder_without_frame", {"camera", "validate", "$D"}, "camera.json: cannot open"},
+        Case{"camera_validate_folder_without_camera", {"camera", "validate", "$D/no_camera"}, "camera.json: cannot open"},
         Case{"camera_default_bad_height", {"camera", "default", "--height", "-1"}, "--height"},
         Case{"no_command", {}, "mog:"},
         Case{"unknown_command", {"teleport"}, "teleport"}),

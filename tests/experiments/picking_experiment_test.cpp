@@ -104,6 +104,7 @@ io::Json counts(const PickingExperimentResult& r) {
   for (const char* m : {"multi", "single"}) {
     j[m].erase("pph");
     j[m].erase("planning_time_per_attempt_s");
+    j[m].erase("attempt_planning_time_s");
   }
   for (io::Json& rec : j["records"]) {
     for (const char* k : {"pph", "planning_time_mean_s", "planning_time_max_s", "wall_time_s"}) rec.erase(k);

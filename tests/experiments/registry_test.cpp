@@ -25,7 +25,7 @@ io::Json without_timings(io::Json j) {
   if (j.is_object()) {
     for (const char* key : {"planning_time_s", "simulation_times_s", "simulation_wall_time_s", "speedup_gp_over_rand_phys",
                             "pph", "pph_ratio", "attempt_time_s", "planning_time_mean_s", "planning_time_max_s",
-                            "planning_time_total_s", "planning_time_per_attempt_s", "wall_time_s"}) {
+                            "planning_time_total_s", "planning_time_per_attempt_s", "attempt_planning_time_s", "wall_time_s"}) {
       j.erase(key);
     }
     for (auto& [key, value] : j.items()) value = without_timings(value);
@@ -81,8 +81,9 @@ void expect_shards_merge_to_the_whole_run(const SceneExperiment& e, const std::v
 }
 
 TEST(Registry, KnowsTheExperiments) {
-  ASSERT_EQ(experiment_kinds().size(), 3u);
+  ASSERT_EQ(experiment_kinds().size(), 4u);
   EXPECT_NE(find_experiment_kind("conditions"), nullptr);
+  EXPECT_NE(find_experiment_kind("perception"), nullptr);
   EXPECT_NE(find_experiment_kind("planning"), nullptr);
   EXPECT_NE(find_experiment_kind("picking"), nullptr);
   EXPECT_EQ(find_experiment_kind("magic"), nullptr);
