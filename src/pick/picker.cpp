@@ -198,7 +198,7 @@ void Picker::report(const Step& step, StepReport outcome) {
     throw InputError("report", {}, "attempt " + std::to_string(a.index) + " was reported already");
   }
   for (const std::string& id : outcome.execution.picked) {
-    if (!state_.last_planned.contains(id)) {
+    if (!state_.last_planned.contains(id) && std::find(outcome.unseen.begin(), outcome.unseen.end(), id) == outcome.unseen.end()) {
       throw InputError("report", "picked",
                        "object \"" + id + "\" was not on the table when attempt " + std::to_string(a.index) +
                            " was planned");
@@ -248,6 +248,10 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
     state_.started = true;
     state_.result.objects_total = seen.size();
   }
+  // the objects known to have been on the table: a camera that missed one at first
+  // shows it later, or a grasp lifts it.
+  const PickingResult& sofar = state_.result;
+  state_.result.objects_total = std::max(sofar.objects_total, sofar.picked.size() + sofar.fell_off.size() + seen.size());
   state_.on_table.clear();
   for (const model::SceneObject& obj : seen.objects()) state_.on_table.push_back(obj.id());
   state_.stopped = false;

@@ -34,6 +34,19 @@ model::ResolvedObservation SimulatedCell::observe() {
   return std::move(seen.observation);
 }
 
+namespace {
+
+// the ids picked that the observation the step was planned on did not hold.
+std::vector<std::string> unseen_ids(const physics::Execution& e, const std::optional<model::Scene>& seen) {
+  std::vector<std::string> out;
+  for (const std::string& id : e.picked) {
+    if (seen && !seen->find(id)) out.push_back(id);
+  }
+  return out;
+}
+
+}  // namespace
+
 std::optional<StepReport> SimulatedCell::execute(const Step& step) {
   StepReport r;
   if (record_) r.table = plant_.table();
@@ -41,6 +54,7 @@ std::optional<StepReport> SimulatedCell::execute(const Step& step) {
   r.overlay_png = last_overlay_png_;
   if (!robot_) {
     r.execution = plant_.execute(step.grasp, record_);
+    r.unseen = unseen_ids(r.execution, last_seen_);
     return r;
   }
   if (!step.robot) throw InputError("step", "grasp_pose", "the cell has a robot: the step must give its robot-frame poses");
@@ -53,6 +67,7 @@ std::optional<StepReport> SimulatedCell::execute(const Step& step) {
   motion.lift_height_m = rg.post_grasp_retreat.desired_distance_m;
   motion.drop_m = {drop_T.x, drop_T.y};
   r.execution = plant_.execute_with(g, motion, record_);
+  r.unseen = unseen_ids(r.execution, last_seen_);
   return r;
 }
 

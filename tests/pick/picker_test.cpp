@@ -180,6 +180,67 @@ TEST(Picker, WrongReportsAreRefused) {
   EXPECT_EQ(picker.attempts().front().objects_after, 4u);
 }
 
+// the robot above whose camera does not show `hidden` until it is gone: a grasp on its
+// neighbours lifts it with them, as a simulated cell reports.
+class HalfBlindRobot final : public Cell {
+ public:
+  HalfBlindRobot(model::Scene t, std::string hidden) : robot_(std::move(t)), hidden_(std::move(hidden)) {}
+  model::ResolvedObservation observe() override {
+    std::vector<model::SceneObject> seen;
+    for (const model::SceneObject& o : robot_.table_.objects()) {
+      if (o.id() != hidden_) seen.push_back(o);
+    }
+    return {model::Scene::make(std::move(seen), robot_.table_.gripper()), {}, {}, 0.0, 0};
+  }
+  std::optional<StepReport> execute(const Step& step) override {
+    std::optional<StepReport> r = robot_.execute(step);
+    for (const std::string& id : r->execution.picked) {
+      if (id == hidden_) r->unseen.push_back(id);
+    }
+    return r;
+  }
+  ScriptedRobot robot_;
+  std::string hidden_;
+};
+
+TEST(Picker, AnObjectTheCameraMissedCountsOnceAGraspLiftsIt) {
+  PickingOptions o;
+  o.mode = PickMode::multi;
+  HalfBlindRobot cell(table(), "b2");
+  Picker picker(o);
+  std::optional<Step> step = picker.next(cell.observe());
+  EXPECT_EQ(picker.result().objects_total, 5u);
+  bool lifted = false;
+  while (step) {
+    const std::optional<StepReport> r = cell.execute(*step);
+    lifted = lifted || !r->unseen.empty();
+    picker.report(*step, *r);
+    step = picker.next(cell.observe());
+  }
+  ASSERT_TRUE(lifted) << "no grasp lifted the hidden object";
+  const PickingMetrics m = picker.metrics();
+  EXPECT_EQ(m.objects_total, 6u);
+  EXPECT_EQ(m.objects_picked, 6u);
+  EXPECT_DOUBLE_EQ(m.picked_percent, 100.0);
+  // the same id reported by a cell that does not say it was unseen is refused
+  HalfBlindRobot again(table(), "b2");
+  Picker strict(o);
+  std::optional<Step> s = strict.next(again.observe());
+  bool refused = false;
+  while (s && !refused) {
+    StepReport r = *again.execute(*s);
+    if (!r.unseen.empty()) {
+      r.unseen.clear();
+      EXPECT_THROW(strict.report(*s, r), InputError);
+      refused = true;
+      break;
+    }
+    strict.report(*s, r);
+    s = strict.next(again.observe());
+  }
+  EXPECT_TRUE(refused);
+}
+
 TEST(Picker, ResumedFromItsStateItTakesTheSameSteps) {
   PickingOptions o;
   o.mode = PickMode::single;

@@ -47,6 +47,10 @@ struct StepReport {
   /// record the estimate drawn over it (PNG bytes).
   std::optional<PerceptionReport> perception;
   std::vector<std::uint8_t> overlay_png;
+  /// Ids in execution.picked that were not on the table the step was planned on: a
+  /// simulated cell knows its true table, and its RGB-D camera can miss an object that a
+  /// grasp then lifts with its group. Any other id that was not planned is refused.
+  std::vector<std::string> unseen;
 
   /// These objects reached the bin (none: the step failed).
   static StepReport picked(std::vector<std::string> ids);
