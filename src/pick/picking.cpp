@@ -94,8 +94,12 @@ PickingResult run_picking(physics::PickingCell& cell, const PickingOptions& o, c
   const auto wall_start = Clock::now();
   Picker picker(o);
   SimulatedCell sim(cell, o);
+  const std::size_t total = cell.table().size();
   drive(sim, picker, on_attempt);
   PickingResult result = picker.state().result;
+  // the cell's table is the truth: an RGB-D camera's estimate can miss an object or see
+  // one that is not there.
+  result.objects_total = total;
   // the objects left are the cell's: the camera may have given up after the last attempt.
   for (const model::SceneObject& obj : cell.table().objects()) result.objects_left.push_back(obj.id());
   result.stop_detail += end_detail(result.objects_left, result.fell_off);
