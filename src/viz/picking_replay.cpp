@@ -181,6 +181,7 @@ Replay picking_replay(const pick::PickingResult& run, const physics::CellLayout&
       }
     }
     ep.metrics = running_metrics(run, k + 1);
+    ep.camera_png.assign(a.overlay_png.begin(), a.overlay_png.end());
     // the arm's moves: the robot's, or the defaults the cell moves by.
     ep.approach_m = a.robot ? a.robot->pre_grasp_approach.desired_distance_m : options.approach_distance_m;
     ep.retreat_m = a.robot ? a.robot->post_grasp_retreat.desired_distance_m : options.lift_height_m;

@@ -8,6 +8,7 @@
 
 #include "mog/io/scene_json.hpp"
 #include "mog/model/color.hpp"
+#include "mog/viz/svg.hpp"
 
 namespace mog::viz {
 
@@ -266,6 +267,7 @@ io::Json replay_to_json(const Replay& replay) {
       for (const geom::Pose2& p : ep.observed) observed.push_back(pose_json(p));
       e["observed"] = std::move(observed);
     }
+    if (!ep.camera_png.empty()) e["camera"] = "data:image/png;base64," + base64(ep.camera_png);
     e["moving"] = std::move(moving);
     e["frames"] = std::move(frames);
     if (ep.approach_m) {

@@ -84,18 +84,23 @@ void SvgDocument::swatch(double x_px, double y_px, double size_px, std::string_v
            fmt(size_px) + "\" fill=\"" + xml_escape(fill) + "\"/>\n";
 }
 
-void SvgDocument::image(double x_px, double y_px, double width_px, double height_px, std::string_view png) {
+std::string base64(std::string_view bytes) {
   static constexpr char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string b64;
-  b64.reserve((png.size() + 2) / 3 * 4);
-  for (std::size_t i = 0; i < png.size(); i += 3) {
-    const std::size_t n = std::min<std::size_t>(3, png.size() - i);
+  b64.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
     std::uint32_t v = 0;
     for (std::size_t k = 0; k < 3; ++k) {
-      v = (v << 8) | (k < n ? static_cast<std::uint8_t>(png[i + k]) : 0u);
+      v = (v << 8) | (k < n ? static_cast<std::uint8_t>(bytes[i + k]) : 0u);
     }
     for (std::size_t k = 0; k < 4; ++k) b64 += k <= n ? kDigits[(v >> (18 - 6 * k)) & 63u] : '=';
   }
+  return b64;
+}
+
+void SvgDocument::image(double x_px, double y_px, double width_px, double height_px, std::string_view png) {
+  const std::string b64 = base64(png);
   body_ += "<image x=\"" + fmt(x_px) + "\" y=\"" + fmt(y_px) + "\" width=\"" + fmt(width_px) + "\" height=\"" +
            fmt(height_px) + "\" href=\"data:image/png;base64," + b64 + "\"/>\n";
 }

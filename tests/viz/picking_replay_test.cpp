@@ -77,6 +77,19 @@ TEST(PickingReplay, FatesFollowWhatTheCellDid) {
   }
 }
 
+TEST(PickingReplay, AnAttemptSeenByTheRgbdCameraCarriesItsFrame) {
+  const model::Scene s = default_scene();
+  pick::PickingResult run;
+  run.objects_total = s.size();
+  run.attempts.push_back(attempt(1, s, {"pentagon"}, physics::AttemptOutcome::picked, {"pentagon"}));
+  run.attempts.push_back(attempt(2, s, {"thin"}, physics::AttemptOutcome::missed, {}));
+  run.attempts[0].overlay_png = {0x89, 'P', 'N', 'G'};
+  const Replay replay = picking_replay(run, {});
+  ASSERT_EQ(replay.episodes.size(), 2u);
+  EXPECT_EQ(replay.episodes[0].camera_png, std::string("\x89PNG"));
+  EXPECT_TRUE(replay.episodes[1].camera_png.empty());
+}
+
 TEST(PickingReplay, JawsThatLandShowTheOpenGripperOverTheObjectsUnderThem) {
   const model::Scene s = default_scene();
   // the closing axis along x through the middle object: both jaws come down on the row.

@@ -9,6 +9,7 @@
 
 #include "mog/io/library_json.hpp"
 #include "mog/io/scene_json.hpp"
+#include "mog/viz/svg.hpp"
 
 namespace mog::viz {
 namespace {
@@ -169,6 +170,20 @@ TEST(ReplayPage, TheCellAndTheSpeedAreData) {
   replay.speed = 1.0;
   replay.cell->bin.size_x_m = 0.0;
   EXPECT_THROW(validate_replay(replay), std::invalid_argument);
+}
+
+TEST(ReplayPage, AnAttemptsCameraFrameIsADataUrl) {
+  const model::Scene s = default_scene();
+  const std::vector<std::size_t> group{0, 1, 2};
+  Replay replay = one_episode(s, fake_result(s, physics::Verdict::success, {0, 1, 2}), group);
+  EXPECT_FALSE(replay_to_json(replay)["episodes"][0].contains("camera"));
+  replay.episodes[0].camera_png = std::string("\x89PNG\r\n\x1a\n", 8);
+  const io::Json j = replay_to_json(replay);
+  EXPECT_EQ(j["episodes"][0]["camera"], "data:image/png;base64,iVBORw0KGgo=");
+  EXPECT_EQ(base64("Man"), "TWFu");
+  EXPECT_EQ(base64("Ma"), "TWE=");
+  EXPECT_EQ(base64("M"), "TQ==");
+  EXPECT_EQ(base64(""), "");
 }
 
 // a picking run: the table shrinks between attempts; every attempt is an episode.

@@ -74,6 +74,9 @@ struct ReplayEpisode {
   std::vector<geom::Pose2> observed;
   std::vector<ReplayMetric> metrics; ///< after this episode (running totals for a run)
   std::vector<ReplayFrame> frames;   ///< at least one
+  /// The camera's frame the attempt was planned on, with the estimate drawn over it (PNG
+  /// bytes: an RGB-D camera's overlay); empty: none. The page shows it beside the table.
+  std::string camera_png;
   /// The arm's straight moves of a picking attempt, for the page's side view: the open
   /// gripper descends from `approach_m` above the grasp (its frames' lift going from
   /// approach_m to 0), closes, rises to `retreat_m`; the plates' lower face is

@@ -9,6 +9,9 @@
 
 namespace mog::viz {
 
+/// `bytes` in base64 (RFC 4648, padded): for data: URLs of embedded images.
+std::string base64(std::string_view bytes);
+
 /// An axis-aligned box in the world frame (m).
 struct Box {
   double xmin = 1e300, ymin = 1e300, xmax = -1e300, ymax = -1e300;
