@@ -7,6 +7,9 @@
 #   docs/figures/robustness.svg       mog experiment robustness  (1200 scenes x 3 noise
 #                                     levels x 3 planners; about 20 core-minutes; one
 #                                     process with --threads JOBS, not resumable)
+#   docs/figures/table1_camera.svg    mog experiment picking --perception rgbd  (Table 1
+#                                     through the cell's RGB-D camera: 20 tables x 2
+#                                     modes; about 6.5 core-minutes; resumable)
 # Fig. 8 and Fig. 9 run in 8 shards on every core with GNU parallel (scripts/parallel-experiment.sh).
 # The results folders (build/figures/RUN/) are kept: run the script again after an
 # interruption and it resumes where it stopped; delete them to start over.
@@ -43,10 +46,12 @@ mog=${MOG_BINARY:-build/mog}
 
 if [ "$small" = 1 ]; then
   size=(--objects "2,5" --combinations 1 --scenes 2)
+  tables=(--tables 1 --objects 6)
   runs=build/figures-small
   out=${out:-build/figures-small}
 else
   size=()  # the paper's: objects 2-7, 20 shape draws x 10 placements
+  tables=(--tables 20)  # Table 1's 20 tables of 33 objects
   runs=build/figures
   out=${out:-docs/figures}
 fi
@@ -67,4 +72,7 @@ figure fig9_planning.svg planning
 echo "figures: robustness.svg from mog experiment robustness ${size[*]}" >&2
 "$mog" experiment robustness "${size[@]}" --threads "$jobs" --quiet --out "$runs/robustness.json" \
   --plot "$out/robustness.svg" >"$runs/robustness.summary.json"
-echo "figures: wrote $out/fig8_conditions.svg, $out/fig9_planning.svg and $out/robustness.svg (runs and their JSON in $runs)" >&2
+echo "figures: table1_camera.svg from mog experiment picking ${tables[*]} --perception rgbd" >&2
+"$mog" experiment picking "${tables[@]}" --perception rgbd --threads "$(( jobs < 2 ? jobs : 2 ))" --quiet \
+  --results "$runs/table1_camera" --plot "$out/table1_camera.svg" >"$runs/table1_camera.summary.json"
+echo "figures: wrote $out/fig8_conditions.svg, $out/fig9_planning.svg, $out/robustness.svg and $out/table1_camera.svg (runs and their JSON in $runs)" >&2

@@ -604,9 +604,11 @@ def pick(scene: Optional[Scene] = None, mode: PickMode = "multi", seed: int = 0,
     """Clears a table in the simulated picking cell, as `mog pick`, or with your own cell."""
 
 def perceive(color: npt.NDArray[np.uint8], depth: Union[npt.NDArray[np.uint16], npt.NDArray[np.float32]],
-             camera: dict, library: Optional[Library] = None, expect: Optional[Scene] = None) -> Scene:
+             camera: Union[Camera, dict], library: Optional[Library] = None, expect: Optional[Scene] = None, *,
+             report: bool = False) -> Union[Scene, tuple[Scene, dict]]:
     """The scene seen in an RGB-D frame, as `mog perceive`: color H x W x 3 uint8, depth H x W
-    uint16 (depth_scale units) or float32 (metres), camera a dict of the camera file's fields."""
+    uint16 (depth_scale units) or float32 (metres), camera a dict of the camera file's fields
+    or a Camera. With report=True: (scene, report), report the CLI's "perception" block."""
 
 def replay_html(simulations: Union[Simulation, Sequence[Simulation], Picking], title: str = "") -> str:
     """The replay page of one or more simulations, one episode each, or of a recorded picking run."""

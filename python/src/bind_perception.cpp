@@ -7,6 +7,7 @@
 #include "bindings.hpp"
 #include "mog/io/camera_json.hpp"
 #include "mog/io/library_json.hpp"
+#include "mog/io/perception_json.hpp"
 #include "mog/model/input_error.hpp"
 #include "mog/perception/perceive.hpp"
 
@@ -34,7 +35,8 @@ void bind_perception(py::module_& m) {
   m.def(
       "perceive",
       [](const py::array& color, const py::array& depth, const py::object& camera,
-         const std::shared_ptr<model::ObjectLibrary>& library, const std::shared_ptr<model::Scene>& expect) {
+         const std::shared_ptr<model::ObjectLibrary>& library, const std::shared_ptr<model::Scene>& expect,
+         bool report) -> py::object {
         const model::CameraModel cam = camera_arg(camera);
         const auto w = static_cast<py::ssize_t>(cam.width);
         const auto h = static_cast<py::ssize_t>(cam.height);
@@ -74,16 +76,20 @@ void bind_perception(py::module_& m) {
           py::gil_scoped_release release;
           r = perception::perceive(frame, lib, {}, expect.get(), {});
         }
-        return std::make_shared<model::Scene>(r.perception.scene);
+        py::object scene = py::cast(std::make_shared<model::Scene>(r.perception.scene));
+        if (!report) return scene;
+        return py::make_tuple(scene, to_python(io::perception_to_json(r)["perception"]));
       },
       py::arg("color"), py::arg("depth"), py::arg("camera"), py::arg("library") = py::none(),
-      py::arg("expect") = py::none(),
+      py::arg("expect") = py::none(), py::kw_only(), py::arg("report") = false,
       "The scene seen in an RGB-D frame (the CLI's `mog perceive`): color an H x W x 3 uint8\n"
       "array (RGB), depth an H x W array registered to it, uint16 in the camera's depth_scale\n"
       "units or float32 in metres (0 or NaN: no reading), camera a dict of the camera file's\n"
       "fields (or a mog.Camera). With expect (a Scene) only its objects' shapes and counts are\n"
       "sought first and found objects take their ids. Each object carries its pose_sigma and\n"
-      "confidence (Scene.to_dict()). Raises InputError for inconsistent or unusable frames.");
+      "confidence (Scene.to_dict()). With report=True returns (scene, report): report is the\n"
+      "CLI's \"perception\" block as a dict (the table plane, the objects missing and unexpected,\n"
+      "the unexplained pixels, the time). Raises InputError for inconsistent or unusable frames.");
 }
 
 }  // namespace mog::python

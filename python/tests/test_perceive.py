@@ -99,3 +99,22 @@ def test_the_cli_perceives_a_rendered_frame(tmp_path, cli):
     code, out, err = cli("perceive", "--color", tmp_path / "nope.png", "--depth", frame / "depth.png", "--camera",
                          frame / "camera.json")
     assert code == 2 and "nope.png" in err
+
+
+def test_the_report_is_the_clis_perception_block():
+    cam = camera()
+    color, depth = table_frame(cam, box=(-0.0125, 0.0125, -0.0125, 0.0125))
+    scene, report = mog.perceive(color, depth, cam, report=True)
+    assert [o.shape.name for o in scene.objects] == ["small_yellow_cube"]
+    assert scene.to_dict() == mog.perceive(color, depth, cam).to_dict()
+    assert isinstance(report, dict)
+    for key in ("plane", "objects", "missing", "unexpected", "unexplained", "time_s"):
+        assert key in report, key
+    assert report["missing"] == [] and report["unexpected"] == []
+    # an expected object that is not there is reported missing
+    expect = mog.Scene.from_dict({"objects": [
+        {"id": "c", "shape": "small_yellow_cube", "pose": [0, 0, 0]},
+        {"id": "gone", "shape": "r_1", "pose": [0.05, 0.05, 0]}]})
+    seen, report = mog.perceive(color, depth, cam, expect=expect, report=True)
+    assert [o.id for o in seen.objects] == ["c"]
+    assert report["missing"] == ["gone"]

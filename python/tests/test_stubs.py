@@ -82,6 +82,8 @@ def test_function_parameters_match():
         if isinstance(node, ast.FunctionDef):
             doc = getattr(mog, node.name).__doc__
             stub_params = [a.arg for a in node.args.args]
+            if node.args.kwonlyargs:  # keyword-only: pybind11 writes a bare * before them
+                stub_params += ["*"] + [a.arg for a in node.args.kwonlyargs]
             # pybind11 writes the signature first in the docstring: name(arg: type = default, ...)
             head = doc.splitlines()[0]
             inside = head[head.index("(") + 1:head.rindex(")")]
