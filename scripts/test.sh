@@ -40,6 +40,9 @@ if [ "${MOG_SKIP_SANITIZE:-0}" != "1" ]; then
     -DMOG_FUZZ=ON -DMOG_BUILD_BENCH=OFF >/dev/null
   cmake --build build-asan -j"$jobs"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE "slurm|replay"
+    ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE "slurm|replay|gl"
+  # the cases that render with OpenGL: without the leak checker (tests/CMakeLists.txt).
+  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build-asan --output-on-failure -j"$jobs" -L gl -LE "slurm|replay"
 fi
 passed=1

@@ -40,6 +40,17 @@ mog_test_label(replay
   "^Determinism\\."
   "^VerdictReference\\.CommittedSubsetReplaysWithTheRecordedVerdicts$")
 
+# Cases that render with OpenGL (Mesa, loaded with dlopen). The sanitizer pass runs them
+# without LeakSanitizer: clang 14's leak checker crashes scanning the dynamic TLS of
+# Mesa's drivers on Debian 12's glibc ("Tracer caught signal 11" after a bogus DTLS
+# range), and with OSMesa it reports Mesa's own allocations. AddressSanitizer and
+# UndefinedBehaviorSanitizer stay on for them.
+mog_test_label(gl
+  "^CameraRenderer\\."
+  "^CameraRendererBackends\\."
+  "/PerceiveRendered\\."
+  "^CellObserver\\.")
+
 # at the end of this directory, once every mog_test() is known: the executables, their
 # test discovery, and the labels of their cases ("unit", the module, and those of
 # mog_test_label), set by a ctest script that runs after the discovered tests are

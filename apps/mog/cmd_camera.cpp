@@ -21,11 +21,7 @@ struct CameraRenderFlags {
   std::string scene;
   std::string out;
   std::string seed = "0";
-  std::string camera;
-  std::string lighting = "overhead";
-  std::string table_color;
-  bool no_noise = false;
-  std::string gl = "auto";
+  CameraLookFlags look;
 };
 
 struct CameraValidateFlags {
@@ -43,31 +39,6 @@ struct CameraDefaultFlags {
   double yaw_rad = 0.0;
 };
 
-std::string lighting_names() {
-  std::string names;
-  for (const std::string_view n : physics::lighting_preset_names()) names += (names.empty() ? "" : ", ") + std::string(n);
-  return names;
-}
-
-physics::CameraRenderOptions render_options(const CameraRenderFlags& f) {
-  physics::CameraRenderOptions o;
-  const std::optional<physics::Lighting> lighting = physics::lighting_preset(f.lighting);
-  if (!lighting) throw InputError("--lighting", {}, "must be one of " + lighting_names() + ", got \"" + f.lighting + "\"");
-  o.lighting = *lighting;
-  if (!f.table_color.empty()) {
-    const std::optional<model::Rgb> c = model::parse_color(f.table_color);
-    if (!c) {
-      throw InputError("--table-color", {},
-                       "must be #rrggbb or one of " + std::string(model::color_names()) + ", got \"" + f.table_color + "\"");
-    }
-    o.table_color = *c;
-  }
-  o.noise = !f.no_noise;
-  const std::optional<physics::GlBackend> gl = physics::parse_gl_backend(f.gl);
-  if (!gl) throw InputError("--gl", {}, "must be auto, egl or osmesa, got \"" + f.gl + "\"");
-  o.backend = *gl;
-  return o;
-}
 
 void add_render(CLI::App& parent, Context& ctx, Action& action) {
   CLI::App* cmd = parent.add_subcommand(
@@ -78,24 +49,14 @@ void add_render(CLI::App& parent, Context& ctx, Action& action) {
       ->type_name("DIR")
       ->required();
   cmd->add_option("--seed", f->seed, "seed of the sensor noise (a non-negative integer)")->type_name("N")->capture_default_str();
-  cmd->add_option("--camera", f->camera, "camera JSON file (default: `mog camera default`, 0.85 m above the table's centre)")
-      ->type_name("CAM.json");
-  cmd->add_option("--lighting", f->lighting, "lighting preset: " + lighting_names())->type_name("PRESET")->capture_default_str();
-  cmd->add_option("--table-color", f->table_color, "colour of the table top: #rrggbb or a colour name (default " +
-                      model::to_hex(physics::CameraRenderOptions{}.table_color) + ")")
-      ->type_name("C");
-  cmd->add_flag("--no-noise", f->no_noise, "ideal images: no sensor noise, dropouts or holes (depth still in depth_scale units)");
-  cmd->add_option("--gl", f->gl,
-                  "OpenGL backend: auto (the MOG_GL environment variable when set, else EGL, then OSMesa), egl or osmesa")
-      ->type_name("BACKEND")
-      ->capture_default_str();
+  add_camera_look_flags(*cmd, f->look);
   cmd->callback([&ctx, &action, f] {
     action = [&ctx, f] {
       const model::ObjectLibrary lib = ctx.library();
       const model::Scene table = ctx.scene(f->scene, lib);
-      const model::CameraModel camera = f->camera.empty() ? model::overhead_camera() : io::load_camera(f->camera);
+      const model::CameraModel camera = camera_of(f->look);
       const std::uint64_t seed = io::parse_uint(f->seed, "--seed");
-      const physics::CameraRenderOptions options = render_options(*f);
+      const physics::CameraRenderOptions options = camera_render_options(f->look);
       std::error_code ec;
       if (std::filesystem::exists(f->out, ec) && !std::filesystem::is_directory(f->out, ec)) {
         throw InputError(f->out, {}, "cannot write: exists and is not a folder");
@@ -109,7 +70,7 @@ void add_render(CLI::App& parent, Context& ctx, Action& action) {
       result["objects"] = table.size();
       result["seed"] = seed;
       result["noise"] = options.noise;
-      result["lighting"] = f->lighting;
+      result["lighting"] = f->look.lighting;
       result["gl"] = {{"backend", physics::to_string(renderer.backend())}, {"renderer", renderer.gl_renderer()}};
       result["render_size"] = {stats.render_width, stats.render_height};
       result["resampled"] = stats.resampled;

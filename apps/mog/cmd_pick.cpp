@@ -45,12 +45,13 @@ std::string lighting_names() {
 void add_camera_look_flags(CLI::App& cmd, CameraLookFlags& f) {
   cmd.add_option("--camera", f.camera, "the RGB-D camera's file (default: `mog camera default`, 0.85 m above the table's centre)")
       ->type_name("CAM.json");
-  cmd.add_option("--lighting", f.lighting, "the cell's lighting preset: " + lighting_names())->capture_default_str();
+  cmd.add_option("--lighting", f.lighting, "lighting preset: " + lighting_names())->type_name("PRESET")->capture_default_str();
   cmd.add_option("--table-color", f.table_color, "colour of the table top: #rrggbb or a colour name (default " +
                      model::to_hex(physics::CameraRenderOptions{}.table_color) + ")")
       ->type_name("C");
   cmd.add_flag("--no-noise", f.no_noise, "ideal images: no sensor noise, dropouts or holes (depth still in depth_scale units)");
   cmd.add_option("--gl", f.gl, "OpenGL backend: auto (the MOG_GL environment variable when set, else EGL, then OSMesa), egl or osmesa")
+      ->type_name("BACKEND")
       ->capture_default_str();
 }
 

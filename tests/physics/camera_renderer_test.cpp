@@ -351,7 +351,8 @@ TEST(CameraRenderer, NoisyFramesHaveEdgeDropoutsAndHolesButMostPixelsRead) {
   EXPECT_LT(fraction, 0.10);
   // the edges of an object lose some of their pixels: around the cube's footprint.
   const model::CameraModel& c = f.camera;
-  const model::SceneObject& cube = test_table().object(0);
+  const model::Scene table = test_table();
+  const model::SceneObject& cube = table.object(0);
   int dropped = 0;
   int edge = 0;
   const auto v = cube.footprint().vertices();
