@@ -437,10 +437,12 @@ VerdictReference parse_verdict_reference(std::string_view text, const std::strin
       io::Json j;
       try {
         j = io::parse_json(line, source);
+      } catch (const io::JsonSyntaxError& e) {  // one line: its column alone
+        throw InputError(source, path,
+                         std::string(e.truncated() ? "truncated JSON" : "invalid JSON") + " at column " +
+                             std::to_string(e.column()) + ": " + e.description());
       } catch (const InputError& e) {
-        std::string msg = e.message();
-        if (const std::size_t p = msg.find("line 1, column"); p != std::string::npos) msg.replace(p, 14, "column");
-        throw InputError(source, path, msg);
+        throw InputError(source, path, e.message());
       }
       io::require_object(j, path);
       if (!have_header) {

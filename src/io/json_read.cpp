@@ -101,7 +101,11 @@ class StrictSax : public nlohmann::json_sax<Json> {
   bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) override {
     syntax_error = true;
     error_byte = position;
-    error = ex.what();
+    // what() is "[json.exception.parse_error.N] parse error at line L, column C: " and the
+    // description; the position is the error's, kept apart.
+    const std::string what = ex.what();
+    const std::size_t colon = what.find(": ");
+    error = colon == std::string::npos ? what : what.substr(colon + 2);
     return false;
   }
 
@@ -166,6 +170,16 @@ class StrictSax : public nlohmann::json_sax<Json> {
 
 }  // namespace
 
+JsonSyntaxError::JsonSyntaxError(std::string source, std::size_t line, std::size_t column, bool truncated,
+                                 std::string description)
+    : InputError(std::move(source), {},
+                 std::string(truncated ? "truncated JSON" : "invalid JSON") + " at line " + std::to_string(line) +
+                     ", column " + std::to_string(column) + ": " + description),
+      line_(line),
+      column_(column),
+      truncated_(truncated),
+      description_(std::move(description)) {}
+
 Json parse_json(std::string_view text, const std::string& source) {
   if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // BOM
   if (const std::size_t bad = first_invalid_utf8(text); bad != std::string_view::npos) {
@@ -178,15 +192,11 @@ Json parse_json(std::string_view text, const std::string& source) {
   const bool ok = Json::sax_parse(text, &sax, nlohmann::detail::input_format_t::json, true);
   if (!ok || !sax.error.empty()) {
     if (sax.syntax_error) {
-      // nlohmann's message reads "[json.exception.parse_error.101] parse error at line 1, column 5: ..."
-      std::string msg = sax.error;
-      if (const std::size_t p = msg.find(": "); p != std::string::npos && msg.find("parse error") != std::string::npos) {
-        msg = msg.substr(p + 2);
-      }
-      const bool truncated = msg.find("unexpected end of input") != std::string::npos;
-      throw InputError(source, {},
-                       std::string(truncated ? "truncated JSON" : "invalid JSON") + " at " +
-                           where(text, sax.error_byte > 0 ? sax.error_byte - 1 : 0) + ": " + msg);
+      // the parser stops one byte past the last it read: past the end when the text ended
+      // before the document did.
+      const bool truncated = sax.error_byte > text.size();
+      const LineColumn lc = locate(text, sax.error_byte > 0 ? sax.error_byte - 1 : 0);
+      throw JsonSyntaxError(source, lc.line, lc.column, truncated, sax.error);
     }
     throw InputError(source, {}, sax.error.empty() ? "invalid JSON" : sax.error);
   }

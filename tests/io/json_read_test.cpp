@@ -33,6 +33,30 @@ TEST(JsonRead, ReportsLineAndColumn) {
 
 TEST(JsonRead, Truncated) { EXPECT_THAT(error_of(R"({"a": [1, 2)"), HasSubstr("truncated JSON")); }
 
+TEST(JsonRead, ASyntaxErrorSaysWhereAndWhetherTheTextEndedEarly) {
+  const auto syntax_error = [](std::string_view text) -> JsonSyntaxError {
+    try {
+      parse_json(text, "f.json");
+    } catch (const JsonSyntaxError& e) {
+      return e;
+    }
+    ADD_FAILURE() << "no syntax error for " << text;
+    return JsonSyntaxError("f.json", 0, 0, false, "");
+  };
+  const JsonSyntaxError cut = syntax_error(R"({"a": "abc)");  // a string the file cuts off
+  EXPECT_TRUE(cut.truncated());
+  EXPECT_EQ(cut.line(), 1u);
+  EXPECT_EQ(cut.column(), 11u);
+  EXPECT_EQ(cut.source(), "f.json");
+  const JsonSyntaxError bad = syntax_error("{\n  \"a\": x}");
+  EXPECT_FALSE(bad.truncated());
+  EXPECT_EQ(bad.line(), 2u);
+  EXPECT_EQ(bad.column(), 8u);
+  EXPECT_THAT(bad.description(), HasSubstr("invalid literal"));
+  EXPECT_THAT(bad.message(), HasSubstr("invalid JSON at line 2, column 8: "));
+  EXPECT_FALSE(syntax_error("[1, 2]]").truncated());
+}
+
 TEST(JsonRead, TrailingGarbage) { EXPECT_THAT(error_of(R"({"a": 1} x)"), HasSubstr("invalid JSON")); }
 
 TEST(JsonRead, InvalidUtf8) {

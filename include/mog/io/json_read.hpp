@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mog/model/input_error.hpp"
+
 namespace mog::io {
 
 /// Insertion-ordered, so output fields keep the order they are written in.
@@ -17,9 +19,28 @@ using Json = nlohmann::ordered_json;
 /// Deepest nesting of arrays and objects accepted; scenes need 4.
 inline constexpr std::size_t kMaxJsonDepth = 64;
 
+/// A JSON syntax error: where in the text (1-based line and column), whether the text
+/// ended before the document did, and the parser's description of what it met. Its
+/// message is "truncated JSON" or "invalid JSON", then "at line L, column C: " and the
+/// description.
+class JsonSyntaxError : public InputError {
+ public:
+  JsonSyntaxError(std::string source, std::size_t line, std::size_t column, bool truncated, std::string description);
+  [[nodiscard]] std::size_t line() const { return line_; }
+  [[nodiscard]] std::size_t column() const { return column_; }
+  [[nodiscard]] bool truncated() const { return truncated_; }
+  [[nodiscard]] const std::string& description() const { return description_; }
+
+ private:
+  std::size_t line_;
+  std::size_t column_;
+  bool truncated_;
+  std::string description_;
+};
+
 /// Parses `text` as one JSON document: valid UTF-8, no duplicate keys, nesting at most
 /// kMaxJsonDepth, nothing but whitespace after the value. Errors name `source` and
-/// where: a line and column for syntax, a JSON path for structure.
+/// where: a line and column for syntax (JsonSyntaxError), a JSON path for structure.
 Json parse_json(std::string_view text, const std::string& source);
 
 /// Path helpers: "objects" + index 2 -> "objects[2]", "objects[2]" + "pose" ->
