@@ -439,8 +439,7 @@ VerdictReference parse_verdict_reference(std::string_view text, const std::strin
         j = io::parse_json(line, source);
       } catch (const io::JsonSyntaxError& e) {  // one line: its column alone
         throw InputError(source, path,
-                         std::string(e.truncated() ? "truncated JSON" : "invalid JSON") + " at column " +
-                             std::to_string(e.column()) + ": " + e.description());
+                         std::string(e.kind()) + " at column " + std::to_string(e.column()) + ": " + e.description());
       } catch (const InputError& e) {
         throw InputError(source, path, e.message());
       }

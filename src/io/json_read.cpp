@@ -30,9 +30,13 @@ LineColumn locate(std::string_view text, std::size_t byte) {
   return lc;
 }
 
+std::string where(std::size_t line, std::size_t column) {
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
 std::string where(std::string_view text, std::size_t byte) {
   const LineColumn lc = locate(text, byte);
-  return "line " + std::to_string(lc.line) + ", column " + std::to_string(lc.column);
+  return where(lc.line, lc.column);
 }
 
 // index of the first byte that breaks UTF-8 (RFC 3629: no overlongs, no surrogates,
@@ -173,8 +177,7 @@ class StrictSax : public nlohmann::json_sax<Json> {
 JsonSyntaxError::JsonSyntaxError(std::string source, std::size_t line, std::size_t column, bool truncated,
                                  std::string description)
     : InputError(std::move(source), {},
-                 std::string(truncated ? "truncated JSON" : "invalid JSON") + " at line " + std::to_string(line) +
-                     ", column " + std::to_string(column) + ": " + description),
+                 std::string(kind_of(truncated)) + " at " + where(line, column) + ": " + description),
       line_(line),
       column_(column),
       truncated_(truncated),

@@ -29,6 +29,9 @@ class JsonSyntaxError : public InputError {
   [[nodiscard]] std::size_t line() const { return line_; }
   [[nodiscard]] std::size_t column() const { return column_; }
   [[nodiscard]] bool truncated() const { return truncated_; }
+  /// "truncated JSON" or "invalid JSON", as the message begins.
+  [[nodiscard]] std::string_view kind() const { return kind_of(truncated_); }
+  static std::string_view kind_of(bool truncated) { return truncated ? "truncated JSON" : "invalid JSON"; }
   [[nodiscard]] const std::string& description() const { return description_; }
 
  private:
