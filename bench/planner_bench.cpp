@@ -148,10 +148,10 @@ void run_plans(benchmark::State& state, const std::vector<SceneCase>& cases) {
   for (auto _ : state) {
     const SceneCase& c = cases[i++ % cases.size()];
     const plan::PlanResult r = plan::plan_grasp(c.scene, c.group, plan::PlannerOptions{});
-    plan_s.push_back(r.planning_time_s);
-    setup_s.push_back(r.simulator_setup_time_s);
-    candidates_s.push_back(r.candidates_time_s);
-    check_s.insert(check_s.end(), r.simulation_times_s.begin(), r.simulation_times_s.end());
+    plan_s.push_back(r.timing.planning_s);
+    setup_s.push_back(r.timing.simulator_setup_s);
+    candidates_s.push_back(r.timing.candidates_s);
+    check_s.insert(check_s.end(), r.timing.simulations_s.begin(), r.timing.simulations_s.end());
     simulations += static_cast<double>(r.simulated);
     found += r.found ? 1 : 0;
   }

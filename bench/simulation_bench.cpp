@@ -73,11 +73,11 @@ void BM_Simulate(benchmark::State& state) {
   for (auto _ : state) {
     const auto& [c, g] = jobs[i++ % jobs.size()];
     const physics::SimulationResult r = cases[c].sim->simulate(cases[c].grasps[g], cases[c].group);
-    wall.push_back(r.wall_time_s);
+    wall.push_back(r.timing.wall_s);
     steps += static_cast<double>(r.steps);
     success += r.verdict == physics::Verdict::success ? 1 : 0;
     inconclusive += r.verdict == physics::Verdict::inconclusive ? 1 : 0;
-    (r.verdict == physics::Verdict::success ? success_wall : failure_wall).push_back(r.wall_time_s);
+    (r.verdict == physics::Verdict::success ? success_wall : failure_wall).push_back(r.timing.wall_s);
   }
   const auto median_ms = [](std::vector<double>& v) {
     if (v.empty()) return 0.0;

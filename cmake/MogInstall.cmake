@@ -11,7 +11,7 @@ include(CMakePackageConfigHelpers)
 
 get_property(_mog_modules GLOBAL PROPERTY MOG_MODULES)
 
-# mog::mog: every module.
+# mog::mog: every public module.
 add_library(mog_all INTERFACE)
 add_library(mog::mog ALIAS mog_all)
 target_link_libraries(mog_all INTERFACE ${_mog_modules})
@@ -23,7 +23,11 @@ set(MOG_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/mog CACHE STRING
 install(TARGETS ${_mog_modules} mog_all EXPORT mogTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/mog DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# the public modules' headers only (docs/architecture.md, "The public API").
+get_property(_mog_header_dirs GLOBAL PROPERTY MOG_PUBLIC_HEADER_DIRS)
+foreach(_dir IN LISTS _mog_header_dirs)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/mog/${_dir} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mog)
+endforeach()
 install(EXPORT mogTargets NAMESPACE mog:: DESTINATION ${MOG_INSTALL_CMAKEDIR} FILE mogTargets.cmake)
 
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/mogConfig.cmake.in
@@ -38,3 +42,4 @@ install(TARGETS mog_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/objects DESTINATION ${CMAKE_INSTALL_DATADIR}/mog)
 
 unset(_mog_modules)
+unset(_mog_header_dirs)

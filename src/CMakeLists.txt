@@ -1,7 +1,10 @@
 # One static library per module (see docs/architecture.md), each with a mog:: alias.
+# mog_module(<name> [INTERNAL] DEPS ... SOURCES ...): INTERNAL modules (the research
+# harness and the drawing code) serve the CLI and the Python module and are not part of
+# the installed package; docs/architecture.md, "The public API".
 
 function(mog_module name)
-  cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(M "INTERNAL" "" "SOURCES;DEPS" ${ARGN})
   add_library(mog_${name} STATIC ${M_SOURCES})
   add_library(mog::${name} ALIAS mog_${name})
   target_include_directories(mog_${name} PUBLIC
@@ -9,9 +12,12 @@ function(mog_module name)
     $<INSTALL_INTERFACE:include>)
   target_link_libraries(mog_${name} PUBLIC ${M_DEPS})
   target_compile_features(mog_${name} PUBLIC cxx_std_20)
-  # installed and exported as mog::<name> (cmake/MogInstall.cmake).
-  set_target_properties(mog_${name} PROPERTIES EXPORT_NAME ${name})
-  set_property(GLOBAL APPEND PROPERTY MOG_MODULES mog_${name})
+  if(NOT M_INTERNAL)
+    # installed and exported as mog::<name> (cmake/MogInstall.cmake).
+    set_target_properties(mog_${name} PROPERTIES EXPORT_NAME ${name})
+    set_property(GLOBAL APPEND PROPERTY MOG_MODULES mog_${name})
+    set_property(GLOBAL APPEND PROPERTY MOG_PUBLIC_HEADER_DIRS ${name})
+  endif()
   mog_warnings(mog_${name})
 endfunction()
 
@@ -80,6 +86,7 @@ mog_module(io DEPS mog::model mog::grasp mog::plan mog::pick mog::perception nlo
   io/parse_text.cpp
   io/grasp_json.cpp
   io/plan_json.cpp
+  io/timing_json.cpp
   io/pick_json.cpp
   io/robot_json.cpp
   io/picker_json.cpp
@@ -97,7 +104,7 @@ mog_module(io DEPS mog::model mog::grasp mog::plan mog::pick mog::perception nlo
 mog_embed_text(${CMAKE_CURRENT_BINARY_DIR}/replay_page_template.cpp
   ${PROJECT_SOURCE_DIR}/src/viz/replay_page.html mog::viz replay_page_template)
 
-mog_module(viz DEPS mog::model mog::grasp mog::physics mog::pick mog::io mog::perception SOURCES
+mog_module(viz INTERNAL DEPS mog::model mog::grasp mog::physics mog::pick mog::io mog::perception SOURCES
   viz/svg.cpp
   viz/perception_overlay.cpp
   viz/scene_render.cpp
@@ -107,7 +114,7 @@ mog_module(viz DEPS mog::model mog::grasp mog::physics mog::pick mog::io mog::pe
   viz/picking_replay.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/replay_page_template.cpp)
 
-mog_module(experiments DEPS mog::plan mog::pick mog::io mog::viz SOURCES
+mog_module(experiments INTERNAL DEPS mog::plan mog::pick mog::io mog::viz SOURCES
   experiments/protocol.cpp
   experiments/statistics.cpp
   experiments/planning_experiment.cpp
@@ -137,6 +144,7 @@ mog_module(physics DEPS mog::grasp SOURCES
   physics/mujoco_runtime.cpp
   physics/model_cache.cpp
   physics/mujoco_world.cpp
+  physics/failure.cpp
   physics/mujoco_simulator.cpp
   physics/mujoco_cell.cpp
   physics/gl_context.cpp

@@ -98,7 +98,9 @@ void bind_picking(py::module_& m) {
       .def_property_readonly("outcome", [](const ExecutionRef& e) { return std::string(physics::to_string(e.get().outcome)); },
                              "'picked' (something reached the bin), 'missed', 'jaws_landed' (the open jaws came\n"
                              "down on an object: nothing moved) or 'inconclusive' (the simulation broke).")
-      .def_property_readonly("reason", [](const ExecutionRef& e) { return e.get().reason; }, "Why nothing was picked; '' otherwise.")
+      .def_property_readonly("failure", [](const ExecutionRef& e) { return std::string(physics::to_string(e.get().failure.kind)); },
+                             "Why nothing was picked, as a kind: 'jaws_land', 'nothing_lifted', 'dropped', ...; 'none' otherwise.")
+      .def_property_readonly("reason", [](const ExecutionRef& e) { return e.get().reason; }, "Why nothing was picked, in words; '' otherwise.")
       .def_property_readonly("picked", [](const ExecutionRef& e) { return e.get().picked; }, "Ids into the bin.")
       .def_property_readonly("dropped", [](const ExecutionRef& e) { return e.get().dropped; },
                              "Ids lifted that fell back onto the table on the way.")
@@ -113,7 +115,7 @@ void bind_picking(py::module_& m) {
                              "Objects in the cell's physics model for this attempt (those near the grasp).")
       .def_property_readonly("steps", [](const ExecutionRef& e) { return e.get().steps; }, "Physics steps simulated.")
       .def_property_readonly("sim_time_s", [](const ExecutionRef& e) { return e.get().sim_time_s; }, "Simulated time (s).")
-      .def_property_readonly("wall_time_s", [](const ExecutionRef& e) { return e.get().wall_time_s; }, "Wall time (s).")
+      .def_property_readonly("wall_time_s", [](const ExecutionRef& e) { return e.get().timing.wall_s; }, "Wall time (s).")
       .def_property_readonly("frames", [](const ExecutionRef& e) { return e.get().frames; },
                              "The attempt seen from above every 10 ms (indices of the table before it,\n"
                              "Frame.gripper_offset follows the carry) when pick(..., record=True); else [].")
@@ -134,7 +136,9 @@ void bind_picking(py::module_& m) {
       .def_property_readonly("picked", [](const AttemptRef& a) { return a.get().execution.picked; }, "Their ids.")
       .def_property_readonly("outcome", [](const AttemptRef& a) { return std::string(physics::to_string(a.get().execution.outcome)); },
                              "'picked', 'missed', 'jaws_landed' or 'inconclusive'.")
-      .def_property_readonly("reason", [](const AttemptRef& a) { return a.get().execution.reason; }, "Why nothing was picked; '' otherwise.")
+      .def_property_readonly("failure", [](const AttemptRef& a) { return std::string(physics::to_string(a.get().execution.failure.kind)); },
+                             "Why nothing was picked, as a kind: 'jaws_land', 'nothing_lifted', 'dropped', ...; 'none' otherwise.")
+      .def_property_readonly("reason", [](const AttemptRef& a) { return a.get().execution.reason; }, "Why nothing was picked, in words; '' otherwise.")
       .def_property_readonly("planning_time_s", [](const AttemptRef& a) { return a.get().planning_time_s; },
                              "Planning of every group tried in this attempt (s).")
       .def_property_readonly("landing_risk", [](const AttemptRef& a) { return a.get().landing_risk; },

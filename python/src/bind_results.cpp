@@ -84,8 +84,11 @@ void bind_results(py::module_& m) {
                              "'success', 'failure' or 'inconclusive' (the simulation itself went wrong).")
       .def_property_readonly("success", [](const Simulation& s) { return s.result.verdict == physics::Verdict::success; }, "verdict == 'success'.")
       .def_property_readonly("criterion", [](const Simulation& s) { return std::string(physics::to_string(s.result.criterion)); }, "What success means: 'lift', 'gap' or 'lift-frictionless'.")
+      .def_property_readonly("failure", [](const Simulation& s) { return std::string(physics::to_string(s.result.failure.kind)); },
+                             "Why it failed or was inconclusive, as a kind: 'escaped', 'not_in_line', 'not_lifted',\n"
+                             "'jaws_land', ... (docs/physics.md); 'none' on success.")
       .def_property_readonly("reason", [](const Simulation& s) { return s.result.reason; },
-                             "Why it failed or was inconclusive; '' on success.")
+                             "Why it failed or was inconclusive, in words; '' on success.")
       .def_property_readonly("held", [](const Simulation& s) { return ids(*s.scene, s.result.held); },
                              "Ids of the objects lifted with the gripper.")
       .def_property_readonly("final_gap", [](const Simulation& s) { return s.result.final_gap_m; },
@@ -95,7 +98,7 @@ void bind_results(py::module_& m) {
                              "Whether the paper's released code would call it a success.")
       .def_property_readonly("steps", [](const Simulation& s) { return s.result.steps; }, "Physics steps simulated.")
       .def_property_readonly("sim_time_s", [](const Simulation& s) { return s.result.sim_time_s; }, "Simulated time (s).")
-      .def_property_readonly("wall_time_s", [](const Simulation& s) { return s.result.wall_time_s; }, "Wall time (s).")
+      .def_property_readonly("wall_time_s", [](const Simulation& s) { return s.result.timing.wall_s; }, "Wall time (s).")
       .def_property_readonly("final_poses", [](const Simulation& s) { return poses_by_id(*s.scene, s.result.final_poses); },
                              "{id: (x, y, theta)} of every scene object at the end.")
       .def_property_readonly("grasp", [](const Simulation& s) { return grasp_tuple(s.grasp); }, "The simulated grasp.")
@@ -271,10 +274,10 @@ void bind_results(py::module_& m) {
       .def_property_readonly("inconclusive", [](const Plan& p) { return p.result.inconclusive; }, "Of the simulated candidates, how many were inconclusive.")
       .def_property_readonly("rank", [](const Plan& p) { return p.result.rank; },
                              "Place of the answer among the collision-free candidates, or None.")
-      .def_property_readonly("planning_time_s", [](const Plan& p) { return p.result.planning_time_s; },
+      .def_property_readonly("planning_time_s", [](const Plan& p) { return p.result.timing.planning_s; },
                              "Everything the planner did (s).")
-      .def_property_readonly("candidates_time_s", [](const Plan& p) { return p.result.candidates_time_s; }, "Generating, checking and ranking the candidates (s).")
-      .def_property_readonly("simulator_setup_time_s", [](const Plan& p) { return p.result.simulator_setup_time_s; }, "Building the physics model (s).")
+      .def_property_readonly("candidates_time_s", [](const Plan& p) { return p.result.timing.candidates_s; }, "Generating, checking and ranking the candidates (s).")
+      .def_property_readonly("simulator_setup_time_s", [](const Plan& p) { return p.result.timing.simulator_setup_s; }, "Building the physics model (s).")
       .def_property_readonly("h_fmin", [](const Plan& p) { return p.result.h_fmin; }, "m")
       .def_property_readonly("criterion", [](const Plan& p) { return std::string(physics::to_string(p.criterion)); }, "What success meant: 'lift', 'gap' or 'lift-frictionless'.")
       .def_property_readonly("ranking", [](const Plan& p) -> std::optional<std::string> {
@@ -305,7 +308,7 @@ void bind_results(py::module_& m) {
                                return Simulation{p.scene, *p.result.grasp, p.result.group, *p.result.simulation};
                              },
                              "The Simulation of the answer, or None.")
-      .def_property_readonly("simulation_times_s", [](const Plan& p) { return p.result.simulation_times_s; },
+      .def_property_readonly("simulation_times_s", [](const Plan& p) { return p.result.timing.simulations_s; },
                              "Wall time of each simulation counted in `simulated` (s).")
       .def("to_dict",
            [](const Plan& p) {

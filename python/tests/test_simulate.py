@@ -38,7 +38,7 @@ def test_group_and_criterion(scene):
     s = mog.simulate(scene, GRASP, group=["thin"], criterion="gap")
     assert s.criterion == "gap" and s.group == ["thin"]
     miss = mog.simulate(scene, (0.2, 0.2, 0.0))
-    assert miss.verdict == "failure" and miss.reason
+    assert miss.verdict == "failure" and miss.reason and miss.failure not in ("", "none")
 
 
 def replay_data(html):

@@ -10,7 +10,8 @@ import mog
 
 STUBS = Path(mog.__file__).with_name("__init__.pyi")
 ALIASES = {"FloatArray", "GraspLike", "GroupLike", "Criterion", "Method", "Scheme", "Reason", "Verdict", "PickMode",
-           "Outcome", "Preset", "Layout", "Ranking", "Lighting", "GlBackend", "ColorImage", "DepthImage", "StepOutcome"}
+           "Outcome", "Failure", "Preset", "Layout", "Ranking", "Lighting", "GlBackend", "ColorImage", "DepthImage",
+           "StepOutcome"}
 
 
 def stub_tree():

@@ -11,27 +11,6 @@
 
 namespace mog::experiments {
 
-std::string failure_kind(const physics::Execution& e, const model::Scene& table) {
-  // ids in the reason become "X": split into words at spaces, commas and colons.
-  std::string kind(physics::to_string(e.outcome));
-  if (!e.reason.empty()) kind.append(": ");
-  const std::string_view reason = e.reason;
-  std::size_t i = 0;
-  while (i < reason.size()) {
-    std::size_t end = i;
-    while (end < reason.size() && reason[end] != ' ' && reason[end] != ',' && reason[end] != ':') ++end;
-    const std::string_view word = reason.substr(i, end - i);
-    if (!word.empty() && table.find(word)) {
-      kind.push_back('X');
-    } else {
-      kind.append(word);
-    }
-    if (end < reason.size()) kind.push_back(reason[end++]);
-    i = end;
-  }
-  return kind;
-}
-
 namespace {
 
 PickingRunRecord run_one(const PickingExperimentOptions& o, const model::ObjectLibrary& library, std::size_t table,
@@ -52,7 +31,7 @@ PickingRunRecord run_one(const PickingExperimentOptions& o, const model::ObjectL
   rec.objects_left = r.objects_left.size();
   rec.fell_off = r.fell_off.size();
   for (const pick::AttemptRecord& a : r.attempts) {
-    if (a.execution.outcome != physics::AttemptOutcome::picked) ++rec.failures[failure_kind(a.execution, scene)];
+    if (a.execution.outcome != physics::AttemptOutcome::picked) ++rec.failures[std::string(physics::to_string(a.execution.failure.kind))];
     rec.attempts.push_back({a.landing_risk, a.execution.outcome == physics::AttemptOutcome::jaws_landed,
                             a.landing_limit_lifted, a.planning_time_s});
   }

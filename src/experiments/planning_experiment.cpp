@@ -42,7 +42,7 @@ io::Json plan_scene(const model::Scene& scene, std::size_t n, std::size_t k, con
     po.ranking = o.ranking;
     const plan::PlanResult r = plan::plan_grasp(scene, group, po, o.physics);
     plans.push_back(plan_record_to_json({n, k, m, r.found, r.collision_free, r.filtered, r.simulated, r.inconclusive,
-                                         r.planning_time_s, r.simulation_times_s}));
+                                         r.timing.planning_s, r.timing.simulations_s}));
   }
   return plans;
 }

@@ -81,7 +81,7 @@ RobustnessExperimentResult run_robustness_experiment(const RobustnessExperimentO
             rec.found = r.found;
             rec.simulated = r.simulated;
             rec.verification_simulations = r.verification_simulations;
-            rec.planning_time_s = r.planning_time_s;
+            rec.planning_time_s = r.timing.planning_s;
             rec.held = r.found && truth_sim->simulate(*r.grasp, group).verdict == physics::Verdict::success;
           }
           result.records.push_back(rec);

@@ -226,15 +226,18 @@ std::optional<OutcomeClass> parse_outcome_class(std::string_view text) {
 }
 
 OutcomeClass classify_outcome(const physics::SimulationResult& r) {
+  using physics::FailureKind;
   if (r.verdict == physics::Verdict::success) return OutcomeClass::success;
   if (r.verdict == physics::Verdict::inconclusive) return OutcomeClass::inconclusive;
-  const auto says = [&](std::string_view words) { return r.reason.find(words) != std::string::npos; };
-  if (says("the open jaws land on")) return OutcomeClass::jaws_land;
-  if (says("escaped the jaws")) return OutcomeClass::escaped;
-  if (says("not in a line") || says("below h_fmin")) return OutcomeClass::not_in_line;
-  if (says("was not lifted")) return OutcomeClass::not_lifted;
-  if (says("is out of reach")) return OutcomeClass::out_of_reach;
-  return OutcomeClass::other;
+  switch (r.failure.kind) {
+    case FailureKind::jaws_land: return OutcomeClass::jaws_land;
+    case FailureKind::escaped: return OutcomeClass::escaped;
+    case FailureKind::not_in_line:
+    case FailureKind::gap_too_small: return OutcomeClass::not_in_line;
+    case FailureKind::not_lifted: return OutcomeClass::not_lifted;
+    case FailureKind::out_of_reach: return OutcomeClass::out_of_reach;
+    default: return OutcomeClass::other;
+  }
 }
 
 CheckOutcome check_outcome(const physics::SimulationResult& r) {

@@ -5,6 +5,7 @@
 #include "mog/io/grasp_json.hpp"
 #include "mog/io/options_json.hpp"
 #include "mog/io/robot_json.hpp"
+#include "mog/io/timing_json.hpp"
 #include "mog/model/input_error.hpp"
 
 namespace mog::io {
@@ -13,6 +14,7 @@ namespace mog::io {
 Json execution_to_json(const physics::Execution& e) {
   Json j = Json::object();
   j["outcome"] = std::string(physics::to_string(e.outcome));
+  j["failure"] = std::string(physics::to_string(e.failure.kind));
   j["reason"] = e.reason;
   j["picked"] = e.picked;
   j["dropped"] = e.dropped;
@@ -23,7 +25,7 @@ Json execution_to_json(const physics::Execution& e) {
   j["simulated_objects"] = e.simulated_objects;
   j["steps"] = e.steps;
   j["sim_time_s"] = e.sim_time_s;
-  j["wall_time_s"] = e.wall_time_s;
+  write_timing(j, e.timing);
   return j;
 }
 
@@ -34,6 +36,11 @@ physics::AttemptOutcome outcome_from_json(const Json& j, const std::string& path
     if (name == physics::to_string(o)) return o;
   }
   throw InputError({}, path, "unknown outcome " + brief(j) + " (picked, missed, jaws_landed, inconclusive)");
+}
+
+physics::FailureKind failure_kind_from_json(const Json& j, const std::string& path) {
+  if (const std::optional<physics::FailureKind> k = physics::parse_failure_kind(require_string(j, path))) return *k;
+  throw InputError({}, path, "unknown failure " + brief(j) + " (" + physics::failure_kind_names() + ")");
 }
 
 namespace {
@@ -53,20 +60,25 @@ std::size_t size_from_json(const Json& j, const std::string& path) { return stat
 physics::Execution execution_from_json(const Json& j, const std::string& path) {
   require_object(j, path);
   reject_unknown_keys(j,
-                      {"outcome", "reason", "picked", "dropped", "fell_off", "moved", "adjusted", "max_adjustment",
+                      {"outcome", "failure", "reason", "picked", "dropped", "fell_off", "moved", "adjusted", "max_adjustment",
                        "simulated_objects", "steps", "sim_time_s", "wall_time_s"},
                       path);
   physics::Execution e;
   e.outcome = outcome_from_json(require_field(j, "outcome", path), path_key(path, "outcome"));
   const auto at = [&](const char* key) { return path_key(path, key); };
   if (const Json* v = optional_field(j, "reason")) e.reason = require_string(*v, at("reason"));
+  // without "failure" (a cell that says why in words only, or a file from before it): the
+  // reason's text is all there is.
+  e.failure.kind = e.outcome == physics::AttemptOutcome::picked ? physics::FailureKind::none : physics::FailureKind::unspecified;
+  if (const Json* v = optional_field(j, "failure")) e.failure.kind = failure_kind_from_json(*v, at("failure"));
+  if (e.failure.kind == physics::FailureKind::unspecified) e.failure.detail = e.reason;
   for (const auto& [key, ids] : {std::pair{"picked", &e.picked}, std::pair{"dropped", &e.dropped},
                                  std::pair{"fell_off", &e.fell_off}, std::pair{"moved", &e.moved},
                                  std::pair{"adjusted", &e.adjusted}}) {
     if (const Json* v = optional_field(j, key)) *ids = ids_from_json(*v, at(key));
   }
   for (const auto& [key, value] : {std::pair{"max_adjustment", &e.max_adjustment_m}, std::pair{"sim_time_s", &e.sim_time_s},
-                                   std::pair{"wall_time_s", &e.wall_time_s}}) {
+                                   std::pair{"wall_time_s", &e.timing.wall_s}}) {
     if (const Json* v = optional_field(j, key)) *value = require_number(*v, at(key));
   }
   if (const Json* v = optional_field(j, "simulated_objects")) e.simulated_objects = size_from_json(*v, at("simulated_objects"));
@@ -122,6 +134,7 @@ Json attempt_to_json(const pick::AttemptRecord& a) {
   j["objects_picked"] = a.execution.picked.size();
   j["picked"] = a.execution.picked;
   j["outcome"] = std::string(physics::to_string(a.execution.outcome));
+  j["failure"] = std::string(physics::to_string(a.execution.failure.kind));
   j["reason"] = a.execution.reason;
   j["planning_time_s"] = a.planning_time_s;
   if (a.landing_risk) {

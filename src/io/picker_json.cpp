@@ -66,7 +66,7 @@ std::optional<model::PoseSigma> optional_sigma(const Json& j, const std::string&
 // fields, no outcome.
 Json pending_to_json(const pick::AttemptRecord& a) {
   Json j = attempt_to_json(a);
-  for (const char* k : {"objects_picked", "picked", "outcome", "reason", "objects_after", "execution"}) j.erase(k);
+  for (const char* k : {"objects_picked", "picked", "outcome", "failure", "reason", "objects_after", "execution"}) j.erase(k);
   return j;
 }
 

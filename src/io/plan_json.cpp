@@ -1,6 +1,7 @@
 #include "mog/io/plan_json.hpp"
 
 #include "mog/io/grasp_json.hpp"
+#include "mog/io/timing_json.hpp"
 
 namespace mog::io {
 
@@ -8,6 +9,7 @@ Json simulation_to_json(const model::Scene& scene, const physics::SimulationResu
   Json j = Json::object();
   j["verdict"] = std::string(physics::to_string(r.verdict));
   j["criterion"] = std::string(physics::to_string(r.criterion));
+  j["failure"] = std::string(physics::to_string(r.failure.kind));
   j["reason"] = r.reason;
   j["held"] = ids_to_json(scene, r.held);
   j["final_gap"] = r.final_gap_m;
@@ -15,7 +17,7 @@ Json simulation_to_json(const model::Scene& scene, const physics::SimulationResu
   j["gap_criterion_met"] = r.gap_criterion_met;
   j["steps"] = r.steps;
   j["sim_time_s"] = r.sim_time_s;
-  j["wall_time_s"] = r.wall_time_s;
+  write_timing(j, r.timing);
   Json poses = Json::object();
   for (std::size_t i = 0; i < r.final_poses.size() && i < scene.size(); ++i) {
     const geom::Pose2& p = r.final_poses[i];
@@ -48,9 +50,7 @@ Json plan_to_json(const model::Scene& scene, const plan::PlanResult& r, physics:
                              {"copies_held", *r.copies_held}};
   }
   j["rank"] = r.rank ? Json(*r.rank) : Json(nullptr);
-  j["planning_time_s"] = r.planning_time_s;
-  j["candidates_time_s"] = r.candidates_time_s;
-  j["simulator_setup_time_s"] = r.simulator_setup_time_s;
+  write_timing(j, r.timing);
   j["h_fmin"] = r.h_fmin;
   j["criterion"] = std::string(physics::to_string(criterion));
   j["simulation"] = r.simulation ? simulation_to_json(scene, *r.simulation) : Json(nullptr);

@@ -104,8 +104,9 @@ class MujocoCell final : public PickingCell {
 Execution MujocoCell::execute_with(const grasp::Grasp& g, const ArmMotion& motion, bool record_frames) {
   const auto wall_start = std::chrono::steady_clock::now();
   Execution e;
-  const auto done = [&]() -> Execution {
-    e.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const auto done = [&](Failure failure) -> Execution {
+    e.set_failure(std::move(failure));
+    e.timing.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return std::move(e);
   };
   if (!std::isfinite(g.x) || !std::isfinite(g.y) || !std::isfinite(g.theta)) {
@@ -117,8 +118,7 @@ Execution MujocoCell::execute_with(const grasp::Grasp& g, const ArmMotion& motio
   }
   if (table_.size() == 0) {
     e.outcome = AttemptOutcome::missed;
-    e.reason = "the table is empty";
-    return done();
+    return done(Failure::of(FailureKind::table_empty));
   }
   PhysicsOptions physics = options_.physics;
   physics.neighbourhood_m = options_.neighbourhood_m;
@@ -127,14 +127,12 @@ Execution MujocoCell::execute_with(const grasp::Grasp& g, const ArmMotion& motio
   e.simulated_objects = world.simulated().size();
   if (!world.loaded()) {
     e.outcome = AttemptOutcome::inconclusive;
-    e.reason = "MuJoCo could not build the cell: " + world.load_error();
-    return done();
+    return done(Failure::with_detail(FailureKind::model_error, world.load_error()));
   }
   const grasp::ConditionResult open = world.all_objects().evaluate(g);
   if (open.collision) {
     e.outcome = AttemptOutcome::jaws_landed;
-    e.reason = "the open jaws land on object " + table_.object(world.all_objects().colliding_objects(g).front()).id();
-    return done();
+    return done(Failure::of(FailureKind::jaws_land, table_.object(world.all_objects().colliding_objects(g).front()).id()));
   }
 
   SimulationResult r;
@@ -143,8 +141,7 @@ Execution MujocoCell::execute_with(const grasp::Grasp& g, const ArmMotion& motio
   const std::shared_lock<std::shared_mutex> engine(detail::engine_mutex());
   detail::thread_warnings() = {};
   detail::Run run;
-  std::string broken;
-  try {
+  const Failure broken = detail::guarded([&] {
     world.start(run, g, open, record_frames, r);
     world.close(run);
     const mjModel* m = world.lift_model();
@@ -159,13 +156,7 @@ Execution MujocoCell::execute_with(const grasp::Grasp& g, const ArmMotion& motio
     // objects dropped on the way come to rest before the jaws open over the bin.
     world.wait(run, m, o.settle_s, detail::kSettlePhase);
     for (const std::size_t i : world.risen(run, rise, z0)) held[i] = true;
-  } catch (const detail::Inconclusive& ex) {
-    broken = ex.what();
-  } catch (const detail::MujocoError& ex) {
-    broken = std::string("MuJoCo error: ") + ex.what();
-  } catch (const std::bad_alloc&) {
-    broken = "out of memory";
-  }
+  });
   if (run.data) {
     world.store_final_state(run);
     world.finish(run);
@@ -173,22 +164,19 @@ Execution MujocoCell::execute_with(const grasp::Grasp& g, const ArmMotion& motio
   e.steps = r.steps;
   e.sim_time_s = r.sim_time_s;
   e.frames = std::move(r.frames);
-  if (!broken.empty()) {
+  if (broken.kind != FailureKind::none) {
     // the real cell never breaks; a broken simulation says nothing, so nothing moves.
     e.outcome = AttemptOutcome::inconclusive;
-    e.reason = broken;
-    return done();
+    return done(broken);
   }
   update_table(r, held, lifted, e);
   if (!e.picked.empty()) {
     e.outcome = AttemptOutcome::picked;
-  } else {
-    e.outcome = AttemptOutcome::missed;
-    bool any_lifted = false;
-    for (const bool l : lifted) any_lifted = any_lifted || l;
-    e.reason = any_lifted ? "everything lifted fell before the bin" : "nothing was lifted";
+    return done({});
   }
-  return done();
+  e.outcome = AttemptOutcome::missed;
+  const bool any_lifted = std::find(lifted.begin(), lifted.end(), true) != lifted.end();
+  return done(Failure::of(any_lifted ? FailureKind::dropped : FailureKind::nothing_lifted));
 }
 
 void MujocoCell::update_table(const SimulationResult& r, const std::vector<bool>& held, const std::vector<bool>& lifted,

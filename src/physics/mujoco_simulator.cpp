@@ -105,26 +105,26 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
     r.h_fmin_m += d;
     smallest = std::min(smallest, d);
   }
-  const auto finish = [&](Verdict v, std::string reason) {
+  const auto finish = [&](Verdict v, Failure failure) {
     r.verdict = v;
-    r.reason = std::move(reason);
-    r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    r.set_failure(std::move(failure));
+    r.timing.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return r;
   };
-  if (!world_.loaded()) return finish(Verdict::inconclusive, "MuJoCo could not build the scene: " + world_.load_error());
+  if (!world_.loaded()) return finish(Verdict::inconclusive, Failure::with_detail(FailureKind::model_error, world_.load_error()));
   const grasp::ConditionResult open = world_.all_objects().evaluate(g);
   if (open.collision) {
     const std::vector<std::size_t> hit = world_.all_objects().colliding_objects(g);
-    return finish(Verdict::failure, "the open jaws land on object " + scene.object(hit.front()).id());
+    return finish(Verdict::failure, Failure::of(FailureKind::jaws_land, scene.object(hit.front()).id()));
   }
   for (const std::size_t i : group) {
-    if (world_.model_index(i) < 0) return finish(Verdict::failure, "object " + scene.object(i).id() + " is out of reach");
+    if (world_.model_index(i) < 0) return finish(Verdict::failure, Failure::of(FailureKind::out_of_reach, scene.object(i).id()));
   }
   // an object left out of the model but within the gripper's reach would be a ghost.
   const double reach = grasp::gripper_reach(gr);
   for (std::size_t i = 0; i < scene.size(); ++i) {
     if (world_.model_index(i) < 0 && geom::distance(scene.object(i).footprint().vertices(), geom::Vec2{g.x, g.y}) <= reach) {
-      return finish(Verdict::inconclusive, "object " + scene.object(i).id() + " is in reach but was left out of the model");
+      return finish(Verdict::inconclusive, Failure::of(FailureKind::left_out, scene.object(i).id()));
     }
   }
 
@@ -132,9 +132,9 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
   detail::thread_warnings() = {};
   detail::Run run;
   Verdict verdict = Verdict::inconclusive;
-  std::string reason;
+  Failure failure;
   bool closed = false;
-  try {
+  const Failure broke = detail::guarded([&] {
     world_.start(run, g, open, record_frames, r);
     // criteria that fail an escaped object may stop once one has escaped. An object that
     // was never between the jaws is the area condition's case, which the planner's filter
@@ -171,49 +171,46 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
       case SuccessCriterion::gap:
         verdict = r.gap_criterion_met ? Verdict::success : Verdict::failure;
         if (!escaped.empty()) {
-          reason = "object " + escaped + " escaped the jaws";
+          failure = Failure::of(FailureKind::escaped, escaped);
         } else if (verdict == Verdict::failure) {
-          reason = strprintf("the jaws closed to %.2f mm, below h_fmin - tolerance = %.2f mm", 1e3 * r.final_gap_m,
-                             1e3 * (r.h_fmin_m - 0.5 * smallest));
+          failure = Failure::of(FailureKind::gap_too_small);
+          failure.gap_m = r.final_gap_m;
+          failure.required_gap_m = r.h_fmin_m - 0.5 * smallest;
         }
         break;
       case SuccessCriterion::lift:
         if (!escaped.empty()) {
           verdict = Verdict::failure;
-          reason = "object " + escaped + " escaped the jaws";
+          failure = Failure::of(FailureKind::escaped, escaped);
         } else if (r.final_gap_m < r.h_fmin_m - o.line_tolerance_m) {
           verdict = Verdict::failure;
-          reason = strprintf("the jaws closed to %.2f mm < h_fmin = %.2f mm: the objects are not in a line",
-                             1e3 * r.final_gap_m, 1e3 * r.h_fmin_m);
+          failure = Failure::of(FailureKind::not_in_line);
+          failure.gap_m = r.final_gap_m;
+          failure.required_gap_m = r.h_fmin_m;
         } else {
           const std::string dropped = lift(world_.lift_model());
           verdict = dropped.empty() ? Verdict::success : Verdict::failure;
-          if (!dropped.empty()) reason = "object " + dropped + " was not lifted";
+          if (!dropped.empty()) failure = Failure::of(FailureKind::not_lifted, dropped);
         }
         break;
       case SuccessCriterion::lift_frictionless: {
         const std::string dropped = lift(world_.frictionless_lift_model());
         verdict = dropped.empty() ? Verdict::success : Verdict::failure;
-        if (!dropped.empty()) reason = "object " + dropped + " was not lifted";
+        if (!dropped.empty()) failure = Failure::of(FailureKind::not_lifted, dropped);
         break;
       }
     }
-  } catch (const Inconclusive& e) {
+  });
+  if (broke.kind != FailureKind::none) {
     verdict = Verdict::inconclusive;
-    reason = e.what();
-  } catch (const detail::MujocoError& e) {
-    verdict = Verdict::inconclusive;
-    reason = std::string("MuJoCo error: ") + e.what();
-  } catch (const std::bad_alloc&) {
-    verdict = Verdict::inconclusive;
-    reason = "out of memory";
+    failure = broke;
   }
-  if (!run.data) return finish(verdict, std::move(reason));
+  if (!run.data) return finish(verdict, std::move(failure));
   if (!closed) r.final_gap_m = world_.gap(run);
   mj_kinematics(world_.close_model(), run.data.get());  // positions of the final state, not of the last step's start
   world_.store_final_state(run);
   world_.finish(run);
-  return finish(verdict, std::move(reason));
+  return finish(verdict, std::move(failure));
 }
 
 SimulationResult MujocoSimulator::rest(double duration_s) const {
@@ -222,28 +219,22 @@ SimulationResult MujocoSimulator::rest(double duration_s) const {
   r.criterion = world_.options().criterion;
   r.verdict = Verdict::inconclusive;
   if (!world_.loaded()) {
-    r.reason = "MuJoCo could not build the scene: " + world_.load_error();
+    r.set_failure(Failure::with_detail(FailureKind::model_error, world_.load_error()));
     return r;
   }
   const std::shared_lock<std::shared_mutex> engine(detail::engine_mutex());
   detail::thread_warnings() = {};
   detail::Run run;
-  try {
+  r.set_failure(detail::guarded([&] {
     world_.start_away(run, r);
     world_.wait(run, world_.close_model(), duration_s, detail::kRestPhase);
-    r.verdict = Verdict::success;
-  } catch (const Inconclusive& e) {
-    r.reason = e.what();
-  } catch (const detail::MujocoError& e) {
-    r.reason = std::string("MuJoCo error: ") + e.what();
-  } catch (const std::bad_alloc&) {
-    r.reason = "out of memory";
-  }
+  }));
+  if (r.failure.kind == FailureKind::none) r.verdict = Verdict::success;
   if (!run.data) return r;
   mj_kinematics(world_.close_model(), run.data.get());
   world_.store_final_state(run);
   world_.finish(run);
-  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  r.timing.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return r;
 }
 

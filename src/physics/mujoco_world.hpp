@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <new>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -14,6 +15,7 @@
 
 #include "mog/grasp/conditions.hpp"
 #include "mog/model/scene.hpp"
+#include "mog/physics/failure.hpp"
 #include "mog/physics/grasp_simulator.hpp"
 #include "model_cache.hpp"
 #include "mujoco_runtime.hpp"
@@ -26,6 +28,22 @@ class Inconclusive : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// Runs `body` (the phases of one run) and returns what broke it: kind none when it
+/// finished, else broken (an Inconclusive), mujoco_error or out_of_memory.
+template <class Body>
+[[nodiscard]] Failure guarded(Body&& body) {
+  try {
+    body();
+  } catch (const Inconclusive& e) {
+    return Failure::with_detail(FailureKind::broken, e.what());
+  } catch (const MujocoError& e) {
+    return Failure::with_detail(FailureKind::mujoco_error, e.what());
+  } catch (const std::bad_alloc&) {
+    return Failure::of(FailureKind::out_of_memory);
+  }
+  return {};
+}
 
 /// A phase of a run: its name in frames ("close") and in messages ("closing").
 struct Phase {

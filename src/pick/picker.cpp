@@ -14,7 +14,7 @@ namespace mog::pick {
 StepReport StepReport::picked(std::vector<std::string> ids) {
   StepReport r;
   r.execution.outcome = ids.empty() ? physics::AttemptOutcome::missed : physics::AttemptOutcome::picked;
-  if (ids.empty()) r.execution.reason = "the robot reported that nothing reached the bin";
+  if (ids.empty()) r.execution.set_failure(physics::Failure::of(physics::FailureKind::robot_missed));
   r.execution.picked = std::move(ids);
   return r;
 }
@@ -178,9 +178,10 @@ void Picker::settle_pending(const model::Scene& seen) {
   e.picked = std::move(gone);
   if (state_.pending_report == PendingReport::success || !e.picked.empty()) {
     e.outcome = physics::AttemptOutcome::picked;
+    e.set_failure({});
   } else {
     e.outcome = physics::AttemptOutcome::missed;
-    e.reason = "no object was gone from the table after the step";
+    e.set_failure(physics::Failure::of(physics::FailureKind::nothing_gone));
   }
   a.objects_after = seen.size();
   settle(std::move(a));
@@ -283,7 +284,7 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
     plan::PlanResult r = plan::plan_grasp(seen, g, planner, o.planner_physics);
     ++a.groups_planned;
     a.simulations += r.simulated;
-    a.planning_time_s += r.planning_time_s;
+    a.planning_time_s += r.timing.planning_s;
     if (r.found) {
       plan = std::move(r);
       plan_ids = ids_of(seen, g);

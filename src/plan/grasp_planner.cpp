@@ -145,7 +145,7 @@ PlanResult plan_with(const grasp::GraspEvaluator& ev, const grasp::CandidateSet&
     r.filtered = filtered[0];
     r.landing_filtered = filtered[1];
     r.simulation = sim_result;
-    r.planning_time_s = seconds_since(start);
+    r.timing.planning_s = seconds_since(start);
   };
   std::vector<const grasp::Candidate*> batch;
   std::vector<std::size_t> batch_rank;
@@ -169,7 +169,7 @@ PlanResult plan_with(const grasp::GraspEvaluator& ev, const grasp::CandidateSet&
     const std::vector<physics::SimulationResult> results = simulate_batch(sim, batch, ev.group());
     for (std::size_t k = 0; k < results.size(); ++k) {
       ++r.simulated;
-      r.simulation_times_s.push_back(results[k].wall_time_s);
+      r.timing.simulations_s.push_back(results[k].timing.wall_s);
       if (results[k].verdict == physics::Verdict::inconclusive) ++r.inconclusive;
       if (results[k].verdict != physics::Verdict::success) continue;
       if (verifier == nullptr) {
@@ -206,7 +206,7 @@ PlanResult plan_with(const grasp::GraspEvaluator& ev, const grasp::CandidateSet&
   }
   r.filtered = filtered_before[0];
   r.landing_filtered = filtered_before[1];
-  r.planning_time_s = seconds_since(start);
+  r.timing.planning_s = seconds_since(start);
   return r;
 }
 
@@ -259,9 +259,9 @@ PlanResult plan_grasp(const model::Scene& scene, std::vector<std::size_t> group,
   PlanResult r = plan_with(ev, set, *sim, options, verifier.get());
   // methods that simulate inadmissible candidates may answer with one whose risk is not set.
   if (landing && r.grasp && !r.landing_risk) r.landing_risk = landing->risk(*r.grasp);
-  r.candidates_time_s = candidates_time;
-  r.simulator_setup_time_s = setup_time;
-  r.planning_time_s = seconds_since(start);
+  r.timing.candidates_s = candidates_time;
+  r.timing.simulator_setup_s = setup_time;
+  r.timing.planning_s = seconds_since(start);
   return r;
 }
 

@@ -11,6 +11,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "mog/io/timing_json.hpp"
 #include "mog/io/json_read.hpp"
 #include "xml_check.hpp"
 
@@ -392,10 +393,8 @@ TEST_F(Cli, PhysicsPresetAndTheFlagsThatOverrideIt) {
     EXPECT_EQ(r.code, 0) << r.err;
     return io::Json::parse(r.out)["simulation"];
   };
-  io::Json mog_default = simulate({});
-  io::Json mog_named = simulate({"--physics", "mog"});
-  mog_default.erase("wall_time_s");
-  mog_named.erase("wall_time_s");
+  const io::Json mog_default = io::without_timing(simulate({}));
+  const io::Json mog_named = io::without_timing(simulate({"--physics", "mog"}));
   EXPECT_EQ(mog_default, mog_named) << "mog is the default";
   EXPECT_EQ(mog_default["criterion"], "lift");
   EXPECT_LT(mog_default["steps"].get<int>(), 1000);

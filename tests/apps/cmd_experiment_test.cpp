@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include "run_mog.hpp"
+#include "mog/io/timing_json.hpp"
 #include "mog/io/file_io.hpp"
 #include "mog/io/json_lines.hpp"
 #include "mog/io/json_read.hpp"
@@ -47,15 +48,6 @@ std::vector<std::string> operator+(std::vector<std::string> a, const std::vector
 const std::vector<std::string> kPlanning{"experiment", "planning", "--objects", "3,6", "--combinations", "1",
                                          "--scenes", "3", "--methods", "gp", "--quiet"};
 
-io::Json without_times(io::Json j) {
-  if (j.is_object()) {
-    for (const char* key : {"planning_time_s", "simulation_wall_time_s", "speedup_gp_over_rand_phys"}) j.erase(key);
-    for (auto& [key, value] : j.items()) value = without_times(value);
-  } else if (j.is_array()) {
-    for (io::Json& v : j) v = without_times(v);
-  }
-  return j;
-}
 
 // each line without its last field (the planning CSV's planning_time_s).
 std::string without_last_column(const std::string& csv) {
@@ -81,11 +73,11 @@ TEST_F(ExperimentCli, TwoShardsMergeToTheUnshardedRun) {
   const Outcome merged = mog({"experiment", "merge", path("s1"), path("s0"), "--out", path("merged.json"), "--csv",
                               path("merged.csv"), "--plot", path("merged.svg")});
   ASSERT_EQ(merged.code, 0) << merged.err;
-  EXPECT_EQ(without_times(io::Json::parse(merged.out)), without_times(io::Json::parse(whole.out)));
+  EXPECT_EQ(io::without_timing(io::Json::parse(merged.out)), io::without_timing(io::Json::parse(whole.out)));
   const io::Json a = io::Json::parse(io::read_text_file(path("whole.json")));
   const io::Json b = io::Json::parse(io::read_text_file(path("merged.json")));
   EXPECT_EQ(b["records"].size(), 6u);
-  EXPECT_EQ(without_times(b), without_times(a));
+  EXPECT_EQ(io::without_timing(b), io::without_timing(a));
   EXPECT_EQ(without_last_column(io::read_text_file(path("merged.csv"))), without_last_column(io::read_text_file(path("whole.csv"))));
   EXPECT_TRUE(fs::exists(path("merged.svg")));
 }

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mog/io/timing_json.hpp"
 #include "mog/io/grasp_json.hpp"
 #include "mog/io/json_read.hpp"
 #include "mog/io/library_json.hpp"
@@ -57,10 +58,7 @@ std::string plan_text(const model::Scene& s, plan::Method m, std::size_t threads
   o.seed = 7;
   o.threads = threads;
   o.ranking = ranking;
-  io::Json j = io::plan_to_json(s, plan::plan_grasp(s, group, o), physics::SuccessCriterion::lift);
-  for (const char* t : {"planning_time_s", "candidates_time_s", "simulator_setup_time_s"}) j.erase(t);
-  if (j["simulation"].is_object()) j["simulation"].erase("wall_time_s");
-  return j.dump();
+  return io::without_timing(io::plan_to_json(s, plan::plan_grasp(s, group, o), physics::SuccessCriterion::lift)).dump();
 }
 
 class Determinism : public ::testing::Test {

@@ -1,5 +1,6 @@
 // The paper's picking tables and the Table 1 experiment at a small size.
 
+#include "mog/io/timing_json.hpp"
 #include "mog/experiments/picking_experiment.hpp"
 
 #include <algorithm>
@@ -73,21 +74,6 @@ TEST(PaperTable, FewerObjectsAndProtocolGroups) {
   EXPECT_THROW(paper_group(lib, 8, 9), std::invalid_argument);
 }
 
-TEST(PickingExperiment, FailureKindsHideObjectIds) {
-  const model::ObjectLibrary& lib = io::builtin_library();
-  const model::Scene t = paper_table(lib, 1);
-  physics::Execution e;
-  e.outcome = physics::AttemptOutcome::jaws_landed;
-  e.reason = "the open jaws land on object r_3";
-  EXPECT_EQ(failure_kind(e, t), "jaws_landed: the open jaws land on object X");
-  e.outcome = physics::AttemptOutcome::inconclusive;
-  e.reason = "while lifting: contact penetration of 2.04 mm between object r_1 and object blue_quad";
-  EXPECT_EQ(failure_kind(e, t), "inconclusive: while lifting: contact penetration of 2.04 mm between object X and object X");
-  e.outcome = physics::AttemptOutcome::missed;
-  e.reason = "nothing was lifted";
-  EXPECT_EQ(failure_kind(e, t), "missed: nothing was lifted");
-}
-
 PickingExperimentOptions small() {
   PickingExperimentOptions o;
   o.tables = 2;
@@ -98,18 +84,7 @@ PickingExperimentOptions small() {
 
 // the result without timings.
 io::Json counts(const PickingExperimentResult& r) {
-  io::Json j = picking_to_json(r, true);
-  j.erase("wall_time_s");
-  j.erase("pph_ratio");
-  for (const char* m : {"multi", "single"}) {
-    j[m].erase("pph");
-    j[m].erase("planning_time_per_attempt_s");
-    j[m].erase("attempt_planning_time_s");
-  }
-  for (io::Json& rec : j["records"]) {
-    for (const char* k : {"pph", "planning_time_mean_s", "planning_time_max_s", "wall_time_s"}) rec.erase(k);
-  }
-  return j;
+  return io::without_timing(picking_to_json(r, true));
 }
 
 TEST(PickingExperiment, ASmallRunGivesTheSameCountsWhenRerunAndWithMoreThreads) {

@@ -1,6 +1,7 @@
 // Every experiment on the scene runner: its 2-shard run, merged from the shards' results
 // folders, gives the outputs of the unsharded run (counts and records; timings aside).
 
+#include "mog/io/timing_json.hpp"
 #include "mog/experiments/registry.hpp"
 
 #include <algorithm>
@@ -20,20 +21,6 @@ namespace {
 
 using RegistryTest = test::TempFolderTest;
 
-// the JSON without wall times (and what is computed from them).
-io::Json without_timings(io::Json j) {
-  if (j.is_object()) {
-    for (const char* key : {"planning_time_s", "simulation_times_s", "simulation_wall_time_s", "speedup_gp_over_rand_phys",
-                            "pph", "pph_ratio", "attempt_time_s", "planning_time_mean_s", "planning_time_max_s",
-                            "planning_time_total_s", "planning_time_per_attempt_s", "attempt_planning_time_s", "wall_time_s"}) {
-      j.erase(key);
-    }
-    for (auto& [key, value] : j.items()) value = without_timings(value);
-  } else if (j.is_array()) {
-    for (io::Json& v : j) v = without_timings(v);
-  }
-  return j;
-}
 
 // the CSV without its column named `column`.
 std::string without_column(const std::string& csv, const std::string& column) {
@@ -62,12 +49,12 @@ void expect_shards_merge_to_the_whole_run(const SceneExperiment& e, const std::v
   ASSERT_TRUE(merged.missing.empty());
   ASSERT_EQ(merged.scenes.size(), whole.scenes.size());
   for (std::size_t k = 0; k < whole.scenes.size(); ++k) {
-    EXPECT_EQ(without_timings(merged.scenes[k].records), without_timings(whole.scenes[k].records)) << "scene " << k;
+    EXPECT_EQ(io::without_timing(merged.scenes[k].records), io::without_timing(whole.scenes[k].records)) << "scene " << k;
   }
   const ExperimentOutputs a = kind->outputs(e.options, whole.scenes);
   const ExperimentOutputs b = kind->outputs(merged.header.options, merged.scenes);
-  EXPECT_EQ(without_timings(b.summary), without_timings(a.summary));
-  EXPECT_EQ(without_timings(b.document), without_timings(a.document));
+  EXPECT_EQ(io::without_timing(b.summary), io::without_timing(a.summary));
+  EXPECT_EQ(io::without_timing(b.document), io::without_timing(a.document));
   if (timed) {
     const auto untimed = [](const std::string& csv) {
       return without_column(without_column(without_column(csv, "planning_time_s"), "planning_time_mean_s"), "pph");

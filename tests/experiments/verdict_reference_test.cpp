@@ -123,24 +123,28 @@ TEST(VerdictReference, ComparisonCountsDisagreements) {
   EXPECT_EQ(j["agreement"], 0.75);
 }
 
-TEST(VerdictReference, ClassesFollowTheReasons) {
+TEST(VerdictReference, ClassesFollowTheFailureKinds) {
+  using physics::Failure;
+  using physics::FailureKind;
   physics::SimulationResult r;
   r.verdict = physics::Verdict::failure;
-  const auto cls = [&](std::string reason) {
-    r.reason = std::move(reason);
+  // the class is the kind's, whatever the words say.
+  const auto cls = [&](FailureKind kind, std::string words = "unrelated words") {
+    r.set_failure(Failure::of(kind, "a"));
+    r.reason = std::move(words);
     return classify_outcome(r);
   };
-  EXPECT_EQ(cls("object t2_1 escaped the jaws"), OutcomeClass::escaped);
-  EXPECT_EQ(cls("the jaws closed to 12.00 mm < h_fmin = 14.00 mm: the objects are not in a line"),
-            OutcomeClass::not_in_line);
-  EXPECT_EQ(cls("object a was not lifted"), OutcomeClass::not_lifted);
-  EXPECT_EQ(cls("the open jaws land on object a"), OutcomeClass::jaws_land);
-  EXPECT_EQ(cls("object a is out of reach"), OutcomeClass::out_of_reach);
-  EXPECT_EQ(cls("something new"), OutcomeClass::other);
+  EXPECT_EQ(cls(FailureKind::escaped), OutcomeClass::escaped);
+  EXPECT_EQ(cls(FailureKind::not_in_line), OutcomeClass::not_in_line);
+  EXPECT_EQ(cls(FailureKind::gap_too_small), OutcomeClass::not_in_line);
+  EXPECT_EQ(cls(FailureKind::not_lifted), OutcomeClass::not_lifted);
+  EXPECT_EQ(cls(FailureKind::jaws_land), OutcomeClass::jaws_land);
+  EXPECT_EQ(cls(FailureKind::out_of_reach), OutcomeClass::out_of_reach);
+  EXPECT_EQ(cls(FailureKind::unspecified, "object a escaped the jaws"), OutcomeClass::other);
   r.verdict = physics::Verdict::inconclusive;
-  EXPECT_EQ(cls("MuJoCo warning"), OutcomeClass::inconclusive);
+  EXPECT_EQ(cls(FailureKind::broken), OutcomeClass::inconclusive);
   r.verdict = physics::Verdict::success;
-  EXPECT_EQ(cls(""), OutcomeClass::success);
+  EXPECT_EQ(cls(FailureKind::none), OutcomeClass::success);
   for (const OutcomeClass k : {OutcomeClass::success, OutcomeClass::not_in_line, OutcomeClass::other}) {
     EXPECT_EQ(parse_outcome_class(to_string(k)), k);
   }

@@ -18,11 +18,23 @@ trap 'rm -rf "$tmp"' EXIT
 prefix=$tmp/prefix
 
 cmake --install "$build" --prefix "$prefix" >"$tmp/install.log" || { cat "$tmp/install.log"; fail "cmake --install failed"; }
-for f in include/mog/plan/grasp_planner.hpp include/mog/viz/replay_page.hpp lib/cmake/mog/mogConfig.cmake \
+for f in include/mog/plan/grasp_planner.hpp include/mog/io/plan_json.hpp lib/cmake/mog/mogConfig.cmake \
          lib/cmake/mog/mogConfigVersion.cmake lib/cmake/mog/mogTargets.cmake lib/libmog_plan.a bin/mog \
          share/mog/objects/paper_objects.json; do
   [ -e "$prefix/$f" ] || fail "$f was not installed (prefix $prefix)"
 done
+
+# the public API only (docs/architecture.md): no research harness or drawing code, every
+# installed header's includes installed too, and JSON only behind io.
+for d in experiments viz; do
+  [ ! -e "$prefix/include/mog/$d" ] || fail "include/mog/$d was installed: it is not part of the public API"
+  [ ! -e "$prefix/lib/libmog_$d.a" ] || fail "lib/libmog_$d.a was installed: it is not part of the public API"
+done
+while IFS= read -r inc; do
+  [ -e "$prefix/include/$inc" ] || fail "an installed header includes $inc, which is not installed"
+done < <(grep -rhoE '#include "mog/[^"]+"' "$prefix/include/mog" | sed -E 's/#include "(.*)"/\1/' | sort -u)
+json=$(grep -rlE 'nlohmann|mog/io/json_read.hpp' "$prefix/include/mog" | grep -v "^$prefix/include/mog/io/" || true)
+[ -z "$json" ] || fail "headers outside io expose JSON: $json"
 
 # the consumer sees only the prefix: no package registry, nothing from the build tree.
 cmake -S "$source/examples/cpp" -B "$tmp/consumer" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" \

@@ -2,6 +2,7 @@
 // resumed from it at every step is the run that never stopped. Steps and reports as the
 // CLI reads them.
 
+#include "mog/io/timing_json.hpp"
 #include "mog/io/picker_json.hpp"
 
 #include <gmock/gmock.h>
@@ -62,16 +63,6 @@ pick::PickingOptions options() {
   return o;
 }
 
-// a JSON value without its measured times, at any depth.
-Json untimed(Json j) {
-  if (j.is_object()) {
-    for (const char* k : {"planning_time_s", "pph", "attempt_time_s", "wall_time_s"}) j.erase(k);
-    for (auto& [key, value] : j.items()) value = untimed(value);
-  } else if (j.is_array()) {
-    for (Json& v : j) v = untimed(v);
-  }
-  return j;
-}
 
 std::string state_text(const pick::Picker& p) { return picker_state_to_json(p.state()).dump(); }
 
@@ -89,7 +80,7 @@ TEST(PickerJson, ARunResumedFromItsStateAtEveryStepIsTheRunThatNeverStopped) {
     const std::optional<pick::Step> b = hopping.next(t2.now);
     ASSERT_EQ(a.has_value(), b.has_value());
     if (!a) break;
-    EXPECT_EQ(untimed(step_to_json(*a)), untimed(step_to_json(*b)));
+    EXPECT_EQ(without_timing(step_to_json(*a)), without_timing(step_to_json(*b)));
     // the step as printed, read back, is the step
     EXPECT_EQ(step_to_json(step_from_json(parse_json(step_to_json(*b).dump(), "step"))), step_to_json(*b));
     hopping = resumed(hopping);
@@ -101,7 +92,7 @@ TEST(PickerJson, ARunResumedFromItsStateAtEveryStepIsTheRunThatNeverStopped) {
       hopping.report(*b, t2.execute(*b));
     }
   }
-  EXPECT_EQ(untimed(picking_to_json(straight.result())), untimed(picking_to_json(hopping.result())));
+  EXPECT_EQ(without_timing(picking_to_json(straight.result())), without_timing(picking_to_json(hopping.result())));
   EXPECT_GE(straight.metrics().attempts, 4u);
   EXPECT_LT(straight.metrics().success_rate_percent, 100.0);
   EXPECT_GT(straight.metrics().objects_picked, 2u);

@@ -209,6 +209,10 @@ TEST_F(Physics, CubesSideBySideAreNotInALineAndTheLineStopEndsClosingEarly) {
   ASSERT_GT(PhysicsOptions{}.line_stop_window_s, 0.0);
   EXPECT_EQ(full.verdict, Verdict::failure);
   EXPECT_EQ(stopped.verdict, Verdict::failure);
+  EXPECT_EQ(full.failure.kind, FailureKind::not_in_line);
+  EXPECT_EQ(stopped.failure.kind, FailureKind::not_in_line);
+  EXPECT_EQ(stopped.failure.gap_m, stopped.final_gap_m);
+  EXPECT_EQ(stopped.failure.required_gap_m, stopped.h_fmin_m);
   EXPECT_THAT(full.reason, HasSubstr("not in a line"));
   EXPECT_THAT(stopped.reason, HasSubstr("not in a line"));
   EXPECT_LT(stopped.steps, full.steps);
@@ -377,7 +381,9 @@ TEST(PhysicsFaults, JawsStartingOnAnObjectFail) {
   const model::Scene s = model::Scene::make({obj("cube", "small_yellow_cube", 0.035, 0, 0)});
   const SimulationResult r = make_mujoco_simulator(s)->simulate({0, 0, 0}, all(s));
   EXPECT_EQ(r.verdict, Verdict::failure);
-  EXPECT_THAT(r.reason, HasSubstr("land on object cube"));
+  EXPECT_EQ(r.failure.kind, FailureKind::jaws_land);
+  EXPECT_EQ(r.failure.object, "cube");
+  EXPECT_EQ(r.reason, "the open jaws land on object cube");
 }
 
 TEST(PhysicsThreads, SharedModelGivesIdenticalResults) {

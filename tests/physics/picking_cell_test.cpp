@@ -76,6 +76,7 @@ TEST(PickingCell, AGraspOfNothingMissesAndMovesNothing) {
   const auto cell = make_mujoco_cell(table);
   const Execution e = run(*cell, {0.15, 0.1, 0.0});
   EXPECT_EQ(e.outcome, AttemptOutcome::missed);
+  EXPECT_EQ(e.failure.kind, FailureKind::nothing_lifted);
   EXPECT_EQ(e.reason, "nothing was lifted");
   EXPECT_THAT(e.moved, IsEmpty());
   EXPECT_EQ(cell->table().object(0).pose(), table.object(0).pose());

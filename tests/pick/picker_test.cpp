@@ -2,6 +2,7 @@
 // learns unreported outcomes from the next observation, refuses wrong reports, and, with
 // a robot, gives steps in the robot's frame that the simulated cell executes.
 
+#include "mog/io/timing_json.hpp"
 #include "mog/pick/picker.hpp"
 
 #include <cmath>
@@ -69,13 +70,7 @@ Robot robot() {
 
 // a run without its timings, for comparisons.
 io::Json untimed(const PickingResult& r) {
-  io::Json j = io::picking_to_json(r);
-  for (const char* k : {"pph", "attempt_time_s", "planning_time_s", "final_planning_time_s", "wall_time_s"}) j.erase(k);
-  for (io::Json& a : j["attempts_log"]) {
-    a.erase("planning_time_s");
-    a["execution"].erase("wall_time_s");
-  }
-  return j;
+  return io::without_timing(io::picking_to_json(r));
 }
 
 TEST(Picker, DrivenByHandGivesRunPickingsRun) {

@@ -1,6 +1,7 @@
 // The picking loop (Alg. 1) and its single-object baseline, against a scripted cell (loop
 // logic) and the MuJoCo cell (a small table cleared end to end).
 
+#include "mog/io/timing_json.hpp"
 #include "mog/pick/picking.hpp"
 
 #include <algorithm>
@@ -211,13 +212,7 @@ TEST(Picking, PoseNoiseChangesWhatThePlannerSeesAndNotTheCell) {
 
 // the run without its timings, for comparisons.
 io::Json untimed(const PickingResult& r) {
-  io::Json j = io::picking_to_json(r);
-  for (const char* k : {"pph", "attempt_time_s", "planning_time_s", "final_planning_time_s", "wall_time_s"}) j.erase(k);
-  for (io::Json& a : j["attempts_log"]) {
-    a.erase("planning_time_s");
-    a["execution"].erase("wall_time_s");
-  }
-  return j;
+  return io::without_timing(io::picking_to_json(r));
 }
 
 TEST(Picking, TheSameSeedGivesTheSameRunWithAnyThreadCount) {

@@ -272,8 +272,8 @@ TEST(PlannerMujoco, FindsAGraspOnTheDefaultSceneThatHoldsWhenSimulatedAgain) {
   const auto sim = physics::make_mujoco_simulator(scene);
   const std::vector<std::size_t> group{0, 1, 2};
   EXPECT_EQ(sim->simulate(*r.grasp, group).verdict, physics::Verdict::success);
-  EXPECT_GT(r.planning_time_s, 0.0);
-  EXPECT_LE(r.candidates_time_s + r.simulator_setup_time_s, r.planning_time_s);
+  EXPECT_GT(r.timing.planning_s, 0.0);
+  EXPECT_LE(r.timing.candidates_s + r.timing.simulator_setup_s, r.timing.planning_s);
   // the same inputs give the same answer, with any thread count.
   PlannerOptions two;
   two.threads = 2;
@@ -297,7 +297,7 @@ TEST(PlannerMujoco, WithAPoseSigmaTheAnswerIsVerifiedOnPerturbedCopies) {
   ASSERT_TRUE(r.copies_held.has_value());
   EXPECT_GE(r.verified, 1u);
   EXPECT_EQ(r.verification_simulations, r.verified * o.verify_copies);
-  EXPECT_EQ(r.simulated, r.verification_simulations + r.simulation_times_s.size());
+  EXPECT_EQ(r.simulated, r.verification_simulations + r.timing.simulations_s.size());
   // an exact observation needs no verification.
   o.pose_sigma = model::PoseSigma{};
   EXPECT_FALSE(plan_grasp(scene, {0, 1, 2}, o).copies_held.has_value());

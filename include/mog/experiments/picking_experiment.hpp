@@ -46,7 +46,8 @@ struct PickingRunRecord {
   pick::StopReason stop = pick::StopReason::table_clear;
   std::size_t objects_left = 0;
   std::size_t fell_off = 0;
-  /// Failed attempts by "outcome: reason" (object ids left out of the reason).
+  /// Failed attempts by their failure kind (physics::to_string(FailureKind)); records
+  /// written before the kinds counted "outcome: reason" with the ids taken out.
   std::map<std::string, std::size_t> failures;
   double wall_time_s = 0.0;
   /// Every attempt, in order (empty in records written before they were kept).
@@ -98,10 +99,6 @@ struct PickingExperimentResult {
   double pph_ratio = 0.0;
   double wall_time_s = 0.0;                    ///< the runs' wall times added up
 };
-
-/// "outcome: reason" of a failed attempt, with the ids of `table`'s objects replaced by
-/// "X", so that failures of the same kind count together.
-std::string failure_kind(const physics::Execution& e, const model::Scene& table);
 
 /// The experiment on the scene runner (shards, resume, merge): scene k is table k, its
 /// records the runs of every mode on it (modes at once when threads > 1).

@@ -40,7 +40,7 @@ enum class CheckPick : std::uint8_t {
 std::string_view to_string(CheckPick p);
 std::optional<CheckPick> parse_check_pick(std::string_view text);
 
-/// A coarse class of a simulation's outcome, from its verdict and reason.
+/// A coarse class of a simulation's outcome, from its verdict and failure kind.
 enum class OutcomeClass : std::uint8_t {
   success,
   escaped,        ///< a group object left the closed jaws' region
@@ -49,7 +49,7 @@ enum class OutcomeClass : std::uint8_t {
   jaws_land,      ///< the open jaws overlap an object
   out_of_reach,   ///< a group object is not in the simulator's model
   inconclusive,   ///< the simulation went wrong (no statement about the grasp)
-  other,          ///< a failure whose reason none of the above matches
+  other,          ///< a failure of a kind none of the above is
 };
 
 /// "success", "escaped", "not_in_line", "not_lifted", "jaws_land", "out_of_reach",
@@ -58,7 +58,7 @@ std::string_view to_string(OutcomeClass c);
 std::optional<OutcomeClass> parse_outcome_class(std::string_view text);
 
 /// The class of a simulation result: inconclusive and success by the verdict, failures by
-/// the wording of the reason (physics/mujoco_simulator.cpp).
+/// their physics::FailureKind.
 OutcomeClass classify_outcome(const physics::SimulationResult& r);
 
 /// What one check gave.

@@ -6,7 +6,7 @@
 
 namespace mog::io {
 
-/// outcome, reason, picked, dropped, fell_off, moved (ids), adjusted, max_adjustment,
+/// outcome, failure (its kind), reason, picked, dropped, fell_off, moved (ids), adjusted, max_adjustment,
 /// simulated_objects, steps, sim_time_s, wall_time_s.
 Json execution_to_json(const physics::Execution& e);
 
@@ -16,6 +16,8 @@ physics::Execution execution_from_json(const Json& j, const std::string& path);
 
 /// The outcome of its name (to_string), or InputError naming `path`.
 physics::AttemptOutcome outcome_from_json(const Json& j, const std::string& path);
+/// A failure kind's name (physics::to_string(FailureKind)); InputError naming `path` otherwise.
+physics::FailureKind failure_kind_from_json(const Json& j, const std::string& path);
 
 /// attempt, group, grasp, objects_picked (count), picked (ids), outcome, reason,
 /// planning_time_s, motion_time_s, groups_planned, simulations, objects_before,

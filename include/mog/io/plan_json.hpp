@@ -7,7 +7,7 @@
 
 namespace mog::io {
 
-/// verdict, reason, held (ids), final_gap, gap_criterion_met, steps, sim_time_s,
+/// verdict, failure (its kind), reason, held (ids), final_gap, gap_criterion_met, steps, sim_time_s,
 /// wall_time_s, final_poses {id: [x, y, theta]}.
 Json simulation_to_json(const model::Scene& scene, const physics::SimulationResult& r);
 

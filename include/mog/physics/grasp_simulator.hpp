@@ -11,6 +11,8 @@
 
 #include "mog/geom/pose2.hpp"
 #include "mog/grasp/grasp.hpp"
+#include "mog/model/timing.hpp"
+#include "mog/physics/failure.hpp"
 
 namespace mog::physics {
 
@@ -168,7 +170,12 @@ struct Frame {
 struct SimulationResult {
   Verdict verdict = Verdict::inconclusive;
   SuccessCriterion criterion = SuccessCriterion::lift;
-  std::string reason;                  ///< why it failed or was inconclusive; empty on success
+  /// Why it failed or was inconclusive (kind none on success), and its sentence,
+  /// describe(failure): empty on success.
+  Failure failure;
+  std::string reason;
+  /// Sets failure and reason.
+  void set_failure(Failure f);
   std::vector<std::size_t> held;       ///< objects lifted with the gripper (lift criteria)
   double final_gap_m = 0.0;            ///< between the inner jaw faces once at rest (or at an escape)
   double h_fmin_m = 0.0;
@@ -179,7 +186,7 @@ struct SimulationResult {
   std::vector<double> final_tilt_rad;      ///< every scene object: angle of its z axis from vertical
   std::size_t steps = 0;
   double sim_time_s = 0.0;             ///< simulated time
-  double wall_time_s = 0.0;
+  model::Timing timing;                ///< wall time of the run
   std::vector<Frame> frames;           ///< when requested
 };
 

@@ -12,6 +12,7 @@
 
 #include "mog/geom/vec2.hpp"
 #include "mog/grasp/grasp.hpp"
+#include "mog/model/timing.hpp"
 #include "mog/model/scene.hpp"
 #include "mog/physics/grasp_simulator.hpp"
 
@@ -73,7 +74,11 @@ std::string_view to_string(AttemptOutcome o);
 /// What one executed grasp did. Ids are the table's object ids.
 struct Execution {
   AttemptOutcome outcome = AttemptOutcome::missed;
-  std::string reason;                   ///< why nothing was picked; empty otherwise
+  /// Why nothing was picked (kind none otherwise), and its sentence, describe(failure).
+  Failure failure;
+  std::string reason;
+  /// Sets failure and reason.
+  void set_failure(Failure f);
   std::vector<std::string> picked;      ///< into the bin (carried there, or dropped into it)
   std::vector<std::string> dropped;     ///< lifted but fell back onto the table on the way
   std::vector<std::string> fell_off;    ///< left the table: on the floor, not picked
@@ -86,7 +91,7 @@ struct Execution {
   std::size_t simulated_objects = 0;    ///< objects in the plant's model for this attempt
   std::size_t steps = 0;
   double sim_time_s = 0.0;              ///< simulated time of the attempt
-  double wall_time_s = 0.0;
+  model::Timing timing;                ///< wall time of the run
   /// When requested: the attempt seen from above. Object indices are those of the
   /// table before the attempt; gripper_offset_m follows the carry to the bin.
   std::vector<Frame> frames;

@@ -73,6 +73,16 @@ struct PlannerOptions {
   std::uint64_t verify_seed = 0;      ///< of the copies
 };
 
+/// What a plan's parts took, wall time (s): measured, so kept apart from what was found
+/// (model/timing.hpp).
+struct PlanTiming {
+  double candidates_s = 0.0;       ///< generating, checking and ranking
+  double simulator_setup_s = 0.0;  ///< building the physics model
+  double planning_s = 0.0;         ///< everything, including the above
+  /// Wall time of each simulation counted in PlanResult::simulated, in order.
+  std::vector<double> simulations_s;
+};
+
 /// What a plan found and what it cost.
 struct PlanResult {
   Method method = Method::gp;
@@ -102,11 +112,7 @@ struct PlanResult {
   /// Position of the answer among the collision-free candidates in the method's order.
   std::optional<std::size_t> rank;
   std::optional<physics::SimulationResult> simulation;  ///< of the answer
-  /// Wall time of each simulation counted in `simulated`, in order.
-  std::vector<double> simulation_times_s;
-  double candidates_time_s = 0.0;       ///< generating, checking and ranking
-  double simulator_setup_time_s = 0.0;  ///< building the physics model
-  double planning_time_s = 0.0;         ///< everything, including the above
+  PlanTiming timing;
 };
 
 /// Alg. 2 on prepared candidates (ranked by rank_candidates for ranking methods) and a
@@ -119,7 +125,7 @@ PlanResult plan_with(const grasp::GraspEvaluator& evaluator, const grasp::Candid
 /// landing risks (when some pose is uncertain) in the options' ranking, a MuJoCo
 /// simulator of the scene around the group, a verifier of perturbed copies when some
 /// pose is uncertain, then plan_with. Nothing is simulated, and no simulator built, when
-/// no candidate passes a filtering method's filters. planning_time_s covers all of it.
+/// no candidate passes a filtering method's filters. timing.planning_s covers all of it.
 PlanResult plan_grasp(const model::Scene& scene, std::vector<std::size_t> group, const PlannerOptions& options,
                       const physics::PhysicsOptions& physics_options = {});
 
