@@ -10,7 +10,6 @@
 #include "mog/geom/antipodal.hpp"
 #include "mog/geom/polygon_ops.hpp"
 #include "mujoco_world.hpp"
-#include "strprintf.hpp"
 
 namespace mog::physics {
 
@@ -67,9 +66,6 @@ std::optional<PhysicsOptions> physics_preset(std::string_view name) {
 }
 
 namespace {
-
-using detail::Inconclusive;
-using detail::strprintf;
 
 class MujocoSimulator final : public GraspSimulator {
  public:
