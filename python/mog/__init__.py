@@ -56,6 +56,7 @@ from mog._mog import (
     render_rgbd,
     replay_html,
     simulate,
+    timing_keys,
 )
 
 __all__ = [
@@ -90,6 +91,7 @@ __all__ = [
     "render_rgbd",
     "replay_html",
     "simulate",
+    "timing_keys",
 ]
 
 # the classes live in the extension mog._mog; they belong to the package.

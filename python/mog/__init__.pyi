@@ -360,6 +360,9 @@ def simulate(scene: Scene, grasp: GraspLike, group: GroupLike = None, frames: bo
              criterion: Criterion = "lift") -> Simulation:
     """Simulates one grasp in MuJoCo."""
 
+def timing_keys() -> list[str]:
+    """The JSON names of measured times and of values computed from them."""
+
 class Execution:
     """What the picking cell did with one grasp."""
 

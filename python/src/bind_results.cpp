@@ -8,6 +8,7 @@
 #include "bindings.hpp"
 #include "mog/io/grasp_json.hpp"
 #include "mog/io/plan_json.hpp"
+#include "mog/io/timing_json.hpp"
 
 namespace mog::python {
 
@@ -44,6 +45,16 @@ struct CandidateRef {
 }  // namespace
 
 void bind_results(py::module_& m) {
+  m.def(
+      "timing_keys",
+      [] {
+        std::vector<std::string> keys;
+        for (const std::string_view k : io::timing_keys()) keys.emplace_back(k);
+        return keys;
+      },
+      "The names under which to_dict() (and the CLI's JSON) write measured times and values\n"
+      "computed from them (pph adds the measured planning time): two results of the same\n"
+      "inputs and seed agree once these are left out, at any depth.");
   py::class_<physics::Frame>(m, "Frame", "The table at one instant of a simulated grasp or of a picking attempt.")
       .def_property_readonly("time_s", [](const physics::Frame& f) { return f.time_s; }, "Since the grasp began (s).")
       .def_property_readonly("phase", [](const physics::Frame& f) { return f.phase; },

@@ -14,8 +14,9 @@ import mog
 SOURCE_DIR = Path(os.environ.get("MOG_SOURCE_DIR", Path(__file__).resolve().parents[2]))
 SCENES = SOURCE_DIR / "data" / "scenes"
 
-# fields that measure time: they differ between any two runs.
-TIMING_FIELDS = {"time_s", "planning_time_s", "candidates_time_s", "simulator_setup_time_s", "wall_time_s"}
+# fields that measure time, or are computed from a measured time: they differ between any
+# two runs (the library's list, io/timing_json.hpp).
+TIMING_FIELDS = frozenset(mog.timing_keys())
 
 
 @pytest.fixture(scope="session")

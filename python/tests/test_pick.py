@@ -8,14 +8,7 @@ import re
 import pytest
 
 import mog
-from conftest import TIMING_FIELDS, assert_fields_match, without_timing
-
-# pph and attempt_time_s add measured planning time to the motion time.
-RUN_TIMING = TIMING_FIELDS | {"pph", "attempt_time_s"}
-
-
-def without_run_timing(value):
-    return without_timing(value, RUN_TIMING)
+from conftest import assert_fields_match, without_timing
 
 
 @pytest.fixture(scope="module")
@@ -47,7 +40,7 @@ def test_pick_is_the_cli_pick(table, tmp_path, cli_json):
     expected = cli_json("pick", "--scene", path, "--max-attempts", 4, "--seed", 2, "--quiet")
     run = mog.pick(table, max_attempts=4, seed=2)
     d = run.to_dict()
-    assert without_run_timing(d) == without_run_timing(expected)
+    assert without_timing(d) == without_timing(expected)
     assert_fields_match(run, d)
     assert run.attempts == len(run.attempts_log) > 0
     assert run.objects_picked == len(run.picked)
@@ -62,13 +55,13 @@ def test_the_default_table_and_the_options(cli_json):
     assert run.options["pose_noise"] == [0.001, 0.017] and run.options["motion_time_s"] == 12.0
     expected = cli_json("pick", "--mode", "single", "--max-attempts", 1, "--seed", 5, "--pose-noise", "0.001,0.017",
                         "--motion-time", 12, "--quiet")
-    assert without_run_timing(run.to_dict()) == without_run_timing(expected)
+    assert without_timing(run.to_dict()) == without_timing(expected)
 
 
 def test_the_same_seed_gives_the_same_run_with_any_thread_count(table):
     one = mog.pick(table, max_attempts=3, seed=4, pose_noise=(0.001, 0.01), threads=1)
     two = mog.pick(table, max_attempts=3, seed=4, pose_noise=(0.001, 0.01), threads=2)
-    assert without_run_timing(one.to_dict()) == without_run_timing(two.to_dict())
+    assert without_timing(one.to_dict()) == without_timing(two.to_dict())
 
 
 def test_a_recorded_run_keeps_tables_and_frames(recorded, table):
@@ -85,7 +78,7 @@ def test_a_recorded_run_keeps_tables_and_frames(recorded, table):
     assert set(later.ids) == set(table.ids) - set(first.picked) - set(first.execution.fell_off)
     assert recorded.final_table is not None and recorded.final_table.ids == recorded.objects_left
     # recording changes nothing in the run
-    assert without_run_timing(recorded.to_dict()) == without_run_timing(mog.pick(table, max_attempts=4).to_dict())
+    assert without_timing(recorded.to_dict()) == without_timing(mog.pick(table, max_attempts=4).to_dict())
 
 
 def replay_data(html):
@@ -194,7 +187,7 @@ def test_the_planner_told_the_pose_error_is_the_cli_run(table, cli_json, tmp_pat
     run = mog.pick(table, max_attempts=3, pose_noise=(0.001, 0.0175), pose_sigma=(0.001, 0.0175), seed=4)
     expected = cli_json("pick", "--scene", path, "--max-attempts", 3, "--pose-noise", "0.001,0.0175",
                         "--pose-sigma", "0.001,0.0175", "--seed", 4, "--quiet")
-    assert without_run_timing(run.to_dict()) == without_run_timing(expected)
+    assert without_timing(run.to_dict()) == without_timing(expected)
     with pytest.raises(ValueError, match="pose_sigma"):
         mog.pick(table, pose_sigma=(0.001, -1.0))
     with pytest.raises(ValueError, match="ranking"):
@@ -206,8 +199,7 @@ def test_picking_from_rendered_frames_is_the_cli_run(table, cli_json, tmp_path):
     table.save(str(path))
     run = mog.pick(table, max_attempts=2, perception="rgbd", seed=3)
     expected = cli_json("pick", "--scene", path, "--max-attempts", 2, "--perception", "rgbd", "--seed", 3, "--quiet")
-    timing = RUN_TIMING | {"render_time_s", "perception_time_s"}
-    assert without_timing(run.to_dict(), timing) == without_timing(expected, timing)
+    assert without_timing(run.to_dict()) == without_timing(expected)
     assert run.options["perception"]["camera"]["width"] == 640
     assert run.attempts >= 1 and run.successful_attempts >= 1
     with pytest.raises(ValueError, match="^pose_noise: is the other camera model"):

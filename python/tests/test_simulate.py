@@ -61,3 +61,11 @@ def test_replay_page_of_one_and_of_several(scene):
     assert run["episodes"][1]["objects"] == [1, 2]
     assert run["episodes"][1]["outcome"] == "failure"
     assert len(run["episodes"][1]["frames"]) == 2  # no frames recorded: before and after
+
+
+def test_timing_keys_name_the_measured_times_only():
+    keys = set(mog.timing_keys())
+    assert {"wall_time_s", "planning_time_s", "pph"} <= keys
+    assert "sim_time_s" not in keys and "motion_time_s" not in keys  # simulated and modelled times are results
+    s = mog.simulate(mog.Scene.default(), GRASP)
+    assert "wall_time_s" in s.to_dict() and "sim_time_s" in s.to_dict()
