@@ -20,7 +20,7 @@ Verdict = Literal["success", "failure", "inconclusive"]
 PickMode = Literal["multi", "single"]
 Outcome = Literal["picked", "missed", "jaws_landed", "inconclusive"]
 Failure = Literal["none", "jaws_land", "out_of_reach", "escaped", "not_in_line", "gap_too_small", "not_lifted",
-                  "table_empty", "nothing_lifted", "dropped", "robot_missed", "nothing_gone", "model_error",
+                  "table_empty", "nothing_lifted", "dropped", "robot_missed", "nothing_gone", "push_lands", "model_error",
                   "left_out", "broken", "mujoco_error", "out_of_memory", "unspecified"]
 Preset = Literal["paper-table", "paper-group"]
 Layout = Literal["rows", "scatter"]

@@ -16,6 +16,7 @@ constexpr std::array kKinds{FailureKind::none,          FailureKind::jaws_land, 
                             FailureKind::escaped,       FailureKind::not_in_line,    FailureKind::gap_too_small,
                             FailureKind::not_lifted,    FailureKind::table_empty,    FailureKind::nothing_lifted,
                             FailureKind::dropped,       FailureKind::robot_missed,   FailureKind::nothing_gone,
+                            FailureKind::push_lands,
                             FailureKind::model_error,    FailureKind::left_out,
                             FailureKind::broken,        FailureKind::mujoco_error,   FailureKind::out_of_memory,
                             FailureKind::unspecified};
@@ -36,6 +37,7 @@ std::string_view to_string(FailureKind k) {
     case FailureKind::dropped: return "dropped";
     case FailureKind::robot_missed: return "robot_missed";
     case FailureKind::nothing_gone: return "nothing_gone";
+    case FailureKind::push_lands: return "push_lands";
     case FailureKind::model_error: return "model_error";
     case FailureKind::left_out: return "left_out";
     case FailureKind::broken: return "broken";
@@ -91,6 +93,7 @@ std::string describe(const Failure& f) {
     case FailureKind::dropped: return "everything lifted fell before the bin";
     case FailureKind::robot_missed: return "the robot reported that nothing reached the bin";
     case FailureKind::nothing_gone: return "no object was gone from the table after the step";
+    case FailureKind::push_lands: return "the closed jaws of the push land on object " + f.object;
     case FailureKind::model_error: return "MuJoCo could not build the model: " + f.detail;
     case FailureKind::left_out: return "object " + f.object + " is in reach but was left out of the model";
     case FailureKind::broken: return f.detail;

@@ -2,12 +2,15 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <shared_mutex>
 
+#include "mog/geom/polygon_ops.hpp"
 #include "mog/model/input_error.hpp"
 #include "mog/model/observation.hpp"
 #include "mog/physics/picking_cell.hpp"
+#include "mjcf.hpp"
 #include "mujoco_world.hpp"
 #include "strprintf.hpp"
 
@@ -50,6 +53,9 @@ using detail::strprintf;
 
 // an object on the table moved when it shifted more than 1 mm or turned more than 1 degree.
 constexpr double kMovedDistance = 1e-3;
+// after a push the gripper backs off this far, then rises this far (m).
+constexpr double kPushBackoff = 2e-3;
+constexpr double kPushRise = 0.05;
 constexpr double kMovedAngle = std::numbers::pi / 180.0;
 // objects left overlapping by the simulation (solver penetration, or one dropped onto
 // another) are separated; beyond this the plant's state is broken.
@@ -64,7 +70,7 @@ const CellOptions& checked(const CellOptions& o) {
                   positive(o.arm_speed_mps, 10.0) && positive(o.arm_acceleration_mps2, 100.0) &&
                   std::isfinite(o.hold_s) && o.hold_s >= 0.0 && o.hold_s <= 10.0 && std::isfinite(o.settle_s) &&
                   o.settle_s >= 0.0 && o.settle_s <= 10.0 && std::isfinite(o.neighbourhood_m) && o.neighbourhood_m >= 0.0 &&
-                  o.neighbourhood_m <= 100.0;
+                  o.neighbourhood_m <= 100.0 && positive(o.push_speed_mps, 10.0);
   if (!ok) throw std::invalid_argument("CellOptions: a size, speed or duration is out of range");
   detail::checked(o.physics);
   return o;
@@ -92,6 +98,7 @@ class MujocoCell final : public PickingCell {
     return execute_with(g, {options_.lift_height_m, options_.layout.bin.center}, record_frames);
   }
   Execution execute_with(const grasp::Grasp& g, const ArmMotion& motion, bool record_frames) override;
+  Execution push(const Push& p, bool record_frames) override;
 
  private:
   // the table after an attempt from the final poses of its objects; fills `e`.
@@ -100,6 +107,18 @@ class MujocoCell final : public PickingCell {
   CellOptions options_;
   model::Scene table_;
 };
+
+// the run's final state into `r` and the run's data back to the pool; its steps, time and
+// frames into `e`.
+void end_run(const detail::MujocoWorld& world, detail::Run& run, SimulationResult& r, Execution& e) {
+  if (run.data) {
+    world.store_final_state(run);
+    world.finish(run);
+  }
+  e.steps = r.steps;
+  e.sim_time_s = r.sim_time_s;
+  e.frames = std::move(r.frames);
+}
 
 Execution MujocoCell::execute_with(const grasp::Grasp& g, const ArmMotion& motion, bool record_frames) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -157,13 +176,7 @@ Execution MujocoCell::execute_with(const grasp::Grasp& g, const ArmMotion& motio
     world.wait(run, m, o.settle_s, detail::kSettlePhase);
     for (const std::size_t i : world.risen(run, rise, z0)) held[i] = true;
   });
-  if (run.data) {
-    world.store_final_state(run);
-    world.finish(run);
-  }
-  e.steps = r.steps;
-  e.sim_time_s = r.sim_time_s;
-  e.frames = std::move(r.frames);
+  end_run(world, run, r, e);
   if (broken.kind != FailureKind::none) {
     // the real cell never breaks; a broken simulation says nothing, so nothing moves.
     e.outcome = AttemptOutcome::inconclusive;
@@ -177,6 +190,74 @@ Execution MujocoCell::execute_with(const grasp::Grasp& g, const ArmMotion& motio
   e.outcome = AttemptOutcome::missed;
   const bool any_lifted = std::find(lifted.begin(), lifted.end(), true) != lifted.end();
   return done(Failure::of(any_lifted ? FailureKind::dropped : FailureKind::nothing_lifted));
+}
+
+Execution MujocoCell::push(const Push& p, bool record_frames) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  if (!std::isfinite(p.start.x) || !std::isfinite(p.start.y) || !std::isfinite(p.direction_rad) ||
+      !std::isfinite(p.length_m) || p.length_m <= 0.0 || p.length_m > 1.0) {
+    throw std::invalid_argument("push: the start and direction must be finite and the length in (0, 1] m");
+  }
+  Execution e;
+  e.outcome = AttemptOutcome::missed;  // a push picks nothing
+  const auto done = [&](Failure failure) -> Execution {
+    e.set_failure(std::move(failure));
+    e.timing.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return std::move(e);
+  };
+  if (table_.size() == 0) return done({});
+  const geom::Vec2 along{std::cos(p.direction_rad), std::sin(p.direction_rad)};
+  // the jaws' closing axis along the push: the plates' outer face leads.
+  const grasp::Grasp g{p.start.x, p.start.y, p.direction_rad};
+  model::Gripper closed = table_.gripper();
+  closed.opening_m = detail::kMinGap;
+  const grasp::GraspGeometry jaws = grasp::grasp_geometry(g, closed);
+  for (std::size_t i = 0; i < table_.size(); ++i) {
+    const auto f = table_.object(i).footprint().vertices();
+    if (geom::overlaps(f, grasp::ring(jaws.left_jaw)) || geom::overlaps(f, grasp::ring(jaws.right_jaw)) ||
+        geom::overlaps(f, grasp::ring(jaws.region))) {
+      e.outcome = AttemptOutcome::jaws_landed;
+      return done(Failure::of(FailureKind::push_lands, table_.object(i).id()));
+    }
+  }
+  PhysicsOptions physics = options_.physics;
+  physics.neighbourhood_m = options_.neighbourhood_m;
+  // the objects near any point of the path are simulated.
+  std::vector<geom::Vec2> focus;
+  const auto pieces = static_cast<std::size_t>(std::ceil(p.length_m / std::max(0.01, 0.5 * options_.neighbourhood_m)));
+  for (std::size_t k = 0; k <= pieces; ++k) {
+    focus.push_back(p.start + (p.length_m * static_cast<double>(k) / static_cast<double>(pieces)) * along);
+  }
+  const detail::MujocoWorld world(table_, physics, focus, true);
+  e.simulated_objects = world.simulated().size();
+  if (!world.loaded()) {
+    e.outcome = AttemptOutcome::inconclusive;
+    return done(Failure::with_detail(FailureKind::model_error, world.load_error()));
+  }
+  grasp::ConditionResult at_stop;  // the jaws start closed, at their stops
+  at_stop.b_left = std::numeric_limits<double>::infinity();
+  at_stop.b_right = std::numeric_limits<double>::infinity();
+  SimulationResult r;
+  const std::shared_lock<std::shared_mutex> engine(detail::engine_mutex());
+  detail::thread_warnings() = {};
+  detail::Run run;
+  const CellOptions& o = options_;
+  const Failure broken = detail::guarded([&] {
+    world.start(run, g, at_stop, record_frames, r);
+    const mjModel* m = world.lift_model();
+    world.carry(run, m, p.length_m * along, detail::minimum_jerk_duration(p.length_m, o.push_speed_mps, o.arm_acceleration_mps2), 0.0);
+    // off the pushed objects before rising, so that friction on the plates lifts nothing.
+    world.carry(run, m, -kPushBackoff * along, detail::minimum_jerk_duration(kPushBackoff, o.push_speed_mps, o.arm_acceleration_mps2), 0.0);
+    world.lift(run, m, kPushRise, detail::minimum_jerk_duration(kPushRise, o.arm_speed_mps, o.arm_acceleration_mps2), 0.0);
+    world.wait(run, m, o.settle_s, detail::kSettlePhase);
+  });
+  end_run(world, run, r, e);
+  if (broken.kind != FailureKind::none) {
+    e.outcome = AttemptOutcome::inconclusive;
+    return done(broken);
+  }
+  update_table(r, std::vector<bool>(table_.size(), false), std::vector<bool>(table_.size(), false), e);
+  return done({});
 }
 
 void MujocoCell::update_table(const SimulationResult& r, const std::vector<bool>& held, const std::vector<bool>& lifted,

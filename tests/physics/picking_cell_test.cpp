@@ -142,5 +142,80 @@ TEST(PickingCell, ThePlantsPhysicsDiffersFromThePlannersWhereTheWorldDoes) {
   EXPECT_EQ(plant.timestep_s, planner.timestep_s);
 }
 
+// ---- pushes ----
+
+// the closed jaws' leading face is this far ahead of the gripper's centre: half the 1 mm
+// they stay apart, and a plate.
+constexpr double kPusherFace = 0.0005 + 0.010;
+
+Execution run_push(PickingCell& cell, const Push& p) {
+  const Execution e = cell.push(p);
+  EXPECT_EQ(detail::thread_warnings().count, 0) << detail::thread_warnings().last;
+  EXPECT_NE(e.outcome, AttemptOutcome::inconclusive) << e.reason;
+  return e;
+}
+
+TEST(PickingCellPush, APushMovesALoneBoxByItsLengthAlongItsDirection) {
+  // the 25 mm cube 1 mm ahead of the pusher's face: it travels the push's length less that
+  // millimetre, straight on, in any direction.
+  constexpr double kHalf = 0.0125, kGap = 0.001, kLength = 0.06;
+  for (const double direction : {0.0, 1.5707963267948966, 2.5, -0.7}) {
+    const geom::Vec2 u{std::cos(direction), std::sin(direction)};
+    const auto cell = make_mujoco_cell(model::Scene::make({obj("cube", "small_yellow_cube", 0.0, 0.0, direction)}));
+    const geom::Vec2 start = -(kHalf + kGap + kPusherFace) * u;
+    const Execution e = run_push(*cell, {start, direction, kLength});
+    EXPECT_EQ(e.outcome, AttemptOutcome::missed) << direction;
+    EXPECT_EQ(e.failure.kind, FailureKind::none) << e.reason;
+    EXPECT_THAT(e.picked, IsEmpty());
+    EXPECT_THAT(e.moved, ElementsAre("cube"));
+    ASSERT_EQ(cell->table().size(), 1u);
+    const geom::Pose2 q = cell->table().object(0).pose();
+    const geom::Vec2 moved{q.x, q.y};
+    EXPECT_NEAR(geom::dot(moved, u), kLength - kGap, 1.5e-3) << direction;
+    EXPECT_NEAR(geom::cross(u, moved), 0.0, 1.5e-3) << direction;  // no drift sideways
+    EXPECT_NEAR(model::wrap_angle(q.theta - direction), 0.0, 0.03) << direction;  // a square push does not turn it
+  }
+}
+
+TEST(PickingCellPush, APushedBoxPushesTheOneAheadOfIt) {
+  // two cubes in a line along the push, 1 mm apart: the first pushes the second, and the
+  // objects beside the path stay where they are.
+  const auto cell = make_mujoco_cell(model::Scene::make({obj("a", "small_yellow_cube", 0.0, 0.0, 0.0),
+                                                         obj("b", "small_yellow_cube", 0.026, 0.0, 0.0),
+                                                         obj("beside", "small_yellow_cube", 0.03, 0.05, 0.0)}));
+  const Execution e = run_push(*cell, {{-0.0125 - 0.001 - kPusherFace, 0.0}, 0.0, 0.04});
+  EXPECT_THAT(e.moved, UnorderedElementsAre("a", "b"));
+  EXPECT_EQ(e.simulated_objects, 3u);
+  const model::Scene& t = cell->table();
+  EXPECT_NEAR(t.object(0).pose().x, 0.039, 1.5e-3);
+  EXPECT_NEAR(t.object(1).pose().x, 0.026 + 0.039, 1.5e-3);
+  EXPECT_EQ(t.object(2).pose(), (geom::Pose2{0.03, 0.05, 0.0}));
+}
+
+TEST(PickingCellPush, AShortPushStopsShortOfTheBoxAndMovesNothing) {
+  const auto cell = make_mujoco_cell(model::Scene::make({obj("cube", "small_yellow_cube", 0.0, 0.0, 0.0)}));
+  const Execution e = run_push(*cell, {{-0.0125 - 0.01 - kPusherFace, 0.0}, 0.0, 0.005});
+  EXPECT_EQ(e.failure.kind, FailureKind::none);
+  EXPECT_THAT(e.moved, IsEmpty());
+  EXPECT_EQ(cell->table().object(0).pose(), (geom::Pose2{0.0, 0.0, 0.0}));
+}
+
+TEST(PickingCellPush, ClosedJawsThatWouldComeDownOnAnObjectMoveNothing) {
+  const model::Scene table = model::Scene::make({obj("cube", "small_yellow_cube", 0.0, 0.0, 0.0)});
+  const auto cell = make_mujoco_cell(table);
+  const Execution e = run_push(*cell, {{0.015, 0.0}, 0.0, 0.05});  // the trailing plate on the cube
+  EXPECT_EQ(e.outcome, AttemptOutcome::jaws_landed);
+  EXPECT_EQ(e.failure.kind, FailureKind::push_lands);
+  EXPECT_EQ(e.reason, "the closed jaws of the push land on object cube");
+  EXPECT_EQ(cell->table().object(0).pose(), table.object(0).pose());
+}
+
+TEST(PickingCellPush, APushThatIsNotFiniteOrTooLongIsAProgrammingError) {
+  const auto cell = make_mujoco_cell(model::Scene::make({obj("cube", "small_yellow_cube", 0.0, 0.0, 0.0)}));
+  EXPECT_THROW(cell->push({{0.1, 0.1}, 0.0, 0.0}), std::invalid_argument);
+  EXPECT_THROW(cell->push({{0.1, 0.1}, 0.0, 1.5}), std::invalid_argument);
+  EXPECT_THROW(cell->push({{0.1, std::nan("")}, 0.0, 0.05}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace mog::physics

@@ -25,6 +25,7 @@ enum class FailureKind : std::uint8_t {
   dropped,         ///< everything lifted fell before the bin
   robot_missed,    ///< a robot reported that nothing reached the bin
   nothing_gone,    ///< the table seen after a robot's step still held every object planned on
+  push_lands,      ///< a push: the closed jaws would come down on an object (`object`)
   // the simulation said nothing about the grasp (an inconclusive verdict or outcome)
   model_error,     ///< MuJoCo could not build the model (`detail`: its message)
   left_out,        ///< an object in reach (`object`) was left out of the model
@@ -37,7 +38,7 @@ enum class FailureKind : std::uint8_t {
 
 /// "none", "jaws_land", "out_of_reach", "escaped", "not_in_line", "gap_too_small",
 /// "not_lifted", "table_empty", "nothing_lifted", "dropped", "robot_missed", "nothing_gone",
-/// "model_error", "left_out", "broken", "mujoco_error", "out_of_memory", "unspecified".
+/// "push_lands", "model_error", "left_out", "broken", "mujoco_error", "out_of_memory", "unspecified".
 std::string_view to_string(FailureKind k);
 std::optional<FailureKind> parse_failure_kind(std::string_view text);
 /// Every kind's name, ", " between them, for messages.

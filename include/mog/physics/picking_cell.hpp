@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -46,6 +47,9 @@ struct CellOptions {
   double arm_acceleration_mps2 = 2.0;   ///< peak acceleration of those moves
   double hold_s = 0.1;                  ///< the loaded gripper holds still after lifting and after carrying
   double settle_s = 0.3;                ///< objects dropped on the way are left this long to come to rest
+  /// Peak speed of a push (Push): slow enough that pushed objects slide with the gripper
+  /// rather than fly ahead of it (docs/picking.md, "Pushes").
+  double push_speed_mps = 0.1;
   /// Objects farther than this from every other, after an attempt, from the gripper's
   /// reach are not simulated (they cannot be touched). The plant's margin is wider than
   /// the planner's, because a squeezed row pushes its neighbours.
@@ -97,6 +101,17 @@ struct Execution {
   std::vector<Frame> frames;
 };
 
+/// A straight push with the closed gripper (world frame): the closed jaws come down at
+/// `start` with the closing axis along the push, move `length_m` along `direction_rad`
+/// at grasping height, back off a millimetre and rise. The pushing face is the plates'
+/// outer face: plate_length wide.
+struct Push {
+  geom::Vec2 start;
+  double direction_rad = 0.0;  ///< from the table's x axis
+  double length_m = 0.0;       ///< (0, 1] m
+  friend bool operator==(const Push&, const Push&) = default;
+};
+
 /// How the arm moves an attempt's load (table frame, m), as a robot-frame step says.
 struct ArmMotion {
   double lift_height_m = 0.10;   ///< straight up after closing
@@ -127,6 +142,17 @@ class PickingCell {
   virtual Execution execute_with(const grasp::Grasp& g, const ArmMotion& motion, bool record_frames) {
     static_cast<void>(motion);
     return execute(g, record_frames);
+  }
+  /// Executes a push: nothing is picked. The outcome is jaws_landed (failure push_lands,
+  /// nothing moved) when the closed jaws would come down on an object, inconclusive when
+  /// the simulation broke (nothing moved), otherwise missed with failure kind none;
+  /// `moved` and `fell_off` say what the push did. Throws std::invalid_argument for a
+  /// push that is not finite or not in (0, 1] m long, std::logic_error from a cell that
+  /// cannot push.
+  virtual Execution push(const Push& p, bool record_frames = false) {
+    static_cast<void>(p);
+    static_cast<void>(record_frames);
+    throw std::logic_error("this cell cannot push");
   }
   [[nodiscard]] virtual const CellOptions& options() const = 0;
 };
