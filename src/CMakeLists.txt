@@ -59,6 +59,7 @@ mog_module(grasp DEPS mog::model SOURCES
   grasp/candidates.cpp
   grasp/robustness.cpp
   grasp/features.cpp
+  grasp/flat_forest.cpp
   grasp/success_model.cpp
   grasp/ranking.cpp
   grasp/landing_risk.cpp

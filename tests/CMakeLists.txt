@@ -106,6 +106,7 @@ mog_test(grasp_candidates_test grasp/candidates_test.cpp DEPS mog::grasp mog::io
 mog_test(grasp_robustness_test grasp/robustness_test.cpp DEPS mog::grasp)
 mog_test(grasp_landing_risk_test grasp/landing_risk_test.cpp DEPS mog::grasp mog::io)
 mog_test(grasp_features_test grasp/features_test.cpp DEPS mog::grasp)
+mog_test(grasp_flat_forest_test grasp/flat_forest_test.cpp DEPS mog::grasp mog::model)
 mog_test(grasp_success_model_test grasp/success_model_test.cpp DEPS mog::grasp)
 mog_test(grasp_ranking_test grasp/ranking_test.cpp DEPS mog::grasp mog::io)
 mog_test(experiments_protocol_test experiments/protocol_test.cpp DEPS mog::experiments mog::io)

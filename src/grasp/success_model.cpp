@@ -1,5 +1,6 @@
 #include "mog/grasp/success_model.hpp"
 
+#include <cassert>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -64,6 +65,13 @@ T number(std::string_view word, const Lines& lines) {
   return value;
 }
 
+double logistic(double margin) { return 1.0 / (1.0 + std::exp(-margin)); }
+
+// the features as the trees compare them: in float, as XGBoost does.
+void to_float(const CandidateFeatures& f, std::span<float> x) {
+  for (std::size_t i = 0; i < kFeatureCount; ++i) x[i] = static_cast<float>(f[i]);
+}
+
 template <typename T>
 std::string exact(T v) {
   char buf[64];
@@ -90,6 +98,7 @@ SuccessModel::SuccessModel(std::string about, double base_margin, std::vector<Tr
       if (!ok) throw std::invalid_argument("SuccessModel: node " + std::to_string(i) + " is not a valid split");
     }
   }
+  forest_ = FlatForest(trees_);
 }
 
 SuccessModel SuccessModel::parse(std::string_view text, const std::string& source) {
@@ -175,20 +184,19 @@ std::string SuccessModel::to_text() const {
 
 double SuccessModel::margin(const CandidateFeatures& f) const {
   std::array<float, kFeatureCount> x{};
-  for (std::size_t i = 0; i < kFeatureCount; ++i) x[i] = static_cast<float>(f[i]);
-  double sum = base_margin_;
-  for (const Tree& t : trees_) {
-    std::size_t i = 0;
-    while (t[i].feature != -1) {
-      const Node& n = t[i];
-      i = static_cast<std::size_t>(x[static_cast<std::size_t>(n.feature)] < n.threshold ? n.yes : n.no);
-    }
-    sum += static_cast<double>(t[i].value);
-  }
-  return sum;
+  to_float(f, x);
+  return forest_.sum(x, base_margin_);
 }
 
-double SuccessModel::predict(const CandidateFeatures& f) const { return 1.0 / (1.0 + std::exp(-margin(f))); }
+double SuccessModel::predict(const CandidateFeatures& f) const { return logistic(margin(f)); }
+
+void SuccessModel::predict(std::span<const CandidateFeatures> f, std::span<double> out) const {
+  assert(out.size() == f.size());
+  std::vector<float> x(f.size() * kFeatureCount);
+  for (std::size_t j = 0; j < f.size(); ++j) to_float(f[j], std::span(x).subspan(j * kFeatureCount, kFeatureCount));
+  forest_.sums(x, kFeatureCount, base_margin_, out);
+  for (double& p : out) p = logistic(p);
+}
 
 const SuccessModel& builtin_success_model() {
   static const SuccessModel model = SuccessModel::parse(builtin_success_model_text(), "<built-in success model>");

@@ -5,11 +5,13 @@
 // `mog experiment conditions`; the built-in model is data/models/success_model.txt.
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "mog/grasp/features.hpp"
+#include "mog/grasp/flat_forest.hpp"
 
 namespace mog::grasp {
 
@@ -17,14 +19,8 @@ namespace mog::grasp {
 /// Copyable value type; read-only use is thread-safe.
 class SuccessModel {
  public:
-  /// One tree node: a split (feature >= 0) or a leaf (feature == -1).
-  struct Node {
-    std::int32_t feature = -1;  ///< feature index; -1 for a leaf
-    float threshold = 0.0f;     ///< go to `yes` when float(feature value) < threshold
-    std::int32_t yes = -1;      ///< node indices within the tree
-    std::int32_t no = -1;
-    float value = 0.0f;         ///< a leaf's contribution to the log-odds
-  };
+  /// One tree node (flat_forest.hpp); a leaf's value is its contribution to the log-odds.
+  using Node = TreeNode;
   using Tree = std::vector<Node>;
 
   /// Validates: every split names a feature below kFeatureCount and children after
@@ -40,10 +36,14 @@ class SuccessModel {
   /// "leaf VALUE"), numbers written exactly (shortest round-trip form).
   [[nodiscard]] std::string to_text() const;
 
-  /// log-odds of success: base_margin + the sum of each tree's leaf.
+  /// log-odds of success: base_margin + the sum of each tree's leaf (in tree order, with
+  /// the trees flattened: FlatForest).
   [[nodiscard]] double margin(const CandidateFeatures& f) const;
   /// Probability of success in (0, 1): the logistic of margin().
   [[nodiscard]] double predict(const CandidateFeatures& f) const;
+  /// predict(f[j]) into out[j] (out.size() == f.size()); bit-identical, and faster per
+  /// candidate than one at a time (FlatForest::sums).
+  void predict(std::span<const CandidateFeatures> f, std::span<double> out) const;
 
   [[nodiscard]] const std::string& about() const { return about_; }
   [[nodiscard]] double base_margin() const { return base_margin_; }
@@ -53,6 +53,7 @@ class SuccessModel {
   std::string about_;
   double base_margin_ = 0.0;
   std::vector<Tree> trees_;
+  FlatForest forest_;  // trees_, laid out for margin()
 };
 
 /// The model shipped with mog (data/models/success_model.txt, compiled in), parsed once.
