@@ -64,6 +64,30 @@ void BM_GenerateAndRankPredicted(benchmark::State& state) {
 }
 BENCHMARK(BM_GenerateAndRankPredicted)->DenseRange(2, 7)->Unit(benchmark::kMicrosecond);
 
+// the predicted ranking alone: a copy of the scene's candidates in A_T order (as
+// generate_candidates leaves them, made outside the timing), then rank_candidates. The
+// copy is part of each iteration (about 1 us). Compare with BM_GenerateAndRank.
+void BM_RankPredicted(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const std::vector<model::Scene> scenes = experiments::protocol_scenes(n, 10, 10, 2022 + n, io::builtin_library());
+  const std::vector<grasp::GraspEvaluator> evaluators = whole_scene_evaluators(scenes);
+  std::vector<grasp::CandidateSet> sets;
+  for (const grasp::GraspEvaluator& ev : evaluators) sets.push_back(grasp::generate_candidates(ev));
+  (void)grasp::builtin_success_model();
+  std::size_t i = 0;
+  double predicted = 0;
+  for (auto _ : state) {
+    const std::size_t k = i % evaluators.size();
+    grasp::CandidateSet set = sets[k];
+    grasp::rank_candidates(evaluators[k], set);
+    benchmark::DoNotOptimize(set.ranked.data());
+    for (const auto& c : set.ranked) predicted += c.predicted_success ? 1 : 0;
+    ++i;
+  }
+  state.counters["predicted"] = benchmark::Counter(predicted / static_cast<double>(i));
+}
+BENCHMARK(BM_RankPredicted)->DenseRange(2, 7)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -1,6 +1,7 @@
 #include "mog/grasp/ranking.hpp"
 
 #include <algorithm>
+#include <vector>
 
 #include "mog/grasp/landing_risk.hpp"
 
@@ -34,11 +35,21 @@ void rank_candidates(const GraspEvaluator& ev, CandidateSet& set, const RankingO
   // objects' own sigmas count (they override the scene-wide one in the copies).
   const bool uncertain = options.robustness && has_pose_uncertainty(ev.scene(), options.robustness->sigma);
   if (uncertain && std::any_of(set.ranked.begin(), set.ranked.end(), predicted)) copies.emplace(ev, *options.robustness);
-  for (Candidate& c : set.ranked) {
-    if (!predicted(c)) continue;
-    if (!copies) {
-      c.predicted_success = model.predict(extractor.features(set, c));
-    } else {
+  if (!copies) {
+    // the features of every candidate predicted, then the model on all of them at once.
+    std::vector<Candidate*> chosen;
+    std::vector<CandidateFeatures> features;
+    for (Candidate& c : set.ranked) {
+      if (!predicted(c)) continue;
+      chosen.push_back(&c);
+      features.push_back(extractor.features(set, c));
+    }
+    std::vector<double> success(features.size());
+    model.predict(features, success);
+    for (std::size_t j = 0; j < chosen.size(); ++j) chosen[j]->predicted_success = success[j];
+  } else {
+    for (Candidate& c : set.ranked) {
+      if (!predicted(c)) continue;
       c.predicted_success = c.landing_risk ? copies->expected_success_without_landing(c.grasp, model)
                                            : copies->expected_success(c.grasp, model);
     }
