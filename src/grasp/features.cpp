@@ -1,9 +1,11 @@
 #include "mog/grasp/features.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 #include "mog/geom/antipodal.hpp"
 #include "mog/geom/polygon_ops.hpp"
@@ -26,6 +28,7 @@ FeatureExtractor::FeatureExtractor(const GraspEvaluator& evaluator) : ev_(&evalu
   for (const std::size_t i : evaluator.group()) {
     const model::SceneObject& o = evaluator.scene().object(i);
     areas_.push_back(o.footprint().area());
+    centroids_.push_back(o.footprint().centroid());
     std::vector<double> angles;
     for (const geom::AntipodalConfig& c : geom::antipodal_configurations(o.shape().footprint)) {
       angles.push_back(o.pose().theta + std::atan2(c.normal.y, c.normal.x));
@@ -38,19 +41,47 @@ CandidateFeatures FeatureExtractor::features(const CandidateSet& set, const Cand
   return features(c.grasp, c.conditions, set.areas(c));
 }
 
+void FeatureExtractor::features(const CandidateSet& set, std::span<const Candidate* const> candidates,
+                                std::span<CandidateFeatures> out) const {
+  assert(out.size() == candidates.size());
+  // turn_max by orientation: candidates share a few (N_theta).
+  std::vector<std::pair<double, double>> turns;
+  for (std::size_t j = 0; j < candidates.size(); ++j) {
+    const Candidate& c = *candidates[j];
+    auto known = std::find_if(turns.begin(), turns.end(), [&](const auto& t) { return t.first == c.grasp.theta; });
+    if (known == turns.end()) known = turns.insert(turns.end(), {c.grasp.theta, turn_max(c.grasp.theta)});
+    out[j] = features(c.grasp, c.conditions, set.areas(c), known->second);
+  }
+}
+
 CandidateFeatures FeatureExtractor::features(const Grasp& grasp, const ConditionResult& r,
                                              std::span<const double> areas) const {
+  return features(grasp, r, areas, turn_max(grasp.theta));
+}
+
+double FeatureExtractor::turn_max(double theta) const {
+  double turn_max = 0.0;
+  for (const std::vector<double>& angles : stable_angles_) {
+    double turn = std::numbers::pi / 2.0;
+    for (const double a : angles) turn = std::min(turn, line_angle(a, theta));
+    turn_max = std::max(turn_max, turn);
+  }
+  return turn_max;
+}
+
+CandidateFeatures FeatureExtractor::features(const Grasp& grasp, const ConditionResult& r,
+                                             std::span<const double> areas, double turn_max) const {
   const model::Scene& scene = ev_->scene();
   const model::Gripper& gr = scene.gripper();
   const GraspGeometry g = grasp_geometry(grasp, gr);
   const std::span<const std::size_t> group = ev_->group();
-  double min_share = kInf, min_area = kInf, centroid_margin = kInf, across_min = kInf, along_min = kInf, turn_max = 0.0;
+  double min_share = kInf, min_area = kInf, centroid_margin = kInf, across_min = kInf, along_min = kInf;
   geom::ClipBuffer o_i;
   for (std::size_t k = 0; k < group.size(); ++k) {
     const geom::ConvexPolygon& fp = scene.object(group[k]).footprint();
     min_share = std::min(min_share, areas[k] / areas_[k]);
     min_area = std::min(min_area, areas[k]);
-    centroid_margin = std::min(centroid_margin, 0.5 * gr.plate_length_m - std::abs(geom::dot(fp.centroid() - g.center, g.across)));
+    centroid_margin = std::min(centroid_margin, 0.5 * gr.plate_length_m - std::abs(geom::dot(centroids_[k] - g.center, g.across)));
     // extents of o_i across and along the axis, and of the whole object along it.
     geom::intersect_convex(fp.vertices(), ring(g.region), o_i);
     double t_lo = kInf, t_hi = -kInf, s_lo = kInf, s_hi = -kInf, whole_lo = kInf, whole_hi = -kInf;
@@ -67,9 +98,6 @@ CandidateFeatures FeatureExtractor::features(const Grasp& grasp, const Condition
     const bool in_s = o_i.count >= 3;
     across_min = std::min(across_min, in_s ? (t_hi - t_lo) / gr.plate_length_m : 0.0);
     along_min = std::min(along_min, in_s ? (s_hi - s_lo) / (whole_hi - whole_lo) : 0.0);
-    double turn = std::numbers::pi / 2.0;
-    for (const double a : stable_angles_[k]) turn = std::min(turn, line_angle(a, grasp.theta));
-    turn_max = std::max(turn_max, turn);
   }
   const double h_fmin = ev_->h_fmin();
   const double slack = gr.opening_m - h_fmin;

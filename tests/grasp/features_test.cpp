@@ -73,5 +73,18 @@ TEST_F(Features, GraspShiftedAcrossTheRow) {
   EXPECT_NEAR(at_grasp({0.0, 0.0, std::numbers::pi / 2})[at("turn_max")], 0.3, 1e-12);
 }
 
+// many candidates at once: the same features as each alone, bit for bit.
+TEST_F(Features, ManyAtOnceAreEachAlone) {
+  const CandidateSet set = generate_candidates(ev_, {.num_positions = 70, .num_orientations = 9});
+  std::vector<const Candidate*> all;
+  for (const Candidate& c : set.ranked) all.push_back(&c);
+  for (const Candidate& c : set.colliding) all.push_back(&c);
+  ASSERT_GT(all.size(), 100u);
+  const FeatureExtractor fx(ev_);
+  std::vector<CandidateFeatures> many(all.size());
+  fx.features(set, all, many);
+  for (std::size_t j = 0; j < all.size(); ++j) EXPECT_EQ(many[j], fx.features(set, *all[j])) << j;
+}
+
 }  // namespace
 }  // namespace mog::grasp

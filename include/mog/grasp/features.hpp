@@ -47,13 +47,23 @@ class FeatureExtractor {
 
   /// The features of `c`, a candidate of `set` (generated with this evaluator).
   [[nodiscard]] CandidateFeatures features(const CandidateSet& set, const Candidate& c) const;
+  /// features(set, *candidates[j]) into out[j] (out.size() == candidates.size()); the
+  /// same values, with what depends only on the orientation computed once per orientation.
+  void features(const CandidateSet& set, std::span<const Candidate* const> candidates,
+                std::span<CandidateFeatures> out) const;
   /// The features of grasp `g` whose conditions (by this evaluator) are `r`, with `areas`
   /// its A_i in group order.
   [[nodiscard]] CandidateFeatures features(const Grasp& g, const ConditionResult& r, std::span<const double> areas) const;
 
  private:
+  // the feature turn_max of a grasp at orientation theta (rad).
+  [[nodiscard]] double turn_max(double theta) const;
+  [[nodiscard]] CandidateFeatures features(const Grasp& g, const ConditionResult& r, std::span<const double> areas,
+                                           double turn_max) const;
+
   const GraspEvaluator* ev_;
   std::vector<double> areas_;                      // per group object, m^2
+  std::vector<geom::Vec2> centroids_;              // per group object, world frame
   std::vector<std::vector<double>> stable_angles_; // per group object: world angles of its stable configurations' normals
 };
 
