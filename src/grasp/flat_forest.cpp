@@ -24,23 +24,25 @@ int tree_depth(const std::vector<TreeNode>& t) {
   return below.front();
 }
 
-// D steps down each complete tree of depth D for B feature vectors at once (their walks
-// are independent, so they overlap): from slot i, yes to 2i + 1, no to 2i + 2 (also when
-// the feature is NaN, as in the linked walk); then sums[j] += the leaf reached by x[j].
+// D steps down each complete tree of depth D for B feature vectors at once, level by
+// level, so that the B walks' steps, which do not wait on each other, come side by side:
+// from slot i, yes to 2i + 1, no to 2i + 2 (also when the feature is NaN, as in the
+// linked walk); then sums[j] += the leaf reached by x[j].
 template <int D, std::size_t B>
 void complete_sums(const auto* splits, const float* leaves, std::size_t trees, const std::array<const float*, B>& x,
                    std::array<double, B>& sums) {
   constexpr std::size_t kSplits = (std::size_t{1} << D) - 1;
   for (std::size_t k = 0; k < trees; ++k) {
+    std::array<std::size_t, B> i{};
+    for (int level = 0; level < D; ++level) {
 #pragma GCC unroll 16
-    for (std::size_t j = 0; j < B; ++j) {
-      std::size_t i = 0;
-      for (int level = 0; level < D; ++level) {
-        const bool no = !(x[j][splits[i].feature] < splits[i].threshold);
-        i = 2 * i + 1 + static_cast<std::size_t>(no);
+      for (std::size_t j = 0; j < B; ++j) {
+        const bool no = !(x[j][splits[i[j]].feature] < splits[i[j]].threshold);
+        i[j] = 2 * i[j] + 1 + static_cast<std::size_t>(no);
       }
-      sums[j] += static_cast<double>(leaves[i - kSplits]);
     }
+#pragma GCC unroll 16
+    for (std::size_t j = 0; j < B; ++j) sums[j] += static_cast<double>(leaves[i[j] - kSplits]);
     splits += kSplits;
     leaves += kSplits + 1;
   }
