@@ -64,21 +64,26 @@ void BM_GenerateAndRankPredicted(benchmark::State& state) {
 }
 BENCHMARK(BM_GenerateAndRankPredicted)->DenseRange(2, 7)->Unit(benchmark::kMicrosecond);
 
-// the predicted ranking alone: a copy of the scene's candidates in A_T order (as
-// generate_candidates leaves them, made outside the timing), then rank_candidates. The
-// copy is part of each iteration (about 1 us). Compare with BM_GenerateAndRank.
+// the predicted ranking alone: the scene's candidates put back in A_T order (as
+// generate_candidates leaves them: a copy of 100-200 candidates, about 1 us, part of each
+// iteration), then rank_candidates. Compare with BM_GenerateAndRank.
 void BM_RankPredicted(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const std::vector<model::Scene> scenes = experiments::protocol_scenes(n, 10, 10, 2022 + n, io::builtin_library());
   const std::vector<grasp::GraspEvaluator> evaluators = whole_scene_evaluators(scenes);
+  std::vector<std::vector<grasp::Candidate>> by_area;
   std::vector<grasp::CandidateSet> sets;
-  for (const grasp::GraspEvaluator& ev : evaluators) sets.push_back(grasp::generate_candidates(ev));
+  for (const grasp::GraspEvaluator& ev : evaluators) {
+    sets.push_back(grasp::generate_candidates(ev));
+    by_area.push_back(sets.back().ranked);
+  }
   (void)grasp::builtin_success_model();
   std::size_t i = 0;
   double predicted = 0;
   for (auto _ : state) {
     const std::size_t k = i % evaluators.size();
-    grasp::CandidateSet set = sets[k];
+    grasp::CandidateSet& set = sets[k];
+    set.ranked.assign(by_area[k].begin(), by_area[k].end());
     grasp::rank_candidates(evaluators[k], set);
     benchmark::DoNotOptimize(set.ranked.data());
     for (const auto& c : set.ranked) predicted += c.predicted_success ? 1 : 0;

@@ -1,6 +1,8 @@
 #include "mog/grasp/ranking.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <numeric>
 #include <vector>
 
 #include "mog/grasp/landing_risk.hpp"
@@ -38,12 +40,11 @@ void rank_candidates(const GraspEvaluator& ev, CandidateSet& set, const RankingO
   if (!copies) {
     // the features of every candidate predicted, then the model on all of them at once.
     std::vector<Candidate*> chosen;
-    std::vector<CandidateFeatures> features;
     for (Candidate& c : set.ranked) {
-      if (!predicted(c)) continue;
-      chosen.push_back(&c);
-      features.push_back(extractor.features(set, c));
+      if (predicted(c)) chosen.push_back(&c);
     }
+    std::vector<CandidateFeatures> features(chosen.size());
+    extractor.features(set, chosen, features);
     std::vector<double> success(features.size());
     model.predict(features, success);
     for (std::size_t j = 0; j < chosen.size(); ++j) chosen[j]->predicted_success = success[j];
@@ -59,9 +60,19 @@ void rank_candidates(const GraspEvaluator& ev, CandidateSet& set, const RankingO
   const auto key = [](const Candidate& c) {
     return c.predicted_success ? *c.predicted_success * (1.0 - c.landing_risk.value_or(0.0)) : -1.0;
   };
-  // stable: equal keys keep the A_T order; the candidates not predicted keep theirs, last.
-  std::stable_sort(set.ranked.begin(), set.ranked.end(),
-                   [&](const Candidate& a, const Candidate& b) { return key(a) > key(b); });
+  // equal keys keep the A_T order; the candidates not predicted keep theirs, last. The
+  // keys and their order first (by key, then place: a total order), then each candidate
+  // moved once.
+  std::vector<double> keys(set.ranked.size());
+  std::transform(set.ranked.begin(), set.ranked.end(), keys.begin(), key);
+  std::vector<std::uint32_t> order(set.ranked.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return keys[a] != keys[b] ? keys[a] > keys[b] : a < b; });
+  std::vector<Candidate> sorted;
+  sorted.reserve(order.size());
+  for (const std::uint32_t i : order) sorted.push_back(std::move(set.ranked[i]));
+  set.ranked = std::move(sorted);
 }
 
 }  // namespace mog::grasp

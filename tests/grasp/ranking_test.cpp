@@ -118,6 +118,46 @@ TEST_F(Ranking_, ALandingRiskWeighsThePrediction) {
   }
 }
 
+// the order and the predictions as computed one candidate at a time: each admissible
+// candidate's features and prediction alone, then a stable sort by the key.
+std::vector<Candidate> one_at_a_time(const GraspEvaluator& ev, CandidateSet set, const SuccessModel& model) {
+  const FeatureExtractor fx(ev);
+  for (Candidate& c : set.ranked) {
+    if (c.conditions.reason == Reason::admissible) c.predicted_success = model.predict(fx.features(set, c));
+  }
+  const auto key = [](const Candidate& c) {
+    return c.predicted_success ? *c.predicted_success * (1.0 - c.landing_risk.value_or(0.0)) : -1.0;
+  };
+  std::stable_sort(set.ranked.begin(), set.ranked.end(), [&](const Candidate& a, const Candidate& b) { return key(a) > key(b); });
+  return set.ranked;
+}
+
+TEST_F(Ranking_, PredictedIsTheOrderOfOneCandidateAtATime) {
+  const SuccessModel coarse = by_min_share();  // many ties
+  std::size_t compared = 0;
+  for (const std::vector<std::size_t>& group : std::vector<std::vector<std::size_t>>{{0, 1, 2}, {0, 1}, {1, 2}, {2}}) {
+    const GraspEvaluator ev(scene_, group);
+    for (const SuccessModel* model : {&builtin_success_model(), &coarse}) {
+      for (const std::uint64_t seed : {1u, 2u}) {
+        CandidateSet set = generate_candidates(ev, {.scheme = PositionScheme::random, .num_positions = 200,
+                                                    .num_orientations = 9, .seed = seed});
+        if (seed == 2) {
+          for (Candidate& c : set.ranked) c.landing_risk = 0.01 * static_cast<double>(c.index % 7);
+        }
+        const std::vector<Candidate> expected = one_at_a_time(ev, set, *model);
+        rank_candidates(ev, set, {.ranking = Ranking::predicted, .model = model});
+        ASSERT_EQ(set.ranked.size(), expected.size());
+        for (std::size_t i = 0; i < expected.size(); ++i) {
+          ASSERT_EQ(set.ranked[i].index, expected[i].index) << i;
+          ASSERT_EQ(set.ranked[i].predicted_success, expected[i].predicted_success) << i;
+          if (expected[i].predicted_success) ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 500u);
+}
+
 TEST(Ranking, Names) {
   EXPECT_EQ(parse_ranking("area"), Ranking::area);
   EXPECT_EQ(parse_ranking("predicted"), Ranking::predicted);
