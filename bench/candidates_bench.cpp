@@ -79,17 +79,18 @@ void BM_RankPredicted(benchmark::State& state) {
   }
   (void)grasp::builtin_success_model();
   std::size_t i = 0;
-  double predicted = 0;
+  double admissible = 0;  // the candidates predicted
   for (auto _ : state) {
     const std::size_t k = i % evaluators.size();
     grasp::CandidateSet& set = sets[k];
     set.ranked.assign(by_area[k].begin(), by_area[k].end());
     grasp::rank_candidates(evaluators[k], set);
     benchmark::DoNotOptimize(set.ranked.data());
-    for (const auto& c : set.ranked) predicted += c.predicted_success ? 1 : 0;
+    for (const auto& c : set.ranked) admissible += c.predicted_success ? 1 : 0;
     ++i;
   }
-  state.counters["predicted"] = benchmark::Counter(predicted / static_cast<double>(i));
+  // named as BM_GenerateAndRank's: the CSV reporter takes only counters its first run has.
+  state.counters["admissible"] = benchmark::Counter(admissible / static_cast<double>(i));
 }
 BENCHMARK(BM_RankPredicted)->DenseRange(2, 7)->Unit(benchmark::kMicrosecond);
 
