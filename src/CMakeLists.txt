@@ -109,6 +109,7 @@ mog_module(viz DEPS mog::model mog::grasp mog::physics mog::pick mog::io mog::pe
 
 mog_module(experiments DEPS mog::plan mog::pick mog::io mog::viz SOURCES
   experiments/protocol.cpp
+  experiments/protocol_run.cpp
   experiments/statistics.cpp
   experiments/planning_experiment.cpp
   experiments/conditions_experiment.cpp

@@ -209,12 +209,12 @@ std::vector<std::size_t> parse_object_counts(const std::string& text);
 /// threads and physics.
 template <typename Options, typename Flags>
 void set_protocol_options(Options& o, const Flags& f) {
-  o.object_counts = parse_object_counts(f.objects);
-  o.combinations = f.combinations;
-  o.scenes_per_combination = f.scenes;
-  o.seed = io::parse_uint(f.seed, "--seed");
-  o.threads = f.threads;
-  o.physics = physics_options(f.physics);
+  o.run.object_counts = parse_object_counts(f.objects);
+  o.run.combinations = f.combinations;
+  o.run.scenes_per_combination = f.scenes;
+  o.run.seed = io::parse_uint(f.seed, "--seed");
+  o.run.threads = f.threads;
+  o.run.physics = physics_options(f.physics);
 }
 /// `experiment verdicts` and `experiment scenes`, registered on the `experiment` subcommand.
 void add_verdicts_command(CLI::App& experiment, Context& ctx, Action& action);

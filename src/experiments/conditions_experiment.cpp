@@ -40,7 +40,7 @@ SceneConditionCounts count_scene(const model::Scene& scene, std::size_t objects,
   std::vector<std::size_t> group(scene.size());
   for (std::size_t i = 0; i < group.size(); ++i) group[i] = i;
   const grasp::GraspEvaluator ev(scene, group);
-  grasp::CandidateSet set = grasp::generate_candidates(ev, o.candidates);
+  grasp::CandidateSet set = grasp::generate_candidates(ev, o.run.candidates);
   if (o.admissible_only) {
     std::erase_if(set.ranked, [](const grasp::Candidate& c) { return c.conditions.reason != grasp::Reason::admissible; });
   }
@@ -48,8 +48,8 @@ SceneConditionCounts count_scene(const model::Scene& scene, std::size_t objects,
   for (const model::SceneObject& obj : scene.objects()) {
     focus.insert(focus.end(), obj.footprint().vertices().begin(), obj.footprint().vertices().end());
   }
-  const auto sim = physics::make_mujoco_simulator(scene, o.physics, focus);
-  const std::vector<physics::Verdict> verdicts = simulate_all(*sim, set.ranked, group, std::max<std::size_t>(1, o.threads));
+  const auto sim = physics::make_mujoco_simulator(scene, o.run.physics, focus);
+  const std::vector<physics::Verdict> verdicts = simulate_all(*sim, set.ranked, group, std::max<std::size_t>(1, o.run.threads));
   counts.scenes = 1;
   const grasp::FeatureExtractor extractor(ev);
   for (std::size_t i = 0; i < set.ranked.size(); ++i) {
@@ -84,8 +84,7 @@ SceneConditionCounts count_scene(const model::Scene& scene, std::size_t objects,
 SceneExperiment conditions_scene_experiment(const ConditionsExperimentOptions& o, const model::ObjectLibrary& library) {
   return protocol_scene_experiment(
       "conditions", conditions_options_to_json(o, library),
-      std::make_shared<ProtocolSceneSet>(o.object_counts, o.combinations, o.scenes_per_combination, o.seed, library,
-                                         o.protocol),
+      protocol_scene_set(o.run, library),
       [o](const model::Scene& scene, std::size_t objects, std::size_t position) {
         return scene_conditions_to_json(count_scene(scene, objects, position, o));
       });
@@ -95,7 +94,7 @@ ConditionsExperimentResult conditions_from_records(const ConditionsExperimentOpt
                                                    std::span<const SceneRecords> scenes) {
   ConditionsExperimentResult result;
   result.options = o;
-  for (const std::size_t n : o.object_counts) result.by_objects.push_back(ConditionCounts{.objects = n});
+  for (const std::size_t n : o.run.object_counts) result.by_objects.push_back(ConditionCounts{.objects = n});
   for (const SceneRecords& s : scenes) {
     const SceneConditionCounts c = scene_conditions_from_json(s.records, "scene " + std::to_string(s.scene) + ".records");
     for (ConditionCounts& k : result.by_objects) {

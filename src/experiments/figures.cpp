@@ -18,7 +18,7 @@ std::string method_color(plan::Method m) { return kMethodColors[static_cast<int>
 std::string planning_plot_svg(const PlanningExperimentResult& r) {
   viz::BarChart time{.title = "(a) planning time", .y_label = "mean planning time (s)", .log_scale = true};
   viz::BarChart sims{.title = "(b) simulations per plan", .y_label = "mean simulated candidates", .log_scale = true};
-  for (const std::size_t n : r.options.object_counts) {
+  for (const std::size_t n : r.options.run.object_counts) {
     time.groups.push_back(std::to_string(n) + " objects");
     sims.groups.push_back(std::to_string(n) + " objects");
   }

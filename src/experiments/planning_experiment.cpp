@@ -36,11 +36,11 @@ io::Json plan_scene(const model::Scene& scene, std::size_t n, std::size_t k, con
   for (const plan::Method m : o.methods) {
     plan::PlannerOptions po;
     po.method = m;
-    po.candidates = o.candidates;
-    po.seed = o.seed + 7919 * (k + 1) + n;  // the random order differs per scene
-    po.threads = o.threads;
+    po.candidates = o.run.candidates;
+    po.seed = o.run.seed + 7919 * (k + 1) + n;  // the random order differs per scene
+    po.threads = o.run.threads;
     po.ranking = o.ranking;
-    const plan::PlanResult r = plan::plan_grasp(scene, group, po, o.physics);
+    const plan::PlanResult r = plan::plan_grasp(scene, group, po, o.run.physics);
     plans.push_back(plan_record_to_json({n, k, m, r.found, r.collision_free, r.filtered, r.simulated, r.inconclusive,
                                          r.planning_time_s, r.simulation_times_s}));
   }
@@ -52,8 +52,7 @@ io::Json plan_scene(const model::Scene& scene, std::size_t n, std::size_t k, con
 SceneExperiment planning_scene_experiment(const PlanningExperimentOptions& o, const model::ObjectLibrary& library) {
   return protocol_scene_experiment(
       "planning", planning_options_to_json(o, library),
-      std::make_shared<ProtocolSceneSet>(o.object_counts, o.combinations, o.scenes_per_combination, o.seed, library,
-                                         o.protocol),
+      protocol_scene_set(o.run, library),
       [o](const model::Scene& scene, std::size_t objects, std::size_t position) {
         return plan_scene(scene, objects, position, o);
       });
@@ -82,7 +81,7 @@ PlanningExperimentResult planning_from_records(const PlanningExperimentOptions& 
   }
   for (const plan::Method m : o.methods) {
     result.by_method.push_back(summarize_records(m, 0, result.records));
-    for (const std::size_t n : o.object_counts) result.by_method_and_objects.push_back(summarize_records(m, n, result.records));
+    for (const std::size_t n : o.run.object_counts) result.by_method_and_objects.push_back(summarize_records(m, n, result.records));
   }
   const auto find = [&](plan::Method m) -> const MethodSummary* {
     for (const MethodSummary& s : result.by_method) {

@@ -19,19 +19,8 @@ std::size_t read_size(const io::Json& obj, std::string_view key, const std::stri
   return static_cast<std::size_t>(io::require_uint(io::require_field(obj, key, path), path_key(path, key)));
 }
 
-// the fields both experiments share.
-struct CommonOptions {
-  std::vector<std::size_t> object_counts;
-  std::size_t combinations = 0;
-  std::size_t scenes_per_combination = 0;
-  std::uint64_t seed = 0;
-  grasp::CandidateOptions candidates;
-  physics::PhysicsOptions physics;
-  ProtocolOptions protocol;
-};
-
-template <class Options>
-io::Json common_to_json(const Options& o, const model::ObjectLibrary& library) {
+// the run both experiments share, but its threads (they change no result).
+io::Json run_to_json(const ProtocolRun& o, const model::ObjectLibrary& library) {
   return io::Json{{"object_counts", o.object_counts},
                   {"combinations", o.combinations},
                   {"scenes_per_combination", o.scenes_per_combination},
@@ -42,10 +31,12 @@ io::Json common_to_json(const Options& o, const model::ObjectLibrary& library) {
                   {"library", io::library_fingerprint(library)}};
 }
 
-CommonOptions common_from_json(const io::Json& j, const std::string& path) {
-  CommonOptions o;
+// the run of run_to_json; its threads are the default.
+ProtocolRun run_from_json(const io::Json& j, const std::string& path) {
+  ProtocolRun o;
   const std::string counts_path = path_key(path, "object_counts");
   const io::Json& counts = io::require_array(io::require_field(j, "object_counts", path), counts_path);
+  o.object_counts.clear();
   for (std::size_t i = 0; i < counts.size(); ++i) {
     const std::uint64_t n = io::require_uint(counts[i], path_index(counts_path, i));
     if (n < 2 || n > 7) throw InputError({}, path_index(counts_path, i), "object counts must be 2 to 7, got " + io::brief(counts[i]));
@@ -59,17 +50,6 @@ CommonOptions common_from_json(const io::Json& j, const std::string& path) {
   o.protocol = protocol_options_from_json(io::require_field(j, "protocol", path), path_key(path, "protocol"));
   if (const io::Json* lib = io::optional_field(j, "library")) io::require_string(*lib, path_key(path, "library"));
   return o;
-}
-
-template <class Options>
-void assign_common(Options& to, CommonOptions&& from) {
-  to.object_counts = std::move(from.object_counts);
-  to.combinations = from.combinations;
-  to.scenes_per_combination = from.scenes_per_combination;
-  to.seed = from.seed;
-  to.candidates = from.candidates;
-  to.physics = from.physics;
-  to.protocol = from.protocol;
 }
 
 }  // namespace
@@ -90,7 +70,7 @@ ProtocolOptions protocol_options_from_json(const io::Json& j, const std::string&
 }
 
 io::Json conditions_options_to_json(const ConditionsExperimentOptions& o, const model::ObjectLibrary& library) {
-  io::Json j = common_to_json(o, library);
+  io::Json j = run_to_json(o.run, library);
   if (o.admissible_only) j["admissible_only"] = true;
   if (o.record_candidates) j["record_candidates"] = true;
   return j;
@@ -102,7 +82,7 @@ ConditionsExperimentOptions conditions_options_from_json(const io::Json& j, cons
                               "protocol", "library", "admissible_only", "record_candidates"},
                           path);
   ConditionsExperimentOptions o;
-  assign_common(o, common_from_json(j, path));
+  o.run = run_from_json(j, path);
   if (const io::Json* v = io::optional_field(j, "admissible_only")) {
     o.admissible_only = io::require_bool(*v, path_key(path, "admissible_only"));
   }
@@ -113,7 +93,7 @@ ConditionsExperimentOptions conditions_options_from_json(const io::Json& j, cons
 }
 
 io::Json planning_options_to_json(const PlanningExperimentOptions& o, const model::ObjectLibrary& library) {
-  io::Json j = common_to_json(o, library);
+  io::Json j = run_to_json(o.run, library);
   io::Json methods = io::Json::array();
   for (const plan::Method m : o.methods) methods.push_back(std::string(plan::to_string(m)));
   j["methods"] = std::move(methods);
@@ -127,7 +107,7 @@ PlanningExperimentOptions planning_options_from_json(const io::Json& j, const st
                               "protocol", "library", "methods", "ranking"},
                           path);
   PlanningExperimentOptions o;
-  assign_common(o, common_from_json(j, path));
+  o.run = run_from_json(j, path);
   // results folders written before the predicted ranking existed used the paper's.
   if (const io::Json* v = io::optional_field(j, "ranking")) o.ranking = io::ranking_from_json(*v, path_key(path, "ranking"));
   const std::string methods_path = path_key(path, "methods");

@@ -31,16 +31,16 @@ io::Json method_to_json(const MethodSummary& m) {
 io::Json planning_to_json(const PlanningExperimentResult& r, bool records) {
   const PlanningExperimentOptions& o = r.options;
   io::Json opts = io::Json::object();
-  opts["object_counts"] = o.object_counts;
-  opts["combinations"] = o.combinations;
-  opts["scenes_per_combination"] = o.scenes_per_combination;
+  opts["object_counts"] = o.run.object_counts;
+  opts["combinations"] = o.run.combinations;
+  opts["scenes_per_combination"] = o.run.scenes_per_combination;
   io::Json methods = io::Json::array();
   for (const plan::Method m : o.methods) methods.push_back(std::string(plan::to_string(m)));
   opts["methods"] = std::move(methods);
-  opts["seed"] = o.seed;
-  opts["criterion"] = std::string(physics::to_string(o.physics.criterion));
-  opts["positions"] = o.candidates.num_positions;
-  opts["orientations"] = o.candidates.num_orientations;
+  opts["seed"] = o.run.seed;
+  opts["criterion"] = std::string(physics::to_string(o.run.physics.criterion));
+  opts["positions"] = o.run.candidates.num_positions;
+  opts["orientations"] = o.run.candidates.num_orientations;
   io::Json j = io::Json::object();
   j["experiment"] = "planning";
   j["options"] = std::move(opts);
@@ -106,13 +106,13 @@ io::Json conditions_to_json(const ConditionsExperimentResult& r) {
   const ConditionsExperimentOptions& o = r.options;
   io::Json j = io::Json::object();
   j["experiment"] = "conditions";
-  j["options"] = {{"object_counts", o.object_counts},
-                  {"combinations", o.combinations},
-                  {"scenes_per_combination", o.scenes_per_combination},
-                  {"seed", o.seed},
-                  {"criterion", std::string(physics::to_string(o.physics.criterion))},
-                  {"positions", o.candidates.num_positions},
-                  {"orientations", o.candidates.num_orientations}};
+  j["options"] = {{"object_counts", o.run.object_counts},
+                  {"combinations", o.run.combinations},
+                  {"scenes_per_combination", o.run.scenes_per_combination},
+                  {"seed", o.run.seed},
+                  {"criterion", std::string(physics::to_string(o.run.physics.criterion))},
+                  {"positions", o.run.candidates.num_positions},
+                  {"orientations", o.run.candidates.num_orientations}};
   j["overall"] = counts_to_json(r.overall);
   io::Json per = io::Json::array();
   for (const ConditionCounts& c : r.by_objects) per.push_back(counts_to_json(c));
@@ -255,13 +255,13 @@ io::Json robustness_to_json(const RobustnessExperimentResult& r, bool records) {
   for (const RobustnessPlanner& p : o.planners) planners.push_back(p.name());
   io::Json j = io::Json::object();
   j["experiment"] = "robustness";
-  j["options"] = {{"object_counts", o.object_counts},
-                  {"combinations", o.combinations},
-                  {"scenes_per_combination", o.scenes_per_combination},
+  j["options"] = {{"object_counts", o.run.object_counts},
+                  {"combinations", o.run.combinations},
+                  {"scenes_per_combination", o.run.scenes_per_combination},
                   {"noise", noise},
                   {"planners", planners},
-                  {"seed", o.seed},
-                  {"criterion", std::string(physics::to_string(o.physics.criterion))}};
+                  {"seed", o.run.seed},
+                  {"criterion", std::string(physics::to_string(o.run.physics.criterion))}};
   io::Json rows = io::Json::array();
   for (const RobustnessSummary& s : r.summaries) {
     rows.push_back({{"noise", noise[s.noise]},

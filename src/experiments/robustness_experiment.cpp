@@ -39,11 +39,10 @@ RobustnessExperimentResult run_robustness_experiment(const RobustnessExperimentO
                                                      const std::function<void(std::size_t, std::size_t)>& progress) {
   RobustnessExperimentResult result;
   result.options = o;
-  const std::size_t total = o.combinations * o.scenes_per_combination * o.object_counts.size();
+  const std::size_t total = o.run.combinations * o.run.scenes_per_combination * o.run.object_counts.size();
   std::size_t done = 0;
-  for (const std::size_t n : o.object_counts) {
-    const std::vector<model::Scene> scenes =
-        protocol_scenes(n, o.combinations, o.scenes_per_combination, o.seed + n, library, o.protocol);
+  for (const std::size_t n : o.run.object_counts) {
+    const std::vector<model::Scene> scenes = protocol_scenes(o.run, n, library);
     for (std::size_t k = 0; k < scenes.size(); ++k) {
       const model::Scene& truth = scenes[k];
       std::vector<std::size_t> group(truth.size());
@@ -52,11 +51,11 @@ RobustnessExperimentResult run_robustness_experiment(const RobustnessExperimentO
       for (const model::SceneObject& obj : truth.objects()) {
         focus.insert(focus.end(), obj.footprint().vertices().begin(), obj.footprint().vertices().end());
       }
-      const auto truth_sim = physics::make_mujoco_simulator(truth, o.physics, focus);
+      const auto truth_sim = physics::make_mujoco_simulator(truth, o.run.physics, focus);
       for (std::size_t level = 0; level < o.noise.size(); ++level) {
         const model::PoseSigma& sigma = o.noise[level];
         // one observation per scene and level, the same for every planner.
-        model::Rng rng(o.seed ^ (0x9e3779b97f4a7c15ull * (1000003 * n + 1009 * k + level + 1)));
+        model::Rng rng(o.run.seed ^ (0x9e3779b97f4a7c15ull * (1000003 * n + 1009 * k + level + 1)));
         std::optional<model::ResolvedObservation> observed;
         try {
           observed = model::resolve_observation(model::perturb_objects(truth.objects(), sigma, rng), truth.gripper(),
@@ -70,14 +69,14 @@ RobustnessExperimentResult run_robustness_experiment(const RobustnessExperimentO
             rec.planned = true;
             rec.max_adjustment_m = observed->max_adjustment_m;
             plan::PlannerOptions po;
-            po.candidates = o.candidates;
-            po.threads = o.threads;
+            po.candidates = o.run.candidates;
+            po.threads = o.run.threads;
             po.ranking = o.planners[p].ranking;
             if (o.planners[p].verify && !sigma.exact()) {
               po.pose_sigma = sigma;
-              po.verify_seed = o.seed + 31 * k + n;
+              po.verify_seed = o.run.seed + 31 * k + n;
             }
-            const plan::PlanResult r = plan::plan_grasp(observed->scene, group, po, o.physics);
+            const plan::PlanResult r = plan::plan_grasp(observed->scene, group, po, o.run.physics);
             rec.found = r.found;
             rec.simulated = r.simulated;
             rec.verification_simulations = r.verification_simulations;

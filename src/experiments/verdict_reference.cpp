@@ -69,7 +69,7 @@ void draw_checks(const ReferenceScene& rs, const VerdictReferenceOptions& o, std
   };
   const std::vector<std::size_t> group = all_of(rs.scene);
   const grasp::GraspEvaluator ev(rs.scene, group);
-  const grasp::CandidateSet set = grasp::generate_candidates(ev, o.candidates);
+  const grasp::CandidateSet set = grasp::generate_candidates(ev, o.run.candidates);
   std::vector<std::size_t> admissible, area, diameter;
   for (std::size_t i = 0; i < set.ranked.size(); ++i) {
     const grasp::ConditionResult& c = set.ranked[i].conditions;
@@ -97,7 +97,7 @@ void draw_checks(const ReferenceScene& rs, const VerdictReferenceOptions& o, std
   }
   const std::vector<std::size_t> sub = subgroup_of(rs.scene);
   const grasp::GraspEvaluator sub_ev(rs.scene, sub);
-  const grasp::CandidateSet sub_set = grasp::generate_candidates(sub_ev, o.candidates);
+  const grasp::CandidateSet sub_set = grasp::generate_candidates(sub_ev, o.run.candidates);
   std::size_t taken = 0;
   for (std::size_t i = 0; i < sub_set.ranked.size() && taken < o.subgroup_per_scene; ++i) {
     if (sub_set.ranked[i].conditions.reason != grasp::Reason::admissible) continue;
@@ -274,21 +274,20 @@ double VerdictComparison::agreement() const {
 VerdictReference record_verdict_reference(const VerdictReferenceOptions& o, const model::ObjectLibrary& library,
                                           const VerdictProgress& progress) {
   VerdictReference ref;
-  ref.seed = o.seed;
-  ref.combinations = o.combinations;
-  ref.scenes_per_combination = o.scenes_per_combination;
-  ref.criterion = o.physics.criterion;
-  ref.positions = o.candidates.num_positions;
-  ref.orientations = o.candidates.num_orientations;
-  for (const std::size_t n : o.object_counts) {
-    const std::vector<model::Scene> scenes =
-        protocol_scenes(n, o.combinations, o.scenes_per_combination, o.seed + n, library, o.protocol);
+  ref.seed = o.run.seed;
+  ref.combinations = o.run.combinations;
+  ref.scenes_per_combination = o.run.scenes_per_combination;
+  ref.criterion = o.run.physics.criterion;
+  ref.positions = o.run.candidates.num_positions;
+  ref.orientations = o.run.candidates.num_orientations;
+  for (const std::size_t n : o.run.object_counts) {
+    const std::vector<model::Scene> scenes = protocol_scenes(o.run, n, library);
     for (std::size_t k = 0; k < scenes.size(); ++k) ref.scenes.push_back({n, k, scenes[k]});
   }
   for (const ReferenceScene& rs : ref.scenes) draw_checks(rs, o, ref.checks);
   std::vector<std::size_t> all(ref.checks.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-  const std::vector<CheckOutcome> outcomes = replay_verdicts(ref, all, o.physics, o.threads, progress);
+  const std::vector<CheckOutcome> outcomes = replay_verdicts(ref, all, o.run.physics, o.run.threads, progress);
   for (std::size_t i = 0; i < all.size(); ++i) ref.checks[i].recorded = outcomes[i];
   return ref;
 }

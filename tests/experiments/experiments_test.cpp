@@ -23,9 +23,9 @@ TEST(Statistics, Summary) {
 
 TEST(PlanningExperiment, SmallRunIsConsistent) {
   PlanningExperimentOptions o;
-  o.object_counts = {3};
-  o.combinations = 1;
-  o.scenes_per_combination = 2;
+  o.run.object_counts = {3};
+  o.run.combinations = 1;
+  o.run.scenes_per_combination = 2;
   o.methods = {plan::Method::gp, plan::Method::rand_phys};
   const PlanningExperimentResult r = run_planning_experiment(o, io::builtin_library());
   ASSERT_EQ(r.records.size(), 4u);
@@ -42,10 +42,10 @@ TEST(PlanningExperiment, SmallRunIsConsistent) {
 
 TEST(ConditionsExperiment, CountsAddUpAndHaveNoFalseNegatives) {
   ConditionsExperimentOptions o;
-  o.object_counts = {3, 7};
-  o.combinations = 1;
-  o.scenes_per_combination = 1;
-  o.threads = 2;
+  o.run.object_counts = {3, 7};
+  o.run.combinations = 1;
+  o.run.scenes_per_combination = 1;
+  o.run.threads = 2;
   const ConditionsExperimentResult r = run_conditions_experiment(o, io::builtin_library());
   ASSERT_EQ(r.by_objects.size(), 2u);
   const ConditionCounts& c = r.overall;

@@ -17,27 +17,27 @@ const auto error_of = test::input_error_of;
 
 TEST(Records, OptionsRoundTripAndLeaveThreadsOut) {
   PlanningExperimentOptions o;
-  o.object_counts = {3, 7};
-  o.combinations = 4;
-  o.scenes_per_combination = 3;
+  o.run.object_counts = {3, 7};
+  o.run.combinations = 4;
+  o.run.scenes_per_combination = 3;
   o.methods = {plan::Method::rank_phys, plan::Method::gp};
-  o.seed = 99;
-  o.threads = 8;
-  o.candidates.num_positions = 12;
-  o.physics.criterion = physics::SuccessCriterion::gap;
-  o.protocol.jitter_m = 0.01;
+  o.run.seed = 99;
+  o.run.threads = 8;
+  o.run.candidates.num_positions = 12;
+  o.run.physics.criterion = physics::SuccessCriterion::gap;
+  o.run.protocol.jitter_m = 0.01;
   const io::Json j = planning_options_to_json(o, io::builtin_library());
   EXPECT_FALSE(j.contains("threads"));
   EXPECT_EQ(j["library"], io::library_fingerprint(io::builtin_library()));
   const PlanningExperimentOptions back = planning_options_from_json(j, "options");
   EXPECT_EQ(planning_options_to_json(back, io::builtin_library()), j);
   EXPECT_EQ(back.methods, o.methods);
-  o.threads = 1;
+  o.run.threads = 1;
   EXPECT_EQ(planning_options_to_json(o, io::builtin_library()), j);  // threads change no result
 
   ConditionsExperimentOptions c;
-  c.object_counts = {2};
-  c.physics.object_friction = 0.01;
+  c.run.object_counts = {2};
+  c.run.physics.object_friction = 0.01;
   const io::Json k = conditions_options_to_json(c, io::builtin_library());
   EXPECT_EQ(conditions_options_to_json(conditions_options_from_json(k, "options"), io::builtin_library()), k);
   EXPECT_FALSE(k.contains("methods"));

@@ -96,21 +96,21 @@ TEST(WithoutColumn, DropsOneColumn) {
 
 TEST_F(RegistryTest, ConditionsTwoShardsMergeToTheWholeRun) {
   ConditionsExperimentOptions o;
-  o.object_counts = {2, 6};
-  o.combinations = 1;
-  o.scenes_per_combination = 2;
-  o.threads = 2;
-  o.candidates.num_positions = 20;
-  o.candidates.num_orientations = 4;
+  o.run.object_counts = {2, 6};
+  o.run.combinations = 1;
+  o.run.scenes_per_combination = 2;
+  o.run.threads = 2;
+  o.run.candidates.num_positions = 20;
+  o.run.candidates.num_orientations = 4;
   expect_shards_merge_to_the_whole_run(conditions_scene_experiment(o, io::builtin_library()), {path("a"), path("b")},
                                        false);
 }
 
 TEST_F(RegistryTest, PlanningTwoShardsMergeToTheWholeRun) {
   PlanningExperimentOptions o;
-  o.object_counts = {3, 5};
-  o.combinations = 1;
-  o.scenes_per_combination = 2;
+  o.run.object_counts = {3, 5};
+  o.run.combinations = 1;
+  o.run.scenes_per_combination = 2;
   o.methods = {plan::Method::gp, plan::Method::rand_phys};
   expect_shards_merge_to_the_whole_run(planning_scene_experiment(o, io::builtin_library()), {path("a"), path("b")},
                                        true);

@@ -11,9 +11,9 @@ namespace {
 
 TEST(RobustnessExperiment, SmallRunIsConsistent) {
   RobustnessExperimentOptions o;
-  o.object_counts = {3};
-  o.combinations = 1;
-  o.scenes_per_combination = 2;
+  o.run.object_counts = {3};
+  o.run.combinations = 1;
+  o.run.scenes_per_combination = 2;
   o.noise = {{}, {0.002, 0.035}};
   o.planners = {{grasp::Ranking::area, false}, {grasp::Ranking::predicted, true}};
   const RobustnessExperimentResult r = run_robustness_experiment(o, io::builtin_library());

@@ -70,9 +70,9 @@ TEST(VerdictReference, CommittedSetCoversEveryOutcome) {
 
 TEST(VerdictReference, RecordWriteParseAndReplayAreIdentical) {
   VerdictReferenceOptions o;
-  o.object_counts = {3};
-  o.combinations = 1;
-  o.scenes_per_combination = 1;
+  o.run.object_counts = {3};
+  o.run.combinations = 1;
+  o.run.scenes_per_combination = 1;
   o.admissible_per_scene = 2;
   const VerdictReference ref = record_verdict_reference(o, io::builtin_library());
   ASSERT_EQ(ref.scenes.size(), 1u);
@@ -160,9 +160,9 @@ std::string error_of(const std::string& text) {
 
 TEST(VerdictReference, BadFilesAreRejectedWithLineFieldAndValue) {
   VerdictReferenceOptions o;
-  o.object_counts = {3};
-  o.combinations = 1;
-  o.scenes_per_combination = 1;
+  o.run.object_counts = {3};
+  o.run.combinations = 1;
+  o.run.scenes_per_combination = 1;
   o.admissible_per_scene = 1;
   o.admissible_spread_per_scene = 0;
   o.area_per_scene = 1;

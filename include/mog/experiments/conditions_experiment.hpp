@@ -8,7 +8,7 @@
 #include <functional>
 #include <vector>
 
-#include "mog/experiments/protocol.hpp"
+#include "mog/experiments/protocol_run.hpp"
 #include "mog/experiments/scene_runner.hpp"
 #include "mog/grasp/candidates.hpp"
 #include "mog/grasp/features.hpp"
@@ -17,14 +17,7 @@
 namespace mog::experiments {
 
 struct ConditionsExperimentOptions {
-  std::vector<std::size_t> object_counts{2, 3, 4, 5, 6, 7};
-  std::size_t combinations = 20;            ///< shape draws per object count (the paper: 20)
-  std::size_t scenes_per_combination = 10;  ///< placements per draw (the paper: 10)
-  std::uint64_t seed = 2022;
-  std::size_t threads = 1;                  ///< simulations at once
-  grasp::CandidateOptions candidates;
-  physics::PhysicsOptions physics;
-  ProtocolOptions protocol;
+  ProtocolRun run;  ///< the scenes (the paper: 20 draws x 10 placements), candidates and physics
   /// Simulate only the admissible candidates: the labelled data of the ranking model,
   /// a fifth of the simulations. The Fig. 8 shares then count only admissible failures.
   bool admissible_only = false;

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "mog/experiments/protocol.hpp"
+#include "mog/experiments/protocol_run.hpp"
 #include "mog/experiments/scene_runner.hpp"
 #include "mog/experiments/statistics.hpp"
 #include "mog/plan/grasp_planner.hpp"
@@ -15,16 +15,9 @@
 namespace mog::experiments {
 
 struct PlanningExperimentOptions {
-  std::vector<std::size_t> object_counts{2, 3, 4, 5, 6, 7};
-  std::size_t combinations = 20;            ///< shape draws per object count (the paper: 20)
-  std::size_t scenes_per_combination = 10;  ///< placements per draw (the paper: 10)
+  ProtocolRun run;  ///< the scenes (the paper: 20 draws x 10 placements), candidates and physics
   std::vector<plan::Method> methods{plan::Method::gp, plan::Method::rand_phys, plan::Method::rank_phys,
                                     plan::Method::rand_fil_phys};
-  std::uint64_t seed = 2022;
-  std::size_t threads = 1;
-  grasp::CandidateOptions candidates;
-  physics::PhysicsOptions physics;
-  ProtocolOptions protocol;
   /// The ranking of gp and rank-phys: the paper's area ranking, which its Fig. 9 uses.
   grasp::Ranking ranking = grasp::Ranking::area;
 };

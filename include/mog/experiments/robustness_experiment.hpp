@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "mog/experiments/protocol.hpp"
+#include "mog/experiments/protocol_run.hpp"
 #include "mog/experiments/statistics.hpp"
 #include "mog/plan/grasp_planner.hpp"
 
@@ -26,9 +26,7 @@ struct RobustnessPlanner {
 };
 
 struct RobustnessExperimentOptions {
-  std::vector<std::size_t> object_counts{2, 3, 4, 5, 6, 7};
-  std::size_t combinations = 20;            ///< shape draws per object count (as Fig. 9)
-  std::size_t scenes_per_combination = 10;  ///< placements per draw
+  ProtocolRun run;  ///< the scenes (as Fig. 9's: 20 draws x 10 placements), candidates and physics
   /// The observation noise levels: exact, 1 mm / 1 degree, 2 mm / 2 degrees.
   std::vector<model::PoseSigma> noise{
       {0.0, 0.0}, {0.001, 0.017453292519943295}, {0.002, 0.03490658503988659}};
@@ -36,11 +34,6 @@ struct RobustnessExperimentOptions {
   std::vector<RobustnessPlanner> planners{{grasp::Ranking::area, false},
                                           {grasp::Ranking::predicted, false},
                                           {grasp::Ranking::predicted, true}};
-  std::uint64_t seed = 2022;
-  std::size_t threads = 1;  ///< simulations at once
-  grasp::CandidateOptions candidates;
-  physics::PhysicsOptions physics;
-  ProtocolOptions protocol;
 };
 
 /// One planner on one observation of one scene.

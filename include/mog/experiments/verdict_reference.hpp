@@ -14,7 +14,7 @@
 #include <string_view>
 #include <vector>
 
-#include "mog/experiments/protocol.hpp"
+#include "mog/experiments/protocol_run.hpp"
 #include "mog/grasp/candidates.hpp"
 #include "mog/io/json_read.hpp"
 #include "mog/physics/grasp_simulator.hpp"
@@ -96,11 +96,9 @@ struct ReferenceScene {
 /// non-admissible and colliding candidates evenly spread over their lists, then the best
 /// admissible ones of the sub-group.
 struct VerdictReferenceOptions {
-  std::vector<std::size_t> object_counts{2, 3, 4, 5, 6, 7};
-  std::size_t combinations = 10;           ///< shape draws per object count
-  std::size_t scenes_per_combination = 4;  ///< placements per draw
-  /// Scenes of count n come from protocol_scenes(n, ..., seed + n), as in the experiments.
-  std::uint64_t seed = 2022;
+  /// The scenes (10 shape draws x 4 placements per object count), the candidates and
+  /// the physics of the recording.
+  ProtocolRun run{10, 4};
   std::size_t admissible_per_scene = 4;
   /// Admissible candidates further down GP's order, spread over the rest of them (GP
   /// reaches them on scenes where the best ones fail).
@@ -109,10 +107,6 @@ struct VerdictReferenceOptions {
   std::size_t diameter_per_scene = 2;
   std::size_t subgroup_per_scene = 1;
   std::size_t colliding_per_scene = 1;
-  std::size_t threads = 1;                 ///< simulations at once (results do not depend on it)
-  grasp::CandidateOptions candidates;
-  physics::PhysicsOptions physics;
-  ProtocolOptions protocol;
 };
 
 /// A recorded set.
