@@ -1,6 +1,14 @@
 # The command-line tool: its commands live in a library so tests can run them in-process.
 add_library(mog_cli_lib STATIC
   mog/cli.cpp
+  mog/context.cpp
+  mog/scene_flags.cpp
+  mog/planner_flags.cpp
+  mog/physics_flags.cpp
+  mog/camera_flags.cpp
+  mog/pick_flags.cpp
+  mog/protocol_flags.cpp
+  mog/run_flags.cpp
   mog/cmd_objects.cpp
   mog/cmd_scene.cpp
   mog/cmd_scene_generate.cpp

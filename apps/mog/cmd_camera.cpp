@@ -6,7 +6,10 @@
 #include <filesystem>
 #include <memory>
 
+#include <CLI/CLI.hpp>
+
 #include "commands.hpp"
+#include "camera_flags.hpp"
 #include "mog/io/camera_json.hpp"
 #include "mog/io/parse_text.hpp"
 #include "mog/io/rgbd_files.hpp"

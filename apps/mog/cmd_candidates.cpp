@@ -3,7 +3,11 @@
 #include <chrono>
 #include <memory>
 
+#include <CLI/CLI.hpp>
+
 #include "commands.hpp"
+#include "planner_flags.hpp"
+#include "scene_flags.hpp"
 #include "mog/grasp/landing_risk.hpp"
 #include "mog/grasp/ranking.hpp"
 #include "mog/io/grasp_json.hpp"
@@ -32,8 +36,7 @@ void add_candidates_command(CLI::App& app, Context& ctx, Action& action) {
   add_ranking_flag(*cmd, f->ranking,
                    "predicted (admissible candidates by the success a fitted model predicts, averaged over "
                    "perturbed copies with --pose-sigma) or area (the paper's: total area)");
-  add_overlap_flags(*cmd, f->observation);
-  add_pose_sigma_flag(*cmd, f->observation.pose_sigma);
+  add_observation_flags(*cmd, f->observation);
   cmd->callback([&ctx, &action, f] {
     action = [&ctx, f] {
       const model::ObjectLibrary lib = ctx.library();

@@ -3,7 +3,11 @@
 #include <array>
 #include <memory>
 
+#include <CLI/CLI.hpp>
+
 #include "commands.hpp"
+#include "physics_flags.hpp"
+#include "scene_flags.hpp"
 #include "mog/io/grasp_json.hpp"
 #include "mog/io/parse_text.hpp"
 #include "mog/io/plan_json.hpp"
@@ -24,7 +28,7 @@ struct CheckFlags {
   std::string grasp;
   std::string group;
   bool simulate = false;
-  PhysicsFlags physics;
+  physics::PhysicsOptions physics;
   ObservationFlags observation;
 };
 
@@ -40,8 +44,7 @@ void add_check_command(CLI::App& app, Context& ctx, Action& action) {
   add_group_flag(*cmd, f->group);
   cmd->add_flag("--simulate", f->simulate, "also simulate the grasp in MuJoCo");
   add_physics_flags(*cmd, f->physics);
-  add_overlap_flags(*cmd, f->observation);
-  add_pose_sigma_flag(*cmd, f->observation.pose_sigma);
+  add_observation_flags(*cmd, f->observation);
   cmd->callback([&ctx, &action, f] {
     action = [&ctx, f] {
       const model::ObjectLibrary lib = ctx.library();
@@ -63,7 +66,7 @@ void add_check_command(CLI::App& app, Context& ctx, Action& action) {
       }
       if (f->simulate) {
         const std::array<geom::Vec2, 1> focus{geom::Vec2{g.x, g.y}};
-        const physics::PhysicsOptions physics = physics_options(f->physics);
+        const physics::PhysicsOptions physics = f->physics;
         const auto sim = physics::make_mujoco_simulator(scene, physics, focus);
         result["simulation"] = io::simulation_to_json(scene, sim->simulate(g, ev.group()));
         if (sigma) {

@@ -5,7 +5,10 @@
 #include <filesystem>
 #include <memory>
 
+#include <CLI/CLI.hpp>
+
 #include "commands.hpp"
+#include "pick_flags.hpp"
 #include "mog/io/file_io.hpp"
 #include "mog/io/pick_json.hpp"
 #include "mog/io/scene_json.hpp"

@@ -4,12 +4,18 @@
 // mog experiment robustness: planning on noisy observations; mog experiment fit-ranking:
 // the predicted ranking's model from labelled candidates.
 
-#include <functional>
-#include <ostream>
+#include <algorithm>
 #include <memory>
-#include <stdexcept>
+#include <ostream>
+
+#include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "physics_flags.hpp"
+#include "planner_flags.hpp"
+#include "protocol_flags.hpp"
+#include "run_flags.hpp"
+#include "scene_flags.hpp"
 #include "mog/experiments/conditions_experiment.hpp"
 #include "mog/experiments/figures.hpp"
 #include "mog/experiments/planning_experiment.hpp"
@@ -27,18 +33,25 @@ namespace mog::cli {
 
 namespace {
 
-struct ExperimentFlags {
-  std::string objects = "2,3,4,5,6,7";
-  std::size_t combinations = 20;
-  std::size_t scenes = 10;
+// the flags of the experiments on protocol scenes beside their ProtocolRun's.
+struct PlanningFlags {
+  experiments::PlanningExperimentOptions options;
   std::string methods = "gp,rand-phys,rank-phys,rand-fil-phys";
-  std::string seed = "2022";
-  std::size_t threads = 1;
   std::string ranking = "area";
-  std::string candidates_csv;
-  bool admissible_only = false;
   RunFlags run;
-  PhysicsFlags physics;
+};
+
+struct ConditionsFlags {
+  experiments::ConditionsExperimentOptions options;
+  std::string candidates_csv;
+  RunFlags run;
+};
+
+struct RobustnessFlags {
+  experiments::RobustnessExperimentOptions options;
+  std::string planners = "area,predicted,predicted+verify";
+  std::string noise = "0,0;0.001,0.017453292519943295;0.002,0.03490658503988659";
+  OutputFlags outputs;
 };
 
 struct MergeFlags {
@@ -57,49 +70,12 @@ std::vector<plan::Method> parse_methods(const std::string& text) {
   return methods;
 }
 
-// the flags every experiment on protocol scenes shares; `runner`: it runs on the scene
-// runner (shards, results folders).
-void add_common_flags(CLI::App& cmd, ExperimentFlags& f, bool runner = true) {
-  cmd.add_option("--objects", f.objects, "object counts (2-7)")->capture_default_str();
-  cmd.add_option("--combinations", f.combinations, "shape draws per object count (the paper: 20)")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
-      ->capture_default_str();
-  cmd.add_option("--scenes", f.scenes, "placements per draw (the paper: 10)")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
-      ->capture_default_str();
-  cmd.add_option("--seed", f.seed, "seed of the scenes and random orders")->capture_default_str();
-  cmd.add_option("--threads", f.threads, "simulations at once")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
-      ->capture_default_str();
-  if (runner) {
-    add_run_flags(cmd, f.run);
-  } else {
-    cmd.add_option("--out", f.run.outputs.out, "also write the results as JSON")->type_name("FILE.json");
-    cmd.add_option("--plot", f.run.outputs.plot, "also draw the results as SVG")->type_name("FILE.svg");
-    cmd.add_flag("--quiet", f.run.outputs.quiet, "no progress on stderr");
-  }
-  add_physics_flags(cmd, f.physics);
-}
-
-std::function<void(std::size_t, std::size_t)> progress_of(const Context& ctx, bool quiet) {
-  if (quiet) return {};
-  return [err = ctx.err](std::size_t done, std::size_t total) {
-    if (done % 10 == 0 || done == total) *err << "experiment: " << done << "/" << total << " scenes\r" << std::flush;
-  };
-}
-
-// refuse unwritable outputs before hours of work, without writing anything yet.
-void check_outputs(const OutputFlags& f) {
-  for (const std::string* file : {&f.out, &f.csv, &f.plot}) {
-    if (!file->empty()) io::ensure_writable_file(*file);
-  }
-}
-
-void write_outputs(const Context& ctx, const OutputFlags& f, const experiments::ExperimentOutputs& o) {
-  if (!f.out.empty()) io::write_file_atomic(f.out, io::to_pretty_json(o.document));
-  if (!f.csv.empty()) io::write_file_atomic(f.csv, o.csv);
-  if (!f.plot.empty()) io::write_file_atomic(f.plot, o.plot_svg);
-  ctx.print(o.summary);
+// the flags of an experiment on protocol scenes run on the scene runner (shards, results
+// folders).
+void add_common_flags(CLI::App& cmd, experiments::ProtocolRun& run, RunFlags& flags) {
+  add_protocol_run_flags(cmd, run);
+  add_run_flags(cmd, flags);
+  add_physics_flags(cmd, run.physics);
 }
 
 void merge(const Context& ctx, const MergeFlags& f) {
@@ -131,86 +107,19 @@ void merge(const Context& ctx, const MergeFlags& f) {
 
 }  // namespace
 
-std::vector<std::size_t> parse_object_counts(const std::string& text) {
-  std::vector<std::size_t> counts;
-  for (const std::string& item : io::parse_id_list(text, "--objects")) {
-    const std::uint64_t n = io::parse_uint(item, "--objects");
-    if (n < 2 || n > 7) throw InputError("--objects", {}, "object counts must be 2 to 7, got " + item);
-    counts.push_back(static_cast<std::size_t>(n));
-  }
-  return counts;
-}
-
-void add_output_flags(CLI::App& cmd, OutputFlags& f) {
-  cmd.add_option("--out", f.out, "also write the results as JSON")->type_name("FILE.json");
-  cmd.add_option("--csv", f.csv, "also write every record as CSV")->type_name("FILE.csv");
-  cmd.add_option("--plot", f.plot, "also draw the paper's figure as SVG")->type_name("FILE.svg");
-  cmd.add_flag("--quiet", f.quiet, "no progress on stderr");
-}
-
-void add_run_flags(CLI::App& cmd, RunFlags& f) {
-  cmd.add_option("--shard", f.shard,
-                 "run only shard I of N (0-based): the scenes whose index is I modulo N; needs --results when N > 1")
-      ->type_name("I/N")
-      ->capture_default_str();
-  cmd.add_option("--results", f.results,
-                 "append each finished scene's records to this folder and skip the scenes already there (resume)")
-      ->type_name("DIR");
-  add_output_flags(cmd, f.outputs);
-}
-
-experiments::SceneRun run_scene_experiment(const Context& ctx, const RunFlags& f, const experiments::SceneExperiment& e) {
-  const experiments::Shard shard = experiments::parse_shard(f.shard, "--shard");
-  if (shard.count > 1) {
-    if (f.results.empty()) {
-      throw InputError("--shard", {}, "a shard's records are kept for the merge: add --results DIR (one folder per shard)");
-    }
-    const std::pair<const std::string*, const char*> outputs[] = {
-        {&f.outputs.out, "--out"}, {&f.outputs.csv, "--csv"}, {&f.outputs.plot, "--plot"}};
-    for (const auto& [file, flag] : outputs) {
-      if (!file->empty()) {
-        throw InputError(flag, {}, "a shard has no outputs of its own: run `mog experiment merge DIR... " +
-                                       std::string(flag) + " FILE` on the shards' folders");
-      }
-    }
-  }
-  check_outputs(f.outputs);
-  const experiments::SceneRun run = experiments::run_scenes(e, {shard, f.results, progress_of(ctx, f.outputs.quiet)});
-  if (!f.outputs.quiet) {
-    *ctx.err << '\n';
-    if (run.resumed > 0) *ctx.err << "experiment: " << run.resumed << " scene(s) were already in " << f.results << '\n';
-  }
-  if (shard.count > 1) {
-    io::Json status = io::Json::object();
-    status["experiment"] = e.name;
-    status["shard"] = experiments::to_string(shard);
-    status["results"] = f.results;
-    status["scenes"] = run.scenes.size();
-    status["resumed"] = run.resumed;
-    status["run"] = run.scenes.size() - run.resumed;
-    ctx.print(status);
-    return run;
-  }
-  const experiments::ExperimentKind* kind = experiments::find_experiment_kind(e.name);
-  if (kind == nullptr) throw std::logic_error("experiment \"" + e.name + "\" is missing from experiments/registry.cpp");
-  write_outputs(ctx, f.outputs, kind->outputs(e.options, run.scenes));
-  return run;
-}
-
 void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
   CLI::App* exp = app.add_subcommand("experiment", "The paper's experiments on freshly generated scenes");
   exp->require_subcommand(1);
 
   CLI::App* planning = exp->add_subcommand(
       "planning", "Fig. 9: planning time and simulations per plan of gp and the baselines on protocol scenes");
-  auto f = std::make_shared<ExperimentFlags>();
-  add_common_flags(*planning, *f);
+  auto f = std::make_shared<PlanningFlags>();
+  add_common_flags(*planning, f->options.run, f->run);
   planning->add_option("--methods", f->methods, "methods to compare")->capture_default_str();
   add_ranking_flag(*planning, f->ranking, "area (the paper's, the default here) or predicted (mog plan's default)");
   planning->callback([&ctx, &action, f] {
     action = [&ctx, f] {
-      experiments::PlanningExperimentOptions o;
-      set_protocol_options(o, *f);
+      experiments::PlanningExperimentOptions& o = f->options;
       o.methods = parse_methods(f->methods);
       o.ranking = *grasp::parse_ranking(f->ranking);
       run_scene_experiment(ctx, f->run, experiments::planning_scene_experiment(o, ctx.library()));
@@ -220,18 +129,16 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
   CLI::App* conditions = exp->add_subcommand(
       "conditions",
       "Fig. 8: simulate every collision-free candidate; the share of failures each necessary condition predicts");
-  auto g = std::make_shared<ExperimentFlags>();
-  add_common_flags(*conditions, *g);
-  conditions->add_flag("--admissible-only", g->admissible_only,
+  auto g = std::make_shared<ConditionsFlags>();
+  add_common_flags(*conditions, g->options.run, g->run);
+  conditions->add_flag("--admissible-only", g->options.admissible_only,
                        "simulate only the admissible candidates (the ranking model's training data)");
   conditions->add_option("--candidates-csv", g->candidates_csv,
                          "also write every simulated candidate with its features and verdict (for fit-ranking)")
       ->type_name("FILE.csv");
   conditions->callback([&ctx, &action, g] {
     action = [&ctx, g] {
-      experiments::ConditionsExperimentOptions o;
-      set_protocol_options(o, *g);
-      o.admissible_only = g->admissible_only;
+      experiments::ConditionsExperimentOptions& o = g->options;
       o.record_candidates = !g->candidates_csv.empty();
       if (!g->candidates_csv.empty()) {
         if (experiments::parse_shard(g->run.shard, "--shard").count > 1) {
@@ -308,30 +215,32 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
   CLI::App* robust = exp->add_subcommand(
       "robustness",
       "Plan on noisy observations of protocol scenes, then simulate the returned grasps on the true scenes");
-  auto q = std::make_shared<ExperimentFlags>();
-  q->methods = "area,predicted,predicted+verify";
-  auto noise = std::make_shared<std::string>("0,0;0.001,0.017453292519943295;0.002,0.03490658503988659");
-  add_common_flags(*robust, *q, false);
-  robust->add_option("--noise", *noise, "observation noise levels, each SXY,STH (m, rad)")
+  auto q = std::make_shared<RobustnessFlags>();
+  add_protocol_run_flags(*robust, q->options.run);
+  robust->add_option("--out", q->outputs.out, "also write the results as JSON")->type_name("FILE.json");
+  robust->add_option("--plot", q->outputs.plot, "also draw the results as SVG")->type_name("FILE.svg");
+  robust->add_flag("--quiet", q->outputs.quiet, "no progress on stderr");
+  add_physics_flags(*robust, q->options.run.physics);
+  robust->add_option("--noise", q->noise, "observation noise levels, each SXY,STH (m, rad)")
       ->capture_default_str()
       ->type_name("SXY,STH;...");
-  robust->add_option("--planners", q->methods,
+  robust->add_option("--planners", q->planners,
                      "planners: a ranking (area, predicted), +verify to give the planner the sigma")
       ->capture_default_str();
-  robust->callback([&ctx, &action, q, noise] {
-    action = [&ctx, q, noise] {
-      experiments::RobustnessExperimentOptions o;
-      set_protocol_options(o, *q);
+  robust->callback([&ctx, &action, q] {
+    action = [&ctx, q] {
+      experiments::RobustnessExperimentOptions& o = q->options;
+      const std::string& noise = q->noise;
       o.noise.clear();
-      for (std::size_t a = 0; a <= noise->size();) {
-        const std::size_t b = std::min(noise->find(';', a), noise->size());
-        const auto sigma = pose_sigma_of(noise->substr(a, b - a));
-        if (!sigma) throw InputError("--noise", {}, "has an empty level in \"" + *noise + "\"");
+      for (std::size_t a = 0; a <= noise.size();) {
+        const std::size_t b = std::min(noise.find(';', a), noise.size());
+        const auto sigma = pose_sigma_of(noise.substr(a, b - a));
+        if (!sigma) throw InputError("--noise", {}, "has an empty level in \"" + noise + "\"");
         o.noise.push_back(*sigma);
         a = b + 1;
       }
       o.planners.clear();
-      for (const std::string& item : io::parse_id_list(q->methods, "--planners")) {
+      for (const std::string& item : io::parse_id_list(q->planners, "--planners")) {
         const bool verify = item.ends_with("+verify");
         const auto ranking = grasp::parse_ranking(verify ? item.substr(0, item.size() - 7) : item);
         if (!ranking) {
@@ -339,7 +248,7 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
         }
         o.planners.push_back({*ranking, verify});
       }
-      const OutputFlags& out = q->run.outputs;
+      const OutputFlags& out = q->outputs;
       check_outputs(out);
       const experiments::RobustnessExperimentResult r =
           experiments::run_robustness_experiment(o, ctx.library(), progress_of(ctx, out.quiet));

@@ -4,7 +4,11 @@
 
 #include <memory>
 
+#include <CLI/CLI.hpp>
+
 #include "commands.hpp"
+#include "camera_flags.hpp"
+#include "run_flags.hpp"
 #include "mog/experiments/perception_experiment.hpp"
 #include "mog/io/parse_text.hpp"
 

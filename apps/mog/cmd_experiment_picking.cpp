@@ -3,7 +3,11 @@
 
 #include <memory>
 
+#include <CLI/CLI.hpp>
+
 #include "commands.hpp"
+#include "pick_flags.hpp"
+#include "run_flags.hpp"
 #include "mog/experiments/picking_experiment.hpp"
 
 namespace mog::cli {

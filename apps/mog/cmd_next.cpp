@@ -6,7 +6,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "commands.hpp"
+#include "pick_flags.hpp"
 #include "mog/io/file_io.hpp"
 #include "mog/io/grasp_json.hpp"
 #include "mog/io/json_write.hpp"

@@ -1,5 +1,7 @@
 // mog objects: the object library as a JSON array of shapes.
 
+#include <CLI/CLI.hpp>
+
 #include "commands.hpp"
 #include "mog/io/library_json.hpp"
 

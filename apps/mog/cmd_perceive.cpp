@@ -4,6 +4,8 @@
 
 #include <memory>
 
+#include <CLI/CLI.hpp>
+
 #include "commands.hpp"
 #include "mog/io/file_io.hpp"
 #include "mog/io/perception_json.hpp"

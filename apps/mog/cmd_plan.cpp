@@ -2,7 +2,12 @@
 
 #include <memory>
 
+#include <CLI/CLI.hpp>
+
 #include "commands.hpp"
+#include "physics_flags.hpp"
+#include "planner_flags.hpp"
+#include "scene_flags.hpp"
 #include "mog/io/parse_text.hpp"
 #include "mog/io/plan_json.hpp"
 
@@ -18,7 +23,7 @@ struct PlanFlags {
   std::string ranking = "predicted";
   double landing_risk = plan::kDefaultMaxLandingRisk;
   CandidateFlags candidates;
-  PhysicsFlags physics;
+  physics::PhysicsOptions physics;
   ObservationFlags observation;
 };
 
@@ -41,8 +46,7 @@ void add_plan_command(CLI::App& app, Context& ctx, Action& action) {
                    "predicted (the success a fitted model predicts; with --pose-sigma averaged over perturbed "
                    "copies, and the answer verified on them) or area (the paper's)");
   add_physics_flags(*cmd, f->physics);
-  add_overlap_flags(*cmd, f->observation);
-  add_pose_sigma_flag(*cmd, f->observation.pose_sigma);
+  add_observation_flags(*cmd, f->observation);
   add_landing_risk_flag(*cmd, f->landing_risk);
   cmd->callback([&ctx, &action, f] {
     action = [&ctx, f] {
@@ -57,7 +61,7 @@ void add_plan_command(CLI::App& app, Context& ctx, Action& action) {
       options.ranking = *grasp::parse_ranking(f->ranking);
       options.pose_sigma = pose_sigma_of(f->observation.pose_sigma);
       options.max_landing_risk = f->landing_risk;
-      const physics::PhysicsOptions physics = physics_options(f->physics);
+      const physics::PhysicsOptions physics = f->physics;
       const plan::PlanResult r = plan::plan_grasp(scene, group_of(scene, f->group), options, physics);
       io::Json result = io::plan_to_json(scene, r, physics.criterion);
       if (plan::ranks(r.method)) result["ranking"] = f->ranking;

@@ -6,7 +6,12 @@
 #include <filesystem>
 #include <memory>
 
+#include <CLI/CLI.hpp>
+
 #include "commands.hpp"
+#include "physics_flags.hpp"
+#include "planner_flags.hpp"
+#include "scene_flags.hpp"
 #include "mog/grasp/ranking.hpp"
 #include "mog/io/file_io.hpp"
 #include "mog/io/grasp_json.hpp"
@@ -30,7 +35,7 @@ struct RenderFlags {
   std::string title;
   bool candidates = false;
   bool simulate = false;
-  PhysicsFlags physics;
+  physics::PhysicsOptions physics;
   std::string group;
   CandidateFlags candidate_flags;
   ObservationFlags observation;
@@ -106,7 +111,7 @@ void render_simulation(const Context& ctx, const model::Scene& scene, const gras
   if (!f.out.empty()) io::ensure_writable_directory(f.out);
   if (!f.html.empty()) io::ensure_writable_file(f.html);
   const std::array<geom::Vec2, 1> focus{geom::Vec2{g.x, g.y}};
-  const auto sim = physics::make_mujoco_simulator(scene, physics_options(f.physics), focus);
+  const auto sim = physics::make_mujoco_simulator(scene, f.physics, focus);
   const physics::SimulationResult r = sim->simulate(g, group, true);
   result["simulation"] = io::simulation_to_json(scene, r);
   if (!f.html.empty()) {
@@ -169,8 +174,7 @@ void add_render_command(CLI::App& app, Context& ctx, Action& action) {
   cmd->add_flag("--simulate", f->simulate,
                 "with --grasp: simulate it and write frames seen from above into the folder given by --out");
   add_physics_flags(*cmd, f->physics);
-  add_overlap_flags(*cmd, f->observation);
-  add_pose_sigma_flag(*cmd, f->observation.pose_sigma);
+  add_observation_flags(*cmd, f->observation);
   cmd->callback([&ctx, &action, f] {
     action = [&ctx, f] {
       const model::ObjectLibrary lib = ctx.library();

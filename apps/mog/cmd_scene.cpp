@@ -1,7 +1,10 @@
 // mog scene validate [FILE]: the normalised scene, or the error with exit code 2.
 // Overlapping objects are separated first (as every command reads scenes) unless --strict.
 
+#include <CLI/CLI.hpp>
+
 #include "commands.hpp"
+#include "scene_flags.hpp"
 #include "mog/io/scene_json.hpp"
 
 namespace mog::cli {
@@ -24,8 +27,7 @@ void add_scene_command(CLI::App& app, Context& ctx, Action& action) {
       "without FILE); what was moved is noted on stderr");
   auto f = std::make_shared<ValidateFlags>();
   validate->add_option("FILE", f->file, "scene JSON file, or - for standard input");
-  add_overlap_flags(*validate, f->observation);
-  add_pose_sigma_flag(*validate, f->observation.pose_sigma);
+  add_observation_flags(*validate, f->observation);
   add_scene_generate_command(*scene, ctx, action);
   validate->callback([&ctx, &action, f] {
     action = [&ctx, f] {

@@ -3,6 +3,8 @@
 
 #include <memory>
 
+#include <CLI/CLI.hpp>
+
 #include "commands.hpp"
 #include "mog/experiments/paper_table.hpp"
 #include "mog/io/file_io.hpp"

@@ -11,6 +11,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "mog/experiments/planning_experiment.hpp"
+#include "mog/experiments/verdict_reference.hpp"
 #include "mog/io/json_read.hpp"
 #include "xml_check.hpp"
 
@@ -592,6 +594,97 @@ TEST_F(Cli, ExperimentVerdictsRecordsAndAgreesWithItself) {
   const Outcome bad = mog({"experiment", "verdicts", "--compare", file("bad.jsonl", "{\"mog_verdicts\": 3}\n")});
   EXPECT_EQ(bad.code, 2);
   EXPECT_THAT(bad.err, HasSubstr("bad.jsonl: line 1.mog_verdicts: must be 1"));
+}
+
+TEST_F(Cli, ExperimentVerdictsReportsProgressOnTheCommandsErrorStream) {
+  const std::string set = path("v.jsonl");
+  const Outcome r = mog({"experiment", "verdicts", "--record", set, "--objects", "2", "--combinations", "1", "--scenes", "1"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const int checks = io::Json::parse(r.out)["checks"].get<int>();
+  const std::string done = "experiment: " + std::to_string(checks) + "/" + std::to_string(checks) + " checks";
+  EXPECT_THAT(r.err, HasSubstr(done));
+  const Outcome c = mog({"experiment", "verdicts", "--compare", set});
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_THAT(c.err, HasSubstr(done));
+  EXPECT_EQ(mog({"experiment", "verdicts", "--compare", set, "--quiet"}).err, "");
+}
+
+TEST_F(Cli, ExperimentVerdictsCompareRefusesTheFlagsOfARecording) {
+  // --compare replays the set's own checks, scenes and criterion under mog's physics:
+  // a flag that would draw or simulate another set is refused, naming it.
+  const std::string set = path("v.jsonl");
+  ASSERT_EQ(mog({"experiment", "verdicts", "--record", set, "--objects", "2", "--combinations", "1", "--scenes", "1",
+                 "--quiet"})
+                .code,
+            0);
+  for (const std::vector<std::string>& flag : std::vector<std::vector<std::string>>{{"--physics", "reference"},
+                                                                                     {"--criterion", "gap"},
+                                                                                     {"--object-model", "hollow"},
+                                                                                     {"--seed", "3"},
+                                                                                     {"--objects", "3"},
+                                                                                     {"--combinations", "2"},
+                                                                                     {"--scenes", "2"}}) {
+    const Outcome r = mog({"experiment", "verdicts", "--compare", set, "--quiet", flag[0], flag[1], "--out", path("c.json")});
+    EXPECT_EQ(r.code, 2) << flag[0];
+    EXPECT_THAT(r.err, HasSubstr("mog: error: " + flag[0] + ": is for --record")) << r.err;
+    EXPECT_EQ(r.out, "") << flag[0];
+    EXPECT_FALSE(fs::exists(path("c.json"))) << flag[0];
+  }
+  const Outcome every = mog({"experiment", "verdicts", "--record", path("w.jsonl"), "--every", "2", "--quiet"});
+  EXPECT_EQ(every.code, 2);
+  EXPECT_THAT(every.err, HasSubstr("--every: is for --compare"));
+  EXPECT_FALSE(fs::exists(path("w.jsonl")));
+  // what --compare takes: --every, --threads, --out, --quiet.
+  EXPECT_EQ(mog({"experiment", "verdicts", "--compare", set, "--every", "2", "--threads", "2", "--quiet"}).code, 0);
+}
+
+TEST_F(Cli, ExperimentVerdictsDrawsNoFigureAndSaysSo) {
+  const Outcome help = mog({"experiment", "verdicts", "--help"});
+  ASSERT_EQ(help.code, 0);
+  EXPECT_THAT(help.out, ::testing::Not(HasSubstr("--plot")));
+  const Outcome r = mog({"experiment", "verdicts", "--record", path("v.jsonl"), "--plot", path("v.svg")});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--plot"));
+  EXPECT_FALSE(fs::exists(path("v.jsonl")));
+}
+
+TEST_F(Cli, ProtocolFlagsShowTheExperimentsOwnDefaults) {
+  // --help shows the defaults of the library's option structs, which the flags are bound to.
+  const auto shows = [](const std::string& help, const std::string& flag, const std::string& value) {
+    const std::size_t at = help.find("  " + flag + " ");
+    if (at == std::string::npos) return false;
+    const std::string line = help.substr(at, help.find('\n', at) - at);
+    return line.ends_with("=" + value) || line.find("=" + value + " ") != std::string::npos;
+  };
+  const experiments::VerdictReferenceOptions verdicts;
+  const std::string v = mog({"experiment", "verdicts", "--help"}).out;
+  EXPECT_TRUE(shows(v, "--combinations", std::to_string(verdicts.run.combinations))) << v;
+  EXPECT_TRUE(shows(v, "--scenes", std::to_string(verdicts.run.scenes_per_combination))) << v;
+  EXPECT_TRUE(shows(v, "--seed", std::to_string(verdicts.run.seed))) << v;
+  const experiments::PlanningExperimentOptions planning;
+  const std::string p = mog({"experiment", "planning", "--help"}).out;
+  EXPECT_TRUE(shows(p, "--combinations", std::to_string(planning.run.combinations))) << p;
+  EXPECT_TRUE(shows(p, "--scenes", std::to_string(planning.run.scenes_per_combination))) << p;
+  EXPECT_TRUE(shows(p, "--objects", "2,3,4,5,6,7")) << p;
+  EXPECT_TRUE(shows(p, "--threads", "1")) << p;
+  EXPECT_TRUE(shows(p, "--physics", "mog")) << p;
+}
+
+TEST_F(Cli, PhysicsPresetAppliesBeforeTheFlagsThatOverrideIt) {
+  // the criterion of the results, whichever order --physics and --criterion come in.
+  const std::vector<std::string> run{"experiment", "planning", "--objects", "2", "--combinations", "1", "--scenes", "1",
+                                     "--methods", "gp", "--quiet"};
+  const auto criterion = [&](std::vector<std::string> flags) {
+    flags.insert(flags.begin(), run.begin(), run.end());
+    const Outcome r = mog(flags);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return io::Json::parse(r.out)["options"]["criterion"].get<std::string>();
+  };
+  EXPECT_EQ(criterion({}), "lift");
+  EXPECT_EQ(criterion({"--physics", "reference"}), "gap");
+  EXPECT_EQ(criterion({"--physics", "reference", "--criterion", "lift"}), "lift");
+  EXPECT_EQ(criterion({"--criterion", "lift", "--physics", "reference"}), "lift");
+  EXPECT_EQ(criterion({"--criterion", "gap"}), "gap");
 }
 
 TEST_F(Cli, ExperimentScenesWritesValidSceneFiles) {

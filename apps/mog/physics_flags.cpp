@@ -1,0 +1,35 @@
+#include "physics_flags.hpp"
+
+#include <optional>
+#include <string>
+
+namespace mog::cli {
+
+void add_physics_flags(CLI::App& cmd, physics::PhysicsOptions& physics) {
+  // declared first, so CLI11 applies the preset before the flags that override it.
+  cmd.add_option_function<std::string>(
+         "--physics", [&physics](const std::string& v) { physics = *physics::physics_preset(v); },
+         "physics settings: mog (mog's model, docs/physics.md) or reference (the paper's released "
+         "script: 2 kg objects, 1 ms Euler steps, 3 s of closing, the gap criterion); the other physics "
+         "flags override the preset")
+      ->type_name("PRESET")
+      ->check(CLI::Validator(
+          [](const std::string& v) {
+            return physics::physics_preset(v) ? std::string() : "must be mog or reference, got \"" + v + "\"";
+          },
+          "mog|reference"))
+      ->default_str("mog");  // PhysicsOptions{}
+  cmd.add_option_function<std::string>(
+         "--criterion", [&physics](const std::string& v) { physics.criterion = *physics::parse_criterion(v); },
+         "what a successful simulated grasp is: lift (close near-frictionless, then lift every group "
+         "object), gap (the paper's released code), lift-frictionless (default: the preset's, lift for "
+         "mog, gap for reference)")
+      ->check(CLI::IsMember({"lift", "gap", "lift-frictionless"}));
+  cmd.add_option_function<std::string>(
+         "--object-model", [&physics](const std::string& v) { physics.hollow_objects = v == "hollow"; },
+         "objects as solid prisms or hollow frames of 1 mm walls (the released script's model) "
+         "(default: the preset's)")
+      ->check(CLI::IsMember({"solid", "hollow"}));
+}
+
+}  // namespace mog::cli
