@@ -9,6 +9,7 @@ add_library(mog_cli_lib STATIC
   mog/pick_flags.cpp
   mog/protocol_flags.cpp
   mog/run_flags.cpp
+  mog/table_flags.cpp
   mog/cmd_objects.cpp
   mog/cmd_scene.cpp
   mog/cmd_scene_generate.cpp

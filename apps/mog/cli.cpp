@@ -4,6 +4,7 @@
 #include <new>
 #include <ostream>
 #include <string>
+#include <utility>
 
 #include <CLI/CLI.hpp>
 
@@ -17,6 +18,10 @@ namespace {
 // MOG_VERSION is CMake's project(VERSION), defined by apps/CMakeLists.txt.
 constexpr const char* kVersionLine = "mog " MOG_VERSION;
 }  // namespace
+
+void on_parsed(CLI::App& cmd, Action& action, Action run) {
+  cmd.callback([&action, run = std::move(run)] { action = run; });
+}
 
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   CLI::App app{"mog: multi-object push-grasp planning for convex objects in the plane.\n"
@@ -32,18 +37,13 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                  "extra object library file(s) (JSON, same format as data/objects/paper_objects.json)")
       ->type_name("FILE");
   Action action;
-  add_objects_command(app, ctx, action);
-  add_scene_command(app, ctx, action);
-  add_render_command(app, ctx, action);
-  add_check_command(app, ctx, action);
-  add_candidates_command(app, ctx, action);
-  add_plan_command(app, ctx, action);
-  add_next_command(app, ctx, action);
-  add_pick_command(app, ctx, action);
-  add_experiment_command(app, ctx, action);
-  add_demo_command(app, ctx, action);
-  add_camera_command(app, ctx, action);
-  add_perceive_command(app, ctx, action);
+  using AddCommand = void (*)(CLI::App&, Context&, Action&);
+  for (const AddCommand add :
+       {add_objects_command, add_scene_command, add_render_command, add_check_command, add_candidates_command,
+        add_plan_command, add_next_command, add_pick_command, add_experiment_command, add_demo_command,
+        add_camera_command, add_perceive_command}) {
+    add(app, ctx, action);
+  }
   try {
     try {
       app.parse(argc, argv);

@@ -36,10 +36,8 @@ struct CameraValidateFlags {
 
 struct CameraDefaultFlags {
   double height_m = 0.85;
-  double x_m = 0.0;
-  double y_m = 0.0;
-  double tilt_rad = 0.0;
-  double yaw_rad = 0.0;
+  double x_m = 0.0, y_m = 0.0;           ///< the table point below the camera
+  double tilt_rad = 0.0, yaw_rad = 0.0;
 };
 
 
@@ -53,33 +51,31 @@ void add_render(CLI::App& parent, Context& ctx, Action& action) {
       ->required();
   cmd->add_option("--seed", f->seed, "seed of the sensor noise (a non-negative integer)")->type_name("N")->capture_default_str();
   add_camera_look_flags(*cmd, f->look);
-  cmd->callback([&ctx, &action, f] {
-    action = [&ctx, f] {
-      const model::ObjectLibrary lib = ctx.library();
-      const model::Scene table = ctx.scene(f->scene, lib);
-      const model::CameraModel camera = camera_of(f->look);
-      const std::uint64_t seed = io::parse_uint(f->seed, "--seed");
-      const physics::CameraRenderOptions options = camera_render_options(f->look);
-      std::error_code ec;
-      if (std::filesystem::exists(f->out, ec) && !std::filesystem::is_directory(f->out, ec)) {
-        throw InputError(f->out, {}, "cannot write: exists and is not a folder");
-      }
-      physics::CameraRenderer renderer(options);
-      const model::RgbdFrame frame = renderer.render(table, camera, seed);
-      const physics::RenderStats stats = renderer.last_stats();
-      io::Json result = io::Json::object();
-      result["out"] = f->out;
-      result["files"] = io::write_rgbd_frame(frame, f->out);
-      result["objects"] = table.size();
-      result["seed"] = seed;
-      result["noise"] = options.noise;
-      result["lighting"] = f->look.lighting;
-      result["gl"] = {{"backend", physics::to_string(renderer.backend())}, {"renderer", renderer.gl_renderer()}};
-      result["render_size"] = {stats.render_width, stats.render_height};
-      result["resampled"] = stats.resampled;
-      result["frame_s"] = stats.total_s;
-      ctx.print(result);
-    };
+  on_parsed(*cmd, action, [&ctx, f] {
+    const model::ObjectLibrary lib = ctx.library();
+    const model::Scene table = ctx.scene(f->scene, lib);
+    const model::CameraModel camera = camera_of(f->look);
+    const std::uint64_t seed = io::parse_uint(f->seed, "--seed");
+    const physics::CameraRenderOptions options = camera_render_options(f->look);
+    std::error_code ec;
+    if (std::filesystem::exists(f->out, ec) && !std::filesystem::is_directory(f->out, ec)) {
+      throw InputError(f->out, {}, "cannot write: exists and is not a folder");
+    }
+    physics::CameraRenderer renderer(options);
+    const model::RgbdFrame frame = renderer.render(table, camera, seed);
+    const physics::RenderStats stats = renderer.last_stats();
+    io::Json result = io::Json::object();
+    result["out"] = f->out;
+    result["files"] = io::write_rgbd_frame(frame, f->out);
+    result["objects"] = table.size();
+    result["seed"] = seed;
+    result["noise"] = options.noise;
+    result["lighting"] = f->look.lighting;
+    result["gl"] = {{"backend", physics::to_string(renderer.backend())}, {"renderer", renderer.gl_renderer()}};
+    result["render_size"] = {stats.render_width, stats.render_height};
+    result["resampled"] = stats.resampled;
+    result["frame_s"] = stats.total_s;
+    ctx.print(result);
   });
 }
 
@@ -95,12 +91,10 @@ void add_default(CLI::App& parent, Context& ctx, Action& action) {
       ->check(CLI::Range(-1.2, 1.2))
       ->capture_default_str();
   cmd->add_option("--yaw", f->yaw_rad, "turn about the optical axis (rad)")->check(CLI::Range(-7.0, 7.0))->capture_default_str();
-  cmd->callback([&ctx, &action, f] {
-    action = [&ctx, f] {
-      model::CameraModel c = model::overhead_camera(f->height_m, f->x_m, f->y_m);
-      if (f->tilt_rad != 0.0 || f->yaw_rad != 0.0) c = model::tilted(c, f->tilt_rad, f->yaw_rad);
-      ctx.print(io::camera_to_json(c));
-    };
+  on_parsed(*cmd, action, [&ctx, f] {
+    model::CameraModel c = model::overhead_camera(f->height_m, f->x_m, f->y_m);
+    if (f->tilt_rad != 0.0 || f->yaw_rad != 0.0) c = model::tilted(c, f->tilt_rad, f->yaw_rad);
+    ctx.print(io::camera_to_json(c));
   });
 }
 
@@ -111,35 +105,33 @@ void add_validate(CLI::App& parent, Context& ctx, Action& action) {
   cmd->add_option("--color", f->color, "the colour image (default DIR/color.png)")->type_name("FILE.png");
   cmd->add_option("--depth", f->depth, "the depth image (default DIR/depth.png)")->type_name("FILE.png");
   cmd->add_option("--camera", f->camera, "the camera file (default DIR/camera.json)")->type_name("FILE.json");
-  cmd->callback([&ctx, &action, f] {
-    action = [&ctx, f] {
-      const auto path = [&](const std::string& given, const char* name, const char* flag) {
-        if (!given.empty()) return given;
-        if (f->dir.empty()) throw InputError(flag, {}, "is required without a frame folder DIR");
-        return (std::filesystem::path(f->dir) / name).string();
-      };
-      const std::string color = path(f->color, io::kColorFile, "--color");
-      const std::string depth = path(f->depth, io::kDepthFile, "--depth");
-      const std::string camera = path(f->camera, io::kCameraFile, "--camera");
-      const model::RgbdFrame frame = io::load_rgbd_frame(color, depth, camera);
-      std::size_t readings = 0;
-      std::uint16_t lo = 0xffff;
-      std::uint16_t hi = 0;
-      for (const std::uint16_t d : frame.depth) {
-        if (d == 0) continue;
-        ++readings;
-        lo = std::min(lo, d);
-        hi = std::max(hi, d);
-      }
-      io::Json result = io::Json::object();
-      result["color"] = color;
-      result["depth"] = depth;
-      result["camera"] = io::camera_to_json(frame.camera);
-      result["depth_readings"] = static_cast<double>(readings) / static_cast<double>(frame.pixels());
-      result["depth_range_m"] = readings == 0 ? io::Json(nullptr)
-                                              : io::Json{lo * frame.camera.depth_scale, hi * frame.camera.depth_scale};
-      ctx.print(result);
+  on_parsed(*cmd, action, [&ctx, f] {
+    const auto path = [&](const std::string& given, const char* name, const char* flag) {
+      if (!given.empty()) return given;
+      if (f->dir.empty()) throw InputError(flag, {}, "is required without a frame folder DIR");
+      return (std::filesystem::path(f->dir) / name).string();
     };
+    const std::string color = path(f->color, io::kColorFile, "--color");
+    const std::string depth = path(f->depth, io::kDepthFile, "--depth");
+    const std::string camera = path(f->camera, io::kCameraFile, "--camera");
+    const model::RgbdFrame frame = io::load_rgbd_frame(color, depth, camera);
+    std::size_t readings = 0;
+    std::uint16_t lo = 0xffff;
+    std::uint16_t hi = 0;
+    for (const std::uint16_t d : frame.depth) {
+      if (d == 0) continue;
+      ++readings;
+      lo = std::min(lo, d);
+      hi = std::max(hi, d);
+    }
+    io::Json result = io::Json::object();
+    result["color"] = color;
+    result["depth"] = depth;
+    result["camera"] = io::camera_to_json(frame.camera);
+    result["depth_readings"] = static_cast<double>(readings) / static_cast<double>(frame.pixels());
+    result["depth_range_m"] = readings == 0 ? io::Json(nullptr)
+                                            : io::Json{lo * frame.camera.depth_scale, hi * frame.camera.depth_scale};
+    ctx.print(result);
   });
 }
 

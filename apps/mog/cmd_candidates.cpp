@@ -21,7 +21,7 @@ struct CandidatesFlags {
   std::string group;
   CandidateFlags candidates;
   ObservationFlags observation;
-  std::string ranking = "predicted";
+  grasp::Ranking ranking = grasp::Ranking::predicted;
 };
 
 }  // namespace
@@ -37,30 +37,27 @@ void add_candidates_command(CLI::App& app, Context& ctx, Action& action) {
                    "predicted (admissible candidates by the success a fitted model predicts, averaged over "
                    "perturbed copies with --pose-sigma) or area (the paper's: total area)");
   add_observation_flags(*cmd, f->observation);
-  cmd->callback([&ctx, &action, f] {
-    action = [&ctx, f] {
-      const model::ObjectLibrary lib = ctx.library();
-      const ObservedScene observed = ctx.observe(f->scene, lib, f->observation);
-      const model::Scene& scene = observed.resolved.scene;
-      const grasp::CandidateOptions options = candidate_options(f->candidates);
-      const auto start = std::chrono::steady_clock::now();
-      const grasp::GraspEvaluator ev(scene, group_of(scene, f->group));
-      grasp::CandidateSet set = grasp::generate_candidates(ev, options);
-      grasp::RankingOptions ranking{*grasp::parse_ranking(f->ranking), nullptr, std::nullopt};
-      const std::optional<model::PoseSigma> sigma = pose_sigma_of(f->observation.pose_sigma);
-      if (grasp::has_pose_uncertainty(scene, sigma)) {
-        // every candidate's landing risk, the colliding ones' too; objects' own sigmas override --pose-sigma.
-        grasp::set_landing_risks(grasp::LandingRisk(scene, sigma), set, false, true);
-        ranking.robustness =
-            grasp::RobustnessOptions{.sigma = sigma.value_or(model::PoseSigma{}), .samples = 32, .seed = options.seed};
-      }
-      grasp::rank_candidates(ev, set, ranking);
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      io::Json j = io::candidates_to_json(ev, set, options, seconds);
-      j["ranking"] = f->ranking;
-      observed.report_into(j);
-      ctx.print(j);
-    };
+  on_parsed(*cmd, action, [&ctx, f] {
+    const ObservedScene observed = ctx.observe(f->scene, f->observation);
+    const model::Scene& scene = observed.resolved.scene;
+    const grasp::CandidateOptions options = candidate_options(f->candidates);
+    const auto start = std::chrono::steady_clock::now();
+    const grasp::GraspEvaluator ev(scene, group_of(scene, f->group));
+    grasp::CandidateSet set = grasp::generate_candidates(ev, options);
+    grasp::RankingOptions ranking{f->ranking, nullptr, std::nullopt};
+    const std::optional<model::PoseSigma> sigma = pose_sigma_of(f->observation.pose_sigma);
+    if (grasp::has_pose_uncertainty(scene, sigma)) {
+      // every candidate's landing risk, the colliding ones' too; objects' own sigmas override --pose-sigma.
+      grasp::set_landing_risks(grasp::LandingRisk(scene, sigma), set, false, true);
+      ranking.robustness =
+          grasp::RobustnessOptions{.sigma = sigma.value_or(model::PoseSigma{}), .samples = 32, .seed = options.seed};
+    }
+    grasp::rank_candidates(ev, set, ranking);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    io::Json j = io::candidates_to_json(ev, set, options, seconds);
+    j["ranking"] = std::string(grasp::to_string(f->ranking));
+    observed.report_into(j);
+    ctx.print(j);
   });
 }
 

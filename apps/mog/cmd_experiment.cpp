@@ -5,6 +5,7 @@
 // the predicted ranking's model from labelled candidates.
 
 #include <algorithm>
+#include <charconv>
 #include <memory>
 #include <ostream>
 
@@ -33,11 +34,9 @@ namespace mog::cli {
 
 namespace {
 
-// the flags of the experiments on protocol scenes beside their ProtocolRun's.
+// the flags of the experiments on protocol scenes, bound to their options.
 struct PlanningFlags {
   experiments::PlanningExperimentOptions options;
-  std::string methods = "gp,rand-phys,rank-phys,rand-fil-phys";
-  std::string ranking = "area";
   RunFlags run;
 };
 
@@ -49,8 +48,6 @@ struct ConditionsFlags {
 
 struct RobustnessFlags {
   experiments::RobustnessExperimentOptions options;
-  std::string planners = "area,predicted,predicted+verify";
-  std::string noise = "0,0;0.001,0.017453292519943295;0.002,0.03490658503988659";
   OutputFlags outputs;
 };
 
@@ -68,6 +65,43 @@ std::vector<plan::Method> parse_methods(const std::string& text) {
     methods.push_back(*m);
   }
   return methods;
+}
+
+// "a,b,c": the names of `items`, `separator` between them.
+template <class T, class Name>
+std::string names(const std::vector<T>& items, Name name, const char* separator = ",") {
+  std::string text;
+  for (const T& item : items) text += (text.empty() ? "" : separator) + std::string(name(item));
+  return text;
+}
+
+// the shortest text that reads back as `v`.
+std::string shortest(double v) {
+  char text[32];
+  return std::string(text, std::to_chars(text, text + sizeof text, v).ptr);
+}
+
+std::vector<model::PoseSigma> parse_noise(const std::string& noise) {
+  std::vector<model::PoseSigma> levels;
+  for (std::size_t a = 0; a <= noise.size();) {
+    const std::size_t b = std::min(noise.find(';', a), noise.size());
+    const auto sigma = pose_sigma_of(noise.substr(a, b - a));
+    if (!sigma) throw InputError("--noise", {}, "has an empty level in \"" + noise + "\"");
+    levels.push_back(*sigma);
+    a = b + 1;
+  }
+  return levels;
+}
+
+std::vector<experiments::RobustnessPlanner> parse_planners(const std::string& text) {
+  std::vector<experiments::RobustnessPlanner> planners;
+  for (const std::string& item : io::parse_id_list(text, "--planners")) {
+    const bool verify = item.ends_with("+verify");
+    const auto ranking = grasp::parse_ranking(verify ? item.substr(0, item.size() - 7) : item);
+    if (!ranking) throw InputError("--planners", {}, "unknown planner \"" + item + "\" (area, predicted, predicted+verify)");
+    planners.push_back({*ranking, verify});
+  }
+  return planners;
 }
 
 // the flags of an experiment on protocol scenes run on the scene runner (shards, results
@@ -115,15 +149,13 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
       "planning", "Fig. 9: planning time and simulations per plan of gp and the baselines on protocol scenes");
   auto f = std::make_shared<PlanningFlags>();
   add_common_flags(*planning, f->options.run, f->run);
-  planning->add_option("--methods", f->methods, "methods to compare")->capture_default_str();
-  add_ranking_flag(*planning, f->ranking, "area (the paper's, the default here) or predicted (mog plan's default)");
-  planning->callback([&ctx, &action, f] {
-    action = [&ctx, f] {
-      experiments::PlanningExperimentOptions& o = f->options;
-      o.methods = parse_methods(f->methods);
-      o.ranking = *grasp::parse_ranking(f->ranking);
-      run_scene_experiment(ctx, f->run, experiments::planning_scene_experiment(o, ctx.library()));
-    };
+  experiments::PlanningExperimentOptions& planned = f->options;
+  planning->add_option_function<std::string>(
+              "--methods", [&planned](const std::string& v) { planned.methods = parse_methods(v); }, "methods to compare")
+      ->default_str(names(planned.methods, plan::to_string));
+  add_ranking_flag(*planning, planned.ranking, "area (the paper's, the default here) or predicted (mog plan's default)");
+  on_parsed(*planning, action, [&ctx, f] {
+    run_scene_experiment(ctx, f->run, experiments::planning_scene_experiment(f->options, ctx.library()));
   });
 
   CLI::App* conditions = exp->add_subcommand(
@@ -136,25 +168,23 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
   conditions->add_option("--candidates-csv", g->candidates_csv,
                          "also write every simulated candidate with its features and verdict (for fit-ranking)")
       ->type_name("FILE.csv");
-  conditions->callback([&ctx, &action, g] {
-    action = [&ctx, g] {
-      experiments::ConditionsExperimentOptions& o = g->options;
-      o.record_candidates = !g->candidates_csv.empty();
-      if (!g->candidates_csv.empty()) {
-        if (experiments::parse_shard(g->run.shard, "--shard").count > 1) {
-          throw InputError("--candidates-csv", {},
-                           "a shard has no outputs of its own; run the whole experiment (resumable with --results "
-                           "DIR) to write the candidates");
-        }
-        io::ensure_writable_file(g->candidates_csv);
+  on_parsed(*conditions, action, [&ctx, g] {
+    experiments::ConditionsExperimentOptions& o = g->options;
+    o.record_candidates = !g->candidates_csv.empty();
+    if (!g->candidates_csv.empty()) {
+      if (experiments::parse_shard(g->run.shard, "--shard").count > 1) {
+        throw InputError("--candidates-csv", {},
+                         "a shard has no outputs of its own; run the whole experiment (resumable with --results "
+                         "DIR) to write the candidates");
       }
-      const experiments::SceneRun run =
-          run_scene_experiment(ctx, g->run, experiments::conditions_scene_experiment(o, ctx.library()));
-      if (!g->candidates_csv.empty()) {
-        io::write_file_atomic(g->candidates_csv,
-                              experiments::labelled_candidates_to_csv(experiments::conditions_from_records(o, run.scenes).candidates));
-      }
-    };
+      io::ensure_writable_file(g->candidates_csv);
+    }
+    const experiments::SceneRun run =
+        run_scene_experiment(ctx, g->run, experiments::conditions_scene_experiment(o, ctx.library()));
+    if (!g->candidates_csv.empty()) {
+      io::write_file_atomic(g->candidates_csv,
+                            experiments::labelled_candidates_to_csv(experiments::conditions_from_records(o, run.scenes).candidates));
+    }
   });
 
   CLI::App* merge_cmd = exp->add_subcommand(
@@ -163,7 +193,7 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
   merge_cmd->add_option("dirs", m->dirs, "the shards' results folders")->required()->type_name("DIR...");
   merge_cmd->add_flag("--partial", m->partial, "merge even when some scenes are in no folder (outputs of those present)");
   add_output_flags(*merge_cmd, m->outputs);
-  merge_cmd->callback([&ctx, &action, m] { action = [&ctx, m] { merge(ctx, *m); }; });
+  on_parsed(*merge_cmd, action, [&ctx, m] { merge(ctx, *m); });
 
   CLI::App* fit = exp->add_subcommand(
       "fit-ranking",
@@ -188,28 +218,26 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
       ->check(CLI::Range(std::size_t{1}, std::size_t{12}))
       ->capture_default_str();
   fit->add_option("--seed", h->seed, "seed of the row and feature samples")->capture_default_str();
-  fit->callback([&ctx, &action, h] {
-    action = [&ctx, h] {
-      h->options.seed = io::parse_uint(h->seed, "--seed");
-      io::ensure_writable_file(h->out);
-      std::vector<experiments::LabelledCandidate> data;
-      for (const std::string& file : io::parse_id_list(h->data, "--data")) {
-        const std::vector<experiments::LabelledCandidate> part =
-            experiments::parse_labelled_candidates_csv(io::read_text_file(file), file);
-        data.insert(data.end(), part.begin(), part.end());
-      }
-      const std::string about = "mog experiment fit-ranking --data " + h->data + " --rounds " +
-                                std::to_string(h->options.rounds) + " --depth " +
-                                std::to_string(h->options.max_depth) + " --seed " + h->seed;
-      const experiments::RankingFit r = experiments::fit_success_model(data, h->options, about);
-      io::write_file_atomic(h->out, r.model.to_text());
-      ctx.print(io::Json{{"model", h->out},
-                         {"about", about},
-                         {"samples", r.samples},
-                         {"successes", r.successes},
-                         {"trees", r.model.trees().size()},
-                         {"log_loss", r.log_loss}});
-    };
+  on_parsed(*fit, action, [&ctx, h] {
+    h->options.seed = io::parse_uint(h->seed, "--seed");
+    io::ensure_writable_file(h->out);
+    std::vector<experiments::LabelledCandidate> data;
+    for (const std::string& file : io::parse_id_list(h->data, "--data")) {
+      const std::vector<experiments::LabelledCandidate> part =
+          experiments::parse_labelled_candidates_csv(io::read_text_file(file), file);
+      data.insert(data.end(), part.begin(), part.end());
+    }
+    const std::string about = "mog experiment fit-ranking --data " + h->data + " --rounds " +
+                              std::to_string(h->options.rounds) + " --depth " +
+                              std::to_string(h->options.max_depth) + " --seed " + h->seed;
+    const experiments::RankingFit r = experiments::fit_success_model(data, h->options, about);
+    io::write_file_atomic(h->out, r.model.to_text());
+    ctx.print(io::Json{{"model", h->out},
+                       {"about", about},
+                       {"samples", r.samples},
+                       {"successes", r.successes},
+                       {"trees", r.model.trees().size()},
+                       {"log_loss", r.log_loss}});
   });
 
   CLI::App* robust = exp->add_subcommand(
@@ -221,42 +249,28 @@ void add_experiment_command(CLI::App& app, Context& ctx, Action& action) {
   robust->add_option("--plot", q->outputs.plot, "also draw the results as SVG")->type_name("FILE.svg");
   robust->add_flag("--quiet", q->outputs.quiet, "no progress on stderr");
   add_physics_flags(*robust, q->options.run.physics);
-  robust->add_option("--noise", q->noise, "observation noise levels, each SXY,STH (m, rad)")
-      ->capture_default_str()
+  experiments::RobustnessExperimentOptions& robustness = q->options;
+  robust->add_option_function<std::string>(
+            "--noise", [&robustness](const std::string& v) { robustness.noise = parse_noise(v); },
+            "observation noise levels, each SXY,STH (m, rad)")
+      ->default_str(names(
+          robustness.noise, [](const model::PoseSigma& s) { return shortest(s.xy_m) + "," + shortest(s.theta_rad); },
+          ";"))
       ->type_name("SXY,STH;...");
-  robust->add_option("--planners", q->planners,
-                     "planners: a ranking (area, predicted), +verify to give the planner the sigma")
-      ->capture_default_str();
-  robust->callback([&ctx, &action, q] {
-    action = [&ctx, q] {
-      experiments::RobustnessExperimentOptions& o = q->options;
-      const std::string& noise = q->noise;
-      o.noise.clear();
-      for (std::size_t a = 0; a <= noise.size();) {
-        const std::size_t b = std::min(noise.find(';', a), noise.size());
-        const auto sigma = pose_sigma_of(noise.substr(a, b - a));
-        if (!sigma) throw InputError("--noise", {}, "has an empty level in \"" + noise + "\"");
-        o.noise.push_back(*sigma);
-        a = b + 1;
-      }
-      o.planners.clear();
-      for (const std::string& item : io::parse_id_list(q->planners, "--planners")) {
-        const bool verify = item.ends_with("+verify");
-        const auto ranking = grasp::parse_ranking(verify ? item.substr(0, item.size() - 7) : item);
-        if (!ranking) {
-          throw InputError("--planners", {}, "unknown planner \"" + item + "\" (area, predicted, predicted+verify)");
-        }
-        o.planners.push_back({*ranking, verify});
-      }
-      const OutputFlags& out = q->outputs;
-      check_outputs(out);
-      const experiments::RobustnessExperimentResult r =
-          experiments::run_robustness_experiment(o, ctx.library(), progress_of(ctx, out.quiet));
-      if (!out.quiet) *ctx.err << '\n';
-      if (!out.out.empty()) io::write_file_atomic(out.out, io::to_pretty_json(experiments::robustness_to_json(r, true)));
-      if (!out.plot.empty()) io::write_file_atomic(out.plot, experiments::robustness_plot_svg(r));
-      ctx.print(experiments::robustness_to_json(r, false));
-    };
+  robust->add_option_function<std::string>(
+            "--planners", [&robustness](const std::string& v) { robustness.planners = parse_planners(v); },
+            "planners: a ranking (area, predicted), +verify to give the planner the sigma")
+      ->default_str(names(robustness.planners, [](const experiments::RobustnessPlanner& p) { return p.name(); }));
+  on_parsed(*robust, action, [&ctx, q] {
+    const experiments::RobustnessExperimentOptions& o = q->options;
+    const OutputFlags& out = q->outputs;
+    check_outputs(out);
+    const experiments::RobustnessExperimentResult r =
+        experiments::run_robustness_experiment(o, ctx.library(), progress_of(ctx, out.quiet));
+    if (!out.quiet) *ctx.err << '\n';
+    if (!out.out.empty()) io::write_file_atomic(out.out, io::to_pretty_json(experiments::robustness_to_json(r, true)));
+    if (!out.plot.empty()) io::write_file_atomic(out.plot, experiments::robustness_plot_svg(r));
+    ctx.print(experiments::robustness_to_json(r, false));
   });
 
   add_picking_experiment_command(*exp, ctx, action);

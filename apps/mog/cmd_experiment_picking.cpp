@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "pick_flags.hpp"
 #include "run_flags.hpp"
+#include "table_flags.hpp"
 #include "mog/experiments/picking_experiment.hpp"
 
 namespace mog::cli {
@@ -16,41 +17,25 @@ void add_picking_experiment_command(CLI::App& exp, Context& ctx, Action& action)
   CLI::App* picking = exp.add_subcommand(
       "picking", "Table 1: clear generated 33-object tables with the multi-object picking system and the single-object baseline");
   struct PickingFlags {
-    std::size_t tables = 20;
-    std::size_t objects = 33;
-    std::string layout = "rows";
-    std::size_t threads = 1;
+    experiments::PickingExperimentOptions options;
     RunFlags run;
     PickRunFlags pick;
   };
   auto p = std::make_shared<PickingFlags>();
   p->pick.candidates.seed = "2022";
-  picking->add_option("--tables", p->tables, "tables, each cleared in both modes (the paper: 20)")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
-      ->capture_default_str();
-  picking->add_option("--objects", p->objects, "objects per table (the paper: 33)")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{33}))
-      ->capture_default_str();
-  picking->add_option("--layout", p->layout, "how a table's clusters lie: rows or scatter (docs/picking.md)")
-      ->check(CLI::IsMember({"rows", "scatter"}))
-      ->capture_default_str();
-  picking->add_option("--threads", p->threads, "a table's two modes at once (2); the results do not change")
+  add_paper_table_flags(*picking, p->options.tables, p->options.table, "tables, each cleared in both modes (the paper: 20)",
+                        "how a table's clusters lie: rows or scatter (docs/picking.md)");
+  picking->add_option("--threads", p->options.threads, "a table's two modes at once (2); the results do not change")
       ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
       ->capture_default_str();
   add_run_flags(*picking, p->run);
   add_pick_run_flags(*picking, p->pick, false);
-  picking->callback([&ctx, &action, p] {
-    action = [&ctx, p] {
-      experiments::PickingExperimentOptions o;
-      o.tables = p->tables;
-      o.table.objects = p->objects;
-      o.table.layout = p->layout == "rows" ? experiments::ClusterLayout::rows : experiments::ClusterLayout::scatter;
-      o.threads = p->threads;
-      o.picking = picking_options(p->pick);
-      o.seed = o.picking.seed;
-      o.cell = cell_options(p->pick);
-      run_scene_experiment(ctx, p->run, experiments::picking_scene_experiment(o, ctx.library()));
-    };
+  on_parsed(*picking, action, [&ctx, p] {
+    experiments::PickingExperimentOptions& o = p->options;
+    o.picking = picking_options(p->pick);
+    o.seed = o.picking.seed;
+    o.cell = cell_options(p->pick);
+    run_scene_experiment(ctx, p->run, experiments::picking_scene_experiment(o, ctx.library()));
   });
 }
 

@@ -75,37 +75,35 @@ void add_verdicts_command(CLI::App& exp, Context& ctx, Action& action) {
   cmd->add_option("--out", f->out, "also write the results as JSON")->type_name("FILE.json");
   cmd->add_flag("--quiet", f->quiet, "no progress on stderr");
   add_physics_flags(*cmd, f->options.run.physics);
-  cmd->callback([&ctx, &action, cmd, f] {
-    action = [&ctx, cmd, f] {
-      if (f->record.empty() == f->compare.empty()) throw InputError("--record", {}, "give one of --record FILE and --compare FILE");
-      refuse_ignored_flags(*cmd, *f);
-      if (!f->out.empty()) io::ensure_writable_file(f->out);
-      const model::ObjectLibrary lib = ctx.library();
-      const auto progress = progress_of(ctx, f->quiet, "checks");
-      io::Json j;
-      if (!f->record.empty()) {
-        io::ensure_writable_file(f->record);
-        const experiments::VerdictReference ref = experiments::record_verdict_reference(f->options, lib, progress);
-        if (!f->quiet) *ctx.err << '\n';
-        io::write_file_atomic(f->record, experiments::verdict_reference_to_jsonl(ref));
-        j = experiments::verdict_reference_summary_to_json(ref);
-        j["recorded"] = f->record;
-      } else {
-        const experiments::VerdictReference ref =
-            experiments::parse_verdict_reference(io::read_text_file(f->compare), f->compare, lib);
-        const std::vector<std::size_t> subset = experiments::verdict_subset(ref, f->every);
-        // the recorded criterion applies; the other physics options are the defaults.
-        const std::vector<experiments::CheckOutcome> now =
-            experiments::replay_verdicts(ref, subset, physics::PhysicsOptions{}, f->options.run.threads, progress);
-        if (!f->quiet) *ctx.err << '\n';
-        j = io::Json::object();
-        j["compared"] = f->compare;
-        j["every"] = f->every;
-        j.update(experiments::verdict_comparison_to_json(ref, experiments::compare_verdicts(ref, subset, now)));
-      }
-      if (!f->out.empty()) io::write_file_atomic(f->out, io::to_pretty_json(j));
-      ctx.print(j);
-    };
+  on_parsed(*cmd, action, [&ctx, cmd, f] {
+    if (f->record.empty() == f->compare.empty()) throw InputError("--record", {}, "give one of --record FILE and --compare FILE");
+    refuse_ignored_flags(*cmd, *f);
+    if (!f->out.empty()) io::ensure_writable_file(f->out);
+    const model::ObjectLibrary lib = ctx.library();
+    const auto progress = progress_of(ctx, f->quiet, "checks");
+    io::Json j;
+    if (!f->record.empty()) {
+      io::ensure_writable_file(f->record);
+      const experiments::VerdictReference ref = experiments::record_verdict_reference(f->options, lib, progress);
+      if (!f->quiet) *ctx.err << '\n';
+      io::write_file_atomic(f->record, experiments::verdict_reference_to_jsonl(ref));
+      j = experiments::verdict_reference_summary_to_json(ref);
+      j["recorded"] = f->record;
+    } else {
+      const experiments::VerdictReference ref =
+          experiments::parse_verdict_reference(io::read_text_file(f->compare), f->compare, lib);
+      const std::vector<std::size_t> subset = experiments::verdict_subset(ref, f->every);
+      // the recorded criterion applies; the other physics options are the defaults.
+      const std::vector<experiments::CheckOutcome> now =
+          experiments::replay_verdicts(ref, subset, physics::PhysicsOptions{}, f->options.run.threads, progress);
+      if (!f->quiet) *ctx.err << '\n';
+      j = io::Json::object();
+      j["compared"] = f->compare;
+      j["every"] = f->every;
+      j.update(experiments::verdict_comparison_to_json(ref, experiments::compare_verdicts(ref, subset, now)));
+    }
+    if (!f->out.empty()) io::write_file_atomic(f->out, io::to_pretty_json(j));
+    ctx.print(j);
   });
 }
 
@@ -116,21 +114,19 @@ void add_scenes_command(CLI::App& exp, Context& ctx, Action& action) {
   auto f = std::make_shared<SceneFlags>();
   cmd->add_option("--out", f->out, "folder to write into (created if missing)")->required()->type_name("DIR");
   add_protocol_scene_flags(*cmd, f->run, "seed of the scenes: count N uses seed + N, as the experiments");
-  cmd->callback([&ctx, &action, f] {
-    action = [&ctx, f] {
-      const model::ObjectLibrary lib = ctx.library();
-      io::ensure_writable_directory(f->out);
-      io::Json files = io::Json::array();
-      for (const std::size_t n : f->run.object_counts) {
-        const std::vector<model::Scene> scenes = experiments::protocol_scenes(f->run, n, lib);
-        for (std::size_t k = 0; k < scenes.size(); ++k) {
-          const std::string path = f->out + "/n" + std::to_string(n) + "_" + std::to_string(k) + ".json";
-          io::write_file_atomic(path, io::to_pretty_json(io::scene_to_json(scenes[k])));
-          files.push_back({{"objects", n}, {"scene", k}, {"file", path}});
-        }
+  on_parsed(*cmd, action, [&ctx, f] {
+    const model::ObjectLibrary lib = ctx.library();
+    io::ensure_writable_directory(f->out);
+    io::Json files = io::Json::array();
+    for (const std::size_t n : f->run.object_counts) {
+      const std::vector<model::Scene> scenes = experiments::protocol_scenes(f->run, n, lib);
+      for (std::size_t k = 0; k < scenes.size(); ++k) {
+        const std::string path = f->out + "/n" + std::to_string(n) + "_" + std::to_string(k) + ".json";
+        io::write_file_atomic(path, io::to_pretty_json(io::scene_to_json(scenes[k])));
+        files.push_back({{"objects", n}, {"scene", k}, {"file", path}});
       }
-      ctx.print(io::Json{{"directory", f->out}, {"files", std::move(files)}});
-    };
+    }
+    ctx.print(io::Json{{"directory", f->out}, {"files", std::move(files)}});
   });
 }
 

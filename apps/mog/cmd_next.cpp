@@ -119,51 +119,49 @@ void add_next_command(CLI::App& app, Context& ctx, Action& action) {
                 "also print the observation's object groups (ids), largest first: the order Alg. 1 plans them in "
                 "(multi mode)");
   add_pick_run_flags(*cmd, f->run, true, false);
-  cmd->callback([&ctx, &action, cmd, f] {
-    action = [&ctx, cmd, f] {
-      const model::ObjectLibrary lib = ctx.library();
-      if (!f->state.empty()) io::ensure_writable_file(f->state);
-      pick::Picker picker = picker_of(*cmd, *f);
-      if (!f->report.empty()) {
-        const pick::StepReport report = io::parse_report(f->report, "--report");
-        const std::optional<pick::Step> pending = picker.pending();
-        if (!pending) {
-          throw InputError("--report", {},
-                           f->state.empty() ? "needs --state: a fresh run has no step to report on"
-                                            : "the state file " + f->state + " has no step waiting for its outcome");
-        }
-        try {
-          picker.report(*pending, report);
-        } catch (const InputError& e) {
-          throw InputError("--report", e.path(), e.message());
-        }
+  on_parsed(*cmd, action, [&ctx, cmd, f] {
+    const model::ObjectLibrary lib = ctx.library();
+    if (!f->state.empty()) io::ensure_writable_file(f->state);
+    pick::Picker picker = picker_of(*cmd, *f);
+    if (!f->report.empty()) {
+      const pick::StepReport report = io::parse_report(f->report, "--report");
+      const std::optional<pick::Step> pending = picker.pending();
+      if (!pending) {
+        throw InputError("--report", {},
+                         f->state.empty() ? "needs --state: a fresh run has no step to report on"
+                                          : "the state file " + f->state + " has no step waiting for its outcome");
       }
-      const model::ResolvedObservation seen = io::load_table_observation(f->scene, lib, picker.options().camera.resolve);
-      ctx.note_adjustments(seen);
-      const std::optional<pick::Step> step = picker.next(seen);
-      if (!f->state.empty()) {
-        io::write_file_atomic(f->state, io::to_pretty_json(io::picker_state_to_json(picker.state())));
+      try {
+        picker.report(*pending, report);
+      } catch (const InputError& e) {
+        throw InputError("--report", e.path(), e.message());
       }
-      io::Json j = io::Json::object();
-      j["step"] = step ? io::step_to_json(*step) : io::Json(nullptr);
-      if (!step) {
-        const pick::PickingResult r = picker.result();
-        j["stop"] = io::Json{{"reason", std::string(pick::to_string(r.stop))}, {"detail", r.stop_detail}};
-      }
-      j["metrics"] = io::metrics_to_json(picker.metrics());
-      if (!seen.adjustments.empty()) {
-        j["observation"] = io::observation_to_json(seen, picker.options().camera.resolve.overlap_tolerance_m);
-      }
-      if (f->groups) {
-        std::vector<pick::ObjectGroup> groups = pick::create_object_groups(seen.scene, pick::group_radius(seen.scene.gripper()));
-        pick::rank_object_groups(groups);
-        io::Json list = io::Json::array();
-        for (const pick::ObjectGroup& g : groups) list.push_back(io::ids_to_json(seen.scene, g));
-        j["groups"] = std::move(list);
-      }
-      if (!f->state.empty()) j["state"] = f->state;
-      ctx.print(j);
-    };
+    }
+    const model::ResolvedObservation seen = io::load_table_observation(f->scene, lib, picker.options().camera.resolve);
+    ctx.note_adjustments(seen);
+    const std::optional<pick::Step> step = picker.next(seen);
+    if (!f->state.empty()) {
+      io::write_file_atomic(f->state, io::to_pretty_json(io::picker_state_to_json(picker.state())));
+    }
+    io::Json j = io::Json::object();
+    j["step"] = step ? io::step_to_json(*step) : io::Json(nullptr);
+    if (!step) {
+      const pick::PickingResult r = picker.result();
+      j["stop"] = io::Json{{"reason", std::string(pick::to_string(r.stop))}, {"detail", r.stop_detail}};
+    }
+    j["metrics"] = io::metrics_to_json(picker.metrics());
+    if (!seen.adjustments.empty()) {
+      j["observation"] = io::observation_to_json(seen, picker.options().camera.resolve.overlap_tolerance_m);
+    }
+    if (f->groups) {
+      std::vector<pick::ObjectGroup> groups = pick::create_object_groups(seen.scene, pick::group_radius(seen.scene.gripper()));
+      pick::rank_object_groups(groups);
+      io::Json list = io::Json::array();
+      for (const pick::ObjectGroup& g : groups) list.push_back(io::ids_to_json(seen.scene, g));
+      j["groups"] = std::move(list);
+    }
+    if (!f->state.empty()) j["state"] = f->state;
+    ctx.print(j);
   });
 }
 

@@ -9,13 +9,11 @@ namespace mog::cli {
 
 void add_objects_command(CLI::App& app, Context& ctx, Action& action) {
   CLI::App* cmd = app.add_subcommand("objects", "Print the object library (built-in plus --library files)");
-  cmd->callback([&ctx, &action] {
-    action = [&ctx] {
-      const model::ObjectLibrary lib = ctx.library();
-      io::Json shapes = io::Json::array();
-      for (const model::ObjectShape& s : lib.shapes()) shapes.push_back(io::shape_to_json(s));
-      ctx.print(shapes);
-    };
+  on_parsed(*cmd, action, [&ctx] {
+    const model::ObjectLibrary lib = ctx.library();
+    io::Json shapes = io::Json::array();
+    for (const model::ObjectShape& s : lib.shapes()) shapes.push_back(io::shape_to_json(s));
+    ctx.print(shapes);
   });
 }
 

@@ -52,30 +52,28 @@ void add_perceive_command(CLI::App& app, Context& ctx, Action& action) {
   cmd->add_option("--overlay", f->overlay,
                   "draw the estimate over the colour image into this file: .png, or .svg (the image embedded)")
       ->type_name("FILE.svg|FILE.png");
-  cmd->callback([&ctx, &action, f] {
-    action = [&ctx, f] {
-      if (!f->overlay.empty() && !ends_with(f->overlay, ".png") && !ends_with(f->overlay, ".svg")) {
-        throw InputError("--overlay", {}, "must name a .png or an .svg file, got \"" + f->overlay + "\"");
+  on_parsed(*cmd, action, [&ctx, f] {
+    if (!f->overlay.empty() && !ends_with(f->overlay, ".png") && !ends_with(f->overlay, ".svg")) {
+      throw InputError("--overlay", {}, "must name a .png or an .svg file, got \"" + f->overlay + "\"");
+    }
+    if (!f->overlay.empty()) io::ensure_writable_file(f->overlay);
+    const model::ObjectLibrary lib = ctx.library();
+    const model::RgbdFrame frame = io::load_rgbd_frame(f->color, f->depth, f->camera);
+    std::optional<model::Scene> expected;
+    if (!f->expect.empty()) expected = ctx.scene(f->expect, lib);
+    const perception::FrameSources sources{.color = f->color, .depth = f->depth, .camera = f->camera};
+    const perception::PerceptionResult r =
+        perception::perceive(frame, lib, {}, expected ? &*expected : nullptr, sources);
+    if (!f->overlay.empty()) {
+      const model::Scene* reference = expected ? &*expected : nullptr;
+      if (ends_with(f->overlay, ".svg")) {
+        io::write_file_atomic(f->overlay, viz::perception_overlay_svg(frame, r.perception, reference));
+      } else {
+        const std::vector<std::uint8_t> png = perception::overlay_png(frame, r.perception, reference);
+        io::write_file_atomic(f->overlay, std::string(png.begin(), png.end()));
       }
-      if (!f->overlay.empty()) io::ensure_writable_file(f->overlay);
-      const model::ObjectLibrary lib = ctx.library();
-      const model::RgbdFrame frame = io::load_rgbd_frame(f->color, f->depth, f->camera);
-      std::optional<model::Scene> expected;
-      if (!f->expect.empty()) expected = ctx.scene(f->expect, lib);
-      const perception::FrameSources sources{.color = f->color, .depth = f->depth, .camera = f->camera};
-      const perception::PerceptionResult r =
-          perception::perceive(frame, lib, {}, expected ? &*expected : nullptr, sources);
-      if (!f->overlay.empty()) {
-        const model::Scene* reference = expected ? &*expected : nullptr;
-        if (ends_with(f->overlay, ".svg")) {
-          io::write_file_atomic(f->overlay, viz::perception_overlay_svg(frame, r.perception, reference));
-        } else {
-          const std::vector<std::uint8_t> png = perception::overlay_png(frame, r.perception, reference);
-          io::write_file_atomic(f->overlay, std::string(png.begin(), png.end()));
-        }
-      }
-      ctx.print(io::perception_to_json(r));
-    };
+    }
+    ctx.print(io::perception_to_json(r));
   });
 }
 

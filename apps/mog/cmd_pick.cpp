@@ -39,34 +39,32 @@ void add_pick_command(CLI::App& app, Context& ctx, Action& action) {
   cmd->add_option("--html", f->html, "write the run as a replay page (one HTML file, no network needed): an episode per attempt")
       ->type_name("FILE.html");
   cmd->add_flag("--quiet", f->quiet, "no progress on stderr");
-  cmd->callback([&ctx, &action, f] {
-    action = [&ctx, f] {
-      const model::ObjectLibrary lib = ctx.library();
-      const model::Scene table = f->scene.empty() ? io::parse_scene(io::default_table_text(), "<default table>", lib)
-                                                  : io::load_scene(f->scene, lib);
-      pick::PickingOptions options = picking_options(f->run);
-      options.record = !f->replay.empty() || !f->html.empty();
-      const physics::CellOptions cell = cell_options(f->run);
-      if (!f->robot.empty()) {
-        options.robot = io::load_robot(f->robot);
-        pick::validate_drop_over_bin(*options.robot, cell.layout, f->robot);
-      }
-      if (!f->replay.empty()) io::ensure_writable_directory(f->replay);
-      if (!f->html.empty()) io::ensure_writable_file(f->html);
-      const pick::PickingResult r = run_pick(table, options, cell, f->quiet ? nullptr : ctx.err);
-      io::Json j = io::picking_to_json(r);
-      j["options"] = io::picking_options_to_json(options);
-      if (!f->replay.empty()) {
-        io::Json files = io::Json::array();
-        write_replay(f->replay, r, cell.layout, files);
-        j["replay"] = std::move(files);
-      }
-      if (!f->html.empty()) {
-        write_replay_page(f->html, r, cell.layout, f->scene.empty() ? std::string("the default table") : f->scene);
-        j["html"] = f->html;
-      }
-      ctx.print(j);
-    };
+  on_parsed(*cmd, action, [&ctx, f] {
+    const model::ObjectLibrary lib = ctx.library();
+    const model::Scene table = f->scene.empty() ? io::parse_scene(io::default_table_text(), "<default table>", lib)
+                                                : io::load_scene(f->scene, lib);
+    pick::PickingOptions options = picking_options(f->run);
+    options.record = !f->replay.empty() || !f->html.empty();
+    const physics::CellOptions cell = cell_options(f->run);
+    if (!f->robot.empty()) {
+      options.robot = io::load_robot(f->robot);
+      pick::validate_drop_over_bin(*options.robot, cell.layout, f->robot);
+    }
+    if (!f->replay.empty()) io::ensure_writable_directory(f->replay);
+    if (!f->html.empty()) io::ensure_writable_file(f->html);
+    const pick::PickingResult r = run_pick(table, options, cell, f->quiet ? nullptr : ctx.err);
+    io::Json j = io::picking_to_json(r);
+    j["options"] = io::picking_options_to_json(options);
+    if (!f->replay.empty()) {
+      io::Json files = io::Json::array();
+      write_replay(f->replay, r, cell.layout, files);
+      j["replay"] = std::move(files);
+    }
+    if (!f->html.empty()) {
+      write_replay_page(f->html, r, cell.layout, f->scene.empty() ? std::string("the default table") : f->scene);
+      j["html"] = f->html;
+    }
+    ctx.print(j);
   });
 }
 

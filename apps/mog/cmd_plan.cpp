@@ -20,7 +20,7 @@ struct PlanFlags {
   std::string group;
   std::string method = "gp";
   std::size_t threads = 1;
-  std::string ranking = "predicted";
+  grasp::Ranking ranking = grasp::Ranking::predicted;
   double landing_risk = plan::kDefaultMaxLandingRisk;
   CandidateFlags candidates;
   physics::PhysicsOptions physics;
@@ -48,26 +48,23 @@ void add_plan_command(CLI::App& app, Context& ctx, Action& action) {
   add_physics_flags(*cmd, f->physics);
   add_observation_flags(*cmd, f->observation);
   add_landing_risk_flag(*cmd, f->landing_risk);
-  cmd->callback([&ctx, &action, f] {
-    action = [&ctx, f] {
-      const model::ObjectLibrary lib = ctx.library();
-      const ObservedScene observed = ctx.observe(f->scene, lib, f->observation);
-      const model::Scene& scene = observed.resolved.scene;
-      plan::PlannerOptions options;
-      options.method = *plan::parse_method(f->method);
-      options.candidates = candidate_options(f->candidates);
-      options.seed = options.candidates.seed;
-      options.threads = f->threads;
-      options.ranking = *grasp::parse_ranking(f->ranking);
-      options.pose_sigma = pose_sigma_of(f->observation.pose_sigma);
-      options.max_landing_risk = f->landing_risk;
-      const physics::PhysicsOptions physics = f->physics;
-      const plan::PlanResult r = plan::plan_grasp(scene, group_of(scene, f->group), options, physics);
-      io::Json result = io::plan_to_json(scene, r, physics.criterion);
-      if (plan::ranks(r.method)) result["ranking"] = f->ranking;
-      observed.report_into(result);
-      ctx.print(result);
-    };
+  on_parsed(*cmd, action, [&ctx, f] {
+    const ObservedScene observed = ctx.observe(f->scene, f->observation);
+    const model::Scene& scene = observed.resolved.scene;
+    plan::PlannerOptions options;
+    options.method = *plan::parse_method(f->method);
+    options.candidates = candidate_options(f->candidates);
+    options.seed = options.candidates.seed;
+    options.threads = f->threads;
+    options.ranking = f->ranking;
+    options.pose_sigma = pose_sigma_of(f->observation.pose_sigma);
+    options.max_landing_risk = f->landing_risk;
+    const physics::PhysicsOptions physics = f->physics;
+    const plan::PlanResult r = plan::plan_grasp(scene, group_of(scene, f->group), options, physics);
+    io::Json result = io::plan_to_json(scene, r, physics.criterion);
+    if (plan::ranks(r.method)) result["ranking"] = std::string(grasp::to_string(f->ranking));
+    observed.report_into(result);
+    ctx.print(result);
   });
 }
 

@@ -39,7 +39,7 @@ struct RenderFlags {
   std::string group;
   CandidateFlags candidate_flags;
   ObservationFlags observation;
-  std::string ranking = "predicted";
+  grasp::Ranking ranking = grasp::Ranking::predicted;
 };
 
 // colours by reason, the way a grasp planner's debug view shows why grasps were rejected.
@@ -60,7 +60,7 @@ void add_candidate_marks(const model::Scene& scene, const RenderFlags& f, std::v
                          viz::RenderOptions& options, io::Json& result) {
   const grasp::GraspEvaluator ev(scene, group_of(scene, f.group));
   grasp::CandidateSet set = grasp::generate_candidates(ev, candidate_options(f.candidate_flags));
-  grasp::rank_candidates(ev, set, {*grasp::parse_ranking(f.ranking), nullptr, std::nullopt});
+  grasp::rank_candidates(ev, set, {f.ranking, nullptr, std::nullopt});
   constexpr std::array kReasons{grasp::Reason::admissible, grasp::Reason::area, grasp::Reason::diameter,
                                 grasp::Reason::too_wide, grasp::Reason::collision};
   std::array<std::size_t, kReasons.size()> count{};
@@ -175,36 +175,33 @@ void add_render_command(CLI::App& app, Context& ctx, Action& action) {
                 "with --grasp: simulate it and write frames seen from above into the folder given by --out");
   add_physics_flags(*cmd, f->physics);
   add_observation_flags(*cmd, f->observation);
-  cmd->callback([&ctx, &action, f] {
-    action = [&ctx, f] {
-      const model::ObjectLibrary lib = ctx.library();
-      const ObservedScene observed = ctx.observe(f->scene, lib, f->observation);
-      const model::Scene& scene = observed.resolved.scene;
-      std::vector<viz::GraspMark> marks;
-      io::Json result = io::Json::object();
-      observed.report_into(result);
-      if (!f->grasp.empty()) {
-        const grasp::Grasp g = io::parse_grasp(f->grasp, "--grasp");
-        marks.push_back({.grasp = g});
-        result["grasp"] = {g.x, g.y, g.theta};
-      }
-      viz::RenderOptions options;
-      options.width_px = f->width_px;
-      options.title = f->title;
-      if (!f->html.empty() && !f->simulate) throw InputError("--html", {}, "needs --simulate (and --grasp)");
-      if (f->out.empty() && f->html.empty()) throw InputError("--out", {}, "is required (or --html with --simulate)");
-      if (f->simulate) {
-        if (f->grasp.empty()) throw InputError("--simulate", {}, "needs --grasp X,Y,THETA");
-        if (f->candidates) throw InputError("--simulate", {}, "cannot be combined with --candidates");
-        render_simulation(ctx, scene, marks.front().grasp, group_of(scene, f->group), *f, result);
-        return;
-      }
-      if (f->candidates) add_candidate_marks(scene, *f, marks, options, result);
-      io::write_file_atomic(f->out, viz::render_scene_svg(scene, marks, options));
-      result["out"] = f->out;
-      result["objects"] = scene.size();
-      ctx.print(result);
-    };
+  on_parsed(*cmd, action, [&ctx, f] {
+    const ObservedScene observed = ctx.observe(f->scene, f->observation);
+    const model::Scene& scene = observed.resolved.scene;
+    std::vector<viz::GraspMark> marks;
+    io::Json result = io::Json::object();
+    observed.report_into(result);
+    if (!f->grasp.empty()) {
+      const grasp::Grasp g = io::parse_grasp(f->grasp, "--grasp");
+      marks.push_back({.grasp = g});
+      result["grasp"] = {g.x, g.y, g.theta};
+    }
+    viz::RenderOptions options;
+    options.width_px = f->width_px;
+    options.title = f->title;
+    if (!f->html.empty() && !f->simulate) throw InputError("--html", {}, "needs --simulate (and --grasp)");
+    if (f->out.empty() && f->html.empty()) throw InputError("--out", {}, "is required (or --html with --simulate)");
+    if (f->simulate) {
+      if (f->grasp.empty()) throw InputError("--simulate", {}, "needs --grasp X,Y,THETA");
+      if (f->candidates) throw InputError("--simulate", {}, "cannot be combined with --candidates");
+      render_simulation(ctx, scene, marks.front().grasp, group_of(scene, f->group), *f, result);
+      return;
+    }
+    if (f->candidates) add_candidate_marks(scene, *f, marks, options, result);
+    io::write_file_atomic(f->out, viz::render_scene_svg(scene, marks, options));
+    result["out"] = f->out;
+    result["objects"] = scene.size();
+    ctx.print(result);
   });
 }
 

@@ -29,11 +29,9 @@ void add_scene_command(CLI::App& app, Context& ctx, Action& action) {
   validate->add_option("FILE", f->file, "scene JSON file, or - for standard input");
   add_observation_flags(*validate, f->observation);
   add_scene_generate_command(*scene, ctx, action);
-  validate->callback([&ctx, &action, f] {
-    action = [&ctx, f] {
-      const model::ObjectLibrary lib = ctx.library();
-      ctx.print(io::scene_to_json(ctx.observe(f->file, lib, f->observation).resolved.scene));
-    };
+  on_parsed(*validate, action, [&ctx, f] {
+    const model::ObjectLibrary lib = ctx.library();
+    ctx.print(io::scene_to_json(ctx.observe(f->file, lib, f->observation).resolved.scene));
   });
 }
 

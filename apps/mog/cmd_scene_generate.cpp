@@ -45,36 +45,34 @@ void add_scene_generate_command(CLI::App& scene, Context& ctx, Action& action) {
       ->capture_default_str();
   cmd->add_option("--clusters", f->clusters, "paper-table: clusters (default: one per 4.5 objects)");
   cmd->add_option("--out", f->out, "write the scene to this file instead of standard output")->type_name("FILE.json");
-  cmd->callback([&ctx, &action, f] {
-    action = [&ctx, f] {
-      const std::uint64_t seed = io::parse_uint(f->seed, "--seed");
-      const model::ObjectLibrary lib = ctx.library();
-      const bool table = f->preset == "paper-table";
-      const std::size_t n = f->objects != 0 ? f->objects : (table ? 33 : 3);
-      if (table && n > 33) throw InputError("--objects", {}, "a paper-table holds 1 to 33 objects, got " + std::to_string(n));
-      if (!table && (n < 2 || n > 7)) {
-        throw InputError("--objects", {}, "a paper-group holds 2 to 7 objects, got " + std::to_string(n));
-      }
-      if (!f->out.empty()) io::ensure_writable_file(f->out);
-      experiments::PaperTableOptions options;
-      options.objects = n;
-      options.layout = f->layout == "rows" ? experiments::ClusterLayout::rows : experiments::ClusterLayout::scatter;
-      if (f->clusters > n) throw InputError("--clusters", {}, "at most one cluster per object, got " + std::to_string(f->clusters));
-      options.clusters = f->clusters;
-      const model::Scene s = table ? experiments::paper_table(lib, seed, options) : experiments::paper_group(lib, n, seed);
-      io::Json j = io::Json::object();
-      j["name"] = f->preset + " seed " + std::to_string(seed);
-      j["description"] = table ? std::to_string(n) + " of the paper's objects in clusters on the 0.7 x 0.5 m picking table"
-                               : std::to_string(n) + " objects in a row, as in the protocol of sec. 7.2";
-      const io::Json body = io::scene_to_json(s);
-      for (const auto& [key, value] : body.items()) j[key] = value;
-      if (f->out.empty()) {
-        ctx.print(j);
-      } else {
-        io::write_file_atomic(f->out, io::to_pretty_json(j));
-        ctx.print(io::Json{{"out", f->out}, {"objects", s.size()}, {"name", j["name"]}});
-      }
-    };
+  on_parsed(*cmd, action, [&ctx, f] {
+    const std::uint64_t seed = io::parse_uint(f->seed, "--seed");
+    const model::ObjectLibrary lib = ctx.library();
+    const bool table = f->preset == "paper-table";
+    const std::size_t n = f->objects != 0 ? f->objects : (table ? 33 : 3);
+    if (table && n > 33) throw InputError("--objects", {}, "a paper-table holds 1 to 33 objects, got " + std::to_string(n));
+    if (!table && (n < 2 || n > 7)) {
+      throw InputError("--objects", {}, "a paper-group holds 2 to 7 objects, got " + std::to_string(n));
+    }
+    if (!f->out.empty()) io::ensure_writable_file(f->out);
+    experiments::PaperTableOptions options;
+    options.objects = n;
+    options.layout = f->layout == "rows" ? experiments::ClusterLayout::rows : experiments::ClusterLayout::scatter;
+    if (f->clusters > n) throw InputError("--clusters", {}, "at most one cluster per object, got " + std::to_string(f->clusters));
+    options.clusters = f->clusters;
+    const model::Scene s = table ? experiments::paper_table(lib, seed, options) : experiments::paper_group(lib, n, seed);
+    io::Json j = io::Json::object();
+    j["name"] = f->preset + " seed " + std::to_string(seed);
+    j["description"] = table ? std::to_string(n) + " of the paper's objects in clusters on the 0.7 x 0.5 m picking table"
+                             : std::to_string(n) + " objects in a row, as in the protocol of sec. 7.2";
+    const io::Json body = io::scene_to_json(s);
+    for (const auto& [key, value] : body.items()) j[key] = value;
+    if (f->out.empty()) {
+      ctx.print(j);
+    } else {
+      io::write_file_atomic(f->out, io::to_pretty_json(j));
+      ctx.print(io::Json{{"out", f->out}, {"objects", s.size()}, {"name", j["name"]}});
+    }
   });
 }
 

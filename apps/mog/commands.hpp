@@ -12,6 +12,9 @@ class App;
 
 namespace mog::cli {
 
+/// Sets `action` to `run` once `cmd`'s flags are parsed (CLI11's callback of `cmd`).
+void on_parsed(CLI::App& cmd, Action& action, Action run);
+
 /// Each registers a subcommand on `app`; `action` is set to run it.
 void add_objects_command(CLI::App& app, Context& ctx, Action& action);
 void add_scene_command(CLI::App& app, Context& ctx, Action& action);

@@ -35,6 +35,10 @@ ObservedScene Context::observe(const std::string& path, const model::ObjectLibra
   return s;
 }
 
+ObservedScene Context::observe(const std::string& path, const ObservationFlags& flags) const {
+  return observe(path, library(), flags);
+}
+
 void Context::note_adjustments(const model::ResolvedObservation& resolved) const {
   if (err == nullptr) return;
   for (const model::PoseAdjustment& a : resolved.adjustments) {

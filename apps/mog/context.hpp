@@ -38,6 +38,8 @@ struct Context {
   /// objects are also noted on `err`, one line each.
   [[nodiscard]] ObservedScene observe(const std::string& path, const model::ObjectLibrary& library,
                                       const ObservationFlags& flags) const;
+  /// The same with library().
+  [[nodiscard]] ObservedScene observe(const std::string& path, const ObservationFlags& flags) const;
   /// Notes each object the observation's resolution moved on `err`, one line each.
   void note_adjustments(const model::ResolvedObservation& resolved) const;
   /// Writes a result document to `out`, pretty-printed.

@@ -94,7 +94,7 @@ pick::PickingOptions picking_options(const PickRunFlags& f) {
   o.planner.candidates = candidate_options(f.candidates);
   o.planner.seed = o.planner.candidates.seed;
   o.planner.threads = f.threads;
-  o.planner.ranking = *grasp::parse_ranking(f.ranking);
+  o.planner.ranking = f.ranking;
   o.planner.pose_sigma = pose_sigma_of(f.pose_sigma);
   o.planner.max_landing_risk = f.landing_risk;
   o.planner_physics = f.physics;

@@ -27,7 +27,7 @@ struct PickRunFlags {
   double table_friction = 0.3;
   double jaw_friction = 0.8;
   double arm_speed_mps = 0.5;
-  std::string ranking = "predicted";
+  grasp::Ranking ranking = grasp::Ranking::predicted;
   std::string pose_sigma;  ///< the planner's --pose-sigma; empty: none
   std::string perception = "pose-noise";  ///< --perception: the cell's camera model
   CameraLookFlags look;    ///< the RGB-D camera's view and the cell's look

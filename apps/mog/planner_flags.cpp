@@ -27,10 +27,12 @@ grasp::CandidateOptions candidate_options(const CandidateFlags& f) {
   return o;
 }
 
-void add_ranking_flag(CLI::App& cmd, std::string& text, const std::string& what) {
-  cmd.add_option("--ranking", text, "the order candidates are simulated in: " + what)
+void add_ranking_flag(CLI::App& cmd, grasp::Ranking& ranking, const std::string& what) {
+  cmd.add_option_function<std::string>(
+         "--ranking", [&ranking](const std::string& v) { ranking = *grasp::parse_ranking(v); },
+         "the order candidates are simulated in: " + what)
       ->check(CLI::IsMember({"area", "predicted"}))
-      ->capture_default_str();
+      ->default_str(std::string(grasp::to_string(ranking)));
 }
 
 void add_landing_risk_flag(CLI::App& cmd, double& limit) {

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "mog/grasp/candidates.hpp"
+#include "mog/grasp/ranking.hpp"
 
 namespace mog::cli {
 
@@ -22,8 +23,8 @@ void add_candidate_flags(CLI::App& cmd, CandidateFlags& flags);
 /// The options of the flags; throws InputError for a bad --seed.
 grasp::CandidateOptions candidate_options(const CandidateFlags& flags);
 
-/// --ranking area|predicted into `text` (which holds the default); `what` is the help.
-void add_ranking_flag(CLI::App& cmd, std::string& text, const std::string& what);
+/// --ranking area|predicted into `ranking` (which holds the default); `what` is the help.
+void add_ranking_flag(CLI::App& cmd, grasp::Ranking& ranking, const std::string& what);
 /// --landing-risk P: the planner's landing limit (plan::PlannerOptions::max_landing_risk).
 void add_landing_risk_flag(CLI::App& cmd, double& limit);
 

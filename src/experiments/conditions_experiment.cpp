@@ -1,6 +1,6 @@
 #include "mog/experiments/conditions_experiment.hpp"
 
-#include <memory>
+#include <functional>
 #include <thread>
 
 #include "mog/experiments/records.hpp"
@@ -79,15 +79,17 @@ SceneConditionCounts count_scene(const model::Scene& scene, std::size_t objects,
   return record;
 }
 
+// the records of one scene.
+io::Json scene_record(const ConditionsExperimentOptions& o, const model::Scene& scene, std::size_t objects,
+                      std::size_t position) {
+  return scene_conditions_to_json(count_scene(scene, objects, position, o));
+}
+
 }  // namespace
 
 SceneExperiment conditions_scene_experiment(const ConditionsExperimentOptions& o, const model::ObjectLibrary& library) {
-  return protocol_scene_experiment(
-      "conditions", conditions_options_to_json(o, library),
-      protocol_scene_set(o.run, library),
-      [o](const model::Scene& scene, std::size_t objects, std::size_t position) {
-        return scene_conditions_to_json(count_scene(scene, objects, position, o));
-      });
+  return protocol_scene_experiment("conditions", conditions_options_to_json(o, library), o.run, library,
+                                   std::bind_front(scene_record, o));
 }
 
 ConditionsExperimentResult conditions_from_records(const ConditionsExperimentOptions& o,

@@ -1,7 +1,7 @@
 #include "mog/experiments/planning_experiment.hpp"
 
 #include <algorithm>
-#include <memory>
+#include <functional>
 
 #include "mog/experiments/records.hpp"
 
@@ -29,7 +29,7 @@ MethodSummary summarize_records(plan::Method m, std::size_t objects, const std::
 }
 
 // every method on one scene, in the order of o.methods.
-io::Json plan_scene(const model::Scene& scene, std::size_t n, std::size_t k, const PlanningExperimentOptions& o) {
+io::Json plan_scene(const PlanningExperimentOptions& o, const model::Scene& scene, std::size_t n, std::size_t k) {
   std::vector<std::size_t> group(scene.size());
   for (std::size_t i = 0; i < group.size(); ++i) group[i] = i;
   io::Json plans = io::Json::array();
@@ -50,12 +50,8 @@ io::Json plan_scene(const model::Scene& scene, std::size_t n, std::size_t k, con
 }  // namespace
 
 SceneExperiment planning_scene_experiment(const PlanningExperimentOptions& o, const model::ObjectLibrary& library) {
-  return protocol_scene_experiment(
-      "planning", planning_options_to_json(o, library),
-      protocol_scene_set(o.run, library),
-      [o](const model::Scene& scene, std::size_t objects, std::size_t position) {
-        return plan_scene(scene, objects, position, o);
-      });
+  return protocol_scene_experiment("planning", planning_options_to_json(o, library), o.run, library,
+                                   std::bind_front(plan_scene, o));
 }
 
 PlanningExperimentResult planning_from_records(const PlanningExperimentOptions& o, std::span<const SceneRecords> scenes) {

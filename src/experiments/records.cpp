@@ -1,7 +1,10 @@
 #include "mog/experiments/records.hpp"
 
 #include <algorithm>
+#include <initializer_list>
 #include <limits>
+#include <string_view>
+#include <vector>
 
 #include "mog/grasp/ranking.hpp"
 #include "mog/io/library_json.hpp"
@@ -31,8 +34,14 @@ io::Json run_to_json(const ProtocolRun& o, const model::ObjectLibrary& library) 
                   {"library", io::library_fingerprint(library)}};
 }
 
-// the run of run_to_json; its threads are the default.
-ProtocolRun run_from_json(const io::Json& j, const std::string& path) {
+// the run of run_to_json (its threads the default) from an experiment's options, whose
+// fields beside it are `own`; any other field is refused.
+ProtocolRun run_from_json(const io::Json& j, const std::string& path, std::initializer_list<std::string_view> own) {
+  io::require_object(j, path);
+  std::vector<std::string_view> fields{"object_counts", "combinations", "scenes_per_combination", "seed",
+                                       "candidates",    "physics",      "protocol",               "library"};
+  fields.insert(fields.end(), own);
+  io::reject_unknown_keys(j, fields, path);
   ProtocolRun o;
   const std::string counts_path = path_key(path, "object_counts");
   const io::Json& counts = io::require_array(io::require_field(j, "object_counts", path), counts_path);
@@ -77,12 +86,8 @@ io::Json conditions_options_to_json(const ConditionsExperimentOptions& o, const 
 }
 
 ConditionsExperimentOptions conditions_options_from_json(const io::Json& j, const std::string& path) {
-  io::require_object(j, path);
-  io::reject_unknown_keys(j, {"object_counts", "combinations", "scenes_per_combination", "seed", "candidates", "physics",
-                              "protocol", "library", "admissible_only", "record_candidates"},
-                          path);
   ConditionsExperimentOptions o;
-  o.run = run_from_json(j, path);
+  o.run = run_from_json(j, path, {"admissible_only", "record_candidates"});
   if (const io::Json* v = io::optional_field(j, "admissible_only")) {
     o.admissible_only = io::require_bool(*v, path_key(path, "admissible_only"));
   }
@@ -102,12 +107,8 @@ io::Json planning_options_to_json(const PlanningExperimentOptions& o, const mode
 }
 
 PlanningExperimentOptions planning_options_from_json(const io::Json& j, const std::string& path) {
-  io::require_object(j, path);
-  io::reject_unknown_keys(j, {"object_counts", "combinations", "scenes_per_combination", "seed", "candidates", "physics",
-                              "protocol", "library", "methods", "ranking"},
-                          path);
   PlanningExperimentOptions o;
-  o.run = run_from_json(j, path);
+  o.run = run_from_json(j, path, {"methods", "ranking"});
   // results folders written before the predicted ranking existed used the paper's.
   if (const io::Json* v = io::optional_field(j, "ranking")) o.ranking = io::ranking_from_json(*v, path_key(path, "ranking"));
   const std::string methods_path = path_key(path, "methods");

@@ -287,6 +287,10 @@ bool require_bool(const Json& v, const std::string& path) {
 
 void reject_unknown_keys(const Json& obj, std::initializer_list<std::string_view> allowed,
                          const std::string& path) {
+  reject_unknown_keys(obj, std::span(allowed.begin(), allowed.size()), path);
+}
+
+void reject_unknown_keys(const Json& obj, std::span<const std::string_view> allowed, const std::string& path) {
   for (const auto& [key, value] : obj.items()) {
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string list;

@@ -6,7 +6,8 @@
 // shared flags to it (apps/mog/protocol_flags.hpp).
 
 #include <cstdint>
-#include <memory>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "mog/experiments/protocol.hpp"
@@ -39,7 +40,10 @@ struct ProtocolRun {
 std::vector<model::Scene> protocol_scenes(const ProtocolRun& run, std::size_t num_objects,
                                           const model::ObjectLibrary& library);
 
-/// Every scene of the run under one index (ProtocolSceneSet).
-std::shared_ptr<ProtocolSceneSet> protocol_scene_set(const ProtocolRun& run, const model::ObjectLibrary& library);
+/// The scene-indexed experiment over every scene of the run (a ProtocolSceneSet):
+/// protocol_scene_experiment(name, options, its scenes, run_scene).
+SceneExperiment protocol_scene_experiment(
+    std::string name, io::Json options, const ProtocolRun& run, const model::ObjectLibrary& library,
+    std::function<io::Json(const model::Scene& scene, std::size_t objects, std::size_t position)> run_scene);
 
 }  // namespace mog::experiments

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <initializer_list>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -67,6 +68,7 @@ std::string require_string(const Json& v, const std::string& path);
 std::uint64_t require_uint(const Json& v, const std::string& path);
 bool require_bool(const Json& v, const std::string& path);
 /// Rejects keys outside `allowed`, listing the allowed ones.
+void reject_unknown_keys(const Json& obj, std::span<const std::string_view> allowed, const std::string& path);
 void reject_unknown_keys(const Json& obj, std::initializer_list<std::string_view> allowed,
                          const std::string& path);
 
