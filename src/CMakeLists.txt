@@ -117,6 +117,7 @@ mog_module(viz INTERNAL DEPS mog::model mog::grasp mog::physics mog::pick mog::i
 
 mog_module(experiments INTERNAL DEPS mog::plan mog::pick mog::io mog::viz SOURCES
   experiments/protocol.cpp
+  experiments/protocol_run.cpp
   experiments/statistics.cpp
   experiments/planning_experiment.cpp
   experiments/conditions_experiment.cpp

@@ -2,7 +2,12 @@
 
 #include <memory>
 
+#include <CLI/CLI.hpp>
+
 #include "commands.hpp"
+#include "physics_flags.hpp"
+#include "planner_flags.hpp"
+#include "scene_flags.hpp"
 #include "mog/io/parse_text.hpp"
 #include "mog/io/plan_json.hpp"
 
@@ -15,10 +20,10 @@ struct PlanFlags {
   std::string group;
   std::string method = "gp";
   std::size_t threads = 1;
-  std::string ranking = "predicted";
+  grasp::Ranking ranking = grasp::Ranking::predicted;
   double landing_risk = plan::kDefaultMaxLandingRisk;
   CandidateFlags candidates;
-  PhysicsFlags physics;
+  physics::PhysicsOptions physics;
   ObservationFlags observation;
 };
 
@@ -41,29 +46,25 @@ void add_plan_command(CLI::App& app, Context& ctx, Action& action) {
                    "predicted (the success a fitted model predicts; with --pose-sigma averaged over perturbed "
                    "copies, and the answer verified on them) or area (the paper's)");
   add_physics_flags(*cmd, f->physics);
-  add_overlap_flags(*cmd, f->observation);
-  add_pose_sigma_flag(*cmd, f->observation.pose_sigma);
+  add_observation_flags(*cmd, f->observation);
   add_landing_risk_flag(*cmd, f->landing_risk);
-  cmd->callback([&ctx, &action, f] {
-    action = [&ctx, f] {
-      const model::ObjectLibrary lib = ctx.library();
-      const ObservedScene observed = ctx.observe(f->scene, lib, f->observation);
-      const model::Scene& scene = observed.resolved.scene;
-      plan::PlannerOptions options;
-      options.method = *plan::parse_method(f->method);
-      options.candidates = candidate_options(f->candidates);
-      options.seed = options.candidates.seed;
-      options.threads = f->threads;
-      options.ranking = *grasp::parse_ranking(f->ranking);
-      options.pose_sigma = pose_sigma_of(f->observation.pose_sigma);
-      options.max_landing_risk = f->landing_risk;
-      const physics::PhysicsOptions physics = physics_options(f->physics);
-      const plan::PlanResult r = plan::plan_grasp(scene, group_of(scene, f->group), options, physics);
-      io::Json result = io::plan_to_json(scene, r, physics.criterion);
-      if (plan::ranks(r.method)) result["ranking"] = f->ranking;
-      observed.report_into(result);
-      ctx.print(result);
-    };
+  on_parsed(*cmd, action, [&ctx, f] {
+    const ObservedScene observed = ctx.observe(f->scene, f->observation);
+    const model::Scene& scene = observed.resolved.scene;
+    plan::PlannerOptions options;
+    options.method = *plan::parse_method(f->method);
+    options.candidates = candidate_options(f->candidates);
+    options.seed = options.candidates.seed;
+    options.threads = f->threads;
+    options.ranking = f->ranking;
+    options.pose_sigma = pose_sigma_of(f->observation.pose_sigma);
+    options.max_landing_risk = f->landing_risk;
+    const physics::PhysicsOptions physics = f->physics;
+    const plan::PlanResult r = plan::plan_grasp(scene, group_of(scene, f->group), options, physics);
+    io::Json result = io::plan_to_json(scene, r, physics.criterion);
+    if (plan::ranks(r.method)) result["ranking"] = std::string(grasp::to_string(f->ranking));
+    observed.report_into(result);
+    ctx.print(result);
   });
 }
 
