@@ -38,9 +38,7 @@ void add_check_command(CLI::App& app, Context& ctx, Action& action) {
   CLI::App* cmd = app.add_subcommand("check", "Check the two necessary conditions (and collisions) at a grasp");
   auto f = std::make_shared<CheckFlags>();
   add_scene_flag(*cmd, f->scene);
-  cmd->add_option("--grasp", f->grasp, "X,Y,THETA (m, m, rad); theta is the closing axis")
-      ->required()
-      ->type_name("X,Y,THETA");
+  add_grasp_flag(*cmd, f->grasp, "the grasp to check")->required();
   add_group_flag(*cmd, f->group);
   cmd->add_flag("--simulate", f->simulate, "also simulate the grasp in MuJoCo");
   add_physics_flags(*cmd, f->physics);

@@ -156,8 +156,7 @@ void add_render_command(CLI::App& app, Context& ctx, Action& action) {
   CLI::App* cmd = app.add_subcommand("render", "Draw a scene (and a grasp) as SVG");
   auto f = std::make_shared<RenderFlags>();
   add_scene_flag(*cmd, f->scene);
-  cmd->add_option("--grasp", f->grasp, "grasp to draw: X,Y,THETA (m, m, rad); theta is the closing axis")
-      ->type_name("X,Y,THETA");
+  add_grasp_flag(*cmd, f->grasp, "grasp to draw");
   cmd->add_option("--out", f->out, "output SVG file (a folder of frames with --simulate)")->type_name("FILE.svg");
   cmd->add_option("--html", f->html,
                   "with --simulate: a replay page (one HTML file, no network needed) playing the simulated grasp")

@@ -11,6 +11,10 @@ void add_scene_flag(CLI::App& cmd, std::string& path) {
   cmd.add_option("--scene", path, "scene JSON file (default: the built-in default scene)")->type_name("FILE");
 }
 
+CLI::Option* add_grasp_flag(CLI::App& cmd, std::string& text, const std::string& what) {
+  return cmd.add_option("--grasp", text, what + ": X,Y,THETA (m, m, rad); theta is the closing axis")->type_name("X,Y,THETA");
+}
+
 void add_group_flag(CLI::App& cmd, std::string& ids) {
   cmd.add_option("--group", ids, "ids of the objects to grasp (default: every object)")->type_name("ID,ID,...");
 }

@@ -36,6 +36,8 @@ model::ObservationOptions observation_options(const ObservationFlags& flags);
 
 /// --scene FILE (optional: the built-in default scene without it).
 void add_scene_flag(CLI::App& cmd, std::string& path);
+/// --grasp X,Y,THETA (m, m, rad), saying what the command does with it.
+CLI::Option* add_grasp_flag(CLI::App& cmd, std::string& text, const std::string& what);
 /// --group ID,ID,... (optional: every object without it).
 void add_group_flag(CLI::App& cmd, std::string& ids);
 /// --group ID,ID,...: the scene indices of those ids, or every object without the flag.

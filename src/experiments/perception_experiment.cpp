@@ -116,14 +116,16 @@ PerceptionTableRecord record_from_json(const io::Json& j, const std::string& pat
     const io::Json& o = objects[i];
     PerceptionObjectRecord x;
     x.id = io::require_string(io::require_field(o, "id", p), io::path_key(p, "id"));
-    x.found = flag(o, "found", p);
-    x.identified = flag(o, "identified", p);
-    x.border = flag(o, "border", p);
-    x.dx_m = number(o, "dx", p);
-    x.dy_m = number(o, "dy", p);
-    x.centroid_error_m = number(o, "centroid_error", p);
-    x.yaw_error_rad = number(o, "yaw_error", p);
-    x.hausdorff_m = number(o, "hausdorff", p);
+    using R = PerceptionObjectRecord;
+    for (const auto& [key, field] : {std::pair{"found", &R::found}, std::pair{"identified", &R::identified},
+                                     std::pair{"border", &R::border}}) {
+      x.*field = flag(o, key, p);
+    }
+    for (const auto& [key, field] : {std::pair{"dx", &R::dx_m}, std::pair{"dy", &R::dy_m},
+                                     std::pair{"centroid_error", &R::centroid_error_m},
+                                     std::pair{"yaw_error", &R::yaw_error_rad}, std::pair{"hausdorff", &R::hausdorff_m}}) {
+      x.*field = number(o, key, p);
+    }
     const std::string sp = io::path_key(p, "sigma");
     const io::Json& sigma = io::require_array(io::require_field(o, "sigma", p), sp);
     if (sigma.size() != 2) throw InputError({}, sp, "must be [xy, theta], got " + io::brief(sigma));

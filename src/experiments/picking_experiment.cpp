@@ -143,15 +143,11 @@ PickingExperimentResult picking_from_records(const PickingExperimentOptions& o, 
     }
     result.by_mode.push_back(summarize_mode(m, result.records, times));
   }
-  const auto find = [&](pick::PickMode m) -> const PickingModeSummary* {
-    for (const PickingModeSummary& s : result.by_mode) {
-      if (s.mode == m) return &s;
-    }
-    return nullptr;
-  };
-  const PickingModeSummary* multi = find(pick::PickMode::multi);
-  const PickingModeSummary* single = find(pick::PickMode::single);
-  if (multi != nullptr && single != nullptr && single->pph.mean > 0.0) result.pph_ratio = multi->pph.mean / single->pph.mean;
+  const auto multi = std::ranges::find(result.by_mode, pick::PickMode::multi, &PickingModeSummary::mode);
+  const auto single = std::ranges::find(result.by_mode, pick::PickMode::single, &PickingModeSummary::mode);
+  if (multi != result.by_mode.end() && single != result.by_mode.end() && single->pph.mean > 0.0) {
+    result.pph_ratio = multi->pph.mean / single->pph.mean;
+  }
   return result;
 }
 

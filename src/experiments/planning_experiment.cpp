@@ -79,15 +79,9 @@ PlanningExperimentResult planning_from_records(const PlanningExperimentOptions& 
     result.by_method.push_back(summarize_records(m, 0, result.records));
     for (const std::size_t n : o.run.object_counts) result.by_method_and_objects.push_back(summarize_records(m, n, result.records));
   }
-  const auto find = [&](plan::Method m) -> const MethodSummary* {
-    for (const MethodSummary& s : result.by_method) {
-      if (s.method == m) return &s;
-    }
-    return nullptr;
-  };
-  const MethodSummary* gp = find(plan::Method::gp);
-  const MethodSummary* rp = find(plan::Method::rand_phys);
-  if (gp != nullptr && rp != nullptr && gp->planning_time_s.mean > 0.0) {
+  const auto gp = std::ranges::find(result.by_method, plan::Method::gp, &MethodSummary::method);
+  const auto rp = std::ranges::find(result.by_method, plan::Method::rand_phys, &MethodSummary::method);
+  if (gp != result.by_method.end() && rp != result.by_method.end() && gp->planning_time_s.mean > 0.0) {
     result.speedup_gp_over_rand_phys = rp->planning_time_s.mean / gp->planning_time_s.mean;
   }
   return result;

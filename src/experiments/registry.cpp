@@ -14,42 +14,24 @@ namespace {
 
 ExperimentOutputs conditions_outputs(const io::Json& options, std::span<const SceneRecords> scenes) {
   const ConditionsExperimentResult r = conditions_from_records(conditions_options_from_json(options, "options"), scenes);
-  ExperimentOutputs out;
-  out.summary = conditions_to_json(r);
-  out.document = out.summary;
-  out.csv = conditions_to_csv(r);
-  out.plot_svg = conditions_plot_svg(r);
-  return out;
+  io::Json summary = conditions_to_json(r);
+  return {summary, summary, conditions_to_csv(r), conditions_plot_svg(r)};
 }
 
 ExperimentOutputs planning_outputs(const io::Json& options, std::span<const SceneRecords> scenes) {
   const PlanningExperimentResult r = planning_from_records(planning_options_from_json(options, "options"), scenes);
-  ExperimentOutputs out;
-  out.summary = planning_to_json(r, false);
-  out.document = planning_to_json(r, true);
-  out.csv = planning_to_csv(r);
-  out.plot_svg = planning_plot_svg(r);
-  return out;
+  return {planning_to_json(r, false), planning_to_json(r, true), planning_to_csv(r), planning_plot_svg(r)};
 }
 
 ExperimentOutputs perception_outputs(const io::Json& options, std::span<const SceneRecords> scenes) {
   const std::vector<PerceptionTableRecord> records = perception_records(scenes);
-  ExperimentOutputs out;
-  out.summary = perception_summary_to_json(perception_summary(records), options);
-  out.document = out.summary;
-  out.csv = perception_to_csv(records);
-  out.plot_svg = perception_plot_svg(records);
-  return out;
+  io::Json summary = perception_summary_to_json(perception_summary(records), options);
+  return {summary, summary, perception_to_csv(records), perception_plot_svg(records)};
 }
 
 ExperimentOutputs picking_outputs(const io::Json& options, std::span<const SceneRecords> scenes) {
   const PickingExperimentResult r = picking_from_records(picking_experiment_options_from_json(options, "options"), scenes);
-  ExperimentOutputs out;
-  out.summary = picking_to_json(r, false);
-  out.document = picking_to_json(r, true);
-  out.csv = picking_to_csv(r);
-  out.plot_svg = picking_plot_svg(r);
-  return out;
+  return {picking_to_json(r, false), picking_to_json(r, true), picking_to_csv(r), picking_plot_svg(r)};
 }
 
 constexpr std::array kKinds{

@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "mog/io/scene_json.hpp"
+#include "mog/model/enum_names.hpp"
 #include "mog/model/input_error.hpp"
 #include "mog/physics/mujoco_simulator.hpp"
 
@@ -14,11 +15,19 @@ namespace mog::experiments {
 
 namespace {
 
-constexpr std::array kPicks{CheckPick::admissible, CheckPick::area, CheckPick::diameter, CheckPick::subgroup,
-                            CheckPick::colliding};
-constexpr std::array kClasses{OutcomeClass::success,   OutcomeClass::escaped,      OutcomeClass::not_in_line,
-                              OutcomeClass::not_lifted, OutcomeClass::jaws_land,    OutcomeClass::out_of_reach,
-                              OutcomeClass::inconclusive, OutcomeClass::other};
+constexpr std::array<model::EnumName<CheckPick>, 5> kPickNames{{{CheckPick::admissible, "admissible"},
+                                                                 {CheckPick::area, "area"},
+                                                                 {CheckPick::diameter, "diameter"},
+                                                                 {CheckPick::subgroup, "subgroup"},
+                                                                 {CheckPick::colliding, "colliding"}}};
+constexpr std::array<model::EnumName<OutcomeClass>, 8> kClassNames{{{OutcomeClass::success, "success"},
+                                                                    {OutcomeClass::escaped, "escaped"},
+                                                                    {OutcomeClass::not_in_line, "not_in_line"},
+                                                                    {OutcomeClass::not_lifted, "not_lifted"},
+                                                                    {OutcomeClass::jaws_land, "jaws_land"},
+                                                                    {OutcomeClass::out_of_reach, "out_of_reach"},
+                                                                    {OutcomeClass::inconclusive, "inconclusive"},
+                                                                    {OutcomeClass::other, "other"}}};
 constexpr std::array kVerdicts{physics::Verdict::success, physics::Verdict::failure, physics::Verdict::inconclusive};
 
 std::size_t verdict_index(physics::Verdict v) {
@@ -186,44 +195,13 @@ std::size_t require_count(const io::Json& header, std::string_view key, const st
 
 }  // namespace
 
-std::string_view to_string(CheckPick p) {
-  switch (p) {
-    case CheckPick::admissible: return "admissible";
-    case CheckPick::area: return "area";
-    case CheckPick::diameter: return "diameter";
-    case CheckPick::subgroup: return "subgroup";
-    case CheckPick::colliding: return "colliding";
-  }
-  return "unknown";
-}
+std::string_view to_string(CheckPick p) { return model::name_of(kPickNames, p); }
 
-std::optional<CheckPick> parse_check_pick(std::string_view text) {
-  for (const CheckPick p : kPicks) {
-    if (to_string(p) == text) return p;
-  }
-  return std::nullopt;
-}
+std::optional<CheckPick> parse_check_pick(std::string_view text) { return model::value_of(kPickNames, text); }
 
-std::string_view to_string(OutcomeClass c) {
-  switch (c) {
-    case OutcomeClass::success: return "success";
-    case OutcomeClass::escaped: return "escaped";
-    case OutcomeClass::not_in_line: return "not_in_line";
-    case OutcomeClass::not_lifted: return "not_lifted";
-    case OutcomeClass::jaws_land: return "jaws_land";
-    case OutcomeClass::out_of_reach: return "out_of_reach";
-    case OutcomeClass::inconclusive: return "inconclusive";
-    case OutcomeClass::other: return "other";
-  }
-  return "unknown";
-}
+std::string_view to_string(OutcomeClass c) { return model::name_of(kClassNames, c); }
 
-std::optional<OutcomeClass> parse_outcome_class(std::string_view text) {
-  for (const OutcomeClass c : kClasses) {
-    if (to_string(c) == text) return c;
-  }
-  return std::nullopt;
-}
+std::optional<OutcomeClass> parse_outcome_class(std::string_view text) { return model::value_of(kClassNames, text); }
 
 OutcomeClass classify_outcome(const physics::SimulationResult& r) {
   using physics::FailureKind;
@@ -517,23 +495,23 @@ io::Json verdict_reference_summary_to_json(const VerdictReference& ref) {
   j["criterion"] = std::string(physics::to_string(ref.criterion));
   // checks per pick and class.
   io::Json table = io::Json::object();
-  for (const CheckPick p : kPicks) {
+  for (const auto& [p, name] : kPickNames) {
     io::Json row = io::Json::object();
     std::size_t total = 0;
-    for (const OutcomeClass cl : kClasses) {
+    for (const auto& [cl, cl_name] : kClassNames) {
       const auto count = static_cast<std::size_t>(std::count_if(ref.checks.begin(), ref.checks.end(), [&](const ReferenceCheck& c) {
         return c.pick == p && c.recorded.outcome == cl;
       }));
-      if (count > 0) row[std::string(to_string(cl))] = count;
+      if (count > 0) row[std::string(cl_name)] = count;
       total += count;
     }
     row["total"] = total;
-    table[std::string(to_string(p))] = std::move(row);
+    table[std::string(name)] = std::move(row);
   }
   j["by_pick_and_class"] = std::move(table);
   io::Json classes = io::Json::object();
-  for (const OutcomeClass cl : kClasses) {
-    classes[std::string(to_string(cl))] = static_cast<std::size_t>(std::count_if(
+  for (const auto& [cl, cl_name] : kClassNames) {
+    classes[std::string(cl_name)] = static_cast<std::size_t>(std::count_if(
         ref.checks.begin(), ref.checks.end(), [&](const ReferenceCheck& c) { return c.recorded.outcome == cl; }));
   }
   j["by_class"] = std::move(classes);

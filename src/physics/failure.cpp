@@ -6,60 +6,42 @@
 #include <array>
 #include <utility>
 
+#include "mog/model/enum_names.hpp"
+
 #include "strprintf.hpp"
 
 namespace mog::physics {
 
 namespace {
 
-constexpr std::array kKinds{FailureKind::none,          FailureKind::jaws_land,      FailureKind::out_of_reach,
-                            FailureKind::escaped,       FailureKind::not_in_line,    FailureKind::gap_too_small,
-                            FailureKind::not_lifted,    FailureKind::table_empty,    FailureKind::nothing_lifted,
-                            FailureKind::dropped,       FailureKind::robot_missed,   FailureKind::nothing_gone,
-                            FailureKind::push_lands,
-                            FailureKind::model_error,    FailureKind::left_out,
-                            FailureKind::broken,        FailureKind::mujoco_error,   FailureKind::out_of_memory,
-                            FailureKind::unspecified};
+using K = FailureKind;
+constexpr std::array<model::EnumName<FailureKind>, 19> kNames{{{K::none, "none"},
+                                                                {K::jaws_land, "jaws_land"},
+                                                                {K::out_of_reach, "out_of_reach"},
+                                                                {K::escaped, "escaped"},
+                                                                {K::not_in_line, "not_in_line"},
+                                                                {K::gap_too_small, "gap_too_small"},
+                                                                {K::not_lifted, "not_lifted"},
+                                                                {K::table_empty, "table_empty"},
+                                                                {K::nothing_lifted, "nothing_lifted"},
+                                                                {K::dropped, "dropped"},
+                                                                {K::robot_missed, "robot_missed"},
+                                                                {K::nothing_gone, "nothing_gone"},
+                                                                {K::push_lands, "push_lands"},
+                                                                {K::model_error, "model_error"},
+                                                                {K::left_out, "left_out"},
+                                                                {K::broken, "broken"},
+                                                                {K::mujoco_error, "mujoco_error"},
+                                                                {K::out_of_memory, "out_of_memory"},
+                                                                {K::unspecified, "unspecified"}}};
 
 }  // namespace
 
-std::string_view to_string(FailureKind k) {
-  switch (k) {
-    case FailureKind::none: return "none";
-    case FailureKind::jaws_land: return "jaws_land";
-    case FailureKind::out_of_reach: return "out_of_reach";
-    case FailureKind::escaped: return "escaped";
-    case FailureKind::not_in_line: return "not_in_line";
-    case FailureKind::gap_too_small: return "gap_too_small";
-    case FailureKind::not_lifted: return "not_lifted";
-    case FailureKind::table_empty: return "table_empty";
-    case FailureKind::nothing_lifted: return "nothing_lifted";
-    case FailureKind::dropped: return "dropped";
-    case FailureKind::robot_missed: return "robot_missed";
-    case FailureKind::nothing_gone: return "nothing_gone";
-    case FailureKind::push_lands: return "push_lands";
-    case FailureKind::model_error: return "model_error";
-    case FailureKind::left_out: return "left_out";
-    case FailureKind::broken: return "broken";
-    case FailureKind::mujoco_error: return "mujoco_error";
-    case FailureKind::out_of_memory: return "out_of_memory";
-    case FailureKind::unspecified: return "unspecified";
-  }
-  return "unknown";
-}
+std::string_view to_string(FailureKind k) { return model::name_of(kNames, k); }
 
-std::optional<FailureKind> parse_failure_kind(std::string_view text) {
-  for (const FailureKind k : kKinds) {
-    if (to_string(k) == text) return k;
-  }
-  return std::nullopt;
-}
+std::optional<FailureKind> parse_failure_kind(std::string_view text) { return model::value_of(kNames, text); }
 
-std::string failure_kind_names() {
-  std::string names;
-  for (const FailureKind k : kKinds) names.append(names.empty() ? "" : ", ").append(to_string(k));
-  return names;
-}
+std::string failure_kind_names() { return model::names_of(kNames); }
 
 Failure Failure::of(FailureKind kind, std::string object) {
   Failure f;
