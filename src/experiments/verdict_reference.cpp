@@ -495,23 +495,26 @@ io::Json verdict_reference_summary_to_json(const VerdictReference& ref) {
   j["criterion"] = std::string(physics::to_string(ref.criterion));
   // checks per pick and class.
   io::Json table = io::Json::object();
-  for (const auto& [p, name] : kPickNames) {
+  for (const model::EnumName<CheckPick>& pick : kPickNames) {
+    const CheckPick p = pick.value;
     io::Json row = io::Json::object();
     std::size_t total = 0;
-    for (const auto& [cl, cl_name] : kClassNames) {
+    for (const model::EnumName<OutcomeClass>& cls : kClassNames) {
+      const OutcomeClass cl = cls.value;
       const auto count = static_cast<std::size_t>(std::count_if(ref.checks.begin(), ref.checks.end(), [&](const ReferenceCheck& c) {
         return c.pick == p && c.recorded.outcome == cl;
       }));
-      if (count > 0) row[std::string(cl_name)] = count;
+      if (count > 0) row[std::string(cls.name)] = count;
       total += count;
     }
     row["total"] = total;
-    table[std::string(name)] = std::move(row);
+    table[std::string(pick.name)] = std::move(row);
   }
   j["by_pick_and_class"] = std::move(table);
   io::Json classes = io::Json::object();
-  for (const auto& [cl, cl_name] : kClassNames) {
-    classes[std::string(cl_name)] = static_cast<std::size_t>(std::count_if(
+  for (const model::EnumName<OutcomeClass>& cls : kClassNames) {
+    const OutcomeClass cl = cls.value;
+    classes[std::string(cls.name)] = static_cast<std::size_t>(std::count_if(
         ref.checks.begin(), ref.checks.end(), [&](const ReferenceCheck& c) { return c.recorded.outcome == cl; }));
   }
   j["by_class"] = std::move(classes);
