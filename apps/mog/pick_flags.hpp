@@ -15,19 +15,20 @@
 
 namespace mog::cli {
 
-/// Flags of a picking run, shared by pick, demo, next and experiment picking.
+/// Flags of a picking run, shared by pick, demo, next and experiment picking. The
+/// defaults are the library's (pick::PickingOptions, the cell's plant physics).
 struct PickRunFlags {
   std::string mode = "multi";
   std::string pose_noise = "0,0";
-  double motion_time_s = 10.5;
-  std::size_t max_attempts = 100;
-  double time_limit_s = 0.0;
+  double motion_time_s = pick::PickingOptions{}.motion_time_s;
+  std::size_t max_attempts = pick::PickingOptions{}.max_attempts;
+  double time_limit_s = pick::PickingOptions{}.time_limit_s;
   std::size_t threads = 1;
-  double object_friction = 0.3;
-  double table_friction = 0.3;
-  double jaw_friction = 0.8;
-  double arm_speed_mps = 0.5;
-  grasp::Ranking ranking = grasp::Ranking::predicted;
+  double object_friction = physics::default_plant_physics().object_friction;
+  double table_friction = physics::default_plant_physics().table_friction;
+  double jaw_friction = physics::default_plant_physics().jaw_friction;
+  double arm_speed_mps = physics::CellOptions{}.arm_speed_mps;
+  grasp::Ranking ranking = plan::PlannerOptions{}.ranking;
   std::string pose_sigma;  ///< the planner's --pose-sigma; empty: none
   std::string perception = "pose-noise";  ///< --perception: the cell's camera model
   CameraLookFlags look;    ///< the RGB-D camera's view and the cell's look

@@ -12,9 +12,10 @@
 namespace mog::cli {
 
 /// Flags of candidate generation, shared by candidates, render and plan.
+/// --positions etc.; the defaults are grasp::CandidateOptions'.
 struct CandidateFlags {
-  std::size_t positions = 70;
-  std::size_t orientations = 7;
+  std::size_t positions = grasp::CandidateOptions{}.num_positions;
+  std::size_t orientations = grasp::CandidateOptions{}.num_orientations;
   std::string seed = "0";
   std::string scheme = "grid";
 };
