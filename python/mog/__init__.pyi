@@ -573,7 +573,7 @@ class Picker:
     """The picking system one step at a time, for your own camera and robot."""
 
     def __init__(self, mode: PickMode = "multi", *, seed: int = 0, pose_noise: Sequence[float] = (0.0, 0.0),
-                 motion_time: float = 10.5, max_attempts: int = 100, time_limit: float = 0.0, threads: int = 1,
+                 motion_time: float = 12.2, max_attempts: int = 100, time_limit: float = 0.0, threads: int = 1,
                  positions: int = 70, orientations: int = 7, scheme: Scheme = "grid", criterion: Criterion = "lift",
                  ranking: Ranking = "predicted", pose_sigma: Optional[tuple[float, float]] = None,
                  robot: Optional[Robot] = None) -> None: ...
@@ -606,7 +606,7 @@ class SimulatedCell:
     def table(self) -> Scene: ...
 
 def pick(scene: Optional[Scene] = None, mode: PickMode = "multi", seed: int = 0,
-         pose_noise: Sequence[float] = (0.0, 0.0), motion_time: float = 10.5, max_attempts: int = 100,
+         pose_noise: Sequence[float] = (0.0, 0.0), motion_time: float = 12.2, max_attempts: int = 100,
          time_limit: float = 0.0, threads: int = 1, positions: int = 70, orientations: int = 7,
          scheme: Scheme = "grid", criterion: Criterion = "lift", plant_object_friction: float = 0.3,
          plant_table_friction: float = 0.3, plant_jaw_friction: float = 0.8, arm_speed: float = 0.5,

@@ -288,7 +288,8 @@ void bind_picking(py::module_& m) {
         return p;
       },
       py::arg("scene") = py::none(), py::arg("mode") = "multi", py::arg("seed") = 0, py::arg("pose_noise") = py::make_tuple(0.0, 0.0),
-      py::arg("motion_time") = 10.5, py::arg("max_attempts") = 100, py::arg("time_limit") = 0.0, py::arg("threads") = 1,
+      py::arg("motion_time") = pick::PickingOptions{}.motion_time_s,
+      py::arg("max_attempts") = pick::PickingOptions{}.max_attempts, py::arg("time_limit") = 0.0, py::arg("threads") = 1,
       py::arg("positions") = 70, py::arg("orientations") = 7, py::arg("scheme") = "grid", py::arg("criterion") = "lift",
       py::arg("plant_object_friction") = 0.3, py::arg("plant_table_friction") = 0.3, py::arg("plant_jaw_friction") = 0.8,
       py::arg("arm_speed") = 0.5, py::arg("record") = false, py::arg("ranking") = "predicted",

@@ -252,7 +252,8 @@ void bind_robot(py::module_& m) {
              return pick::Picker(o);
            }),
            py::arg("mode") = "multi", py::kw_only(), py::arg("seed") = 0, py::arg("pose_noise") = py::make_tuple(0.0, 0.0),
-           py::arg("motion_time") = 10.5, py::arg("max_attempts") = 100, py::arg("time_limit") = 0.0, py::arg("threads") = 1,
+           py::arg("motion_time") = pick::PickingOptions{}.motion_time_s,
+           py::arg("max_attempts") = pick::PickingOptions{}.max_attempts, py::arg("time_limit") = 0.0, py::arg("threads") = 1,
            py::arg("positions") = 70, py::arg("orientations") = 7, py::arg("scheme") = "grid", py::arg("criterion") = "lift",
            py::arg("ranking") = "predicted", py::arg("pose_sigma") = py::none(), py::arg("robot") = py::none(),
            "The options of mog.pick: mode 'multi' or 'single', seed, pose_noise (sxy, stheta): the\n"
@@ -332,7 +333,8 @@ void bind_robot(py::module_& m) {
       "execution's dict.")
       .def(py::init([](const SceneArg& scene, const py::object& seed, const py::object& pose_noise, const py::object& robot,
                        double object_friction, double table_friction, double jaw_friction, double arm_speed) {
-             const pick::PickingOptions o = picking_options_arg("multi", seed, pose_noise, 10.5, 100, 0.0, 1, 70, 7, "grid", "lift",
+             const pick::PickingOptions o = picking_options_arg("multi", seed, pose_noise, pick::PickingOptions{}.motion_time_s,
+                                                                static_cast<std::int64_t>(pick::PickingOptions{}.max_attempts), 0.0, 1, 70, 7, "grid", "lift",
                                                                 "predicted", py::none());
              pick::PickingOptions with_robot = o;
              if (!robot.is_none()) with_robot.robot = robot.cast<pick::Robot>();

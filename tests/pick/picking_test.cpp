@@ -106,7 +106,7 @@ TEST(Picking, MultiModeTriesTheLargestGroupFirstAndClearsTheTable) {
   double time = 0.0;
   for (const AttemptRecord& a : r.attempts) time += a.planning_time_s + a.motion_time_s;
   EXPECT_NEAR(m.pph, 3600.0 * 6.0 / time, 1e-9);
-  EXPECT_DOUBLE_EQ(r.attempts.front().motion_time_s, 10.5);
+  EXPECT_DOUBLE_EQ(r.attempts.front().motion_time_s, 12.2);  // the default, from the paper's data
 }
 
 TEST(Picking, SingleModeNeverPlansAGroupLargerThanOne) {

@@ -45,10 +45,10 @@ struct PickingOptions {
   plan::PlannerOptions planner;
   physics::PhysicsOptions planner_physics;
   CameraOptions camera;
-  /// The arm's motion time per attempt (s), added to its planning time: the paper's
-  /// single-object row (212.59 PPH at 73.31 % success, one object per success) gives
-  /// 12.4 s per attempt, of which the released data show about 1.9 s of planning.
-  double motion_time_s = 10.5;
+  /// The arm's motion time per attempt (s), added to its planning time for PPH: the
+  /// execution time per attempt of the paper's released robot data, 12.2 s (with it the
+  /// paper's attempt counts and planning times give its Table 1: docs/picking.md).
+  double motion_time_s = 12.2;
   std::size_t max_attempts = 100;
   /// Stop once the attempts' time (planning + motion) reaches this (s); 0: no limit.
   /// Planning time is measured, so where a limited run stops depends on the machine.
