@@ -2,8 +2,10 @@
 // shard of the tables at a time (--shard, --results).
 
 #include <memory>
+#include <string>
 
 #include <CLI/CLI.hpp>
+
 
 #include "commands.hpp"
 #include "pick_flags.hpp"
@@ -22,7 +24,8 @@ void add_picking_experiment_command(CLI::App& exp, Context& ctx, Action& action)
     PickRunFlags pick;
   };
   auto p = std::make_shared<PickingFlags>();
-  p->pick.candidates.seed = "2022";
+  // the tables' seed (--seed), whose default is the experiment's.
+  p->pick.candidates.seed = std::to_string(p->options.seed);
   add_paper_table_flags(*picking, p->options.tables, p->options.table, "tables, each cleared in both modes (the paper: 20)",
                         "how a table's clusters lie: rows or scatter (docs/picking.md)");
   picking->add_option("--threads", p->options.threads, "a table's two modes at once (2); the results do not change")
