@@ -6,7 +6,6 @@
 
 #include <CLI/CLI.hpp>
 
-
 #include "commands.hpp"
 #include "pick_flags.hpp"
 #include "run_flags.hpp"
