@@ -66,7 +66,7 @@ experiments::SceneRun run_scene_experiment(const Context& ctx, const RunFlags& f
     }
   }
   check_outputs(f.outputs);
-  const experiments::SceneRun run = experiments::run_scenes(e, {shard, f.results, progress_of(ctx, f.outputs.quiet)});
+  experiments::SceneRun run = experiments::run_scenes(e, {shard, f.results, progress_of(ctx, f.outputs.quiet)});
   if (!f.outputs.quiet) {
     *ctx.err << '\n';
     if (run.resumed > 0) *ctx.err << "experiment: " << run.resumed << " scene(s) were already in " << f.results << '\n';

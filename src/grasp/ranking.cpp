@@ -71,7 +71,7 @@ void rank_candidates(const GraspEvaluator& ev, CandidateSet& set, const RankingO
             [&](std::uint32_t a, std::uint32_t b) { return keys[a] != keys[b] ? keys[a] > keys[b] : a < b; });
   std::vector<Candidate> sorted;
   sorted.reserve(order.size());
-  for (const std::uint32_t i : order) sorted.push_back(std::move(set.ranked[i]));
+  for (const std::uint32_t i : order) sorted.push_back(set.ranked[i]);
   set.ranked = std::move(sorted);
 }
 
