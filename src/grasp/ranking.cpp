@@ -62,7 +62,7 @@ void rank_candidates(const GraspEvaluator& ev, CandidateSet& set, const RankingO
   };
   // equal keys keep the A_T order; the candidates not predicted keep theirs, last. The
   // keys and their order first (by key, then place: a total order), then each candidate
-  // moved once.
+  // copied once.
   std::vector<double> keys(set.ranked.size());
   std::transform(set.ranked.begin(), set.ranked.end(), keys.begin(), key);
   std::vector<std::uint32_t> order(set.ranked.size());

@@ -57,6 +57,14 @@ Failure Failure::with_detail(FailureKind kind, std::string detail) {
   return f;
 }
 
+Failure Failure::short_gap(FailureKind kind, double gap_m, double required_gap_m) {
+  Failure f;
+  f.kind = kind;
+  f.gap_m = gap_m;
+  f.required_gap_m = required_gap_m;
+  return f;
+}
+
 std::string describe(const Failure& f) {
   using detail::strprintf;
   switch (f.kind) {

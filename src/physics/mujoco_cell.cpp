@@ -53,10 +53,10 @@ using detail::strprintf;
 
 // an object on the table moved when it shifted more than 1 mm or turned more than 1 degree.
 constexpr double kMovedDistance = 1e-3;
+constexpr double kMovedAngle = std::numbers::pi / 180.0;
 // after a push the gripper backs off this far, then rises this far (m).
 constexpr double kPushBackoff = 2e-3;
 constexpr double kPushRise = 0.05;
-constexpr double kMovedAngle = std::numbers::pi / 180.0;
 // objects left overlapping by the simulation (solver penetration, or one dropped onto
 // another) are separated; beyond this the plant's state is broken.
 constexpr double kMaxSeparation = 0.2;
@@ -108,6 +108,13 @@ class MujocoCell final : public PickingCell {
   model::Scene table_;
 };
 
+// `e` with its failure and its wall time since `start`.
+Execution finished(Execution e, Failure failure, std::chrono::steady_clock::time_point start) {
+  e.set_failure(std::move(failure));
+  e.timing.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return e;
+}
+
 // the run's final state into `r` and the run's data back to the pool; its steps, time and
 // frames into `e`.
 void end_run(const detail::MujocoWorld& world, detail::Run& run, SimulationResult& r, Execution& e) {
@@ -123,11 +130,7 @@ void end_run(const detail::MujocoWorld& world, detail::Run& run, SimulationResul
 Execution MujocoCell::execute_with(const grasp::Grasp& g, const ArmMotion& motion, bool record_frames) {
   const auto wall_start = std::chrono::steady_clock::now();
   Execution e;
-  const auto done = [&](Failure failure) -> Execution {
-    e.set_failure(std::move(failure));
-    e.timing.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    return std::move(e);
-  };
+  const auto done = [&](Failure failure) { return finished(std::move(e), std::move(failure), wall_start); };
   if (!std::isfinite(g.x) || !std::isfinite(g.y) || !std::isfinite(g.theta)) {
     throw std::invalid_argument("execute: the grasp must be finite");
   }
@@ -200,11 +203,7 @@ Execution MujocoCell::push(const Push& p, bool record_frames) {
   }
   Execution e;
   e.outcome = AttemptOutcome::missed;  // a push picks nothing
-  const auto done = [&](Failure failure) -> Execution {
-    e.set_failure(std::move(failure));
-    e.timing.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    return std::move(e);
-  };
+  const auto done = [&](Failure failure) { return finished(std::move(e), std::move(failure), wall_start); };
   if (table_.size() == 0) return done({});
   const geom::Vec2 along{std::cos(p.direction_rad), std::sin(p.direction_rad)};
   // the jaws' closing axis along the push: the plates' outer face leads.

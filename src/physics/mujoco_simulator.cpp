@@ -169,9 +169,7 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
         if (!escaped.empty()) {
           failure = Failure::of(FailureKind::escaped, escaped);
         } else if (verdict == Verdict::failure) {
-          failure = Failure::of(FailureKind::gap_too_small);
-          failure.gap_m = r.final_gap_m;
-          failure.required_gap_m = r.h_fmin_m - 0.5 * smallest;
+          failure = Failure::short_gap(FailureKind::gap_too_small, r.final_gap_m, r.h_fmin_m - 0.5 * smallest);
         }
         break;
       case SuccessCriterion::lift:
@@ -180,9 +178,7 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
           failure = Failure::of(FailureKind::escaped, escaped);
         } else if (r.final_gap_m < r.h_fmin_m - o.line_tolerance_m) {
           verdict = Verdict::failure;
-          failure = Failure::of(FailureKind::not_in_line);
-          failure.gap_m = r.final_gap_m;
-          failure.required_gap_m = r.h_fmin_m;
+          failure = Failure::short_gap(FailureKind::not_in_line, r.final_gap_m, r.h_fmin_m);
         } else {
           const std::string dropped = lift(world_.lift_model());
           verdict = dropped.empty() ? Verdict::success : Verdict::failure;

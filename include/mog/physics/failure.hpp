@@ -54,6 +54,8 @@ struct Failure {
 
   [[nodiscard]] static Failure of(FailureKind kind, std::string object = {});
   [[nodiscard]] static Failure with_detail(FailureKind kind, std::string detail);
+  /// not_in_line or gap_too_small: the jaws closed to `gap_m`, `required_gap_m` needed.
+  [[nodiscard]] static Failure short_gap(FailureKind kind, double gap_m, double required_gap_m);
 };
 
 /// The sentence for a failure ("object r_1 escaped the jaws"); empty for kind none.

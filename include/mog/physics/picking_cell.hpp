@@ -103,7 +103,7 @@ struct Execution {
 
 /// A straight push with the closed gripper (world frame): the closed jaws come down at
 /// `start` with the closing axis along the push, move `length_m` along `direction_rad`
-/// at grasping height, back off a millimetre and rise. The pushing face is the plates'
+/// at grasping height, back off 2 mm and rise. The pushing face is the plates'
 /// outer face: plate_length wide.
 struct Push {
   geom::Vec2 start;
