@@ -1,8 +1,10 @@
 // mog experiment picking: the paper's Table 1 in the simulated picking cell, whole or one
 // shard of the tables at a time (--shard, --results).
 
+#include <algorithm>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -11,6 +13,7 @@
 #include "run_flags.hpp"
 #include "table_flags.hpp"
 #include "mog/experiments/picking_experiment.hpp"
+#include "mog/model/input_error.hpp"
 
 namespace mog::cli {
 
@@ -21,14 +24,20 @@ void add_picking_experiment_command(CLI::App& exp, Context& ctx, Action& action)
     experiments::PickingExperimentOptions options;
     RunFlags run;
     PickRunFlags pick;
+    std::vector<std::string> modes{"multi", "single"};
   };
   auto p = std::make_shared<PickingFlags>();
   // the tables' seed (--seed), whose default is the experiment's.
   p->pick.candidates.seed = std::to_string(p->options.seed);
   add_paper_table_flags(*picking, p->options.tables, p->options.table, "tables, each cleared in both modes (the paper: 20)",
                         "how a table's clusters lie: rows or scatter (docs/picking.md)");
-  picking->add_option("--threads", p->options.threads, "a table's two modes at once (2); the results do not change")
+  picking->add_option("--threads", p->options.threads, "a table's modes at once; the results do not change")
       ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
+      ->capture_default_str();
+  picking->add_option("--modes", p->modes,
+                      "the modes each table is cleared in, comma-separated: multi, single, multi+push (docs/picking.md)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"multi", "single", "multi+push"}))
       ->capture_default_str();
   add_run_flags(*picking, p->run);
   add_pick_run_flags(*picking, p->pick, false);
@@ -37,6 +46,13 @@ void add_picking_experiment_command(CLI::App& exp, Context& ctx, Action& action)
     o.picking = picking_options(p->pick);
     o.seed = o.picking.seed;
     o.cell = cell_options(p->pick);
+    o.modes.clear();
+    for (const std::string& m : p->modes) {
+      if (std::ranges::find(o.modes, *pick::parse_pick_mode(m)) != o.modes.end()) {
+        throw InputError("--modes", {}, "names \"" + m + "\" twice");
+      }
+      o.modes.push_back(*pick::parse_pick_mode(m));
+    }
     run_scene_experiment(ctx, p->run, experiments::picking_scene_experiment(o, ctx.library()));
   });
 }

@@ -25,8 +25,10 @@ bool noise_zero(const std::vector<double>& noise) { return noise[0] == 0.0 && no
 
 void add_pick_run_flags(CLI::App& cmd, PickRunFlags& f, bool one_run, bool plant) {
   if (one_run) {
-    cmd.add_option("--mode", f.mode, "multi: the paper's picking system (largest groups first); single: one random object per attempt")
-        ->check(CLI::IsMember({"multi", "single"}))
+    cmd.add_option("--mode", f.mode,
+                   "multi: the paper's picking system (largest groups first); single: one random object per attempt; "
+                   "multi+push: multi with a cluster's sub-groups and pushes that gather it (docs/picking.md)")
+        ->check(CLI::IsMember({"multi", "single", "multi+push"}))
         ->capture_default_str();
     cmd.add_option("--threads", f.threads, "simulations at once in the planner (the run does not change)")
         ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
@@ -149,7 +151,7 @@ void write_replay_page(const std::string& path, const pick::PickingResult& r, co
                        const std::string& table_name) {
   if (r.attempts.empty()) throw InputError(path, {}, "no replay page: the run made no attempt (" + r.stop_detail + ")");
   viz::PickingReplayOptions options;
-  options.title = std::string(r.mode == pick::PickMode::multi ? "multi" : "single") + "-object picking of " + table_name;
+  options.title = std::string(r.mode == pick::PickMode::single ? "single" : pick::to_string(r.mode)) + "-object picking of " + table_name;
   io::write_file_atomic(path, viz::render_replay_html(viz::picking_replay(r, layout, options)));
 }
 

@@ -66,7 +66,7 @@ pick::PickingOptions picking_options_arg(const std::string& mode, const py::obje
                                          const std::string& criterion, const std::string& ranking, const py::object& pose_sigma) {
   pick::PickingOptions o;
   const auto parsed = pick::parse_pick_mode(mode);
-  if (!parsed) throw InputError("mode", {}, "unknown mode \"" + mode + "\" (known: multi, single)");
+  if (!parsed) throw InputError("mode", {}, "unknown mode \"" + mode + "\" (known: " + pick::pick_mode_names() + ")");
   o.mode = *parsed;
   o.planner.candidates = candidate_options_arg(positions, orientations, scheme, seed);
   o.planner.seed = o.planner.candidates.seed;
@@ -178,7 +178,7 @@ void bind_picking(py::module_& m) {
       m, "Picking",
       "A picking run (`mog pick`): the paper's metrics, the attempts, why it stopped. The attributes\n"
       "are the fields of the CLI's JSON; attempts_log lists the attempts as Attempt objects.")
-      .def_property_readonly("mode", [](const Picking& p) { return std::string(pick::to_string(p.result.mode)); }, "'multi' or 'single'.")
+      .def_property_readonly("mode", [](const Picking& p) { return std::string(pick::to_string(p.result.mode)); }, "'multi', 'single' or 'multi+push'.")
       .def_property_readonly("attempts", metric("attempts"), "How many attempts were made.")
       .def_property_readonly("successful_attempts", metric("successful_attempts"),
                              "Attempts that moved at least one object into the bin.")
@@ -297,7 +297,8 @@ void bind_picking(py::module_& m) {
       py::arg("perception") = "pose-noise", py::arg("camera") = py::none(),
       "Clears the table `scene` (None: the built-in 33-object paper table) in the simulated picking\n"
       "cell, as `mog pick`: mode 'multi' (the paper's picking system, Alg. 1: the largest object\n"
-      "groups first) or 'single' (the baseline). seed: the camera's noise, the baseline's draws and\n"
+      "groups first), 'single' (the baseline) or 'multi+push' (multi with a cluster's sub-groups and\n"
+      "pushes that gather it, docs/picking.md). seed: the camera's noise, the baseline's draws and\n"
       "the planner; pose_noise: (sigma_xy, sigma_theta) of the camera (m, rad); motion_time: the arm's\n"
       "time per attempt for PPH (s); max_attempts, time_limit (s, 0: none); threads: planner\n"
       "simulations at once (the run does not change); positions, orientations, scheme, criterion: the\n"

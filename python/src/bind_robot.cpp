@@ -256,7 +256,7 @@ void bind_robot(py::module_& m) {
            py::arg("max_attempts") = pick::PickingOptions{}.max_attempts, py::arg("time_limit") = 0.0, py::arg("threads") = 1,
            py::arg("positions") = 70, py::arg("orientations") = 7, py::arg("scheme") = "grid", py::arg("criterion") = "lift",
            py::arg("ranking") = "predicted", py::arg("pose_sigma") = py::none(), py::arg("robot") = py::none(),
-           "The options of mog.pick: mode 'multi' or 'single', seed, pose_noise (sxy, stheta): the\n"
+           "The options of mog.pick: mode 'multi', 'single' or 'multi+push', seed, pose_noise (sxy, stheta): the\n"
            "camera's error (m, rad), which decides when the table changed; robot: a mog.Robot for\n"
            "robot-frame steps. Fixed for the run (and kept in its state).")
       .def(

@@ -148,6 +148,11 @@ PickingExperimentResult picking_from_records(const PickingExperimentOptions& o, 
   if (multi != result.by_mode.end() && single != result.by_mode.end() && single->pph.mean > 0.0) {
     result.pph_ratio = multi->pph.mean / single->pph.mean;
   }
+  if (single != result.by_mode.end() && single->pph.mean > 0.0) {
+    for (PickingModeSummary& s : result.by_mode) {
+      if (s.mode != pick::PickMode::single) s.pph_over_single = s.pph.mean / single->pph.mean;
+    }
+  }
   return result;
 }
 

@@ -190,6 +190,7 @@ io::Json picking_to_json(const PickingExperimentResult& r, bool records) {
     m["tables_cleared"] = s.tables_cleared;
     m["failed_attempts"] = failures_to_json(s.failures);
     m["landings"] = s.landings;
+    if (s.pph_over_single > 0.0) m["pph_over_single"] = s.pph_over_single;
     if (s.landing_total.attempts > 0) {
       // the planner's predicted landing risk against the landings the cell observed.
       io::Json bins = io::Json::array();

@@ -11,15 +11,37 @@ bool subset_of(const ObjectGroup& small, const ObjectGroup& big) {
   return std::includes(big.begin(), big.end(), small.begin(), small.end());
 }
 
+std::vector<geom::Vec2> centres_of(const model::Scene& scene) {
+  std::vector<geom::Vec2> centres;
+  centres.reserve(scene.size());
+  for (const model::SceneObject& o : scene.objects()) centres.push_back(o.footprint().centroid());
+  return centres;
+}
+
+// the largest distance between two centres of `g`.
+double spread(const std::vector<geom::Vec2>& centres, const ObjectGroup& g) {
+  double d = 0.0;
+  for (std::size_t a = 0; a < g.size(); ++a) {
+    for (std::size_t b = a + 1; b < g.size(); ++b) d = std::max(d, geom::norm(centres[g[a]] - centres[g[b]]));
+  }
+  return d;
+}
+
+bool ranked_before(const std::vector<geom::Vec2>& centres, const ObjectGroup& a, const ObjectGroup& b) {
+  if (a.size() != b.size()) return a.size() > b.size();
+  const double sa = spread(centres, a);
+  const double sb = spread(centres, b);
+  if (sa != sb) return sa < sb;
+  return a < b;
+}
+
 }  // namespace
 
 double group_radius(const model::Gripper& gripper) { return 0.5 * gripper.opening_m; }
 
 std::vector<ObjectGroup> create_object_groups(const model::Scene& scene, double radius_m) {
   const std::size_t n = scene.size();
-  std::vector<geom::Vec2> centres;
-  centres.reserve(n);
-  for (const model::SceneObject& o : scene.objects()) centres.push_back(o.footprint().centroid());
+  const std::vector<geom::Vec2> centres = centres_of(scene);
   std::vector<ObjectGroup> around(n);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < n; ++j) {
@@ -49,6 +71,66 @@ void rank_object_groups(std::vector<ObjectGroup>& groups) {
     if (a.size() != b.size()) return a.size() > b.size();
     return a < b;
   });
+}
+
+std::vector<ObjectGroup> create_sub_groups(const model::Scene& scene, double diameter_m, std::size_t max_size,
+                                           std::size_t max_groups) {
+  const std::size_t n = scene.size();
+  const std::vector<geom::Vec2> centres = centres_of(scene);
+  std::vector<std::vector<bool>> near(n, std::vector<bool>(n, false));
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) near[i][j] = i != j && geom::norm(centres[j] - centres[i]) <= diameter_m;
+  }
+  // every clique of 2..max_size objects, grown in increasing index order (each once).
+  std::vector<ObjectGroup> groups;
+  std::vector<ObjectGroup> frontier;
+  for (std::size_t i = 0; i < n; ++i) frontier.push_back({i});
+  for (std::size_t size = 2; size <= max_size && !frontier.empty(); ++size) {
+    std::vector<ObjectGroup> grown;
+    for (const ObjectGroup& g : frontier) {
+      for (std::size_t j = g.back() + 1; j < n; ++j) {
+        if (std::all_of(g.begin(), g.end(), [&](std::size_t i) { return near[i][j]; })) {
+          ObjectGroup h = g;
+          h.push_back(j);
+          grown.push_back(std::move(h));
+        }
+      }
+    }
+    groups.insert(groups.end(), grown.begin(), grown.end());
+    frontier = std::move(grown);
+  }
+  rank_sub_groups(scene, groups);
+  if (groups.size() > max_groups) groups.resize(max_groups);
+  return groups;
+}
+
+void rank_sub_groups(const model::Scene& scene, std::vector<ObjectGroup>& groups) {
+  const std::vector<geom::Vec2> centres = centres_of(scene);
+  std::sort(groups.begin(), groups.end(),
+            [&](const ObjectGroup& a, const ObjectGroup& b) { return ranked_before(centres, a, b); });
+}
+
+std::vector<ObjectGroup> clusters(const model::Scene& scene, double distance_m) {
+  const std::size_t n = scene.size();
+  const std::vector<geom::Vec2> centres = centres_of(scene);
+  std::vector<std::size_t> cluster_of(n, n);
+  std::vector<ObjectGroup> out;
+  for (std::size_t seed = 0; seed < n; ++seed) {
+    if (cluster_of[seed] != n) continue;
+    ObjectGroup c{seed};
+    cluster_of[seed] = out.size();
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      for (std::size_t j = 0; j < n; ++j) {
+        if (cluster_of[j] == n && geom::norm(centres[j] - centres[c[k]]) <= distance_m) {
+          cluster_of[j] = out.size();
+          c.push_back(j);
+        }
+      }
+    }
+    std::sort(c.begin(), c.end());
+    out.push_back(std::move(c));
+  }
+  return out;
 }
 
 }  // namespace mog::pick

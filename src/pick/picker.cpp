@@ -54,6 +54,11 @@ std::vector<ObjectGroup> what_to_try(const model::Scene& seen, PickMode mode, mo
     rank_object_groups(order);
     return order;
   }
+  if (mode == PickMode::multi_push) {
+    order = create_sub_groups(seen, seen.gripper().opening_m, kMaxSubGroupSize, kMaxSubGroups);
+    for (std::size_t i = 0; i < seen.size(); ++i) order.push_back({i});
+    return order;
+  }
   std::vector<std::size_t> objects(seen.size());
   for (std::size_t i = 0; i < objects.size(); ++i) objects[i] = i;
   draws.shuffle(std::span<std::size_t>(objects));
@@ -320,7 +325,7 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
   if (!plan) {
     state_.result.final_planning_time_s = a.planning_time_s;
     std::string detail = "the planner found no grasp for any of the " + std::to_string(a.groups_planned) +
-                         (o.mode == PickMode::multi ? " groups" : " objects") + " on the table";
+                         (o.mode == PickMode::single ? " objects" : " groups") + " on the table";
     if (skipped > 0) {
       detail += " (" + std::to_string(skipped) + " more skipped: their grasps failed on this table)";
     }

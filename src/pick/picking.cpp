@@ -1,8 +1,10 @@
 #include "mog/pick/picking.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 
+#include "mog/model/enum_names.hpp"
 #include "mog/model/input_error.hpp"
 #include "mog/pick/cell.hpp"
 #include "mog/pick/picker.hpp"
@@ -10,13 +12,18 @@
 
 namespace mog::pick {
 
-std::string_view to_string(PickMode m) { return m == PickMode::multi ? "multi" : "single"; }
+namespace {
 
-std::optional<PickMode> parse_pick_mode(std::string_view text) {
-  if (text == "multi") return PickMode::multi;
-  if (text == "single") return PickMode::single;
-  return std::nullopt;
-}
+constexpr std::array<model::EnumName<PickMode>, 3> kModeNames{
+    {{PickMode::multi, "multi"}, {PickMode::single, "single"}, {PickMode::multi_push, "multi+push"}}};
+
+}  // namespace
+
+std::string_view to_string(PickMode m) { return model::name_of(kModeNames, m); }
+
+std::optional<PickMode> parse_pick_mode(std::string_view text) { return model::value_of(kModeNames, text); }
+
+std::string pick_mode_names() { return model::names_of(kModeNames); }
 
 std::string_view to_string(StopReason r) {
   switch (r) {

@@ -105,5 +105,73 @@ TEST(ObjectGroups, RankedGroupsOfATableAreLargestFirstAndCoverEveryObject) {
   EXPECT_EQ(g.front(), (ObjectGroup{2, 3, 4}));
 }
 
+// the sub-groups by brute force: every subset of 2..max_size objects whose centres are
+// pairwise within the diameter.
+std::vector<ObjectGroup> sub_groups_by_subsets(const model::Scene& s, double diameter, std::size_t max_size) {
+  std::vector<ObjectGroup> out;
+  const std::size_t n = s.size();
+  for (std::uint32_t mask = 1; mask < (1u << n); ++mask) {
+    ObjectGroup g;
+    for (std::size_t i = 0; i < n; ++i) {
+      if ((mask >> i) & 1u) g.push_back(i);
+    }
+    if (g.size() < 2 || g.size() > max_size) continue;
+    bool ok = true;
+    for (const std::size_t a : g) {
+      for (const std::size_t b : g) {
+        ok = ok && geom::norm(s.object(a).footprint().centroid() - s.object(b).footprint().centroid()) <= diameter;
+      }
+    }
+    if (ok) out.push_back(g);
+  }
+  return out;
+}
+
+TEST(SubGroups, AreEveryPairwiseNearSetAsBruteForceFindsThem) {
+  // two heaps and a chain: cliques of several sizes, and pairs beyond the radius rule.
+  const model::Scene s = cubes({{0.0, 0.0}, {0.03, 0.0}, {0.06, 0.0}, {0.09, 0.01}, {0.045, 0.05}, {0.3, 0.0},
+                                {0.33, 0.02}, {0.36, 0.0}, {-0.2, 0.1}, {-0.14, 0.1}});
+  for (const std::size_t max_size : {2u, 3u, 6u}) {
+    std::vector<ObjectGroup> got = create_sub_groups(s, 2 * kRadius, max_size, 1000);
+    std::vector<ObjectGroup> want = sub_groups_by_subsets(s, 2 * kRadius, max_size);
+    rank_sub_groups(s, want);
+    EXPECT_EQ(got, want) << max_size;
+  }
+}
+
+TEST(SubGroups, KeepTheRadiusGroupsAndFindPairsTheRadiusRuleMisses) {
+  // 60 mm apart: beyond half the opening of either centre, within the opening.
+  const model::Scene s = cubes({{0.0, 0.0}, {0.06, 0.0}, {0.3, 0.0}, {0.33, 0.0}, {0.315, 0.026}});
+  const std::vector<ObjectGroup> sub = create_sub_groups(s, 2 * kRadius, kMaxSubGroupSize, kMaxSubGroups);
+  for (const ObjectGroup& g : create_object_groups(s, kRadius)) {
+    if (g.size() > 1) {
+      EXPECT_NE(std::find(sub.begin(), sub.end(), g), sub.end());
+    }
+  }
+  EXPECT_NE(std::find(sub.begin(), sub.end(), ObjectGroup{0, 1}), sub.end());
+  EXPECT_EQ(sub.front(), (ObjectGroup{2, 3, 4}));
+}
+
+TEST(SubGroups, RankLargestThenTightestThenByMembers) {
+  const model::Scene s = cubes({{0.0, 0.0}, {0.07, 0.0}, {0.3, 0.0}, {0.33, 0.0}, {0.5, 0.0}, {0.53, 0.0}});
+  std::vector<ObjectGroup> g{{4, 5}, {0, 1}, {2, 3}};
+  rank_sub_groups(s, g);
+  EXPECT_THAT(g, ElementsAre(ObjectGroup{2, 3}, ObjectGroup{4, 5}, ObjectGroup{0, 1}));
+}
+
+TEST(SubGroups, AtMostTheLimitAndTheFirstInRankOrder) {
+  std::initializer_list<geom::Vec2> heap{{0.0, 0.0}, {0.026, 0.0}, {0.0, 0.026}, {0.026, 0.026}, {0.013, 0.052}, {0.039, 0.052}};
+  const model::Scene s = cubes(heap);
+  const std::vector<ObjectGroup> all = create_sub_groups(s, 2 * kRadius, 6, 1000);
+  EXPECT_EQ(all.size(), 57u);  // 2^6 - 6 - 1
+  const std::vector<ObjectGroup> some = create_sub_groups(s, 2 * kRadius, 6, 10);
+  EXPECT_EQ(some, std::vector<ObjectGroup>(all.begin(), all.begin() + 10));
+}
+
+TEST(Clusters, AreTheConnectedComponents) {
+  const model::Scene s = cubes({{0.0, 0.0}, {0.3, 0.0}, {0.07, 0.0}, {0.14, 0.0}, {0.37, 0.0}, {-0.2, 0.1}});
+  EXPECT_THAT(clusters(s, 0.075), ElementsAre(ObjectGroup{0, 2, 3}, ObjectGroup{1, 4}, ObjectGroup{5}));
+}
+
 }  // namespace
 }  // namespace mog::pick

@@ -89,6 +89,8 @@ struct PickingModeSummary {
   LandingBin landing_total;
   std::size_t landings = 0;                    ///< attempts whose jaws landed on an object
   std::size_t landing_limit_lifted = 0;        ///< attempts planned without the landing limit
+  /// Mean PPH over that of single, when single ran too (0 otherwise, and for single).
+  double pph_over_single = 0.0;
 };
 
 struct PickingExperimentResult {

@@ -19,12 +19,17 @@
 namespace mog::pick {
 
 /// multi: the paper's picking system (the largest groups first). single: the baseline,
-/// each attempt on one object drawn at random among those on the table.
-enum class PickMode : std::uint8_t { multi, single };
+/// each attempt on one object drawn at random among those on the table. multi_push
+/// ("multi+push"): multi with the sub-groups of a cluster before single objects and
+/// pushes that gather a cluster when they pay for their time (docs/picking.md, "Beyond
+/// the paper").
+enum class PickMode : std::uint8_t { multi, single, multi_push };
 
-/// "multi", "single".
+/// "multi", "single", "multi+push".
 std::string_view to_string(PickMode m);
 std::optional<PickMode> parse_pick_mode(std::string_view text);
+/// Every mode's name, ", " between them (for messages).
+std::string pick_mode_names();
 
 /// Why a run stopped.
 enum class StopReason : std::uint8_t {
