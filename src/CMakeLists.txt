@@ -168,6 +168,7 @@ mog_module(pick DEPS mog::plan mog::perception SOURCES
   pick/cell_observer.cpp
   pick/picking.cpp
   pick/picker.cpp
+  pick/push_planner.cpp
   pick/simulated_cell.cpp
   pick/robot.cpp)
 target_link_libraries(mog_experiments PRIVATE Threads::Threads)

@@ -128,6 +128,7 @@ mog_test(pick_object_groups_test pick/object_groups_test.cpp DEPS mog::pick mog:
 mog_test(pick_picking_test pick/picking_test.cpp DEPS mog::pick mog::io)
 mog_test(pick_robot_test pick/robot_test.cpp DEPS mog::pick)
 mog_test(pick_picker_test pick/picker_test.cpp DEPS mog::pick mog::io)
+mog_test(pick_push_planner_test pick/push_planner_test.cpp DEPS mog::pick mog::io)
 mog_test(pick_cell_observer_test pick/cell_observer_test.cpp DEPS mog::pick mog::io mog::experiments)
 mog_test(physics_failure_test physics/failure_test.cpp DEPS mog::physics)
 mog_test(physics_picking_cell_test physics/picking_cell_test.cpp DEPS mog::physics mog::io mujoco::mujoco)

@@ -1,7 +1,7 @@
 # Type stubs of the mog package (the extension mog._mog re-exported by mog/__init__.py).
 # python/tests/test_stubs.py checks that they name exactly what the module has.
 
-from typing import Iterator, Literal, Optional, Sequence, Union, overload
+from typing import Any, Iterator, Literal, Optional, Sequence, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -17,8 +17,8 @@ Scheme = Literal["grid", "random"]
 Ranking = Literal["predicted", "area"]
 Reason = Literal["admissible", "collision", "too_wide", "area", "diameter"]
 Verdict = Literal["success", "failure", "inconclusive"]
-PickMode = Literal["multi", "single"]
-Outcome = Literal["picked", "missed", "jaws_landed", "inconclusive"]
+PickMode = Literal["multi", "single", "multi+push"]
+Outcome = Literal["picked", "missed", "jaws_landed", "inconclusive", "pushed"]
 Failure = Literal["none", "jaws_land", "out_of_reach", "escaped", "not_in_line", "gap_too_small", "not_lifted",
                   "table_empty", "nothing_lifted", "dropped", "robot_missed", "nothing_gone", "push_lands", "model_error",
                   "left_out", "broken", "mujoco_error", "out_of_memory", "unspecified"]
@@ -406,6 +406,10 @@ class Attempt:
     @property
     def grasp(self) -> tuple[float, float, float]: ...
     @property
+    def push(self) -> Optional[dict[str, Any]]: ...
+    @property
+    def pushed(self) -> Optional[str]: ...
+    @property
     def objects_picked(self) -> int: ...
     @property
     def picked(self) -> list[str]: ...
@@ -448,6 +452,10 @@ class Picking:
     def mode(self) -> PickMode: ...
     @property
     def attempts(self) -> int: ...
+    @property
+    def pushes(self) -> int: ...
+    @property
+    def push_time_s(self) -> float: ...
     @property
     def successful_attempts(self) -> int: ...
     @property
@@ -535,6 +543,10 @@ class Step:
     def simulations(self) -> int: ...
     @property
     def objects_seen(self) -> int: ...
+    @property
+    def push(self) -> Optional[dict[str, Any]]: ...
+    @property
+    def pushed(self) -> Optional[str]: ...
     @property
     def id(self) -> Optional[str]: ...
     @property

@@ -131,6 +131,14 @@ void bind_picking(py::module_& m) {
                              "Ids of the object group the grasp was planned for (sorted).")
       .def_property_readonly("grasp", [](const AttemptRef& a) { return grasp_tuple(a.get().grasp); },
                              "(x, y, theta) in the table frame (m, m, rad).")
+      .def_property_readonly("push",
+                             [](const AttemptRef& a) {
+                               return a.get().push ? to_python(io::push_to_json(*a.get().push)) : py::object(py::none());
+                             },
+                             "mode 'multi+push': the push made instead of a grasp ({'start', 'direction', 'length'},\n"
+                             "table frame); else None.")
+      .def_property_readonly("pushed", [](const AttemptRef& a) { return a.get().push ? py::cast(a.get().pushed) : py::none(); },
+                             "The id of the object pushed; None for a grasp.")
       .def_property_readonly("objects_picked", [](const AttemptRef& a) { return a.get().execution.picked.size(); },
                              "How many objects reached the bin.")
       .def_property_readonly("picked", [](const AttemptRef& a) { return a.get().execution.picked; }, "Their ids.")
@@ -179,7 +187,9 @@ void bind_picking(py::module_& m) {
       "A picking run (`mog pick`): the paper's metrics, the attempts, why it stopped. The attributes\n"
       "are the fields of the CLI's JSON; attempts_log lists the attempts as Attempt objects.")
       .def_property_readonly("mode", [](const Picking& p) { return std::string(pick::to_string(p.result.mode)); }, "'multi', 'single' or 'multi+push'.")
-      .def_property_readonly("attempts", metric("attempts"), "How many attempts were made.")
+      .def_property_readonly("attempts", metric("attempts"), "How many grasps were attempted (pushes apart).")
+      .def_property_readonly("pushes", metric("pushes"), "How many pushes were made (mode 'multi+push').")
+      .def_property_readonly("push_time_s", metric("push_time_s"), "Planning plus motion time of the pushes (s).")
       .def_property_readonly("successful_attempts", metric("successful_attempts"),
                              "Attempts that moved at least one object into the bin.")
       .def_property_readonly("success_rate_percent", metric("success_rate_percent"), "Successful attempts over attempts (%).")

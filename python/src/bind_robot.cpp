@@ -228,7 +228,12 @@ void bind_robot(py::module_& m) {
       .def_property_readonly("groups_planned", [](const pick::Step& s) { return s.groups_planned; }, "Groups tried for it.")
       .def_property_readonly("simulations", [](const pick::Step& s) { return s.simulations; }, "Planner simulations.")
       .def_property_readonly("objects_seen", [](const pick::Step& s) { return s.objects_seen; },
-                             "Objects in the observation it was planned on.");
+                             "Objects in the observation it was planned on.")
+      .def_property_readonly("push", [](const pick::Step& s) { return maybe(io::step_to_json(s), "push"); },
+                             "mode 'multi+push': a push to make instead of a grasp, {'start': [x, y], 'direction': rad,\n"
+                             "'length': m} in the table frame (docs/picking.md); else None. group is what it gathers.")
+      .def_property_readonly("pushed", [](const pick::Step& s) { return s.push ? py::cast(s.pushed) : py::none(); },
+                             "The id of the object a push pushes; None for a grasp.");
   for (const auto& [name, doc] : kRobotFields) {
     const std::string key = name;
     step_class.def_property_readonly(name, [key](const pick::Step& s) { return maybe(io::step_to_json(s), key.c_str()); }, doc);

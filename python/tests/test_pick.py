@@ -136,7 +136,7 @@ def test_a_table_the_cell_cannot_hold_is_the_cli_message(cli, tmp_path):
 
 
 def test_other_argument_errors(table):
-    with pytest.raises(ValueError, match='^mode: unknown mode "both" \\(known: multi, single\\)$'):
+    with pytest.raises(ValueError, match='^mode: unknown mode "both" \\(known: multi, single, multi\\+push\\)$'):
         mog.pick(table, mode="both")
     with pytest.raises(ValueError, match=r"^max_attempts: must be in \[1, 100000\], got 0$"):
         mog.pick(table, max_attempts=0)

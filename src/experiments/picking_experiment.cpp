@@ -31,9 +31,11 @@ PickingRunRecord run_one(const PickingExperimentOptions& o, const model::ObjectL
   rec.objects_left = r.objects_left.size();
   rec.fell_off = r.fell_off.size();
   for (const pick::AttemptRecord& a : r.attempts) {
-    if (a.execution.outcome != physics::AttemptOutcome::picked) ++rec.failures[std::string(physics::to_string(a.execution.failure.kind))];
+    const bool failed = a.push ? a.execution.failure.kind != physics::FailureKind::none
+                               : a.execution.outcome != physics::AttemptOutcome::picked;
+    if (failed) ++rec.failures[std::string(physics::to_string(a.execution.failure.kind))];
     rec.attempts.push_back({a.landing_risk, a.execution.outcome == physics::AttemptOutcome::jaws_landed,
-                            a.landing_limit_lifted, a.planning_time_s});
+                            a.landing_limit_lifted, a.planning_time_s, a.group.size(), a.push.has_value()});
   }
   rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return rec;
@@ -43,7 +45,7 @@ PickingModeSummary summarize_mode(pick::PickMode mode, const std::vector<Picking
                                   const std::vector<double>& planning_times) {
   PickingModeSummary s;
   s.mode = mode;
-  std::vector<double> success, picked, pph, attempts, attempt_times;
+  std::vector<double> success, picked, pph, attempts, attempt_times, pushes, push_times;
   for (std::size_t b = 0; b + 1 < kLandingBinEdges.size(); ++b) {
     s.landing_calibration.push_back({kLandingBinEdges[b], kLandingBinEdges[b + 1], 0, 0.0, 0});
   }
@@ -55,6 +57,8 @@ PickingModeSummary summarize_mode(pick::PickMode mode, const std::vector<Picking
     picked.push_back(r.metrics.picked_percent);
     pph.push_back(r.metrics.pph);
     attempts.push_back(static_cast<double>(r.metrics.attempts));
+    pushes.push_back(static_cast<double>(r.metrics.pushes));
+    push_times.push_back(r.metrics.push_time_s);
     s.attempts_total += r.metrics.attempts;
     s.successful_attempts += r.metrics.successful_attempts;
     s.objects_picked += r.metrics.objects_picked;
@@ -62,6 +66,10 @@ PickingModeSummary summarize_mode(pick::PickMode mode, const std::vector<Picking
     for (const auto& [kind, n] : r.failures) s.failures[kind] += n;
     for (const PickingAttemptSummary& a : r.attempts) {
       attempt_times.push_back(a.planning_time_s);
+      if (!a.push) {
+        if (s.group_sizes.size() <= a.group_size) s.group_sizes.resize(a.group_size + 1, 0);
+        ++s.group_sizes[a.group_size];
+      }
       s.landings += a.landed ? 1 : 0;
       s.landing_limit_lifted += a.landing_limit_lifted ? 1 : 0;
       if (!a.landing_risk) continue;
@@ -81,6 +89,8 @@ PickingModeSummary summarize_mode(pick::PickMode mode, const std::vector<Picking
   s.picked_percent = summarize(picked);
   s.pph = summarize(pph);
   s.attempts = summarize(attempts);
+  s.pushes = summarize(pushes);
+  s.push_time_s = summarize(push_times);
   s.planning_time_s = summarize(planning_times);
   s.objects_per_successful_attempt =
       s.successful_attempts > 0 ? static_cast<double>(s.objects_picked) / static_cast<double>(s.successful_attempts) : 0.0;

@@ -36,7 +36,9 @@ Numbers picking_numbers(pick::PickingOptions& p) {
           {"pose_noise_theta_rad", &p.camera.noise.theta_rad},
           {"overlap_tolerance_m", &p.camera.resolve.overlap_tolerance_m},
           {"touch_tolerance_m", &p.camera.resolve.touch_tolerance_m},
-          {"clearance_m", &p.camera.resolve.clearance_m}};
+          {"clearance_m", &p.camera.resolve.clearance_m},
+          {"push_fixed_time_s", &p.push.fixed_time_s},
+          {"push_speed_mps", &p.push.speed_mps}};
 }
 
 Numbers cell_numbers(physics::CellOptions& c) {
@@ -45,6 +47,7 @@ Numbers cell_numbers(physics::CellOptions& c) {
           {"arm_acceleration_mps2", &c.arm_acceleration_mps2},
           {"hold_s", &c.hold_s},
           {"settle_s", &c.settle_s},
+          {"push_speed_mps", &c.push_speed_mps},
           {"neighbourhood_m", &c.neighbourhood_m}};
 }
 
@@ -53,6 +56,7 @@ Numbers run_numbers(PickingRunRecord& r) {
   return {{"success_rate_percent", &m.success_rate_percent},
           {"picked_percent", &m.picked_percent},
           {"attempt_time_s", &m.attempt_time_s},
+          {"push_time_s", &m.push_time_s},
           {"pph", &m.pph},
           {"objects_per_successful_attempt", &m.objects_per_successful_attempt},
           {"planning_time_mean_s", &m.planning_time_mean_s},
@@ -205,6 +209,7 @@ io::Json picking_run_record_to_json(const PickingRunRecord& r) {
   j["mode"] = std::string(pick::to_string(c.mode));
   j["attempts"] = m.attempts;
   j["successful_attempts"] = m.successful_attempts;
+  j["pushes"] = m.pushes;
   j["objects_total"] = m.objects_total;
   j["objects_picked"] = m.objects_picked;
   j["stop"] = std::string(pick::to_string(c.stop));
@@ -218,7 +223,9 @@ io::Json picking_run_record_to_json(const PickingRunRecord& r) {
     log.push_back({{"landing_risk", a.landing_risk ? io::Json(*a.landing_risk) : io::Json(nullptr)},
                    {"landed", a.landed},
                    {"landing_limit_lifted", a.landing_limit_lifted},
-                   {"planning_time_s", a.planning_time_s}});
+                   {"planning_time_s", a.planning_time_s},
+                   {"group_size", a.group_size},
+                   {"push", a.push}});
   }
   j["attempt_log"] = std::move(log);
   return j;
@@ -232,6 +239,8 @@ PickingRunRecord picking_run_record_from_json(const io::Json& j, const std::stri
   r.mode = read_mode(io::require_field(j, "mode", path), path_key(path, "mode"));
   m.attempts = read_size(j, "attempts", path);
   m.successful_attempts = read_size(j, "successful_attempts", path);
+  // records written before pushes existed had none.
+  if (io::optional_field(j, "pushes") != nullptr) m.pushes = read_size(j, "pushes", path);
   m.objects_total = read_size(j, "objects_total", path);
   m.objects_picked = read_size(j, "objects_picked", path);
   const std::string stop = io::require_string(io::require_field(j, "stop", path), path_key(path, "stop"));
@@ -263,6 +272,9 @@ PickingRunRecord picking_run_record_from_json(const io::Json& j, const std::stri
       s.landing_limit_lifted =
           io::require_bool(io::require_field(a, "landing_limit_lifted", ap), path_key(ap, "landing_limit_lifted"));
       s.planning_time_s = io::require_number(io::require_field(a, "planning_time_s", ap), path_key(ap, "planning_time_s"));
+      // attempts recorded before group sizes and pushes were kept: grasps of unknown size.
+      if (io::optional_field(a, "group_size") != nullptr) s.group_size = read_size(a, "group_size", ap);
+      if (const io::Json* v = io::optional_field(a, "push")) s.push = io::require_bool(*v, path_key(ap, "push"));
       r.attempts.push_back(s);
     }
   }

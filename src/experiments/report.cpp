@@ -141,6 +141,7 @@ io::Json landing_bin_json(const LandingBin& b) {
 io::Json picking_metrics_json(const pick::PickingMetrics& m) {
   return io::Json{{"attempts", m.attempts},
                   {"successful_attempts", m.successful_attempts},
+                  {"pushes", m.pushes},
                   {"success_rate_percent", m.success_rate_percent},
                   {"objects_picked", m.objects_picked},
                   {"objects_total", m.objects_total},
@@ -191,6 +192,9 @@ io::Json picking_to_json(const PickingExperimentResult& r, bool records) {
     m["failed_attempts"] = failures_to_json(s.failures);
     m["landings"] = s.landings;
     if (s.pph_over_single > 0.0) m["pph_over_single"] = s.pph_over_single;
+    m["group_sizes"] = s.group_sizes;
+    m["pushes_per_table"] = summary_to_json(s.pushes);
+    m["push_time_per_table_s"] = summary_to_json(s.push_time_s);
     if (s.landing_total.attempts > 0) {
       // the planner's predicted landing risk against the landings the cell observed.
       io::Json bins = io::Json::array();

@@ -30,12 +30,8 @@ Json execution_to_json(const physics::Execution& e) {
 }
 
 physics::AttemptOutcome outcome_from_json(const Json& j, const std::string& path) {
-  const std::string name = require_string(j, path);
-  for (const physics::AttemptOutcome o : {physics::AttemptOutcome::picked, physics::AttemptOutcome::missed,
-                                          physics::AttemptOutcome::jaws_landed, physics::AttemptOutcome::inconclusive}) {
-    if (name == physics::to_string(o)) return o;
-  }
-  throw InputError({}, path, "unknown outcome " + brief(j) + " (picked, missed, jaws_landed, inconclusive)");
+  if (const std::optional<physics::AttemptOutcome> o = physics::parse_attempt_outcome(require_string(j, path))) return *o;
+  throw InputError({}, path, "unknown outcome " + brief(j) + " (" + physics::attempt_outcome_names() + ")");
 }
 
 physics::FailureKind failure_kind_from_json(const Json& j, const std::string& path) {
@@ -86,6 +82,26 @@ physics::Execution execution_from_json(const Json& j, const std::string& path) {
   return e;
 }
 
+Json push_to_json(const physics::Push& p) {
+  return Json{{"start", Json::array({p.start.x, p.start.y})}, {"direction", p.direction_rad}, {"length", p.length_m}};
+}
+
+physics::Push push_from_json(const Json& j, const std::string& path) {
+  require_object(j, path);
+  reject_unknown_keys(j, {"start", "direction", "length"}, path);
+  const std::string sp = path_key(path, "start");
+  const Json& s = require_array(require_field(j, "start", path), sp);
+  if (s.size() != 2) throw InputError({}, sp, "must be [x, y] (m), got " + brief(s));
+  physics::Push p;
+  p.start = {require_number(s[0], path_index(sp, 0)), require_number(s[1], path_index(sp, 1))};
+  p.direction_rad = require_number(require_field(j, "direction", path), path_key(path, "direction"));
+  p.length_m = require_number(require_field(j, "length", path), path_key(path, "length"));
+  if (!(p.length_m > 0.0 && p.length_m <= 1.0)) {
+    throw InputError({}, path_key(path, "length"), "a push's length must lie in (0, 1] m, got " + brief(require_field(j, "length", path)));
+  }
+  return p;
+}
+
 pick::AttemptRecord attempt_from_json(const Json& j, const std::string& path) {
   require_object(j, path);
   const auto at = [&](const char* key) { return path_key(path, key); };
@@ -97,6 +113,10 @@ pick::AttemptRecord attempt_from_json(const Json& j, const std::string& path) {
   if (g.size() != 3) throw InputError({}, at("grasp"), "must be [x, y, theta] (m, m, rad), got " + brief(g));
   a.grasp = {require_number(g[0], path_index(at("grasp"), 0)), require_number(g[1], path_index(at("grasp"), 1)),
              require_number(g[2], path_index(at("grasp"), 2))};
+  if (const Json* v = optional_field(j, "push")) {
+    a.push = push_from_json(*v, at("push"));
+    a.pushed = require_string(field("pushed"), at("pushed"));
+  }
   a.planning_time_s = require_number(field("planning_time_s"), at("planning_time_s"));
   a.motion_time_s = require_number(field("motion_time_s"), at("motion_time_s"));
   a.groups_planned = size_from_json(field("groups_planned"), at("groups_planned"));
@@ -131,6 +151,10 @@ Json attempt_to_json(const pick::AttemptRecord& a) {
   j["attempt"] = a.index;
   j["group"] = a.group;
   j["grasp"] = grasp_to_json(a.grasp);
+  if (a.push) {
+    j["push"] = push_to_json(*a.push);
+    j["pushed"] = a.pushed;
+  }
   j["objects_picked"] = a.execution.picked.size();
   j["picked"] = a.execution.picked;
   j["outcome"] = std::string(physics::to_string(a.execution.outcome));
@@ -165,6 +189,8 @@ Json metrics_to_json(const pick::PickingMetrics& m) {
   Json j = Json::object();
   j["attempts"] = m.attempts;
   j["successful_attempts"] = m.successful_attempts;
+  j["pushes"] = m.pushes;
+  j["push_time_s"] = m.push_time_s;
   j["success_rate_percent"] = m.success_rate_percent;
   j["objects_total"] = m.objects_total;
   j["objects_picked"] = m.objects_picked;

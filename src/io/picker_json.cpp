@@ -84,6 +84,10 @@ Json step_to_json(const pick::Step& s) {
   j["attempt"] = s.attempt;
   j["group"] = s.group;
   j["grasp"] = grasp_to_json(s.grasp);
+  if (s.push) {
+    j["push"] = push_to_json(*s.push);
+    j["pushed"] = s.pushed;
+  }
   j["planning_time_s"] = s.planning_time_s;
   j["groups_planned"] = s.groups_planned;
   j["simulations"] = s.simulations;
@@ -103,6 +107,10 @@ pick::Step step_from_json(const Json& j, const std::string& path) {
   s.attempt = size_from(field("attempt"), at("attempt"));
   s.group = ids_from(field("group"), at("group"));
   s.grasp = grasp_from(field("grasp"), at("grasp"));
+  if (const Json* v = optional_field(j, "push")) {
+    s.push = push_from_json(*v, at("push"));
+    s.pushed = require_string(field("pushed"), at("pushed"));
+  }
   if (const Json* v = optional_field(j, "planning_time_s")) s.planning_time_s = require_number(*v, at("planning_time_s"));
   if (const Json* v = optional_field(j, "groups_planned")) s.groups_planned = size_from(*v, at("groups_planned"));
   if (const Json* v = optional_field(j, "simulations")) s.simulations = size_from(*v, at("simulations"));
@@ -153,6 +161,12 @@ Json picking_options_state_to_json(const pick::PickingOptions& o) {
   j["mode"] = std::string(pick::to_string(o.mode));
   j["seed"] = o.seed;
   j["motion_time_s"] = o.motion_time_s;
+  j["push"] = Json{{"fixed_time_s", o.push.fixed_time_s},
+                   {"speed_mps", o.push.speed_mps},
+                   {"max_candidates", o.push.max_candidates},
+                   {"max_in_a_row", o.push.max_in_a_row},
+                   {"clearance_m", o.push.clearance_m},
+                   {"stop_short_m", o.push.stop_short_m}};
   j["max_attempts"] = o.max_attempts;
   j["time_limit_s"] = o.time_limit_s;
   j["record"] = o.record;
@@ -166,18 +180,30 @@ Json picking_options_state_to_json(const pick::PickingOptions& o) {
 pick::PickingOptions picking_options_state_from_json(const Json& j, const std::string& path) {
   require_object(j, path);
   reject_unknown_keys(j,
-                      {"mode", "seed", "motion_time_s", "max_attempts", "time_limit_s", "record", "camera", "planner",
+                      {"mode", "seed", "motion_time_s", "push", "max_attempts", "time_limit_s", "record", "camera", "planner",
                        "planner_physics", "robot"},
                       path);
   const auto at = [&](const std::string& base, const char* key) { return path_key(base, key); };
   pick::PickingOptions o;
   if (const Json* v = optional_field(j, "mode")) {
     const std::optional<pick::PickMode> m = pick::parse_pick_mode(require_string(*v, at(path, "mode")));
-    if (!m) throw InputError({}, at(path, "mode"), "unknown mode " + brief(*v) + " (multi, single)");
+    if (!m) throw InputError({}, at(path, "mode"), "unknown mode " + brief(*v) + " (" + pick::pick_mode_names() + ")");
     o.mode = *m;
   }
   if (const Json* v = optional_field(j, "seed")) o.seed = require_uint(*v, at(path, "seed"));
   if (const Json* v = optional_field(j, "motion_time_s")) o.motion_time_s = require_number(*v, at(path, "motion_time_s"));
+  if (const Json* p = optional_field(j, "push")) {
+    const std::string pp = at(path, "push");
+    require_object(*p, pp);
+    reject_unknown_keys(*p, {"fixed_time_s", "speed_mps", "max_candidates", "max_in_a_row", "clearance_m", "stop_short_m"}, pp);
+    pick::PushOptions& u = o.push;
+    for (const auto& [key, value] : {std::pair{"fixed_time_s", &u.fixed_time_s}, std::pair{"speed_mps", &u.speed_mps},
+                                     std::pair{"clearance_m", &u.clearance_m}, std::pair{"stop_short_m", &u.stop_short_m}}) {
+      if (const Json* v = optional_field(*p, key)) *value = require_number(*v, at(pp, key));
+    }
+    if (const Json* v = optional_field(*p, "max_candidates")) u.max_candidates = size_from(*v, at(pp, "max_candidates"));
+    if (const Json* v = optional_field(*p, "max_in_a_row")) u.max_in_a_row = size_from(*v, at(pp, "max_in_a_row"));
+  }
   if (const Json* v = optional_field(j, "max_attempts")) o.max_attempts = size_from(*v, at(path, "max_attempts"));
   if (const Json* v = optional_field(j, "time_limit_s")) o.time_limit_s = require_number(*v, at(path, "time_limit_s"));
   if (const Json* v = optional_field(j, "record")) o.record = require_bool(*v, at(path, "record"));

@@ -7,13 +7,13 @@ namespace mog::io {
 
 namespace {
 
-constexpr std::array<std::string_view, 20> kTimingKeys{
+constexpr std::array<std::string_view, 22> kTimingKeys{
     // measured
     "wall_time_s", "planning_time_s", "candidates_time_s", "simulator_setup_time_s", "simulation_times_s",
     "simulation_wall_time_s", "final_planning_time_s", "render_time_s", "perception_time_s", "time_s",
     // computed from what was measured
     "planning_time_mean_s", "planning_time_max_s", "planning_time_total_s", "planning_time_per_attempt_s",
-    "attempt_planning_time_s", "attempt_time_s", "pph", "pph_ratio", "pph_over_single", "speedup_gp_over_rand_phys"};
+    "attempt_planning_time_s", "attempt_time_s", "pph", "pph_ratio", "pph_over_single", "push_time_s", "push_time_per_table_s", "speedup_gp_over_rand_phys"};
 
 bool is_timing_key(std::string_view key) {
   return std::find(kTimingKeys.begin(), kTimingKeys.end(), key) != kTimingKeys.end();

@@ -7,6 +7,7 @@
 #include <shared_mutex>
 
 #include "mog/geom/polygon_ops.hpp"
+#include "mog/model/enum_names.hpp"
 #include "mog/model/input_error.hpp"
 #include "mog/model/observation.hpp"
 #include "mog/physics/picking_cell.hpp"
@@ -37,15 +38,21 @@ CellOptions default_cell_options() {
   return o;
 }
 
-std::string_view to_string(AttemptOutcome o) {
-  switch (o) {
-    case AttemptOutcome::picked: return "picked";
-    case AttemptOutcome::missed: return "missed";
-    case AttemptOutcome::jaws_landed: return "jaws_landed";
-    case AttemptOutcome::inconclusive: return "inconclusive";
-  }
-  return "unknown";
-}
+namespace {
+
+constexpr std::array<model::EnumName<AttemptOutcome>, 5> kOutcomeNames{{{AttemptOutcome::picked, "picked"},
+                                                                        {AttemptOutcome::missed, "missed"},
+                                                                        {AttemptOutcome::jaws_landed, "jaws_landed"},
+                                                                        {AttemptOutcome::inconclusive, "inconclusive"},
+                                                                        {AttemptOutcome::pushed, "pushed"}}};
+
+}  // namespace
+
+std::string_view to_string(AttemptOutcome o) { return model::name_of(kOutcomeNames, o); }
+
+std::optional<AttemptOutcome> parse_attempt_outcome(std::string_view text) { return model::value_of(kOutcomeNames, text); }
+
+std::string attempt_outcome_names() { return model::names_of(kOutcomeNames); }
 
 namespace {
 
@@ -202,12 +209,12 @@ Execution MujocoCell::push(const Push& p, bool record_frames) {
     throw std::invalid_argument("push: the start and direction must be finite and the length in (0, 1] m");
   }
   Execution e;
-  e.outcome = AttemptOutcome::missed;  // a push picks nothing
+  e.outcome = AttemptOutcome::pushed;  // a push picks nothing
   const auto done = [&](Failure failure) { return finished(std::move(e), std::move(failure), wall_start); };
   if (table_.size() == 0) return done({});
   const geom::Vec2 along{std::cos(p.direction_rad), std::sin(p.direction_rad)};
   // the jaws' closing axis along the push: the plates' outer face leads.
-  const grasp::Grasp g{p.start.x, p.start.y, p.direction_rad};
+  const grasp::Grasp g = push_start_pose(p);
   model::Gripper closed = table_.gripper();
   closed.opening_m = detail::kMinGap;
   const grasp::GraspGeometry jaws = grasp::grasp_geometry(g, closed);
@@ -298,6 +305,12 @@ void MujocoCell::update_table(const SimulationResult& r, const std::vector<bool>
 }
 
 }  // namespace
+
+double push_face_offset_m(const model::Gripper& gripper) { return 0.5 * detail::kMinGap + gripper.plate_thickness_m; }
+
+double push_jaw_travel_m(const model::Gripper& gripper) { return 0.5 * (gripper.opening_m - detail::kMinGap); }
+
+grasp::Grasp push_start_pose(const Push& push) { return {push.start.x, push.start.y, push.direction_rad}; }
 
 std::unique_ptr<PickingCell> make_mujoco_cell(const model::Scene& table, const CellOptions& options) {
   return std::make_unique<MujocoCell>(table, options);

@@ -34,6 +34,7 @@ void check_options(const PickingOptions& o) {
   const bool ok = std::isfinite(o.motion_time_s) && o.motion_time_s >= 0.0 && o.motion_time_s <= 3600.0 &&
                   o.max_attempts >= 1 && std::isfinite(o.time_limit_s) && o.time_limit_s >= 0.0;
   if (!ok) throw std::invalid_argument("PickingOptions: motion time, attempt limit or time limit out of range");
+  validate_push_options(o.push);
   if (o.robot) validate_robot(*o.robot, "robot");
 }
 
@@ -133,6 +134,8 @@ Step step_of(const AttemptRecord& a) {
   s.simulations = a.simulations;
   s.planning_time_s = a.planning_time_s;
   s.objects_seen = a.objects_before;
+  s.push = a.push;
+  s.pushed = a.pushed;
   return s;
 }
 
@@ -165,7 +168,7 @@ void Picker::settle(AttemptRecord a) {
   PickingResult& result = state_.result;
   result.picked.insert(result.picked.end(), a.execution.picked.begin(), a.execution.picked.end());
   result.fell_off.insert(result.fell_off.end(), a.execution.fell_off.begin(), a.execution.fell_off.end());
-  if (a.execution.outcome != physics::AttemptOutcome::picked) state_.failed.insert(a.group);
+  if (!a.push && a.execution.outcome != physics::AttemptOutcome::picked) state_.failed.insert(a.group);
   result.attempts.push_back(std::move(a));
   state_.pending.reset();
   state_.pending_report = PendingReport::none;
@@ -180,6 +183,15 @@ void Picker::settle_pending(const model::Scene& seen) {
     if (!seen.find(id)) gone.push_back(id);
   }
   physics::Execution& e = a.execution;
+  if (a.push) {
+    // a push picks nothing: what it took off the table fell off.
+    e.outcome = physics::AttemptOutcome::pushed;
+    e.set_failure({});
+    e.fell_off = std::move(gone);
+    a.objects_after = seen.size();
+    settle(std::move(a));
+    return;
+  }
   e.picked = std::move(gone);
   if (state_.pending_report == PendingReport::success || !e.picked.empty()) {
     e.outcome = physics::AttemptOutcome::picked;
@@ -218,6 +230,15 @@ void Picker::report(const Step& step, StepReport outcome) {
     return;
   }
   a.execution = std::move(outcome.execution);
+  if (a.push && (a.execution.outcome == physics::AttemptOutcome::missed || a.execution.outcome == physics::AttemptOutcome::picked)) {
+    // a robot that says only "done" (or "failed") of a push: it was made; what it took
+    // off the table fell off.
+    physics::Execution& e = a.execution;
+    e.fell_off.insert(e.fell_off.end(), e.picked.begin(), e.picked.end());
+    e.picked.clear();
+    e.outcome = physics::AttemptOutcome::pushed;
+    e.set_failure({});
+  }
   const std::size_t gone = a.execution.picked.size() + a.execution.fell_off.size();
   a.objects_after = a.objects_before - std::min(gone, a.objects_before);
   settle(std::move(a));
@@ -331,6 +352,16 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
     }
     return stop(StopReason::no_grasp, std::move(detail));
   }
+  if (std::optional<PushChoice> push = push_first(seen, plan_group, *plan, a)) {
+    a.group = ids_of(seen, push->group_after);
+    a.push = push->push;
+    a.pushed = seen.object(push->pushed).id();
+    a.motion_time_s = push_time_s(o.push, push->push);
+    if (o.record) a.observed = seen;
+    state_.pending = std::move(a);
+    state_.pending_report = PendingReport::none;
+    return step_of(*state_.pending);
+  }
   a.group = plan_ids;
   a.grasp = *plan->grasp;
   a.landing_risk = plan->landing_risk;
@@ -342,6 +373,22 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
   state_.pending = std::move(a);
   state_.pending_report = PendingReport::none;
   return step_of(*state_.pending);
+}
+
+std::optional<PushChoice> Picker::push_first(const model::Scene& seen, const ObjectGroup& group,
+                                             const plan::PlanResult& plan, AttemptRecord& a) const {
+  const PickingOptions& o = state_.options;
+  // pushes are the multi+push mode's, planned in the table frame (not yet for a robot),
+  // never on a grasp planned without the landing limit, and at most max_in_a_row in a row.
+  if (o.mode != PickMode::multi_push || o.robot || a.landing_limit_lifted) return std::nullopt;
+  std::size_t in_a_row = 0;
+  for (auto it = state_.result.attempts.rbegin(); it != state_.result.attempts.rend() && it->push; ++it) ++in_a_row;
+  if (in_a_row >= o.push.max_in_a_row) return std::nullopt;
+  const GraspNow now{group, plan.predicted_success.value_or(1.0), o.motion_time_s + plan.timing.planning_s};
+  const PushSearch search = plan_push(seen, now, o.planner, o.planner_physics, o.push);
+  a.planning_time_s += search.planning_time_s;
+  a.simulations += search.simulated;
+  return search.choice;
 }
 
 PickingResult Picker::result() const {

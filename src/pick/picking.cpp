@@ -38,14 +38,21 @@ std::string_view to_string(StopReason r) {
 
 PickingMetrics compute_metrics(const PickingResult& r) {
   PickingMetrics m;
-  m.attempts = r.attempts.size();
   m.objects_total = r.objects_total;
   m.objects_picked = r.picked.size();
+  double grasp_planning_s = 0.0;
   for (const AttemptRecord& a : r.attempts) {
-    if (a.execution.outcome == physics::AttemptOutcome::picked) ++m.successful_attempts;
     m.attempt_time_s += a.planning_time_s + a.motion_time_s;
     m.planning_time_total_s += a.planning_time_s;
     m.planning_time_max_s = std::max(m.planning_time_max_s, a.planning_time_s);
+    if (a.push) {
+      ++m.pushes;
+      m.push_time_s += a.planning_time_s + a.motion_time_s;
+      continue;
+    }
+    ++m.attempts;
+    grasp_planning_s += a.planning_time_s;
+    if (a.execution.outcome == physics::AttemptOutcome::picked) ++m.successful_attempts;
   }
   m.planning_time_total_s += r.final_planning_time_s;
   const auto ratio = [](double a, double b) { return b > 0.0 ? a / b : 0.0; };
@@ -53,7 +60,7 @@ PickingMetrics compute_metrics(const PickingResult& r) {
   m.picked_percent = 100.0 * ratio(static_cast<double>(m.objects_picked), static_cast<double>(m.objects_total));
   m.pph = 3600.0 * ratio(static_cast<double>(m.objects_picked), m.attempt_time_s);
   m.objects_per_successful_attempt = ratio(static_cast<double>(m.objects_picked), static_cast<double>(m.successful_attempts));
-  m.planning_time_mean_s = ratio(m.planning_time_total_s - r.final_planning_time_s, static_cast<double>(m.attempts));
+  m.planning_time_mean_s = ratio(grasp_planning_s, static_cast<double>(m.attempts));
   return m;
 }
 

@@ -52,6 +52,10 @@ std::optional<StepReport> SimulatedCell::execute(const Step& step) {
   if (record_) r.table = plant_.table();
   r.perception = last_perception_;
   r.overlay_png = last_overlay_png_;
+  if (step.push) {
+    r.execution = plant_.push(*step.push, record_);
+    return r;
+  }
   if (!robot_) {
     r.execution = plant_.execute(step.grasp, record_);
     r.unseen = unseen_ids(r.execution, last_seen_);

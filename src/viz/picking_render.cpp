@@ -1,6 +1,7 @@
 #include "mog/viz/picking_render.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "mog/viz/scene_render.hpp"
@@ -41,6 +42,16 @@ bool has(const std::vector<std::string>& ids, const std::string& id) {
 
 }  // namespace
 
+std::vector<GraspMark> push_marks(const physics::Push& p, const model::Gripper& gripper) {
+  const double closed = physics::push_jaw_travel_m(gripper);
+  const geom::Vec2 end = p.start + p.length_m * geom::Vec2{std::cos(p.direction_rad), std::sin(p.direction_rad)};
+  GraspMark from{.grasp = physics::push_start_pose(p), .left_travel_m = closed, .right_travel_m = closed};
+  GraspMark to = from;
+  to.grasp = {end.x, end.y, p.direction_rad};
+  to.opacity = 0.35;
+  return {from, to};
+}
+
 std::string render_attempt_svg(const model::Scene& table, const pick::AttemptRecord& a, const physics::CellLayout& layout,
                                double width_px) {
   RenderOptions o = cell_options(layout, width_px);
@@ -58,11 +69,16 @@ std::string render_attempt_svg(const model::Scene& table, const pick::AttemptRec
     }
   }
   char title[256];
-  std::snprintf(title, sizeof title, "attempt %zu: group of %zu, %s, %zu picked; %zu objects left", a.index, a.group.size(),
-                std::string(physics::to_string(e.outcome)).c_str(), e.picked.size(), a.objects_after);
+  if (a.push) {
+    std::snprintf(title, sizeof title, "attempt %zu: push %s %.0f mm to gather a group of %zu, %zu moved; %zu objects left",
+                  a.index, a.pushed.c_str(), 1000.0 * a.push->length_m, a.group.size(), e.moved.size(), a.objects_after);
+  } else {
+    std::snprintf(title, sizeof title, "attempt %zu: group of %zu, %s, %zu picked; %zu objects left", a.index, a.group.size(),
+                  std::string(physics::to_string(e.outcome)).c_str(), e.picked.size(), a.objects_after);
+  }
   o.title = title;
-  o.legend = {{kGroupColor, "planned group"}, {kPickedColor, "picked"}, {kLostColor, "dropped or lost"}};
-  const std::vector<GraspMark> marks{{.grasp = a.grasp}};
+  o.legend = {{kGroupColor, a.push ? "group to gather" : "planned group"}, {kPickedColor, "picked"}, {kLostColor, "dropped or lost"}};
+  const std::vector<GraspMark> marks = a.push ? push_marks(*a.push, table.gripper()) : std::vector<GraspMark>{{.grasp = a.grasp}};
   return render_scene_svg(table, marks, o);
 }
 

@@ -81,7 +81,8 @@ std::vector<std::string> attempt_fates(const model::Scene& table, const pick::At
   std::vector<std::size_t> landed_on;
   if (e.outcome == physics::AttemptOutcome::jaws_landed && table.size() > 0) {
     // the cell stops at the collision check of the open jaws; every object under them.
-    landed_on = grasp::GraspEvaluator(table, {0}).colliding_objects(a.grasp);
+    const grasp::Grasp g = a.push ? physics::push_start_pose(*a.push) : a.grasp;
+    landed_on = grasp::GraspEvaluator(table, {0}).colliding_objects(g);
   }
   std::vector<std::string> fates;
   fates.reserve(table.size());
@@ -156,8 +157,10 @@ Replay picking_replay(const pick::PickingResult& run, const physics::CellLayout&
     const pick::AttemptRecord& a = run.attempts[k];
     const model::Scene& table = *a.table;
     ReplayEpisode ep;
-    ep.label = "attempt " + std::to_string(a.index);
-    ep.grasp = a.grasp;
+    ep.label = "attempt " + std::to_string(a.index) + (a.push ? ": push" : "");
+    // a push's closed jaws come down at its start, the closing axis along it; its frames
+    // carry them along the push.
+    ep.grasp = a.push ? physics::push_start_pose(*a.push) : a.grasp;
     const std::vector<ReplayObject> objects = replay_objects(table);
     for (const ReplayObject& o : objects) {
       const auto same = std::find_if(replay.objects.begin(), replay.objects.end(), [&](const ReplayObject& r) { return r.id == o.id; });
@@ -197,6 +200,11 @@ Replay picking_replay(const pick::PickingResult& run, const physics::CellLayout&
       }
     }
     auto [frames, descent_s] = approach_frames(table, *ep.approach_m, landing_m, options);
+    if (a.push) {
+      // a push comes down with its jaws closed.
+      const double closed = physics::push_jaw_travel_m(table.gripper());
+      for (ReplayFrame& f : frames) f.left_jaw_travel_m = f.right_jaw_travel_m = closed;
+    }
     for (ReplayFrame& f : cell_frames) {
       f.time_s += descent_s;
       frames.push_back(std::move(f));

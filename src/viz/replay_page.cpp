@@ -53,7 +53,7 @@ bool finite_rect(const physics::Rect& r) {
 }
 
 // the outcomes the page knows how to colour: of a simulated grasp, and of a picking attempt.
-constexpr std::array<std::string_view, 6> kOutcomes{"success", "failure", "inconclusive", "picked", "missed", "jaws_landed"};
+constexpr std::array<std::string_view, 7> kOutcomes{"success", "failure", "inconclusive", "picked", "missed", "jaws_landed", "pushed"};
 
 }  // namespace
 

@@ -142,6 +142,46 @@ TEST(PickerJson, ABrokenStateIsRefusedWithTheField) {
   }
 }
 
+TEST(PickerJson, APushStepAndItsStateReadBack) {
+  pick::PickingOptions o;
+  o.mode = pick::PickMode::multi_push;
+  pick::Picker p(o);
+  const model::Scene apart =
+      model::Scene::make({obj("a", "small_yellow_cube", 0.0, 0.0, 0.0), obj("b", "small_yellow_cube", 0.06, 0.03, 0.3)});
+  const std::optional<pick::Step> s = p.next(apart);
+  ASSERT_TRUE(s && s->push);
+  const Json step = step_to_json(*s);
+  EXPECT_EQ(step["pushed"], s->pushed);
+  EXPECT_EQ(step_to_json(step_from_json(parse_json(step.dump(), "step"))), step);
+  const Json j = picker_state_to_json(p.state());
+  EXPECT_TRUE(j["pending"].contains("push"));
+  EXPECT_EQ(picker_state_to_json(picker_state_from_json(parse_json(j.dump(), "s"))), j);
+  EXPECT_EQ(j["options"]["mode"], "multi+push");
+  Json bad = step;
+  bad["push"]["length"] = 0.0;
+  try {
+    step_from_json(bad, "step");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), "step.push.length");
+  }
+  bad = j;
+  bad["options"]["push"]["speed_mps"] = "fast";
+  try {
+    picker_state_from_json(bad);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), "options.push.speed_mps");
+  }
+  // the push reported as a robot says it, done: made, nothing picked.
+  p.report(*s, pick::StepReport::success());
+  const std::optional<pick::Step> next = p.next(apart);
+  ASSERT_FALSE(p.attempts().empty());
+  EXPECT_EQ(p.attempts().front().execution.outcome, physics::AttemptOutcome::pushed);
+  EXPECT_EQ(p.metrics().pushes, 1u);
+  EXPECT_EQ(p.metrics().attempts, 0u);
+}
+
 TEST(PickerJson, Reports) {
   EXPECT_EQ(parse_report("failed", "--report").execution.outcome, physics::AttemptOutcome::missed);
   const pick::StepReport picked = parse_report("picked:a,b", "--report");

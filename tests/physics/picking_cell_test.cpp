@@ -146,7 +146,7 @@ TEST(PickingCell, ThePlantsPhysicsDiffersFromThePlannersWhereTheWorldDoes) {
 
 // the closed jaws' leading face is this far ahead of the gripper's centre: half the 1 mm
 // they stay apart, and a plate.
-constexpr double kPusherFace = 0.0005 + 0.010;
+const double kPusherFace = push_face_offset_m(model::Gripper{});
 
 Execution run_push(PickingCell& cell, const Push& p) {
   const Execution e = cell.push(p);
@@ -164,7 +164,7 @@ TEST(PickingCellPush, APushMovesALoneBoxByItsLengthAlongItsDirection) {
     const auto cell = make_mujoco_cell(model::Scene::make({obj("cube", "small_yellow_cube", 0.0, 0.0, direction)}));
     const geom::Vec2 start = -(kHalf + kGap + kPusherFace) * u;
     const Execution e = run_push(*cell, {start, direction, kLength});
-    EXPECT_EQ(e.outcome, AttemptOutcome::missed) << direction;
+    EXPECT_EQ(e.outcome, AttemptOutcome::pushed) << direction;
     EXPECT_EQ(e.failure.kind, FailureKind::none) << e.reason;
     EXPECT_THAT(e.picked, IsEmpty());
     EXPECT_THAT(e.moved, ElementsAre("cube"));

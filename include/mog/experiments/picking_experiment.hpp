@@ -36,6 +36,8 @@ struct PickingAttemptSummary {
   bool landed = false;                 ///< the open jaws came down on an object
   bool landing_limit_lifted = false;   ///< no group had a grasp within the landing limit
   double planning_time_s = 0.0;
+  std::size_t group_size = 0;          ///< objects of the group planned (a push's: it gathers); 0: not recorded
+  bool push = false;                   ///< a push, not a grasp
 };
 
 /// One run: one mode on one table.
@@ -89,6 +91,10 @@ struct PickingModeSummary {
   LandingBin landing_total;
   std::size_t landings = 0;                    ///< attempts whose jaws landed on an object
   std::size_t landing_limit_lifted = 0;        ///< attempts planned without the landing limit
+  /// Grasp attempts by the size of the group planned (index: objects; 0: not recorded).
+  std::vector<std::size_t> group_sizes;
+  Summary pushes;                  ///< per table
+  Summary push_time_s;             ///< per table: planning and motion of its pushes
   /// Mean PPH over that of single, when single ran too (0 otherwise, and for single).
   double pph_over_single = 0.0;
 };

@@ -19,7 +19,12 @@ physics::AttemptOutcome outcome_from_json(const Json& j, const std::string& path
 /// A failure kind's name (physics::to_string(FailureKind)); InputError naming `path` otherwise.
 physics::FailureKind failure_kind_from_json(const Json& j, const std::string& path);
 
-/// attempt, group, grasp, objects_picked (count), picked (ids), outcome, reason,
+/// A push: {"start": [x, y], "direction": rad, "length": m}.
+Json push_to_json(const physics::Push& p);
+/// The inverse; InputError (no source) naming the field, for a length outside (0, 1] m too.
+physics::Push push_from_json(const Json& j, const std::string& path);
+
+/// attempt, group, grasp, push and pushed (of a push), objects_picked (count), picked (ids), outcome, reason,
 /// planning_time_s, motion_time_s, groups_planned, simulations, objects_before,
 /// objects_after, observation_adjustment, execution; with a robot-frame grasp its fields
 /// (io/robot_json.hpp).
@@ -28,7 +33,7 @@ Json attempt_to_json(const pick::AttemptRecord& a);
 pick::AttemptRecord attempt_from_json(const Json& j, const std::string& path);
 
 /// The metrics under the names of the paper and of `mog pick`: attempts,
-/// successful_attempts, success_rate_percent, objects_total, objects_picked,
+/// successful_attempts, pushes, push_time_s, success_rate_percent, objects_total, objects_picked,
 /// picked_percent, pph, objects_per_successful_attempt, attempt_time_s, planning_time_s
 /// {mean, max, total}.
 Json metrics_to_json(const pick::PickingMetrics& m);

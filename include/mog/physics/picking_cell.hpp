@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -70,10 +71,14 @@ enum class AttemptOutcome : std::uint8_t {
   missed,        ///< the gripper closed and lifted, but nothing reached the bin
   jaws_landed,   ///< the open jaws came down on an object: nothing moved
   inconclusive,  ///< the plant's simulation broke (its reason says how): nothing moved
+  pushed,        ///< a push was made (PickingCell::push): nothing picked, as meant
 };
 
-/// "picked", "missed", "jaws_landed", "inconclusive".
+/// "picked", "missed", "jaws_landed", "inconclusive", "pushed".
 std::string_view to_string(AttemptOutcome o);
+std::optional<AttemptOutcome> parse_attempt_outcome(std::string_view text);
+/// Every outcome's name, ", " between them.
+std::string attempt_outcome_names();
 
 /// What one executed grasp did. Ids are the table's object ids.
 struct Execution {
@@ -112,6 +117,14 @@ struct Push {
   friend bool operator==(const Push&, const Push&) = default;
 };
 
+/// How far the pushing face (the leading plate's outer face) lies ahead of Push::start,
+/// along the push (m): half the closed jaws' gap and a plate's thickness.
+double push_face_offset_m(const model::Gripper& gripper);
+/// How far each jaw has moved in from the open position while a push's jaws are closed (m).
+double push_jaw_travel_m(const model::Gripper& gripper);
+/// The gripper's pose where a push comes down: at its start, the closing axis along it.
+grasp::Grasp push_start_pose(const Push& push);
+
 /// How the arm moves an attempt's load (table frame, m), as a robot-frame step says.
 struct ArmMotion {
   double lift_height_m = 0.10;   ///< straight up after closing
@@ -145,7 +158,7 @@ class PickingCell {
   }
   /// Executes a push: nothing is picked. The outcome is jaws_landed (failure push_lands,
   /// nothing moved) when the closed jaws would come down on an object, inconclusive when
-  /// the simulation broke (nothing moved), otherwise missed with failure kind none;
+  /// the simulation broke (nothing moved), otherwise pushed;
   /// `moved` and `fell_off` say what the push did. Throws std::invalid_argument for a
   /// push that is not finite or not in (0, 1] m long, std::logic_error from a cell that
   /// cannot push.

@@ -17,14 +17,20 @@
 #include "mog/model/rng.hpp"
 #include "mog/pick/picking.hpp"
 #include "mog/pick/cell_observer.hpp"
+#include "mog/pick/object_groups.hpp"
+#include "mog/pick/push_planner.hpp"
 
 namespace mog::pick {
 
 /// One step: the grasp of one attempt, planned on an observation of the table.
 struct Step {
   std::size_t attempt = 0;            ///< 1-based
-  std::vector<std::string> group;     ///< ids of the group the grasp was planned for, sorted
-  grasp::Grasp grasp;                 ///< table frame (m, m, rad), as planned
+  /// ids of the group the grasp was planned for, sorted; of a push, the group it gathers.
+  std::vector<std::string> group;
+  grasp::Grasp grasp;                 ///< table frame (m, m, rad), as planned; unused for a push
+  /// multi+push: a push to make in place of a grasp (table frame), and the id it pushes.
+  std::optional<physics::Push> push;
+  std::string pushed;
   /// The grasp in the robot's base frame, when the options have a robot.
   std::optional<RobotGrasp> robot;
   std::size_t groups_planned = 0;     ///< groups (or objects) the planner tried for it
@@ -133,6 +139,10 @@ class Picker {
   void settle(AttemptRecord a);
   void settle_pending(const model::Scene& seen);
   std::optional<Step> stop(StopReason reason, std::string detail);
+  // multi+push: the push to make before the grasp `plan` of `group`, if one pays; adds
+  // its search's planning to `a`.
+  std::optional<PushChoice> push_first(const model::Scene& seen, const ObjectGroup& group, const plan::PlanResult& plan,
+                                       AttemptRecord& a) const;
 
   PickerState state_;
   model::Rng draws_;

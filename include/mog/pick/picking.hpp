@@ -13,6 +13,7 @@
 #include "mog/physics/picking_cell.hpp"
 #include "mog/pick/cell_observer.hpp"
 #include "mog/pick/observation.hpp"
+#include "mog/pick/push_planner.hpp"
 #include "mog/pick/robot.hpp"
 #include "mog/plan/grasp_planner.hpp"
 
@@ -54,6 +55,9 @@ struct PickingOptions {
   /// execution time per attempt of the paper's released robot data, 12.2 s (with it the
   /// paper's attempt counts and planning times give its Table 1: docs/picking.md).
   double motion_time_s = 12.2;
+  /// The multi+push mode's pushes: their time and search.
+  PushOptions push;
+  /// Grasps and pushes at most.
   std::size_t max_attempts = 100;
   /// Stop once the attempts' time (planning + motion) reaches this (s); 0: no limit.
   /// Planning time is measured, so where a limited run stops depends on the machine.
@@ -67,11 +71,15 @@ struct PickingOptions {
   std::optional<Robot> robot;
 };
 
-/// One attempt: a planned grasp executed in the cell.
+/// One attempt: a planned grasp executed in the cell, or (multi+push) a push.
 struct AttemptRecord {
   std::size_t index = 0;                 ///< 1-based
-  std::vector<std::string> group;        ///< ids of the group the grasp was planned for
-  grasp::Grasp grasp;
+  /// ids of the group the grasp was planned for; of a push, the group it gathers.
+  std::vector<std::string> group;
+  grasp::Grasp grasp;                    ///< unused for a push
+  /// A push in place of a grasp, and the id of the object it pushes.
+  std::optional<physics::Push> push;
+  std::string pushed;
   std::size_t groups_planned = 0;        ///< groups (or objects) the planner tried in this attempt
   std::size_t simulations = 0;           ///< planner simulations over those
   double planning_time_s = 0.0;          ///< planning of every group tried in this attempt
@@ -81,7 +89,7 @@ struct AttemptRecord {
   /// Whether no group had a grasp within the planner's landing limit, so that the grasp
   /// is that of the group whose jaws came closest to free space, planned without it.
   bool landing_limit_lifted = false;
-  double motion_time_s = 0.0;
+  double motion_time_s = 0.0;           ///< of a push, push_time_s
   std::size_t objects_before = 0;        ///< on the table when the attempt was planned
   std::size_t objects_after = 0;
   double observation_adjustment_m = 0.0; ///< largest pose change resolving the observation
@@ -116,13 +124,15 @@ struct PickingResult {
 
 /// The paper's metrics (sec. 7.4) of a run.
 struct PickingMetrics {
-  std::size_t attempts = 0;
+  std::size_t attempts = 0;               ///< grasps (pushes are counted apart)
+  std::size_t pushes = 0;
+  double push_time_s = 0.0;               ///< planning + motion of the pushes
   std::size_t successful_attempts = 0;    ///< moved at least one object into the bin
   double success_rate_percent = 0.0;      ///< successful / attempts
   std::size_t objects_total = 0;
   std::size_t objects_picked = 0;
   double picked_percent = 0.0;            ///< picked / on the table at the start
-  double attempt_time_s = 0.0;            ///< sum of planning + motion over the attempts
+  double attempt_time_s = 0.0;            ///< sum of planning + motion over the attempts and pushes
   double pph = 0.0;                       ///< picks per hour: picked / attempt time
   double objects_per_successful_attempt = 0.0;
   double planning_time_mean_s = 0.0;      ///< per attempt

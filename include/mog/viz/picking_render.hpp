@@ -6,11 +6,15 @@
 
 #include "mog/physics/picking_cell.hpp"
 #include "mog/pick/picking.hpp"
+#include "mog/viz/scene_render.hpp"
 
 namespace mog::viz {
 
+/// A push drawn as the closed jaws where they come down and, faded, where the push ends.
+std::vector<GraspMark> push_marks(const physics::Push& push, const model::Gripper& gripper);
+
 /// The table and bin of `layout`, the objects of `table` (the true state before the
-/// attempt), the planned grasp in full; the planned group outlined in blue, the objects
+/// attempt), the planned grasp in full (a push: push_marks); the planned group outlined in blue, the objects
 /// the attempt picked in green, those it dropped or lost in red. The caption gives the
 /// attempt, its outcome and the objects left.
 std::string render_attempt_svg(const model::Scene& table, const pick::AttemptRecord& attempt,

@@ -66,7 +66,7 @@ struct ReplayEpisode {
   std::vector<std::size_t> group;    ///< positions in `objects` the grasp aims at
   std::vector<std::string> fates;    ///< one fate name per episode object
   /// A simulated grasp: "success", "failure", "inconclusive"; an attempt of a picking run:
-  /// "picked", "missed", "jaws_landed", "inconclusive".
+  /// "picked", "missed", "jaws_landed", "inconclusive", "pushed".
   std::string outcome;
   std::string reason;                ///< why it failed or was inconclusive; empty on success
   /// Where the camera saw each episode object when the grasp was planned (world frame);

@@ -1,0 +1,88 @@
+#pragma once
+// Pushes that gather a cluster before a multi-object grasp (the multi+push mode,
+// docs/picking.md, "Pushes"): when the grasp planned now takes fewer objects than its
+// cluster holds, pushes that bring another of the cluster's objects against one of its
+// neighbours are simulated in the planner's own world, the grasp is planned again on what
+// each leaves, and the push whose expected picks per second (its time included) beat the
+// grasp's now is made first.
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "mog/model/scene.hpp"
+#include "mog/physics/picking_cell.hpp"
+#include "mog/pick/object_groups.hpp"
+#include "mog/plan/grasp_planner.hpp"
+
+namespace mog::pick {
+
+/// A push's time and how pushes are searched.
+struct PushOptions {
+  /// The arm's time of a push besides its straight move (s): over the start and down with
+  /// the jaws closed, then up out of the camera's view; the grasp's approach and retreat
+  /// without the closing, lift, carry and release (docs/picking.md, "Pushes").
+  double fixed_time_s = 4.0;
+  /// The straight move's speed for its time (m/s): the plant's push speed
+  /// (physics::CellOptions::push_speed_mps).
+  double speed_mps = 0.1;
+  /// Pushes simulated per step at most.
+  std::size_t max_candidates = 12;
+  /// Pushes in a row at most, before a grasp must be made.
+  std::size_t max_in_a_row = 2;
+  /// The pushing face comes down this far from the pushed object (m).
+  double clearance_m = 0.003;
+  /// The pushed object stops this short of the one it is pushed against (m).
+  double stop_short_m = 0.001;
+};
+
+/// fixed_time_s + length / speed_mps.
+double push_time_s(const PushOptions& options, const physics::Push& push);
+
+/// Throws std::invalid_argument for options out of range (times and distances finite and
+/// non-negative, speed positive, at least one candidate).
+void validate_push_options(const PushOptions& options);
+
+/// The grasp that would be made now, for the comparison.
+struct GraspNow {
+  ObjectGroup group;        ///< scene indices
+  double success = 1.0;     ///< its predicted success (1 without a prediction)
+  double motion_time_s = 0.0;
+};
+
+/// A push worth making.
+struct PushChoice {
+  physics::Push push;
+  std::size_t pushed = 0;                 ///< scene index of the object pushed
+  std::vector<std::size_t> group_after;  ///< scene indices of the group graspable after it
+  double success_after = 1.0;            ///< that grasp's predicted success
+  double rate_per_s = 0.0;               ///< success_after * its size / (push + motion time)
+  double rate_now_per_s = 0.0;           ///< the grasp's now, success * size / motion time
+};
+
+/// What the search did.
+struct PushSearch {
+  std::optional<PushChoice> choice;
+  std::size_t candidates = 0;   ///< pushes generated
+  std::size_t simulated = 0;    ///< of those, simulated (the others land the jaws on an object)
+  std::size_t grasp_plans = 0;  ///< groups planned on the pushed tables
+  double planning_time_s = 0.0;
+};
+
+/// The pushes of the cluster (objects whose centres are chained within the gripper's
+/// opening) holding `now.group`: for each object of the cluster outside the group and each
+/// of its two nearest cluster neighbours, the straight push along the line of their
+/// centres that stops the object `stop_short_m` short of the neighbour, starting
+/// `clearance_m` behind it. Nearest pushed objects first, at most max_candidates.
+std::vector<physics::Push> push_candidates(const model::Scene& seen, const ObjectGroup& group, const PushOptions& options,
+                                           std::vector<std::size_t>* pushed = nullptr);
+
+/// Searches the candidates: each is simulated in a MuJoCo cell of `seen` with
+/// `physics` (the planner's world, not the plant's), then the sub-groups of the cluster
+/// larger than now.group are planned on the table it leaves, largest first, until one has
+/// a grasp; the push with the best rate is chosen when it beats the rate now. Nothing is
+/// chosen when the cluster holds no more than the group. Deterministic.
+PushSearch plan_push(const model::Scene& seen, const GraspNow& now, const plan::PlannerOptions& planner,
+                     const physics::PhysicsOptions& physics, const PushOptions& options);
+
+}  // namespace mog::pick

@@ -1,0 +1,181 @@
+// Pushes that gather a cluster (the multi+push mode): their time, the candidates'
+// geometry, the search's refusals, and whole runs in the MuJoCo cell where a push pays.
+
+#include "mog/pick/push_planner.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "mog/io/library_json.hpp"
+#include "mog/pick/picking.hpp"
+
+namespace mog::pick {
+namespace {
+
+using ::testing::ElementsAre;
+
+constexpr double kHalf = 0.0125;  // the 25 mm cube's half side
+
+model::SceneObject cube(const char* id, double x, double y, double yaw = 0.0) {
+  return {id, *io::builtin_library().find("small_yellow_cube"), {x, y, yaw}};
+}
+
+// two cubes the gripper's 75 mm opening cannot hold together as they lie (their
+// centres 67 mm apart, off every axis that spans both), close enough to push together.
+model::Scene apart() { return model::Scene::make({cube("a", 0.0, 0.0), cube("b", 0.06, 0.03, 0.3)}); }
+
+TEST(PushTime, IsTheFixedTimeAndTheLengthAtTheSpeed) {
+  const PushOptions o;
+  EXPECT_DOUBLE_EQ(push_time_s(o, {{0.0, 0.0}, 0.0, 0.05}), 4.0 + 0.05 / 0.1);
+  PushOptions slow;
+  slow.fixed_time_s = 2.0;
+  slow.speed_mps = 0.05;
+  EXPECT_DOUBLE_EQ(push_time_s(slow, {{0.0, 0.0}, 1.0, 0.1}), 2.0 + 2.0);
+}
+
+TEST(PushOptionsCheck, RefusesValuesOutOfRange) {
+  EXPECT_NO_THROW(validate_push_options({}));
+  for (const auto bad : {+[](PushOptions& o) { o.speed_mps = 0.0; }, +[](PushOptions& o) { o.fixed_time_s = -1.0; },
+                         +[](PushOptions& o) { o.fixed_time_s = std::nan(""); }, +[](PushOptions& o) { o.max_candidates = 0; },
+                         +[](PushOptions& o) { o.clearance_m = -0.001; }}) {
+    PushOptions o;
+    bad(o);
+    EXPECT_THROW(validate_push_options(o), std::invalid_argument);
+  }
+}
+
+TEST(PushCandidates, PushTheObjectAlongTheLineOfCentresToStopJustShortOfItsNeighbour) {
+  // b 70 mm to the right of a: pushed left, from clearance behind its right face, until
+  // its left face is stop_short from a's right face.
+  const model::Scene s = model::Scene::make({cube("a", 0.0, 0.0), cube("b", 0.07, 0.0)});
+  const PushOptions o;
+  std::vector<std::size_t> pushed;
+  const std::vector<physics::Push> c = push_candidates(s, {0}, o, &pushed);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_THAT(pushed, ElementsAre(1u));
+  const double face = physics::push_face_offset_m(s.gripper());
+  EXPECT_NEAR(c[0].start.x, 0.07 + kHalf + face + o.clearance_m, 1e-12);
+  EXPECT_NEAR(c[0].start.y, 0.0, 1e-12);
+  EXPECT_NEAR(std::abs(c[0].direction_rad), std::numbers::pi, 1e-12);
+  EXPECT_NEAR(c[0].length_m, o.clearance_m + (0.07 - 2 * kHalf - o.stop_short_m), 1e-12);
+}
+
+TEST(PushCandidates, NoneForObjectsAlreadyTouchingOrOutsideTheCluster) {
+  const model::Scene touching = model::Scene::make({cube("a", 0.0, 0.0), cube("b", 0.0265, 0.0)});
+  EXPECT_TRUE(push_candidates(touching, {0}, {}).empty());
+  const model::Scene far = model::Scene::make({cube("a", 0.0, 0.0), cube("b", 0.2, 0.0)});
+  EXPECT_TRUE(push_candidates(far, {0}, {}).empty());
+}
+
+TEST(PushCandidates, AtMostTheLimitNearestPushedObjectsFirst) {
+  const model::Scene s = model::Scene::make(
+      {cube("a", 0.0, 0.0), cube("near", 0.04, 0.0), cube("mid", 0.0, 0.05), cube("far", -0.065, 0.0)});
+  PushOptions o;
+  std::vector<std::size_t> pushed;
+  const std::vector<physics::Push> all = push_candidates(s, {0}, o, &pushed);
+  ASSERT_EQ(all.size(), pushed.size());
+  EXPECT_EQ(pushed.front(), 1u);
+  EXPECT_EQ(pushed.back(), 3u);
+  o.max_candidates = 2;
+  const std::vector<physics::Push> two = push_candidates(s, {0}, o);
+  EXPECT_EQ(two, std::vector<physics::Push>(all.begin(), all.begin() + 2));
+}
+
+TEST(PlanPush, NoPushWhenTheGraspTakesTheWholeCluster) {
+  const model::Scene s = apart();
+  const PushSearch r = plan_push(s, {{0, 1}, 1.0, 12.2}, {}, {}, {});
+  EXPECT_FALSE(r.choice);
+  EXPECT_EQ(r.candidates, 0u);
+  EXPECT_EQ(r.simulated, 0u);
+}
+
+TEST(PlanPush, APushThatCannotGainIsNotMade) {
+  // a row of three graspable now and a fourth cube 60 mm beyond: even all four in one
+  // grasp after the push, 4 / (4.5 + 12.2) s, would not beat 3 / 12.2 s now, so nothing
+  // is even simulated.
+  const model::Scene s = model::Scene::make(
+      {cube("a", 0.0, 0.0), cube("b", 0.026, 0.0), cube("c", 0.052, 0.0), cube("d", 0.052, 0.06)});
+  const PushSearch r = plan_push(s, {{0, 1, 2}, 1.0, 12.2}, {}, {}, {});
+  EXPECT_GT(r.candidates, 0u);
+  EXPECT_EQ(r.simulated, 0u);
+  EXPECT_FALSE(r.choice);
+  // a slow arm makes the same push pay for itself: 4 / (4.5 + 60) s against 3 / 60 s.
+  const PushSearch slow = plan_push(s, {{0, 1, 2}, 1.0, 60.0}, {}, {}, {});
+  EXPECT_GT(slow.simulated, 0u);
+}
+
+TEST(PlanPush, APushThatBringsTwoObjectsIntoOneGraspIsChosen) {
+  const model::Scene s = apart();
+  // no grasp holds both as they lie.
+  ASSERT_FALSE(plan::plan_grasp(s, {0, 1}, {}, {}).found);
+  const PushSearch r = plan_push(s, {{0}, 1.0, 12.2}, {}, {}, {});
+  ASSERT_TRUE(r.choice);
+  EXPECT_THAT(r.choice->group_after, ElementsAre(0u, 1u));
+  EXPECT_GT(r.choice->rate_per_s, r.choice->rate_now_per_s);
+  EXPECT_NEAR(r.choice->rate_now_per_s, 1.0 / 12.2, 1e-12);
+  EXPECT_GE(r.simulated, 1u);
+  EXPECT_GE(r.grasp_plans, 1u);
+}
+
+// the plant the runs below clear.
+PickingResult clear(const model::Scene& table, PickMode mode) {
+  const auto cell = physics::make_mujoco_cell(table);
+  PickingOptions o;
+  o.mode = mode;
+  return run_picking(*cell, o);
+}
+
+TEST(MultiPush, PushesTwoCubesTogetherAndPicksBothInOneGrasp) {
+  const PickingResult r = clear(apart(), PickMode::multi_push);
+  ASSERT_EQ(r.attempts.size(), 2u);
+  const AttemptRecord& push = r.attempts[0];
+  ASSERT_TRUE(push.push);
+  EXPECT_EQ(push.execution.outcome, physics::AttemptOutcome::pushed);
+  EXPECT_THAT(push.group, ElementsAre("a", "b"));
+  EXPECT_DOUBLE_EQ(push.motion_time_s, push_time_s({}, *push.push));
+  EXPECT_FALSE(r.attempts[1].push);
+  EXPECT_THAT(r.attempts[1].execution.picked, ::testing::UnorderedElementsAre("a", "b"));
+  const PickingMetrics m = compute_metrics(r);
+  EXPECT_EQ(m.attempts, 1u);
+  EXPECT_EQ(m.pushes, 1u);
+  EXPECT_EQ(m.successful_attempts, 1u);
+  EXPECT_DOUBLE_EQ(m.success_rate_percent, 100.0);
+  EXPECT_NEAR(m.push_time_s, push.planning_time_s + push.motion_time_s, 1e-12);
+  EXPECT_NEAR(m.attempt_time_s, m.push_time_s + r.attempts[1].planning_time_s + r.attempts[1].motion_time_s, 1e-9);
+  EXPECT_EQ(r.stop, StopReason::table_clear);
+}
+
+TEST(MultiPush, ThePapersModeNeverPushes) {
+  const PickingResult r = clear(apart(), PickMode::multi);
+  EXPECT_EQ(r.attempts.size(), 2u);
+  for (const AttemptRecord& a : r.attempts) EXPECT_FALSE(a.push);
+  EXPECT_EQ(compute_metrics(r).pushes, 0u);
+}
+
+TEST(MultiPush, ARunIsTheSameForASeedWhateverTheThreads) {
+  const model::Scene table = model::Scene::make(
+      {cube("a", 0.0, 0.0), cube("b", 0.06, 0.03, 0.3), cube("c", -0.15, 0.1), cube("d", -0.09, 0.12, 0.5)});
+  std::vector<std::vector<std::string>> runs;
+  for (const std::size_t threads : {1u, 2u}) {
+    const auto cell = physics::make_mujoco_cell(table);
+    PickingOptions o;
+    o.mode = PickMode::multi_push;
+    o.planner.threads = threads;
+    const PickingResult r = run_picking(*cell, o);
+    std::vector<std::string> steps;
+    for (const AttemptRecord& a : r.attempts) {
+      std::string s = a.push ? "push " + a.pushed : "grasp";
+      for (const std::string& id : a.execution.picked) s += " " + id;
+      steps.push_back(s);
+    }
+    runs.push_back(steps);
+  }
+  EXPECT_EQ(runs[0], runs[1]);
+  EXPECT_GE(std::count_if(runs[0].begin(), runs[0].end(), [](const std::string& s) { return s.starts_with("push"); }), 1);
+}
+
+}  // namespace
+}  // namespace mog::pick
