@@ -384,7 +384,8 @@ std::optional<PushChoice> Picker::push_first(const model::Scene& seen, const Obj
   std::size_t in_a_row = 0;
   for (auto it = state_.result.attempts.rbegin(); it != state_.result.attempts.rend() && it->push; ++it) ++in_a_row;
   if (in_a_row >= o.push.max_in_a_row) return std::nullopt;
-  const GraspNow now{group, plan.predicted_success.value_or(1.0), o.motion_time_s + plan.timing.planning_s};
+  // the motion time alone: a measured planning time would make the choice depend on the machine.
+  const GraspNow now{group, plan.predicted_success.value_or(1.0), o.motion_time_s};
   const PushSearch search = plan_push(seen, now, o.planner, o.planner_physics, o.push);
   a.planning_time_s += search.planning_time_s;
   a.simulations += search.simulated;

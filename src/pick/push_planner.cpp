@@ -21,13 +21,16 @@ double reach_along(const model::SceneObject& object, geom::Vec2 d) {
   return r;
 }
 
-// the cluster of `seen` (chained within the opening) that holds every object of `group`.
-ObjectGroup cluster_of(const model::Scene& seen, const ObjectGroup& group) {
-  for (ObjectGroup& c : clusters(seen, seen.gripper().opening_m)) {
+}  // namespace
+
+ObjectGroup push_cluster(const model::Scene& seen, const ObjectGroup& group, const PushOptions& options) {
+  for (ObjectGroup& c : clusters(seen, options.reach_m)) {
     if (std::includes(c.begin(), c.end(), group.begin(), group.end())) return c;
   }
   return group;  // the group's objects are not chained: no cluster beyond it
 }
+
+namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -53,14 +56,14 @@ double push_time_s(const PushOptions& options, const physics::Push& push) {
 void validate_push_options(const PushOptions& o) {
   const auto in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
   if (!in(o.fixed_time_s, 0.0, 3600.0) || !in(o.speed_mps, 1e-3, 10.0) || o.max_candidates < 1 ||
-      !in(o.clearance_m, 0.0, 0.1) || !in(o.stop_short_m, 0.0, 0.1)) {
+      !in(o.clearance_m, 0.0, 0.1) || !in(o.stop_short_m, 0.0, 0.1) || !in(o.reach_m, 0.0, 1.0)) {
     throw std::invalid_argument("PushOptions: a time, speed, distance or candidate count out of range");
   }
 }
 
 std::vector<physics::Push> push_candidates(const model::Scene& seen, const ObjectGroup& group, const PushOptions& options,
                                            std::vector<std::size_t>* pushed) {
-  const ObjectGroup cluster = cluster_of(seen, group);
+  const ObjectGroup cluster = push_cluster(seen, group, options);
   std::vector<geom::Vec2> centre(seen.size());
   for (std::size_t i = 0; i < seen.size(); ++i) centre[i] = seen.object(i).footprint().centroid();
   // the objects outside the group, nearest to it first.
@@ -107,44 +110,44 @@ PushSearch plan_push(const model::Scene& seen, const GraspNow& now, const plan::
                      const physics::PhysicsOptions& physics, const PushOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   PushSearch search;
-  const ObjectGroup cluster = cluster_of(seen, now.group);
+  const ObjectGroup cluster = push_cluster(seen, now.group, options);
   if (cluster.size() <= now.group.size() || now.motion_time_s <= 0.0) return search;
   std::vector<std::size_t> pushed;
   const std::vector<physics::Push> candidates = push_candidates(seen, now.group, options, &pushed);
   search.candidates = candidates.size();
   const double rate_now = now.success * static_cast<double>(now.group.size()) / now.motion_time_s;
-  std::vector<std::string> cluster_ids;
-  for (const std::size_t i : cluster) cluster_ids.push_back(seen.object(i).id());
-  std::sort(cluster_ids.begin(), cluster_ids.end());
   const physics::CellOptions world = push_world_options(physics, options);
+  double best = rate_now;
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     const physics::Push& p = candidates[k];
     const double total_time = push_time_s(options, p) + now.motion_time_s;
-    // the best a push can do: every object of the cluster at the success of the grasp now.
-    if (static_cast<double>(cluster.size()) / total_time <= rate_now) continue;
+    // the most a push can do: the whole cluster in one sure grasp.
+    if (static_cast<double>(std::min(cluster.size(), kMaxSubGroupSize)) / total_time <= best) continue;
     const std::unique_ptr<physics::PickingCell> cell = physics::make_mujoco_cell(seen, world);
     const physics::Execution e = cell->push(p);
-    if (e.outcome != physics::AttemptOutcome::pushed || !e.fell_off.empty()) continue;
     ++search.simulated;
+    if (e.outcome != physics::AttemptOutcome::pushed || !e.fell_off.empty()) continue;
     const model::Scene& after = cell->table();
-    // the larger sub-groups of the cluster's objects on the table the push leaves.
-    std::vector<ObjectGroup> groups;
-    for (ObjectGroup& g : create_sub_groups(after, after.gripper().opening_m, kMaxSubGroupSize, kMaxSubGroups)) {
-      if (g.size() <= now.group.size()) continue;
-      const bool in_cluster = std::all_of(g.begin(), g.end(), [&](std::size_t i) {
-        return std::binary_search(cluster_ids.begin(), cluster_ids.end(), after.object(i).id());
-      });
-      if (in_cluster) groups.push_back(std::move(g));
-    }
-    for (const ObjectGroup& g : groups) {
-      const double best = static_cast<double>(g.size()) / total_time;
-      if (best <= rate_now || (search.choice && best <= search.choice->rate_per_s)) break;  // largest first: none better
+    const std::string& pushed_id = seen.object(pushed[k]).id();
+    // the sub-groups of the cluster's objects that hold the pushed object, on the table the
+    // push leaves: what the push can have made graspable. Largest first.
+    for (const ObjectGroup& g : create_sub_groups(after, after.gripper().opening_m, kMaxSubGroupSize, kMaxSubGroups)) {
+      if (static_cast<double>(g.size()) / total_time <= best) break;  // largest first: none better
+      bool in_cluster = true;
+      bool holds_pushed = false;
+      for (const std::size_t i : g) {
+        const std::optional<std::size_t> before = seen.find(after.object(i).id());
+        in_cluster = in_cluster && before && std::binary_search(cluster.begin(), cluster.end(), *before);
+        holds_pushed = holds_pushed || after.object(i).id() == pushed_id;
+      }
+      if (!in_cluster || !holds_pushed) continue;
       plan::PlanResult r = plan::plan_grasp(after, g, planner, physics);
       ++search.grasp_plans;
       if (!r.found) continue;
       const double success = r.predicted_success.value_or(1.0);
       const double rate = success * static_cast<double>(g.size()) / total_time;
-      if (rate > rate_now && (!search.choice || rate > search.choice->rate_per_s)) {
+      if (rate > best) {
+        best = rate;
         PushChoice c;
         c.push = p;
         c.pushed = pushed[k];

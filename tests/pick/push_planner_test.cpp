@@ -105,6 +105,23 @@ TEST(PlanPush, APushThatCannotGainIsNotMade) {
   // a slow arm makes the same push pay for itself: 4 / (4.5 + 60) s against 3 / 60 s.
   const PushSearch slow = plan_push(s, {{0, 1, 2}, 1.0, 60.0}, {}, {}, {});
   EXPECT_GT(slow.simulated, 0u);
+  // two cubes no grasp holds together now, and a push that takes as long as a grasp:
+  // 2 / (12.2 + 12.2) s does not beat 1 / 12.2 s.
+  PushOptions long_push;
+  long_push.fixed_time_s = 12.2;
+  const PushSearch two = plan_push(apart(), {{0}, 1.0, 12.2}, {}, {}, long_push);
+  EXPECT_EQ(two.simulated, 0u);
+  EXPECT_FALSE(two.choice);
+}
+
+TEST(PlanPush, AnObjectAloneBeyondTheOpeningIsPushedToItsNeighbour) {
+  // 110 mm apart: not one cluster of the grasp's groups, one of the pushes'.
+  const model::Scene s = model::Scene::make({cube("a", 0.0, 0.0), cube("b", 0.11, 0.0)});
+  EXPECT_THAT(push_cluster(s, {0}, {}), ElementsAre(0u, 1u));
+  const PushSearch r = plan_push(s, {{0}, 1.0, 12.2}, {}, {}, {});
+  ASSERT_TRUE(r.choice);
+  EXPECT_THAT(r.choice->group_after, ElementsAre(0u, 1u));
+  EXPECT_NEAR(r.choice->push.length_m, PushOptions{}.clearance_m + 0.11 - 2 * kHalf - PushOptions{}.stop_short_m, 1e-12);
 }
 
 TEST(PlanPush, APushThatBringsTwoObjectsIntoOneGraspIsChosen) {
@@ -116,6 +133,7 @@ TEST(PlanPush, APushThatBringsTwoObjectsIntoOneGraspIsChosen) {
   EXPECT_THAT(r.choice->group_after, ElementsAre(0u, 1u));
   EXPECT_GT(r.choice->rate_per_s, r.choice->rate_now_per_s);
   EXPECT_NEAR(r.choice->rate_now_per_s, 1.0 / 12.2, 1e-12);
+  EXPECT_NEAR(r.choice->rate_per_s, 2.0 * r.choice->success_after / (push_time_s({}, r.choice->push) + 12.2), 1e-12);
   EXPECT_GE(r.simulated, 1u);
   EXPECT_GE(r.grasp_plans, 1u);
 }

@@ -34,6 +34,10 @@ struct PushOptions {
   double clearance_m = 0.003;
   /// The pushed object stops this short of the one it is pushed against (m).
   double stop_short_m = 0.001;
+  /// Objects whose centres are chained this close form the cluster a push gathers (m):
+  /// twice the 2F-85's opening, so that an object alone beyond the opening can be pushed
+  /// to a neighbour.
+  double reach_m = 0.15;
 };
 
 /// fixed_time_s + length / speed_mps.
@@ -56,8 +60,10 @@ struct PushChoice {
   std::size_t pushed = 0;                 ///< scene index of the object pushed
   std::vector<std::size_t> group_after;  ///< scene indices of the group graspable after it
   double success_after = 1.0;            ///< that grasp's predicted success
-  double rate_per_s = 0.0;               ///< success_after * its size / (push + motion time)
-  double rate_now_per_s = 0.0;           ///< the grasp's now, success * size / motion time
+  /// success_after * group_after's size / (the push's time + now.motion_time_s)
+  double rate_per_s = 0.0;
+  /// The grasp's now: now.success * its size / now.motion_time_s
+  double rate_now_per_s = 0.0;
 };
 
 /// What the search did.
@@ -69,8 +75,12 @@ struct PushSearch {
   double planning_time_s = 0.0;
 };
 
-/// The pushes of the cluster (objects whose centres are chained within the gripper's
-/// opening) holding `now.group`: for each object of the cluster outside the group and each
+/// The cluster a push gathers: the objects whose centres are chained within
+/// options.reach_m of each other, holding every object of `group` (sorted); `group`
+/// alone when they are not chained.
+ObjectGroup push_cluster(const model::Scene& seen, const ObjectGroup& group, const PushOptions& options);
+
+/// The pushes of the push cluster holding `group`: for each object of the cluster outside the group and each
 /// of its two nearest cluster neighbours, the straight push along the line of their
 /// centres that stops the object `stop_short_m` short of the neighbour, starting
 /// `clearance_m` behind it. Nearest pushed objects first, at most max_candidates.
@@ -79,9 +89,11 @@ std::vector<physics::Push> push_candidates(const model::Scene& seen, const Objec
 
 /// Searches the candidates: each is simulated in a MuJoCo cell of `seen` with
 /// `physics` (the planner's world, not the plant's), then the sub-groups of the cluster
-/// larger than now.group are planned on the table it leaves, largest first, until one has
-/// a grasp; the push with the best rate is chosen when it beats the rate now. Nothing is
-/// chosen when the cluster holds no more than the group. Deterministic.
+/// that hold the pushed object are planned on the table it leaves, largest first, until
+/// one has a grasp. The push whose expected picks per second, success * size / (its
+/// time + a grasp's), are the best is chosen when they beat the grasp's now, success *
+/// size / motion time. Nothing is chosen when the cluster holds no more than the group.
+/// Deterministic.
 PushSearch plan_push(const model::Scene& seen, const GraspNow& now, const plan::PlannerOptions& planner,
                      const physics::PhysicsOptions& physics, const PushOptions& options);
 
