@@ -27,7 +27,7 @@ void add_perception_experiment_command(CLI::App& exp, Context& ctx, Action& acti
   auto p = std::make_shared<PerceptionFlags>();
   experiments::PerceptionExperimentOptions& options = p->options;
   add_paper_table_flags(*cmd, options.tables, options.table, "tables, one frame each",
-                        "how a table's clusters lie: rows (objects 1 mm apart) or scatter");
+                        "how a table's clusters lie: rows (objects 1 mm apart), scatter or mixed (docs/picking.md)");
   cmd->add_option("--views", p->views,
                   "fixed: --camera and --lighting for every table; varied: per table a camera 0.75-0.95 m high, tilted up "
                   "to 8 degrees, any yaw, a lighting preset and a table colour")

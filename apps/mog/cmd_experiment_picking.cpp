@@ -30,7 +30,7 @@ void add_picking_experiment_command(CLI::App& exp, Context& ctx, Action& action)
   // the tables' seed (--seed), whose default is the experiment's.
   p->pick.candidates.seed = std::to_string(p->options.seed);
   add_paper_table_flags(*picking, p->options.tables, p->options.table, "tables, each cleared in both modes (the paper: 20)",
-                        "how a table's clusters lie: rows or scatter (docs/picking.md)");
+                        "how a table's clusters lie: rows, scatter or mixed (40 % rows, like the paper's tables; docs/picking.md)");
   picking->add_option("--threads", p->options.threads, "a table's modes at once; the results do not change")
       ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
       ->capture_default_str();

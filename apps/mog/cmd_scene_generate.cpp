@@ -39,9 +39,9 @@ void add_scene_generate_command(CLI::App& scene, Context& ctx, Action& action) {
   cmd->add_option("--seed", f->seed, "seed of the placement (a non-negative integer)")->capture_default_str();
   cmd->add_option("--objects", f->objects, "objects: 1-33 for paper-table (default 33), 2-7 for paper-group (default 3)");
   cmd->add_option("--layout", f->layout,
-                  "paper-table: rows (each cluster a row of side-by-side objects, as in sec. 7.2) or scatter (at "
-                  "random around each cluster's centre)")
-      ->check(CLI::IsMember({"rows", "scatter"}))
+                  "paper-table: rows (each cluster a row of side-by-side objects, as in sec. 7.2), scatter (at "
+                  "random around each cluster's centre) or mixed (40 % of the clusters rows: tables like the paper's)")
+      ->check(CLI::IsMember({"rows", "scatter", "mixed"}))
       ->capture_default_str();
   cmd->add_option("--clusters", f->clusters, "paper-table: clusters (default: one per 4.5 objects)");
   cmd->add_option("--out", f->out, "write the scene to this file instead of standard output")->type_name("FILE.json");
@@ -57,7 +57,7 @@ void add_scene_generate_command(CLI::App& scene, Context& ctx, Action& action) {
     if (!f->out.empty()) io::ensure_writable_file(f->out);
     experiments::PaperTableOptions options;
     options.objects = n;
-    options.layout = f->layout == "rows" ? experiments::ClusterLayout::rows : experiments::ClusterLayout::scatter;
+    options.layout = *experiments::parse_cluster_layout(f->layout);
     if (f->clusters > n) throw InputError("--clusters", {}, "at most one cluster per object, got " + std::to_string(f->clusters));
     options.clusters = f->clusters;
     const model::Scene s = table ? experiments::paper_table(lib, seed, options) : experiments::paper_group(lib, n, seed);

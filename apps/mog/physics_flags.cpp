@@ -20,11 +20,19 @@ void add_physics_flags(CLI::App& cmd, physics::PhysicsOptions& physics) {
           "mog|reference"))
       ->default_str("mog");  // PhysicsOptions{}
   cmd.add_option_function<std::string>(
+         "--friction-model",
+         [&physics](const std::string& v) { physics = physics::with_friction_model(physics, *physics::parse_friction_model(v)); },
+         "friction between objects in the planner's world: frictionless (the paper's) or frictional (an estimate of "
+         "0.2 while closing and lifting, criterion lift-frictional: groups that friction holds before they line up; "
+         "docs/design.md)")
+      ->check(CLI::IsMember({"frictionless", "frictional"}))
+      ->default_str("frictionless");
+  cmd.add_option_function<std::string>(
          "--criterion", [&physics](const std::string& v) { physics.criterion = *physics::parse_criterion(v); },
          "what a successful simulated grasp is: lift (close near-frictionless, then lift every group "
-         "object), gap (the paper's released code), lift-frictionless (default: the preset's, lift for "
-         "mog, gap for reference)")
-      ->check(CLI::IsMember({"lift", "gap", "lift-frictionless"}));
+         "object), gap (the paper's released code), lift-frictionless, lift-frictional (close and lift with "
+         "friction, no line required) (default: the preset's, lift for mog, gap for reference)")
+      ->check(CLI::IsMember({"lift", "gap", "lift-frictionless", "lift-frictional"}));
   cmd.add_option_function<std::string>(
          "--object-model", [&physics](const std::string& v) { physics.hollow_objects = v == "hollow"; },
          "objects as solid prisms or hollow frames of 1 mm walls (the released script's model) "

@@ -10,12 +10,12 @@ void add_paper_table_flags(CLI::App& cmd, std::size_t& tables, experiments::Pape
       ->capture_default_str();
   cmd.add_option_function<std::string>(
          "--layout",
-         [&table](const std::string& v) {
-           table.layout = v == "rows" ? experiments::ClusterLayout::rows : experiments::ClusterLayout::scatter;
-         },
-         layout_help)
-      ->check(CLI::IsMember({"rows", "scatter"}))
-      ->default_str(table.layout == experiments::ClusterLayout::rows ? "rows" : "scatter");
+         [&table](const std::string& v) { table.layout = *experiments::parse_cluster_layout(v); }, layout_help)
+      ->check(CLI::IsMember({"rows", "scatter", "mixed"}))
+      ->default_str(std::string(experiments::to_string(table.layout)));
+  cmd.add_option("--row-share", table.row_share, "layout mixed: the share of clusters laid as rows")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
 }
 
 }  // namespace mog::cli

@@ -11,7 +11,7 @@ __version__: str
 FloatArray = npt.NDArray[np.float64]
 GraspLike = Sequence[float]
 GroupLike = Union[None, str, Sequence[str]]
-Criterion = Literal["lift", "gap", "lift-frictionless"]
+Criterion = Literal["lift", "gap", "lift-frictionless", "lift-frictional"]
 Method = Literal["gp", "rand-phys", "rank-phys", "rand-fil-phys"]
 Scheme = Literal["grid", "random"]
 Ranking = Literal["predicted", "area"]
@@ -23,7 +23,7 @@ Failure = Literal["none", "jaws_land", "out_of_reach", "escaped", "not_in_line",
                   "table_empty", "nothing_lifted", "dropped", "robot_missed", "nothing_gone", "push_lands", "model_error",
                   "left_out", "broken", "mujoco_error", "out_of_memory", "unspecified"]
 Preset = Literal["paper-table", "paper-group"]
-Layout = Literal["rows", "scatter"]
+Layout = Literal["rows", "scatter", "mixed"]
 Lighting = Literal["overhead", "window", "dim", "flat"]
 GlBackend = Literal["auto", "egl", "osmesa"]
 ColorImage = npt.NDArray[np.uint8]

@@ -90,7 +90,7 @@ void bind_planning(py::module_& m) {
       py::arg("criterion") = "lift", py::arg("pose_sigma") = py::none(),
       "The two necessary conditions and the collision check at grasp (x, y, theta) for group\n"
       "(None: every object; or ids), as `mog check`; simulate=True also simulates it in MuJoCo\n"
-      "(criterion 'lift', 'gap' or 'lift-frictionless'). pose_sigma: (sxy, stheta) of the poses'\n"
+      "(criterion 'lift', 'gap', 'lift-frictionless' or 'lift-frictional'). pose_sigma: (sxy, stheta) of the poses'\n"
       "error (m, rad; objects' own sigmas override it): then also the landing risk.");
 
   m.def(

@@ -94,7 +94,7 @@ void bind_results(py::module_& m) {
       .def_property_readonly("verdict", [](const Simulation& s) { return std::string(physics::to_string(s.result.verdict)); },
                              "'success', 'failure' or 'inconclusive' (the simulation itself went wrong).")
       .def_property_readonly("success", [](const Simulation& s) { return s.result.verdict == physics::Verdict::success; }, "verdict == 'success'.")
-      .def_property_readonly("criterion", [](const Simulation& s) { return std::string(physics::to_string(s.result.criterion)); }, "What success means: 'lift', 'gap' or 'lift-frictionless'.")
+      .def_property_readonly("criterion", [](const Simulation& s) { return std::string(physics::to_string(s.result.criterion)); }, "What success means: 'lift', 'gap', 'lift-frictionless' or 'lift-frictional'.")
       .def_property_readonly("failure", [](const Simulation& s) { return std::string(physics::to_string(s.result.failure.kind)); },
                              "Why it failed or was inconclusive, as a kind: 'escaped', 'not_in_line', 'not_lifted',\n"
                              "'jaws_land', ... (docs/physics.md); 'none' on success.")
@@ -290,7 +290,7 @@ void bind_results(py::module_& m) {
       .def_property_readonly("candidates_time_s", [](const Plan& p) { return p.result.timing.candidates_s; }, "Generating, checking and ranking the candidates (s).")
       .def_property_readonly("simulator_setup_time_s", [](const Plan& p) { return p.result.timing.simulator_setup_s; }, "Building the physics model (s).")
       .def_property_readonly("h_fmin", [](const Plan& p) { return p.result.h_fmin; }, "m")
-      .def_property_readonly("criterion", [](const Plan& p) { return std::string(physics::to_string(p.criterion)); }, "What success meant: 'lift', 'gap' or 'lift-frictionless'.")
+      .def_property_readonly("criterion", [](const Plan& p) { return std::string(physics::to_string(p.criterion)); }, "What success meant: 'lift', 'gap', 'lift-frictionless' or 'lift-frictional'.")
       .def_property_readonly("ranking", [](const Plan& p) -> std::optional<std::string> {
              if (p.ranking.empty()) return std::nullopt;
              return p.ranking;

@@ -263,15 +263,16 @@ void bind_scene(py::module_& m) {
             }
             if (table && (n < 1 || n > 33)) throw InputError("objects", {}, "a paper-table holds 1 to 33 objects, got " + std::to_string(n));
             if (!table && (n < 2 || n > 7)) throw InputError("objects", {}, "a paper-group holds 2 to 7 objects, got " + std::to_string(n));
-            if (layout != "rows" && layout != "scatter") {
-              throw InputError("layout", {}, "unknown layout \"" + layout + "\" (known: rows, scatter)");
+            const std::optional<experiments::ClusterLayout> parsed_layout = experiments::parse_cluster_layout(layout);
+            if (!parsed_layout) {
+              throw InputError("layout", {}, "unknown layout \"" + layout + "\" (known: " + experiments::cluster_layout_names() + ")");
             }
             if (clusters < 0 || clusters > n) {
               throw InputError("clusters", {}, "at most one cluster per object, got " + std::to_string(clusters));
             }
             experiments::PaperTableOptions options;
             options.objects = static_cast<std::size_t>(n);
-            options.layout = layout == "rows" ? experiments::ClusterLayout::rows : experiments::ClusterLayout::scatter;
+            options.layout = *parsed_layout;
             options.clusters = static_cast<std::size_t>(clusters);
             const model::ObjectLibrary& lib = library_or_builtin(library);
             py::gil_scoped_release release;
@@ -282,7 +283,7 @@ void bind_scene(py::module_& m) {
           py::arg("clusters") = 0, py::arg("library") = py::none(),
           "A scene of the paper's experiments, as `mog scene generate`: preset 'paper-table' (objects\n"
           "1-33 of the paper's set, default 33, in clusters on the picking cell's 0.7 x 0.5 m table,\n"
-          "sec. 7.4; layout 'rows' or 'scatter', clusters 0: one per 4.5 objects) or 'paper-group' (a\n"
+          "sec. 7.4; layout 'rows', 'scatter' or 'mixed', clusters 0: one per 4.5 objects) or 'paper-group' (a\n"
           "row of 2-7 objects, default 3, of the protocol of sec. 7.2). Deterministic for a seed.")
       .def("to_dict", [](const model::Scene& s) { return to_python(io::scene_to_json(s)); },
            "The normalised scene document (`mog scene validate`): itself a valid scene.")

@@ -179,7 +179,7 @@ std::vector<double> numbers_arg(const py::handle& value, const char* arg, const 
 
 physics::SuccessCriterion criterion_arg(const std::string& criterion) {
   const auto c = physics::parse_criterion(criterion);
-  if (!c) throw InputError("criterion", {}, "unknown criterion \"" + criterion + "\" (known: lift, gap, lift-frictionless)");
+  if (!c) throw InputError("criterion", {}, "unknown criterion \"" + criterion + "\" (known: " + physics::criterion_names() + ")");
   return *c;
 }
 

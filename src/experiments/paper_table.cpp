@@ -1,16 +1,31 @@
 #include "mog/experiments/paper_table.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
 #include "mog/experiments/protocol.hpp"
 #include "mog/geom/polygon_ops.hpp"
+#include "mog/model/enum_names.hpp"
 #include "mog/model/pose_noise.hpp"
 #include "mog/model/rng.hpp"
 
 namespace mog::experiments {
+
+namespace {
+
+constexpr std::array<model::EnumName<ClusterLayout>, 3> kLayoutNames{
+    {{ClusterLayout::rows, "rows"}, {ClusterLayout::scatter, "scatter"}, {ClusterLayout::mixed, "mixed"}}};
+
+}  // namespace
+
+std::string_view to_string(ClusterLayout layout) { return model::name_of(kLayoutNames, layout); }
+
+std::optional<ClusterLayout> parse_cluster_layout(std::string_view text) { return model::value_of(kLayoutNames, text); }
+
+std::string cluster_layout_names() { return model::names_of(kLayoutNames); }
 
 std::vector<const model::ObjectShape*> paper_table_shapes(const model::ObjectLibrary& library) {
   std::vector<const model::ObjectShape*> shapes;
@@ -72,6 +87,15 @@ model::Scene paper_table(const model::ObjectLibrary& library, std::uint64_t seed
   }
   std::vector<double> yaws(k);
   for (double& y : yaws) y = rng.uniform(-std::numbers::pi, std::numbers::pi);
+  // which clusters are rows (drawn only for mixed: the other layouts' draws stay as they were).
+  std::vector<bool> as_row(k, o.layout == ClusterLayout::rows);
+  if (o.layout == ClusterLayout::mixed) {
+    std::vector<std::size_t> order(k);
+    for (std::size_t c = 0; c < k; ++c) order[c] = c;
+    rng.shuffle(std::span<std::size_t>(order));
+    const auto rows = static_cast<std::size_t>(std::lround(o.row_share * static_cast<double>(k)));
+    for (std::size_t r = 0; r < std::min(rows, k); ++r) as_row[order[r]] = true;
+  }
 
   // rows: each object's offset along its cluster's row, from the spacing widths of the
   // objects before it in the row, the row centred on the cluster's centre.
@@ -97,7 +121,7 @@ model::Scene paper_table(const model::ObjectLibrary& library, std::uint64_t seed
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     const model::ObjectShape& shape = *shapes[i];
     bool done = false;
-    if (o.layout == ClusterLayout::rows) {
+    if (as_row[i % k]) {
       // in its row: along the row's axis (the objects' y), jittered across it.
       const double row_yaw = yaws[i % k];
       const geom::Pose2 row{centres[i % k].x, centres[i % k].y, row_yaw};

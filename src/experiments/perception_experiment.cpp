@@ -193,7 +193,7 @@ double percentile(std::vector<double> v, double q) {
 io::Json perception_experiment_options_to_json(const PerceptionExperimentOptions& o, const model::ObjectLibrary& library) {
   return {{"tables", o.tables},
           {"seed", o.seed},
-          {"table", {{"objects", o.table.objects}, {"layout", o.table.layout == ClusterLayout::rows ? "rows" : "scatter"}}},
+          {"table", {{"objects", o.table.objects}, {"layout", std::string(to_string(o.table.layout))}}},
           {"views", o.views == CameraViews::fixed ? "fixed" : "varied"},
           {"camera", io::rgbd_camera_options_to_json(o.camera)},
           {"expect", o.expect},

@@ -107,7 +107,8 @@ io::Json picking_experiment_options_to_json(const PickingExperimentOptions& o, c
   for (const pick::PickMode m : c.modes) modes.push_back(std::string(pick::to_string(m)));
   io::Json table = numbers_to_json(table_numbers(c.table));
   table["objects"] = c.table.objects;
-  table["layout"] = c.table.layout == ClusterLayout::rows ? "rows" : "scatter";
+  table["layout"] = std::string(to_string(c.table.layout));
+  if (c.table.layout == ClusterLayout::mixed) table["row_share"] = c.table.row_share;
   table["clusters"] = c.table.clusters;
   table["max_draws"] = c.table.max_draws;
   io::Json picking = numbers_to_json(picking_numbers(c.picking));
@@ -152,8 +153,10 @@ PickingExperimentOptions picking_experiment_options_from_json(const io::Json& j,
   o.table.clusters = read_size(table, "clusters", tp);
   o.table.max_draws = read_size(table, "max_draws", tp);
   const std::string layout = io::require_string(io::require_field(table, "layout", tp), path_key(tp, "layout"));
-  if (layout != "rows" && layout != "scatter") throw InputError({}, path_key(tp, "layout"), "unknown layout \"" + layout + "\"");
-  o.table.layout = layout == "rows" ? ClusterLayout::rows : ClusterLayout::scatter;
+  const std::optional<ClusterLayout> l = parse_cluster_layout(layout);
+  if (!l) throw InputError({}, path_key(tp, "layout"), "unknown layout \"" + layout + "\" (" + cluster_layout_names() + ")");
+  o.table.layout = *l;
+  if (const io::Json* v = io::optional_field(table, "row_share")) o.table.row_share = io::require_number(*v, path_key(tp, "row_share"));
 
   const std::string pp = path_key(path, "picking");
   const io::Json& picking = io::require_field(j, "picking", path);

@@ -139,7 +139,7 @@ PhysicsOptions physics_options_from_json(const Json& j, const std::string& path)
     const std::string at = path_key(path, key);
     if (key == "criterion") {
       const std::optional<physics::SuccessCriterion> c = physics::parse_criterion(require_string(value, at));
-      if (!c) throw InputError({}, at, "must be \"lift\", \"gap\" or \"lift-frictionless\", got " + brief(value));
+      if (!c) throw InputError({}, at, "must be one of " + physics::criterion_names() + ", got " + brief(value));
       o.criterion = *c;
     } else if (key == "planar_objects") {
       o.planar_objects = require_bool(value, at);

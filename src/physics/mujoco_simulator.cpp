@@ -1,6 +1,7 @@
 #include "mog/physics/mujoco_simulator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -9,6 +10,7 @@
 
 #include "mog/geom/antipodal.hpp"
 #include "mog/geom/polygon_ops.hpp"
+#include "mog/model/enum_names.hpp"
 #include "mujoco_world.hpp"
 
 namespace mog::physics {
@@ -22,20 +24,36 @@ std::string_view to_string(Verdict v) {
   return "unknown";
 }
 
-std::string_view to_string(SuccessCriterion c) {
-  switch (c) {
-    case SuccessCriterion::lift: return "lift";
-    case SuccessCriterion::gap: return "gap";
-    case SuccessCriterion::lift_frictionless: return "lift-frictionless";
-  }
-  return "unknown";
-}
+namespace {
 
-std::optional<SuccessCriterion> parse_criterion(std::string_view text) {
-  for (const auto c : {SuccessCriterion::lift, SuccessCriterion::gap, SuccessCriterion::lift_frictionless}) {
-    if (to_string(c) == text) return c;
+constexpr std::array<model::EnumName<SuccessCriterion>, 4> kCriterionNames{
+    {{SuccessCriterion::lift, "lift"},
+     {SuccessCriterion::gap, "gap"},
+     {SuccessCriterion::lift_frictionless, "lift-frictionless"},
+     {SuccessCriterion::lift_frictional, "lift-frictional"}}};
+
+constexpr std::array<model::EnumName<FrictionModel>, 2> kFrictionModelNames{
+    {{FrictionModel::frictionless, "frictionless"}, {FrictionModel::frictional, "frictional"}}};
+
+}  // namespace
+
+std::string_view to_string(SuccessCriterion c) { return model::name_of(kCriterionNames, c); }
+
+std::optional<SuccessCriterion> parse_criterion(std::string_view text) { return model::value_of(kCriterionNames, text); }
+
+std::string criterion_names() { return model::names_of(kCriterionNames); }
+
+std::string_view to_string(FrictionModel m) { return model::name_of(kFrictionModelNames, m); }
+
+std::optional<FrictionModel> parse_friction_model(std::string_view text) { return model::value_of(kFrictionModelNames, text); }
+
+PhysicsOptions with_friction_model(PhysicsOptions physics, FrictionModel model) {
+  if (model == FrictionModel::frictional) {
+    physics.criterion = SuccessCriterion::lift_frictional;
+    physics.object_friction = kFrictionEstimate;
+    physics.object_lift_friction = kFrictionEstimate;
   }
-  return std::nullopt;
+  return physics;
 }
 
 PhysicsOptions reference_physics_options() {
@@ -173,10 +191,11 @@ SimulationResult MujocoSimulator::simulate(const grasp::Grasp& g, std::span<cons
         }
         break;
       case SuccessCriterion::lift:
+      case SuccessCriterion::lift_frictional:  // as lift, with no line equilibrium required
         if (!escaped.empty()) {
           verdict = Verdict::failure;
           failure = Failure::of(FailureKind::escaped, escaped);
-        } else if (r.final_gap_m < r.h_fmin_m - o.line_tolerance_m) {
+        } else if (o.criterion == SuccessCriterion::lift && r.final_gap_m < r.h_fmin_m - o.line_tolerance_m) {
           verdict = Verdict::failure;
           failure = Failure::short_gap(FailureKind::not_in_line, r.final_gap_m, r.h_fmin_m);
         } else {

@@ -60,5 +60,22 @@ TEST(ConditionsExperiment, CountsAddUpAndHaveNoFalseNegatives) {
   EXPECT_EQ(j["by_objects"].size(), 2u);
 }
 
+TEST(ConditionsExperiment, TheConditionsStayNecessaryUnderTheFrictionalModel) {
+  // friction may hold a group that never lines up (criterion lift-frictional): it
+  // succeeds more often, and still never where a condition fails.
+  ConditionsExperimentOptions o;
+  o.run.object_counts = {3, 5};
+  o.run.combinations = 1;
+  o.run.scenes_per_combination = 2;
+  o.run.threads = 2;
+  const ConditionsExperimentResult frictionless = run_conditions_experiment(o, io::builtin_library());
+  o.run.physics = physics::with_friction_model(o.run.physics, physics::FrictionModel::frictional);
+  const ConditionsExperimentResult frictional = run_conditions_experiment(o, io::builtin_library());
+  EXPECT_EQ(frictional.overall.candidates, frictionless.overall.candidates);
+  EXPECT_GE(frictional.overall.successes, frictionless.overall.successes);
+  EXPECT_GT(frictional.overall.successes, 0u);
+  EXPECT_EQ(frictional.overall.false_negatives, 0u);
+}
+
 }  // namespace
 }  // namespace mog::experiments

@@ -4,6 +4,8 @@
 // possible" ("we clustered objects arbitrarily").
 
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -20,8 +22,20 @@ inline constexpr std::string_view kPaperTableOmittedShape = "red_hex_large";
 /// How the objects of a cluster lie. scatter: at random around the cluster's centre, yaws
 /// near the cluster's. rows: side by side along a line through the centre, as the rows
 /// of the protocol of sec. 7.2 (1 mm gaps plus the objects' spacing widths, jittered
-/// across the row, yaws within the protocol's +- pi/10 of the row's).
-enum class ClusterLayout : std::uint8_t { scatter, rows };
+/// across the row, yaws within the protocol's +- pi/10 of the row's). mixed: a share of
+/// the clusters (PaperTableOptions::row_share) rows, the others scattered: the layout
+/// calibrated to the paper's own tables (docs/picking.md, "Tables like the paper's").
+enum class ClusterLayout : std::uint8_t { scatter, rows, mixed };
+
+/// "scatter", "rows", "mixed".
+std::string_view to_string(ClusterLayout layout);
+std::optional<ClusterLayout> parse_cluster_layout(std::string_view text);
+/// Every layout's name, ", " between them.
+std::string cluster_layout_names();
+
+/// The mixed layout's share of row clusters, calibrated so that the multi-object system
+/// plans groups of 1-6 objects about as often as the paper's robot did (docs/picking.md).
+inline constexpr double kPaperRowShare = 0.4;
 
 /// How a table is laid out. Lengths in m, world (table) frame centred on the table.
 struct PaperTableOptions {
@@ -38,6 +52,8 @@ struct PaperTableOptions {
   /// (rad); pi: every yaw uniform.
   double yaw_spread_rad = 0.3141592653589793;
   double min_gap_m = 0.001;            ///< objects at least this far apart (the protocol's 1 mm)
+  /// mixed: round(row_share x clusters) clusters, drawn at random, are rows.
+  double row_share = kPaperRowShare;
   std::size_t max_draws = 2000;        ///< draws per object before it tries another cluster
 };
 

@@ -46,11 +46,19 @@ enum class SuccessCriterion : std::uint8_t {
   /// row are then held by 2 x object_friction x force at most, so the verdict mostly
   /// measures object mass. For comparison only.
   lift_frictionless,
+  /// Friction-aware grasps (docs/design.md, "Frictional grasps"): close with friction
+  /// between objects (object_friction, an estimate of the table's), with no line
+  /// equilibrium required, then lift with object_lift_friction; every group object must
+  /// stay between the jaws and rise with the gripper. Friction may hold a group that never
+  /// lines up.
+  lift_frictional,
 };
 
 std::string_view to_string(SuccessCriterion c);
-/// "lift", "gap", "lift-frictionless".
+/// "lift", "gap", "lift-frictionless", "lift-frictional".
 std::optional<SuccessCriterion> parse_criterion(std::string_view text);
+/// Every criterion's name, ", " between them.
+std::string criterion_names();
 
 /// Physics parameters. Units on every field; defaults are documented in docs/physics.md.
 struct PhysicsOptions {
@@ -138,6 +146,21 @@ struct PhysicsOptions {
   double line_stop_window_s = 0.01;
   double line_stop_margin_m = 1e-3;
 };
+
+/// The planner's model of friction between objects: frictionless (the paper's, and the
+/// default) or frictional (criterion lift_frictional with kFrictionEstimate).
+enum class FrictionModel : std::uint8_t { frictionless, frictional };
+std::string_view to_string(FrictionModel m);
+std::optional<FrictionModel> parse_friction_model(std::string_view text);
+
+/// The frictional model's friction between objects: the low end of plastic on plastic
+/// (0.2-0.4), so that a grasp it accepts holds with less friction than a table of
+/// plastic objects has; the plant's own value stays unknown to the planner.
+inline constexpr double kFrictionEstimate = 0.2;
+
+/// `physics` with the friction model: frictional sets criterion lift_frictional and both
+/// object frictions to kFrictionEstimate; frictionless changes nothing.
+PhysicsOptions with_friction_model(PhysicsOptions physics, FrictionModel model);
 
 /// Wall thickness of a hollow object (PhysicsOptions::hollow_objects), m.
 inline constexpr double kHollowWall = 1e-3;
