@@ -77,6 +77,8 @@ std::vector<float> random_features(model::Rng& rng, const Trees& trees, std::siz
 
 // the flattened forest's sum against the walk, bit for bit, on many feature vectors;
 // and its sums of runs of 1 to 19 vectors (whole and partial blocks) against the walk.
+// Depths 1-5 exercise the AVX2 walk of sums() on processors with AVX2, the others (and
+// every depth elsewhere) the portable one.
 void expect_same_sums(const Trees& trees, std::size_t features, std::uint64_t seed) {
   const FlatForest forest(trees);
   model::Rng rng(seed);
@@ -158,6 +160,14 @@ TEST(FlatForest, TheBuiltInModelMarginIsTheWalk) {
     for (std::size_t i = 0; i < kFeatureCount; ++i) f[i] = static_cast<double>(x[i]);
     ASSERT_EQ(model.margin(f), walk(trees, x, model.base_margin())) << "vector " << k;
   }
+}
+
+// sums() of the built-in model (depth 4, 14 features: the AVX2 walk where the processor
+// has it) against the walk, on runs of 1 to 19 vectors.
+TEST(FlatForest, TheBuiltInModelSumsRunsAsTheWalk) {
+  const SuccessModel& model = builtin_success_model();
+  const Trees trees(model.trees().begin(), model.trees().end());
+  expect_same_sums(trees, kFeatureCount, 15);
 }
 
 TEST(FlatForest, TheModelPredictsManyCandidatesAsEachAlone) {

@@ -42,7 +42,9 @@ class FlatForest {
   [[nodiscard]] double sum(std::span<const float> x, double start) const;
   /// sum(vector j, start) into out[j] for out.size() feature vectors, `x` holding them one
   /// after the other (`stride` floats each); bit-identical to sum(), faster per vector
-  /// (the walks of several vectors overlap).
+  /// (the walks of several vectors overlap). On x86-64 processors with AVX2, complete
+  /// trees of depth 1-5 on at most 32 features are evaluated for 8 vectors at once in
+  /// vector registers: every split compared, each vector's path then picked out by blends.
   void sums(std::span<const float> x, std::size_t stride, double start, std::span<double> out) const;
 
   /// Splits on the longest root-to-leaf path of any tree (0: every tree is a leaf).
