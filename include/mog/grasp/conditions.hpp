@@ -75,13 +75,12 @@ class GraspEvaluator {
     geom::Vec2 center_W;
     double radius;
   };
-  // the object's vertices in the grasp frame (s along the axis, t across it).
-  std::size_t to_grasp_frame(const Body& b, geom::Vec2 c, geom::Vec2 axis, geom::Vec2* out) const;
   bool jaw_overlaps(const Body& b, geom::Vec2 c, geom::Vec2 axis) const;
 
   const model::Scene* scene_;
   std::vector<std::size_t> group_;
   std::vector<Body> bodies_;  // one per scene object
+  std::vector<std::size_t> others_;  // the scene objects not in the group
   double h_fmin_ = 0.0;
 };
 
