@@ -205,29 +205,34 @@ void intersect_convex(std::span<const Vec2> subject, std::span<const Vec2> clip,
   out.count = 0;
   if (is_empty_ring(subject) || is_empty_ring(clip)) return;
   assert(subject.size() + clip.size() <= kMaxClipVertices);
-  std::array<Vec2, kMaxClipVertices> scratch;
-  // ping-pong between `out` and `scratch`, ending in `out`.
+  VertexStorage<kMaxClipVertices> scratch;
+  std::array<double, kMaxClipVertices> side;  // of each vertex: cross(e, p - c0)
+  // ping-pong between `out` and `scratch`; an edge that keeps every vertex leaves the
+  // ring where it is.
   Vec2* src = scratch.data();
   Vec2* dst = out.points.data();
   std::size_t n = subject.size();
   const std::size_t m = clip.size();
-  // edge j (from 1) writes into `out` when j is odd; start so that edge m does.
-  if (m % 2 == 0) std::swap(src, dst);
   std::copy(subject.begin(), subject.end(), src);
   for (std::size_t j = 0; j < m; ++j) {
     const Vec2 c0 = clip[j];
-    const Vec2 e = clip[(j + 1) % m] - c0;
+    const Vec2 e = clip[j + 1 == m ? 0 : j + 1] - c0;
+    bool all_in = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      side[i] = cross(e, src[i] - c0);
+      all_in = all_in && side[i] >= 0.0;
+    }
+    if (all_in) continue;  // every vertex kept, no edge crossing: the ring unchanged
     std::size_t k = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const Vec2 p = src[i];
-      const Vec2 q = src[(i + 1) % n];
-      const double dp = cross(e, p - c0);
-      const double dq = cross(e, q - c0);
-      if (dp >= 0.0) dst[k++] = p;
+      const std::size_t next = i + 1 == n ? 0 : i + 1;
+      const double dp = side[i];
+      const double dq = side[next];
+      if (dp >= 0.0) dst[k++] = src[i];
       // strict signs: a vertex on the line is kept once, never duplicated.
       if ((dp > 0.0 && dq < 0.0) || (dp < 0.0 && dq > 0.0)) {
         const double t = dp / (dp - dq);
-        dst[k++] = p + t * (q - p);
+        dst[k++] = src[i] + t * (src[next] - src[i]);
       }
     }
     n = k;
@@ -237,7 +242,6 @@ void intersect_convex(std::span<const Vec2> subject, std::span<const Vec2> clip,
       break;
     }
   }
-  // the result is in `src`, which is `out` unless the loop stopped early.
   if (src != out.points.data()) std::copy(src, src + n, out.points.data());
   out.count = n;
 }

@@ -204,7 +204,7 @@ bool GraspEvaluator::jaw_overlaps(const Body& b, Vec2 c, Vec2 axis) const {
   const Jaws jaws(scene_->gripper());
   const Vec2 d = b.center_W - c;
   if (!jaws.may_overlap(geom::dot(d, axis), geom::dot(d, geom::perp(axis)), b.radius)) return false;
-  std::array<Vec2, geom::kMaxPolygonVertices> local;
+  geom::VertexStorage<geom::kMaxPolygonVertices> local;
   Ring ring{local.data(), 0, {}};
   to_grasp_frame(b.vertices_W, c, axis, ring);
   return jaws.overlapped_by(ring);
@@ -220,8 +220,8 @@ ConditionResult GraspEvaluator::evaluate(const Grasp& g, std::span<double> areas
   double s_max = -kInf;  // extent of the union of the o_i along the axis
   double s_min = kInf;
   bool all_reach = true;
-  std::array<Vec2, geom::kMaxClipVertices> a;
-  std::array<Vec2, geom::kMaxClipVertices> b;
+  geom::VertexStorage<geom::kMaxClipVertices> a;  // the object in the grasp frame, then its part in S
+  geom::VertexStorage<geom::kMaxClipVertices> b;
   // the group's objects: each put into the grasp frame once, for the collision check
   // (until one collides) and for its part in S.
   for (std::size_t k = 0; k < group_.size(); ++k) {

@@ -1,6 +1,8 @@
 #include "mog/geom/polygon_ops.hpp"
 
 #include <random>
+#include <span>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -109,6 +111,54 @@ TEST(PolygonOpsOracle, AgreesWithBoostGeometryOnRandomPairs) {
   // both outcomes must be well represented for the check to mean anything.
   EXPECT_GT(overlapping, 1000);
   EXPECT_GT(disjoint, 1000);
+}
+
+// Sutherland-Hodgman written out: the subject cut by each clip edge in turn, every edge
+// a full pass (also those that keep every vertex), wrapping around by the remainder.
+std::vector<Vec2> clipped_by_each_edge(std::vector<Vec2> ring, std::span<const Vec2> clip) {
+  for (std::size_t j = 0; j < clip.size() && ring.size() >= 3; ++j) {
+    const Vec2 c0 = clip[j];
+    const Vec2 e = clip[(j + 1) % clip.size()] - c0;
+    std::vector<Vec2> next;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Vec2 p = ring[i];
+      const Vec2 q = ring[(i + 1) % ring.size()];
+      const double dp = cross(e, p - c0);
+      const double dq = cross(e, q - c0);
+      if (dp >= 0.0) next.push_back(p);
+      if ((dp > 0.0 && dq < 0.0) || (dp < 0.0 && dq > 0.0)) next.push_back(p + (dp / (dp - dq)) * (q - p));
+    }
+    ring = std::move(next);
+  }
+  if (ring.size() < 3) ring.clear();
+  return ring;
+}
+
+// intersect_convex against the written-out clip, vertex for vertex and bit for bit, on
+// overlapping, nested and disjoint random pairs.
+TEST(PolygonOpsOracle, IntersectConvexIsTheEdgeByEdgeClip) {
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> offset(-0.04, 0.04);
+  std::uniform_real_distribution<double> size(0.003, 0.05);
+  int nested = 0;
+  for (int trial = 0; trial < 5000; ++trial) {
+    const ConvexPolygon a = test::random_convex(rng, {0, 0}, size(rng));
+    const ConvexPolygon b = test::random_convex(rng, {offset(rng), offset(rng)}, size(rng));
+    for (const auto& [subject, clip] : {std::pair{&a, &b}, std::pair{&b, &a}}) {
+      ClipBuffer out;
+      intersect_convex(subject->vertices(), clip->vertices(), out);
+      const std::vector<Vec2> expected =
+          clipped_by_each_edge({subject->vertices().begin(), subject->vertices().end()}, clip->vertices());
+      ASSERT_EQ(out.count, expected.size()) << trial;
+      for (std::size_t i = 0; i < expected.size(); ++i) {
+        ASSERT_EQ(out.points[i].x, expected[i].x) << trial << "," << i;
+        ASSERT_EQ(out.points[i].y, expected[i].y) << trial << "," << i;
+      }
+      nested += out.count == subject->vertices().size() && intersection_area(subject->vertices(), clip->vertices()) ==
+                                                                subject->area() ? 1 : 0;
+    }
+  }
+  EXPECT_GT(nested, 100);
 }
 
 TEST(PolygonOpsOracle, AreaAndCentroidAgreeWithBoost) {

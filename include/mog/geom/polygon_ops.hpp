@@ -7,6 +7,8 @@
 // those returning a std::vector.
 
 #include <array>
+#include <cstddef>
+#include <new>
 #include <span>
 #include <vector>
 
@@ -63,9 +65,27 @@ double distance(std::span<const Vec2> a, std::span<const Vec2> b);
 /// Euclidean distance (m) from a point to a convex polygon; 0 inside or on it.
 double distance(std::span<const Vec2> ring, Vec2 p);
 
-/// A fixed-capacity ring for clipping results: no allocation.
+/// Room for N vertices that construction leaves uninitialised (an array of Vec2 would be
+/// zeroed each time: 2 KB for a clip's kMaxClipVertices): scratch space of hot loops.
+/// Reading a vertex before writing it is an error. Trivially copyable.
+template <std::size_t N>
+class VertexStorage {
+ public:
+  VertexStorage() {}  // NOLINT: deliberately not `= default`, which would zero the bytes on value-initialisation
+  [[nodiscard]] Vec2* data() { return std::launder(reinterpret_cast<Vec2*>(bytes_)); }
+  [[nodiscard]] const Vec2* data() const { return std::launder(reinterpret_cast<const Vec2*>(bytes_)); }
+  Vec2& operator[](std::size_t i) { return data()[i]; }
+  const Vec2& operator[](std::size_t i) const { return data()[i]; }
+
+ private:
+  // an array of std::byte implicitly creates the Vec2 objects written into it.
+  alignas(Vec2) std::byte bytes_[N * sizeof(Vec2)];
+};
+
+/// A fixed-capacity ring for clipping results: no allocation; points past `count` are
+/// uninitialised.
 struct ClipBuffer {
-  std::array<Vec2, kMaxClipVertices> points{};
+  VertexStorage<kMaxClipVertices> points;
   std::size_t count = 0;
   [[nodiscard]] std::span<const Vec2> ring() const { return {points.data(), count}; }
 };
