@@ -44,19 +44,23 @@ CandidateFeatures FeatureExtractor::features(const CandidateSet& set, const Cand
 void FeatureExtractor::features(const CandidateSet& set, std::span<const Candidate* const> candidates,
                                 std::span<CandidateFeatures> out) const {
   assert(out.size() == candidates.size());
-  // turn_max by orientation: candidates share a few (N_theta).
-  std::vector<std::pair<double, double>> turns;
+  // what depends on the orientation alone, once for each: candidates share a few (N_theta).
+  std::vector<Orientation> seen;
   for (std::size_t j = 0; j < candidates.size(); ++j) {
     const Candidate& c = *candidates[j];
-    auto known = std::find_if(turns.begin(), turns.end(), [&](const auto& t) { return t.first == c.grasp.theta; });
-    if (known == turns.end()) known = turns.insert(turns.end(), {c.grasp.theta, turn_max(c.grasp.theta)});
-    out[j] = features(c.grasp, c.conditions, set.areas(c), known->second);
+    auto known = std::find_if(seen.begin(), seen.end(), [&](const Orientation& o) { return o.theta == c.grasp.theta; });
+    if (known == seen.end()) known = seen.insert(seen.end(), orientation(c.grasp.theta));
+    out[j] = features(c.grasp, c.conditions, set.areas(c), *known);
   }
 }
 
 CandidateFeatures FeatureExtractor::features(const Grasp& grasp, const ConditionResult& r,
                                              std::span<const double> areas) const {
-  return features(grasp, r, areas, turn_max(grasp.theta));
+  return features(grasp, r, areas, orientation(grasp.theta));
+}
+
+FeatureExtractor::Orientation FeatureExtractor::orientation(double theta) const {
+  return {theta, geom::unit_from_angle(theta), turn_max(theta)};
 }
 
 double FeatureExtractor::turn_max(double theta) const {
@@ -70,10 +74,18 @@ double FeatureExtractor::turn_max(double theta) const {
 }
 
 CandidateFeatures FeatureExtractor::features(const Grasp& grasp, const ConditionResult& r,
-                                             std::span<const double> areas, double turn_max) const {
+                                             std::span<const double> areas, const Orientation& o) const {
   const model::Scene& scene = ev_->scene();
   const model::Gripper& gr = scene.gripper();
-  const GraspGeometry g = grasp_geometry(grasp, gr);
+  // S and the grasp frame as grasp_geometry() makes them (its jaws are not needed here).
+  struct {
+    geom::Vec2 center, axis, across;
+    Quad region;
+  } g;
+  g.center = {grasp.x, grasp.y};
+  g.axis = o.axis;
+  g.across = geom::perp(g.axis);
+  g.region = oriented_rectangle(g.center, g.axis, 0.5 * gr.opening_m, 0.5 * gr.plate_length_m);
   const std::span<const std::size_t> group = ev_->group();
   double min_share = kInf, min_area = kInf, centroid_margin = kInf, across_min = kInf, along_min = kInf;
   geom::ClipBuffer o_i;
@@ -115,7 +127,7 @@ CandidateFeatures FeatureExtractor::features(const Grasp& grasp, const Condition
           h_fmin,
           std::min(r.b_left, r.b_right),
           std::max(r.b_left, r.b_right),
-          turn_max};
+          o.turn_max};
 }
 
 }  // namespace mog::grasp

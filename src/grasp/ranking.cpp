@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <numeric>
 #include <vector>
 
 #include "mog/grasp/landing_risk.hpp"
@@ -62,13 +61,17 @@ void rank_candidates(const GraspEvaluator& ev, CandidateSet& set, const RankingO
   };
   // equal keys keep the A_T order; the candidates not predicted keep theirs, last. The
   // keys and their order first (by key, then place: a total order), then each candidate
-  // copied once.
+  // copied once. The candidates not predicted (key -1) are in that order already: only
+  // the predicted ones are sorted, then both runs merged.
   std::vector<double> keys(set.ranked.size());
   std::transform(set.ranked.begin(), set.ranked.end(), keys.begin(), key);
+  std::vector<std::uint32_t> scored;
+  std::vector<std::uint32_t> rest;
+  for (std::uint32_t i = 0; i < keys.size(); ++i) (set.ranked[i].predicted_success ? scored : rest).push_back(i);
+  const auto before = [&](std::uint32_t a, std::uint32_t b) { return keys[a] != keys[b] ? keys[a] > keys[b] : a < b; };
+  std::sort(scored.begin(), scored.end(), before);
   std::vector<std::uint32_t> order(set.ranked.size());
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(),
-            [&](std::uint32_t a, std::uint32_t b) { return keys[a] != keys[b] ? keys[a] > keys[b] : a < b; });
+  std::merge(scored.begin(), scored.end(), rest.begin(), rest.end(), order.begin(), before);
   std::vector<Candidate> sorted;
   sorted.reserve(order.size());
   for (const std::uint32_t i : order) sorted.push_back(set.ranked[i]);

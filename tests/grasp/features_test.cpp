@@ -1,8 +1,12 @@
 #include "mog/grasp/features.hpp"
 
+#include <algorithm>
 #include <numbers>
+#include <vector>
 
 #include <gtest/gtest.h>
+
+#include "mog/geom/polygon_ops.hpp"
 
 namespace mog::grasp {
 namespace {
@@ -84,6 +88,41 @@ TEST_F(Features, ManyAtOnceAreEachAlone) {
   std::vector<CandidateFeatures> many(all.size());
   fx.features(set, all, many);
   for (std::size_t j = 0; j < all.size(); ++j) EXPECT_EQ(many[j], fx.features(set, *all[j])) << j;
+}
+
+// the features that look at the objects' parts in S against those parts computed from
+// grasp_geometry()'s S in the world frame, bit for bit, with many candidates partly in S.
+TEST_F(Features, PartsInSAreThoseOfTheGraspGeometry) {
+  const CandidateSet set = generate_candidates(ev_, {.num_positions = 70, .num_orientations = 9});
+  const FeatureExtractor fx(ev_);
+  const model::Gripper& gr = scene_.gripper();
+  int partial = 0;
+  for (const Candidate& c : set.ranked) {
+    const CandidateFeatures f = fx.features(set, c);
+    const GraspGeometry g = grasp_geometry(c.grasp, gr);
+    double centroid_margin = 1e9, across = 1e9, along = 1e9;
+    for (const std::size_t i : ev_.group()) {
+      const geom::ConvexPolygon& fp = scene_.object(i).footprint();
+      centroid_margin = std::min(centroid_margin, 0.5 * gr.plate_length_m - std::abs(geom::dot(fp.centroid() - g.center, g.across)));
+      geom::ClipBuffer part;
+      geom::intersect_convex(fp.vertices(), ring(g.region), part);
+      std::vector<double> t, s, whole;
+      for (const geom::Vec2& p : part.ring()) {
+        t.push_back(geom::dot(p - g.center, g.across));
+        s.push_back(geom::dot(p - g.center, g.axis));
+      }
+      for (const geom::Vec2& p : fp.vertices()) whole.push_back(geom::dot(p - g.center, g.axis));
+      const auto extent = [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()) - *std::min_element(v.begin(), v.end()); };
+      const bool in_s = part.count >= 3;
+      partial += in_s && part.count != fp.vertices().size() ? 1 : 0;
+      across = std::min(across, in_s ? extent(t) / gr.plate_length_m : 0.0);
+      along = std::min(along, in_s ? extent(s) / extent(whole) : 0.0);
+    }
+    EXPECT_EQ(f[at("centroid_margin")], centroid_margin) << c.index;
+    EXPECT_EQ(f[at("across_extent_min")], across) << c.index;
+    EXPECT_EQ(f[at("along_fraction_min")], along) << c.index;
+  }
+  EXPECT_GT(partial, 100);
 }
 
 }  // namespace

@@ -56,10 +56,17 @@ class FeatureExtractor {
   [[nodiscard]] CandidateFeatures features(const Grasp& g, const ConditionResult& r, std::span<const double> areas) const;
 
  private:
+  // what the features of grasps at one orientation share.
+  struct Orientation {
+    double theta;      // rad
+    geom::Vec2 axis;   // the unit closing axis
+    double turn_max;   // the feature
+  };
+  [[nodiscard]] Orientation orientation(double theta) const;
   // the feature turn_max of a grasp at orientation theta (rad).
   [[nodiscard]] double turn_max(double theta) const;
   [[nodiscard]] CandidateFeatures features(const Grasp& g, const ConditionResult& r, std::span<const double> areas,
-                                           double turn_max) const;
+                                           const Orientation& o) const;
 
   const GraspEvaluator* ev_;
   std::vector<double> areas_;                      // per group object, m^2
