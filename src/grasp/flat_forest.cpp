@@ -91,8 +91,8 @@ __attribute__((target("avx2"))) void complete_sums_avx2(const auto* splits, cons
     __m256 yes[kSplits];  // all ones in the lanes that go yes at the split
 #pragma GCC unroll 32
     for (std::size_t s = 0; s < kSplits; ++s) {
-      yes[s] = _mm256_cmp_ps(_mm256_load_ps(xt + 8 * splits[s].feature), _mm256_set1_ps(splits[s].threshold),
-                             _CMP_LT_OQ);
+      // threshold > x, ordered: x < threshold, false for NaN (the order lets x be a memory operand).
+      yes[s] = _mm256_cmp_ps(_mm256_set1_ps(splits[s].threshold), _mm256_load_ps(xt + splits[s].lanes), _CMP_GT_OQ);
     }
     // went[l]: the lane's decision at level l (all ones: yes).
     __m256 went[kDepth];
@@ -177,7 +177,7 @@ FlatForest::FlatForest(std::span<const std::vector<TreeNode>> trees) : trees_(tr
   complete_ = depth_ <= kMaxCompleteDepth;
   if (complete_) {
     const std::size_t n_splits = (std::size_t{1} << depth_) - 1;
-    splits_.assign(trees_ * n_splits, Split{0.0f, 0});
+    splits_.assign(trees_ * n_splits, Split{0.0f, 0, 0});
     leaves_.assign(trees_ * (n_splits + 1), 0.0f);
     for (std::size_t k = 0; k < trees_; ++k) {
       const std::vector<TreeNode>& t = trees[k];
@@ -192,7 +192,7 @@ FlatForest::FlatForest(std::span<const std::vector<TreeNode>> trees) : trees_(tr
           node_of[2 * slot + 1] = node_of[2 * slot + 2] = node_of[slot];
         } else {
           assert(n.feature >= 0 && n.feature < 256);
-          splits[slot] = {n.threshold, static_cast<std::uint32_t>(n.feature)};
+          splits[slot] = {n.threshold, static_cast<std::uint16_t>(n.feature), static_cast<std::uint16_t>(8 * n.feature)};
           node_of[2 * slot + 1] = n.yes;
           node_of[2 * slot + 2] = n.no;
         }

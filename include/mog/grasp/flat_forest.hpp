@@ -55,7 +55,8 @@ class FlatForest {
  private:
   struct Split {
     float threshold;
-    std::uint32_t feature;
+    std::uint16_t feature;
+    std::uint16_t lanes;  // 8 * feature: where the AVX2 walk finds the feature's 8 values
   };
   struct Linked {
     float threshold;
