@@ -71,62 +71,88 @@ constexpr int kMaxAvx2Depth = 5;
 constexpr std::size_t kMaxAvx2Features = 32;
 using Avx2Depths = std::integer_sequence<int, 1, 2, 3, 4, 5>;
 
-// Complete trees of depth D (1 <= D <= kMaxAvx2Depth) for 8 feature vectors at once, one
-// in each lane of AVX2 registers, `xt` holding them feature by feature (8 floats per
-// feature). Every split of a tree is compared in all lanes (the trees are shallow: 2^D - 1
-// compares instead of D dependent steps), then each lane's path picked out of those
+// Complete trees of depth D (1 <= D <= kMaxAvx2Depth) for 8 B feature vectors at once:
+// B blocks of 8, one vector in each lane of AVX2 registers, block b's at xt + b *
+// kAvx2Block, feature by feature (8 floats per feature). Every split of a tree is
+// compared in all lanes (the trees are shallow: 2^D - 1 compares instead of D dependent
+// steps; the blocks share each split's loads), then each lane's path picked out of those
 // comparisons level by level: at level l, the 2^l comparisons of the level narrowed down
-// by the lane's earlier decisions (the deepest first), with blends. A lane goes yes where
+// by the lane's decisions at levels 0 ... l-1, with blends. A lane goes yes where
 // x < threshold (ordered: NaN goes no, as in the walk), reaches the leaf the walk reaches
 // and adds it as a double in tree order, so every sum is the walk's, bit for bit.
-template <int D>
+constexpr std::size_t kAvx2Block = 8 * kMaxAvx2Features;
+
+template <std::size_t B>
+struct Lanes {
+  __m256 v[B];
+};
+
+#define MOG_AVX2_INLINE __attribute__((target("avx2"), always_inline)) inline
+#define MOG_AVX2_LAMBDA __attribute__((target("avx2"), always_inline))
+
+// the lanes that go yes at `split`, in each block.
+template <std::size_t B>
+MOG_AVX2_INLINE Lanes<B> goes_yes(const auto& split, const float* xt) {
+  const __m256 threshold = _mm256_set1_ps(split.threshold);
+  Lanes<B> r;
+  for (std::size_t b = 0; b < B; ++b) {
+    // threshold > x, ordered: x < threshold, false for NaN (the order lets x be a memory operand).
+    r.v[b] = _mm256_cmp_ps(threshold, _mm256_load_ps(xt + b * kAvx2Block + split.lanes), _CMP_GT_OQ);
+  }
+  return r;
+}
+
+// of the 2^H slots from `first` at level L (each lane reaches one of them by its decisions
+// went[L-H] ... went[L-1]), the one each lane reaches, in `from` (yes or the leaf values):
+// the slots' halves are where went[L-H] goes yes and no. Depth first, so that few
+// registers are live.
+template <std::size_t H, std::size_t L, std::size_t B>
+MOG_AVX2_INLINE Lanes<B> narrow(const auto& from, std::size_t first, const Lanes<B>* went) {
+  if constexpr (H == 0) {
+    return from(first);
+  } else {
+    const Lanes<B> yes = narrow<H - 1, L>(from, first, went);
+    const Lanes<B> no = narrow<H - 1, L>(from, first + (std::size_t{1} << (H - 1)), went);
+    Lanes<B> r;
+    for (std::size_t b = 0; b < B; ++b) r.v[b] = _mm256_blendv_ps(no.v[b], yes.v[b], went[L - H].v[b]);
+    return r;
+  }
+}
+
+// went[l] for l = 1 ... D-1: the comparison at the slot of level l each lane reaches.
+template <std::size_t D, std::size_t B, std::size_t... L>
+MOG_AVX2_INLINE void decide(const auto* splits, const float* xt, [[maybe_unused]] Lanes<B>* went,
+                            std::index_sequence<L...>) {
+  [[maybe_unused]] const auto compare = [&](std::size_t slot) MOG_AVX2_LAMBDA { return goes_yes<B>(splits[slot], xt); };
+  ((went[L + 1] = narrow<L + 1, L + 1>(compare, (std::size_t{2} << L) - 1, went)), ...);
+}
+
+template <int D, std::size_t B>
 __attribute__((target("avx2"))) void complete_sums_avx2(const auto* splits, const float* leaves, std::size_t trees,
-                                                        const float* xt, std::array<double, 8>& sums) {
-  constexpr std::size_t kSplits = (std::size_t{1} << D) - 1;
-  constexpr std::size_t kLeaves = kSplits + 1;
+                                                        const float* xt, std::array<double, 8 * B>& sums) {
   constexpr auto kDepth = static_cast<std::size_t>(D);
-  __m256d lo = _mm256_loadu_pd(sums.data());
-  __m256d hi = _mm256_loadu_pd(sums.data() + 4);
+  constexpr std::size_t kSplits = (std::size_t{1} << kDepth) - 1;
+  constexpr std::size_t kLeaves = kSplits + 1;
+  // leaves in groups of 8, looked up by a leaf index's low 3 bits (vpermps); the group by
+  // the decisions at levels 0 ... kGroupLevels-1.
+  constexpr std::size_t kGroupLevels = kDepth > 3 ? kDepth - 3 : 0;
+  __m256d sum[2 * B];
+  for (std::size_t b = 0; b < 2 * B; ++b) sum[b] = _mm256_loadu_pd(sums.data() + 4 * b);
   for (std::size_t k = 0; k < trees; ++k) {
-    __m256 yes[kSplits];  // all ones in the lanes that go yes at the split
-#pragma GCC unroll 32
-    for (std::size_t s = 0; s < kSplits; ++s) {
-      // threshold > x, ordered: x < threshold, false for NaN (the order lets x be a memory operand).
-      yes[s] = _mm256_cmp_ps(_mm256_set1_ps(splits[s].threshold), _mm256_load_ps(xt + splits[s].lanes), _CMP_GT_OQ);
-    }
-    // went[l]: the lane's decision at level l (all ones: yes).
-    __m256 went[kDepth];
-    went[0] = yes[0];
-#pragma GCC unroll 8
-    for (std::size_t l = 1; l < kDepth; ++l) {
-      // the level's comparisons, slots 2^l - 1 ... 2^(l+1) - 2, narrowed by levels l-1 ... 0:
-      // of each pair (a yes child, then its no sibling) the one the decision picks.
-      __m256 level[kLeaves / 2];
-      const std::size_t first = (std::size_t{1} << l) - 1;
-      std::size_t n = std::size_t{1} << l;
-#pragma GCC unroll 16
-      for (std::size_t i = 0; i < n; ++i) level[i] = yes[first + i];
-#pragma GCC unroll 8
-      for (std::size_t u = 1; u <= l; ++u) {
-        const std::size_t up = l - u;
-        n /= 2;
-#pragma GCC unroll 16
-        for (std::size_t i = 0; i < n; ++i) level[i] = _mm256_blendv_ps(level[2 * i + 1], level[2 * i], went[up]);
+    Lanes<B> went[kDepth];  // the lane's decision at each level (all ones: yes)
+    went[0] = goes_yes<B>(splits[0], xt);
+    decide<kDepth>(splits, xt, went, std::make_index_sequence<kDepth - 1>{});
+    // the leaf index: bit D-1-l is 1 where the lane went no at level l.
+    Lanes<B> index;
+    for (std::size_t b = 0; b < B; ++b) {
+      __m256i i = _mm256_setzero_si256();
+      for (std::size_t l = 0; l < kDepth; ++l) {
+        const __m256i bit = _mm256_set1_epi32(1 << (kDepth - 1 - l));
+        i = _mm256_or_si256(i, _mm256_andnot_si256(_mm256_castps_si256(went[l].v[b]), bit));
       }
-      went[l] = level[0];
+      index.v[b] = _mm256_castsi256_ps(i);
     }
-    // the leaf: its index's bit D-1-l is 1 where the lane went no at level l. Leaves in
-    // groups of 8 looked up by the low 3 bits (vpermps), the group picked by the others.
-    __m256i index = _mm256_setzero_si256();
-#pragma GCC unroll 8
-    for (std::size_t l = 0; l < kDepth; ++l) {
-      const __m256i bit = _mm256_set1_epi32(1 << (D - 1 - static_cast<int>(l)));
-      index = _mm256_or_si256(index, _mm256_andnot_si256(_mm256_castps_si256(went[l]), bit));
-    }
-    constexpr std::size_t kGroups = (kLeaves + 7) / 8;
-    __m256 group[kGroups];
-#pragma GCC unroll 8
-    for (std::size_t g = 0; g < kGroups; ++g) {
+    const auto group = [&](std::size_t g) MOG_AVX2_LAMBDA {
       __m256 table;
       if constexpr (kLeaves >= 8) {
         table = _mm256_loadu_ps(leaves + 8 * g);
@@ -135,24 +161,19 @@ __attribute__((target("avx2"))) void complete_sums_avx2(const auto* splits, cons
         std::copy(leaves, leaves + kLeaves, padded.begin());
         table = _mm256_loadu_ps(padded.data());
       }
-      group[g] = _mm256_permutevar8x32_ps(table, index);
+      Lanes<B> r;
+      for (std::size_t b = 0; b < B; ++b) r.v[b] = _mm256_permutevar8x32_ps(table, _mm256_castps_si256(index.v[b]));
+      return r;
+    };
+    const Lanes<B> leaf = narrow<kGroupLevels, kGroupLevels>(group, 0, went);
+    for (std::size_t b = 0; b < B; ++b) {
+      sum[2 * b] = _mm256_add_pd(sum[2 * b], _mm256_cvtps_pd(_mm256_castps256_ps128(leaf.v[b])));
+      sum[2 * b + 1] = _mm256_add_pd(sum[2 * b + 1], _mm256_cvtps_pd(_mm256_extractf128_ps(leaf.v[b], 1)));
     }
-    std::size_t n = kGroups;
-    constexpr std::size_t kGroupLevels = kDepth > 3 ? kDepth - 3 : 0;  // the levels that pick the group
-#pragma GCC unroll 8
-    for (std::size_t u = 1; u <= kGroupLevels; ++u) {
-      const std::size_t l = kGroupLevels - u;
-      n /= 2;
-#pragma GCC unroll 8
-      for (std::size_t i = 0; i < n; ++i) group[i] = _mm256_blendv_ps(group[2 * i + 1], group[2 * i], went[l]);
-    }
-    lo = _mm256_add_pd(lo, _mm256_cvtps_pd(_mm256_castps256_ps128(group[0])));
-    hi = _mm256_add_pd(hi, _mm256_cvtps_pd(_mm256_extractf128_ps(group[0], 1)));
     splits += kSplits;
     leaves += kLeaves;
   }
-  _mm256_storeu_pd(sums.data(), lo);
-  _mm256_storeu_pd(sums.data() + 4, hi);
+  for (std::size_t b = 0; b < 2 * B; ++b) _mm256_storeu_pd(sums.data() + 4 * b, sum[b]);
 }
 
 // whether complete_sums_avx2 runs here: the processor has AVX2.
@@ -245,19 +266,28 @@ void FlatForest::sums(std::span<const float> x, std::size_t stride, double start
   }
 #if MOG_FOREST_AVX2
   if (depth_ >= 1 && depth_ <= kMaxAvx2Depth && features_ <= kMaxAvx2Features && have_avx2()) {
-    for (std::size_t first = 0; first < out.size(); first += kBlock) {
-      // the block feature by feature; a last, partial block repeats its last vector.
-      alignas(32) std::array<float, 8 * kMaxAvx2Features> xt;
-      for (std::size_t j = 0; j < kBlock; ++j) {
+    // 16 vectors at a time (two blocks sharing each split's loads), the rest by 8; a last,
+    // partial block repeats the last vector.
+    alignas(32) std::array<float, 2 * kAvx2Block> xt;
+    for (std::size_t first = 0; first < out.size();) {
+      const std::size_t blocks = out.size() - first > 8 ? 2 : 1;
+      for (std::size_t j = 0; j < 8 * blocks; ++j) {
         const float* v = x.data() + std::min(first + j, out.size() - 1) * stride;
-        for (std::size_t f = 0; f < features_; ++f) xt[8 * f + j] = v[f];
+        for (std::size_t f = 0; f < features_; ++f) xt[(j / 8) * kAvx2Block + 8 * f + j % 8] = v[f];
       }
-      std::array<double, kBlock> block_sums;
+      std::array<double, 16> block_sums;
       block_sums.fill(start);
       with_depth(depth_, Avx2Depths{}, [&](auto depth) {
-        complete_sums_avx2<decltype(depth)::value>(splits_.data(), leaves_.data(), trees_, xt.data(), block_sums);
+        constexpr int kD = decltype(depth)::value;
+        if (blocks == 2) {
+          complete_sums_avx2<kD, 2>(splits_.data(), leaves_.data(), trees_, xt.data(), block_sums);
+        } else {
+          complete_sums_avx2<kD, 1>(splits_.data(), leaves_.data(), trees_, xt.data(),
+                                    *reinterpret_cast<std::array<double, 8>*>(block_sums.data()));
+        }
       });
-      for (std::size_t j = 0; j < kBlock && first + j < out.size(); ++j) out[first + j] = block_sums[j];
+      for (std::size_t j = 0; j < 8 * blocks && first + j < out.size(); ++j) out[first + j] = block_sums[j];
+      first += 8 * blocks;
     }
     return;
   }
