@@ -26,7 +26,6 @@ std::optional<Ranking> parse_ranking(std::string_view text) {
 void rank_candidates(const GraspEvaluator& ev, CandidateSet& set, const RankingOptions& options) {
   if (options.ranking == Ranking::area) return;
   const SuccessModel& model = options.model != nullptr ? *options.model : builtin_success_model();
-  const FeatureExtractor extractor(ev);
   const auto predicted = [&](const Candidate& c) {
     return c.conditions.reason == Reason::admissible && !(c.landing_risk && *c.landing_risk > options.max_landing_risk);
   };
@@ -42,11 +41,13 @@ void rank_candidates(const GraspEvaluator& ev, CandidateSet& set, const RankingO
     for (Candidate& c : set.ranked) {
       if (predicted(c)) chosen.push_back(&c);
     }
-    std::vector<CandidateFeatures> features(chosen.size());
-    extractor.features(set, chosen, features);
-    std::vector<double> success(features.size());
-    model.predict(features, success);
-    for (std::size_t j = 0; j < chosen.size(); ++j) chosen[j]->predicted_success = success[j];
+    if (!chosen.empty()) {
+      std::vector<CandidateFeatures> features(chosen.size());
+      FeatureExtractor(ev).features(set, chosen, features);
+      std::vector<double> success(features.size());
+      model.predict(features, success);
+      for (std::size_t j = 0; j < chosen.size(); ++j) chosen[j]->predicted_success = success[j];
+    }
   } else {
     for (Candidate& c : set.ranked) {
       if (!predicted(c)) continue;
