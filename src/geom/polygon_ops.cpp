@@ -217,12 +217,12 @@ void intersect_convex(std::span<const Vec2> subject, std::span<const Vec2> clip,
   for (std::size_t j = 0; j < m; ++j) {
     const Vec2 c0 = clip[j];
     const Vec2 e = clip[j + 1 == m ? 0 : j + 1] - c0;
-    bool all_in = true;
+    std::size_t outside = 0;  // vertices not on the inner side (NaN included), counted without branches
     for (std::size_t i = 0; i < n; ++i) {
       side[i] = cross(e, src[i] - c0);
-      all_in = all_in && side[i] >= 0.0;
+      outside += side[i] >= 0.0 ? 0u : 1u;
     }
-    if (all_in) continue;  // every vertex kept, no edge crossing: the ring unchanged
+    if (outside == 0) continue;  // every vertex kept, no edge crossing: the ring unchanged
     std::size_t k = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t next = i + 1 == n ? 0 : i + 1;
