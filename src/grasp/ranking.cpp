@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "mog/grasp/landing_risk.hpp"
@@ -23,6 +24,29 @@ std::optional<Ranking> parse_ranking(std::string_view text) {
   return std::nullopt;
 }
 
+namespace {
+
+// what(c) of each candidate c, in order, into `yes` where is(c) and into `no` (when it has
+// room) where not; returns the count of the yes ones. Without a branch on is(c), which
+// is unpredictable (the admissible candidates are scattered through the A_T order).
+template <typename T>
+std::size_t partition_into(std::span<Candidate> candidates, std::span<T> yes, std::span<T> no, const auto& what,
+                           const auto& is) {
+  std::size_t n_yes = 0;
+  std::size_t n_no = 0;
+  for (Candidate& c : candidates) {
+    const T v = what(c);
+    const bool y = is(c);
+    yes[n_yes] = v;
+    if (!no.empty()) no[n_no] = v;
+    n_yes += y ? 1 : 0;
+    n_no += y ? 0 : 1;
+  }
+  return n_yes;
+}
+
+}  // namespace
+
 void rank_candidates(const GraspEvaluator& ev, CandidateSet& set, const RankingOptions& options) {
   if (options.ranking == Ranking::area) return;
   const SuccessModel& model = options.model != nullptr ? *options.model : builtin_success_model();
@@ -37,10 +61,8 @@ void rank_candidates(const GraspEvaluator& ev, CandidateSet& set, const RankingO
   if (uncertain && std::any_of(set.ranked.begin(), set.ranked.end(), predicted)) copies.emplace(ev, *options.robustness);
   if (!copies) {
     // the features of every candidate predicted, then the model on all of them at once.
-    std::vector<Candidate*> chosen;
-    for (Candidate& c : set.ranked) {
-      if (predicted(c)) chosen.push_back(&c);
-    }
+    std::vector<Candidate*> chosen(set.ranked.size());
+    chosen.resize(partition_into<Candidate*>(set.ranked, chosen, {}, [&](Candidate& c) { return &c; }, predicted));
     if (!chosen.empty()) {
       std::vector<CandidateFeatures> features(chosen.size());
       FeatureExtractor(ev).features(set, chosen, features);
@@ -66,9 +88,13 @@ void rank_candidates(const GraspEvaluator& ev, CandidateSet& set, const RankingO
   // the predicted ones are sorted, then both runs merged.
   std::vector<double> keys(set.ranked.size());
   std::transform(set.ranked.begin(), set.ranked.end(), keys.begin(), key);
-  std::vector<std::uint32_t> scored;
-  std::vector<std::uint32_t> rest;
-  for (std::uint32_t i = 0; i < keys.size(); ++i) (set.ranked[i].predicted_success ? scored : rest).push_back(i);
+  std::vector<std::uint32_t> scored(set.ranked.size());
+  std::vector<std::uint32_t> rest(set.ranked.size());
+  const std::size_t n_scored = partition_into<std::uint32_t>(
+      set.ranked, scored, rest, [&](const Candidate& c) { return static_cast<std::uint32_t>(&c - set.ranked.data()); },
+      [](const Candidate& c) { return c.predicted_success.has_value(); });
+  rest.resize(set.ranked.size() - n_scored);
+  scored.resize(n_scored);
   const auto before = [&](std::uint32_t a, std::uint32_t b) { return keys[a] != keys[b] ? keys[a] > keys[b] : a < b; };
   std::sort(scored.begin(), scored.end(), before);
   std::vector<std::uint32_t> order(set.ranked.size());
