@@ -148,6 +148,21 @@ TEST(Conditions, PaperObjectsLinedUp) {
   EXPECT_EQ(res.reason, Reason::admissible);
 }
 
+// up to `count` random convex objects of about 15 mm, apart, within 5 cm of the origin
+// (40 draws at most); each of at least 1e-5 m^2 and a minimum final diameter of `min_diameter`.
+model::Scene random_scene(std::mt19937_64& rng, std::size_t count, double min_diameter) {
+  std::uniform_real_distribution<double> pos(-0.05, 0.05);
+  std::vector<model::SceneObject> objs;
+  for (int k = 0; k < 40 && objs.size() < count; ++k) {
+    geom::ConvexPolygon p = test::random_convex(rng, {pos(rng), pos(rng)}, 0.015);
+    if (p.area() < 1e-5 || geom::min_final_diameter(p) < min_diameter) continue;
+    bool free = true;
+    for (const auto& o : objs) free = free && !geom::overlaps(o.footprint().vertices(), p.vertices(), 1e-6);
+    if (free) objs.emplace_back("o" + std::to_string(objs.size()), shape_of(std::move(p)), geom::Pose2{});
+  }
+  return model::Scene::make(std::move(objs));
+}
+
 // randomised: the same conditions by an independent route, Boost.Geometry clipping and
 // distances in the world frame, literally as eq. 4 and eq. 10 state them.
 TEST(ConditionsOracle, AgreesWithBoostGeometry) {
@@ -156,15 +171,7 @@ TEST(ConditionsOracle, AgreesWithBoostGeometry) {
   std::uniform_real_distribution<double> ang(-kPi, kPi);
   int admissible = 0, collisions = 0, area_fail = 0;
   for (int trial = 0; trial < 400; ++trial) {
-    std::vector<model::SceneObject> objs;
-    for (int k = 0; k < 40 && objs.size() < 5; ++k) {
-      geom::ConvexPolygon p = test::random_convex(rng, {pos(rng), pos(rng)}, 0.015);
-      if (p.area() < 1e-5 || geom::min_final_diameter(p) < 0.002) continue;
-      bool free = true;
-      for (const auto& o : objs) free = free && !geom::overlaps(o.footprint().vertices(), p.vertices(), 1e-6);
-      if (free) objs.emplace_back("o" + std::to_string(objs.size()), shape_of(std::move(p)), geom::Pose2{});
-    }
-    const model::Scene s = model::Scene::make(std::move(objs));
+    const model::Scene s = random_scene(rng, 5, 0.002);
     const GraspEvaluator whole(s, all(s));
     const GraspEvaluator first(s, {0});
     const geom::Vec2 c0 = s.object(0).footprint().centroid();
@@ -366,19 +373,14 @@ class ReferenceConditions {
 // them near a jaw or S (grazing jaws, objects partly in S), for groups of all or some objects.
 TEST(ConditionsOracle, BitIdenticalToTheReferenceSteps) {
   std::mt19937_64 rng(123);
-  std::uniform_real_distribution<double> pos(-0.05, 0.05);
-  std::uniform_real_distribution<double> ang(-kPi, kPi);
+  // a grasp within `spread` of `aim` along x and y, at any orientation.
+  const auto grasp_near = [&rng](geom::Vec2 aim, double spread) {
+    std::uniform_real_distribution<double> u(-spread, spread);
+    return Grasp{aim.x + u(rng), aim.y + u(rng), std::uniform_real_distribution<double>(-kPi, kPi)(rng)};
+  };
   int collisions = 0, admissible = 0, partial = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    std::vector<model::SceneObject> objs;
-    for (int k = 0; k < 40 && objs.size() < 6; ++k) {
-      geom::ConvexPolygon p = test::random_convex(rng, {pos(rng), pos(rng)}, 0.015);
-      if (p.area() < 1e-5) continue;
-      bool free = true;
-      for (const auto& o : objs) free = free && !geom::overlaps(o.footprint().vertices(), p.vertices(), 1e-6);
-      if (free) objs.emplace_back("o" + std::to_string(objs.size()), shape_of(std::move(p)), geom::Pose2{});
-    }
-    const model::Scene s = model::Scene::make(std::move(objs));
+    const model::Scene s = random_scene(rng, 6, 0.0);
     std::vector<std::size_t> some;
     for (std::size_t i = 0; i < s.size(); i += 2) some.push_back(i);
     const std::vector<std::size_t> groups[] = {all(s), some, {s.size() - 1}};
@@ -387,8 +389,7 @@ TEST(ConditionsOracle, BitIdenticalToTheReferenceSteps) {
       const ReferenceConditions ref(s, group);
       for (int q = 0; q < 60; ++q) {
         const geom::Vec2 aim = s.object(group[static_cast<std::size_t>(q) % group.size()]).footprint().centroid();
-        const Grasp g = q % 3 == 0 ? Grasp{0.6 * pos(rng), 0.6 * pos(rng), ang(rng)}
-                                   : Grasp{aim.x + 0.3 * pos(rng), aim.y + 0.3 * pos(rng), ang(rng)};
+        const Grasp g = q % 3 == 0 ? grasp_near({0.0, 0.0}, 0.03) : grasp_near(aim, 0.015);
         std::vector<double> areas(group.size()), expected_areas;
         const ConditionResult r = ev.evaluate(g, areas);
         const ConditionResult e = ref.evaluate(g, expected_areas);
