@@ -81,6 +81,8 @@ using Avx2Depths = std::integer_sequence<int, 1, 2, 3, 4, 5>;
 // x < threshold (ordered: NaN goes no, as in the walk), reaches the leaf the walk reaches
 // and adds it as a double in tree order, so every sum is the walk's, bit for bit.
 constexpr std::size_t kAvx2Block = 8 * kMaxAvx2Features;
+// blocks of 8 vectors that go through each tree together.
+constexpr std::size_t kAvx2Blocks = 2;  // 3 is no faster: more registers spill
 
 template <std::size_t B>
 struct Lanes {
@@ -129,7 +131,7 @@ MOG_AVX2_INLINE void decide(const auto* splits, const float* xt, [[maybe_unused]
 
 template <int D, std::size_t B>
 __attribute__((target("avx2"))) void complete_sums_avx2(const auto* splits, const float* leaves, std::size_t trees,
-                                                        const float* xt, std::array<double, 8 * B>& sums) {
+                                                        const float* xt, double* sums) {
   constexpr auto kDepth = static_cast<std::size_t>(D);
   constexpr std::size_t kSplits = (std::size_t{1} << kDepth) - 1;
   constexpr std::size_t kLeaves = kSplits + 1;
@@ -137,7 +139,7 @@ __attribute__((target("avx2"))) void complete_sums_avx2(const auto* splits, cons
   // the decisions at levels 0 ... kGroupLevels-1.
   constexpr std::size_t kGroupLevels = kDepth > 3 ? kDepth - 3 : 0;
   __m256d sum[2 * B];
-  for (std::size_t b = 0; b < 2 * B; ++b) sum[b] = _mm256_loadu_pd(sums.data() + 4 * b);
+  for (std::size_t b = 0; b < 2 * B; ++b) sum[b] = _mm256_loadu_pd(sums + 4 * b);
   for (std::size_t k = 0; k < trees; ++k) {
     Lanes<B> went[kDepth];  // the lane's decision at each level (all ones: yes)
     went[0] = goes_yes<B>(splits[0], xt);
@@ -173,7 +175,7 @@ __attribute__((target("avx2"))) void complete_sums_avx2(const auto* splits, cons
     splits += kSplits;
     leaves += kLeaves;
   }
-  for (std::size_t b = 0; b < 2 * B; ++b) _mm256_storeu_pd(sums.data() + 4 * b, sum[b]);
+  for (std::size_t b = 0; b < 2 * B; ++b) _mm256_storeu_pd(sums + 4 * b, sum[b]);
 }
 
 // whether complete_sums_avx2 runs here: the processor has AVX2.
@@ -266,24 +268,27 @@ void FlatForest::sums(std::span<const float> x, std::size_t stride, double start
   }
 #if MOG_FOREST_AVX2
   if (depth_ >= 1 && depth_ <= kMaxAvx2Depth && features_ <= kMaxAvx2Features && have_avx2()) {
-    // 16 vectors at a time (two blocks sharing each split's loads), the rest by 8; a last,
+    // up to kAvx2Blocks blocks of 8 vectors at a time, sharing each split's loads; a last,
     // partial block repeats the last vector.
-    alignas(32) std::array<float, 2 * kAvx2Block> xt;
+    alignas(32) std::array<float, kAvx2Blocks * kAvx2Block> xt;
     for (std::size_t first = 0; first < out.size();) {
-      const std::size_t blocks = out.size() - first > 8 ? 2 : 1;
+      const std::size_t blocks = std::min(kAvx2Blocks, (out.size() - first + 7) / 8);
       for (std::size_t j = 0; j < 8 * blocks; ++j) {
         const float* v = x.data() + std::min(first + j, out.size() - 1) * stride;
         for (std::size_t f = 0; f < features_; ++f) xt[(j / 8) * kAvx2Block + 8 * f + j % 8] = v[f];
       }
-      std::array<double, 16> block_sums;
+      std::array<double, 8 * kAvx2Blocks> block_sums;
       block_sums.fill(start);
       with_depth(depth_, Avx2Depths{}, [&](auto depth) {
         constexpr int kD = decltype(depth)::value;
+        const auto run = [&](auto b) {
+          complete_sums_avx2<kD, decltype(b)::value>(splits_.data(), leaves_.data(), trees_, xt.data(), block_sums.data());
+        };
+        static_assert(kAvx2Blocks == 2);
         if (blocks == 2) {
-          complete_sums_avx2<kD, 2>(splits_.data(), leaves_.data(), trees_, xt.data(), block_sums);
+          run(std::integral_constant<std::size_t, 2>{});
         } else {
-          complete_sums_avx2<kD, 1>(splits_.data(), leaves_.data(), trees_, xt.data(),
-                                    *reinterpret_cast<std::array<double, 8>*>(block_sums.data()));
+          run(std::integral_constant<std::size_t, 1>{});
         }
       });
       for (std::size_t j = 0; j < 8 * blocks && first + j < out.size(); ++j) out[first + j] = block_sums[j];
