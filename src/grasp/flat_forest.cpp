@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cassert>
 #include <type_traits>
 #include <utility>
 
-// x86-64 with GCC or Clang: sums() uses AVX2 where the processor has it (have_avx2).
+// x86-64 with GCC or Clang: sums() uses AVX2 where the processor has it (processor_simd).
 #if defined(__x86_64__) && defined(__GNUC__)
 #define MOG_FOREST_AVX2 1
 #include <immintrin.h>
@@ -130,8 +131,8 @@ MOG_AVX2_INLINE void decide(const auto* splits, const float* xt, [[maybe_unused]
 }
 
 template <int D, std::size_t B>
-__attribute__((target("avx2"))) void complete_sums_avx2(const auto* splits, const float* leaves, std::size_t trees,
-                                                        const float* xt, double* sums) {
+MOG_AVX2_INLINE void complete_sums_avx2(const auto* splits, const float* leaves, std::size_t trees, const float* xt,
+                                        double* sums) {
   constexpr auto kDepth = static_cast<std::size_t>(D);
   constexpr std::size_t kSplits = (std::size_t{1} << kDepth) - 1;
   constexpr std::size_t kLeaves = kSplits + 1;
@@ -178,12 +179,38 @@ __attribute__((target("avx2"))) void complete_sums_avx2(const auto* splits, cons
   for (std::size_t b = 0; b < 2 * B; ++b) _mm256_storeu_pd(sums + 4 * b, sum[b]);
 }
 
-// whether complete_sums_avx2 runs here: the processor has AVX2.
-bool have_avx2() {
-  static const bool have = __builtin_cpu_supports("avx2") != 0;
-  return have;
+// complete_sums_avx2 compiled for AVX2, and for AVX2 with AVX-512VL: the same
+// instructions, with 32 vector registers instead of 16 (the sums and constants no
+// longer spill to the stack).
+struct Avx2 {
+  template <int D, std::size_t B>
+  __attribute__((target("avx2"), noinline)) static void run(const auto* splits, const float* leaves, std::size_t trees,
+                                                            const float* xt, double* sums) {
+    complete_sums_avx2<D, B>(splits, leaves, trees, xt, sums);
+  }
+};
+struct Avx512vl {
+  template <int D, std::size_t B>
+  __attribute__((target("avx2,avx512f,avx512vl"), noinline)) static void run(const auto* splits, const float* leaves,
+                                                                             std::size_t trees, const float* xt,
+                                                                             double* sums) {
+    complete_sums_avx2<D, B>(splits, leaves, trees, xt, sums);
+  }
+};
+
+// the best of them the processor runs.
+ForestSimd processor_simd() {
+  static const ForestSimd best = __builtin_cpu_supports("avx512f") != 0 && __builtin_cpu_supports("avx512vl") != 0
+                                     ? ForestSimd::avx512vl
+                                 : __builtin_cpu_supports("avx2") != 0 ? ForestSimd::avx2
+                                                                       : ForestSimd::portable;
+  return best;
 }
+#else
+ForestSimd processor_simd() { return ForestSimd::portable; }
 #endif
+
+std::atomic<ForestSimd> simd_limit{ForestSimd::avx512vl};
 
 // feature vectors walked together by sums(): enough to keep the core busy, few enough
 // for their sums to stay in registers.
@@ -267,7 +294,8 @@ void FlatForest::sums(std::span<const float> x, std::size_t stride, double start
     return;
   }
 #if MOG_FOREST_AVX2
-  if (depth_ >= 1 && depth_ <= kMaxAvx2Depth && features_ <= kMaxAvx2Features && have_avx2()) {
+  const ForestSimd simd = std::min(processor_simd(), simd_limit.load(std::memory_order_relaxed));
+  if (depth_ >= 1 && depth_ <= kMaxAvx2Depth && features_ <= kMaxAvx2Features && simd != ForestSimd::portable) {
     // up to kAvx2Blocks blocks of 8 vectors at a time, sharing each split's loads; a last,
     // partial block repeats the last vector.
     alignas(32) std::array<float, kAvx2Blocks * kAvx2Block> xt;
@@ -282,7 +310,12 @@ void FlatForest::sums(std::span<const float> x, std::size_t stride, double start
       with_depth(depth_, Avx2Depths{}, [&](auto depth) {
         constexpr int kD = decltype(depth)::value;
         const auto run = [&](auto b) {
-          complete_sums_avx2<kD, decltype(b)::value>(splits_.data(), leaves_.data(), trees_, xt.data(), block_sums.data());
+          constexpr std::size_t kB = decltype(b)::value;
+          if (simd == ForestSimd::avx512vl) {
+            Avx512vl::run<kD, kB>(splits_.data(), leaves_.data(), trees_, xt.data(), block_sums.data());
+          } else {
+            Avx2::run<kD, kB>(splits_.data(), leaves_.data(), trees_, xt.data(), block_sums.data());
+          }
         };
         static_assert(kAvx2Blocks == 2);
         if (blocks == 2) {
@@ -309,5 +342,9 @@ void FlatForest::sums(std::span<const float> x, std::size_t stride, double start
     for (std::size_t j = 0; j < kBlock && first + j < out.size(); ++j) out[first + j] = block_sums[j];
   }
 }
+
+ForestSimd forest_simd() { return std::min(processor_simd(), simd_limit.load(std::memory_order_relaxed)); }
+
+void limit_forest_simd(ForestSimd limit) { simd_limit.store(limit, std::memory_order_relaxed); }
 
 }  // namespace mog::grasp

@@ -75,11 +75,8 @@ std::vector<float> random_features(model::Rng& rng, const Trees& trees, std::siz
   return x;
 }
 
-// the flattened forest's sum against the walk, bit for bit, on many feature vectors;
-// and its sums of runs of 1 to 19 vectors (whole and partial blocks) against the walk.
-// Depths 1-5 exercise the AVX2 walk of sums() on processors with AVX2, the others (and
-// every depth elsewhere) the portable one.
-void expect_same_sums(const Trees& trees, std::size_t features, std::uint64_t seed) {
+// expect_same_sums with the vector instructions sums() uses now.
+void expect_same_sums_now(const Trees& trees, std::size_t features, std::uint64_t seed) {
   const FlatForest forest(trees);
   model::Rng rng(seed);
   std::vector<float> run;
@@ -97,6 +94,50 @@ void expect_same_sums(const Trees& trees, std::size_t features, std::uint64_t se
     }
     run.clear();
   }
+}
+
+// sums() on each vector instruction set this processor runs, capped by limit_forest_simd.
+class EachSimd {
+ public:
+  EachSimd() {
+    limit_forest_simd(ForestSimd::avx512vl);
+    const ForestSimd best = forest_simd();
+    for (const ForestSimd s : {ForestSimd::portable, ForestSimd::avx2, ForestSimd::avx512vl}) {
+      if (s <= best) sets_.push_back(s);
+    }
+  }
+  ~EachSimd() { limit_forest_simd(ForestSimd::avx512vl); }
+  EachSimd(const EachSimd&) = delete;
+  EachSimd& operator=(const EachSimd&) = delete;
+  [[nodiscard]] const std::vector<ForestSimd>& sets() const { return sets_; }
+
+ private:
+  std::vector<ForestSimd> sets_;
+};
+
+// the flattened forest's sum against the walk, bit for bit, on many feature vectors;
+// and its sums of runs of 1 to 19 vectors (whole and partial blocks) against the walk,
+// with each vector instruction set the processor runs (depths 1-5 take the AVX2 walks
+// where there is one, the others the portable one).
+void expect_same_sums(const Trees& trees, std::size_t features, std::uint64_t seed) {
+  const EachSimd each;
+  for (const ForestSimd simd : each.sets()) {
+    limit_forest_simd(simd);
+    SCOPED_TRACE(static_cast<int>(simd));
+    expect_same_sums_now(trees, features, seed);
+  }
+}
+
+TEST(FlatForest, LimitingTheVectorInstructions) {
+  const EachSimd each;
+  for (const ForestSimd simd : each.sets()) {
+    limit_forest_simd(simd);
+    EXPECT_EQ(forest_simd(), simd);
+  }
+#if defined(__x86_64__)
+  // the processors the tests run on have AVX2: the path the built-in model takes is tested.
+  EXPECT_GE(each.sets().size(), 2u) << "no AVX2 on this processor";
+#endif
 }
 
 TEST(FlatForest, CompleteTreesSumAsTheLinkedOnes) {

@@ -9,6 +9,17 @@
 
 namespace mog::grasp {
 
+/// The vector instructions FlatForest::sums() uses for complete trees of depth 1-5:
+/// none (the portable walk), AVX2, or AVX2 with AVX-512VL's 32 registers.
+enum class ForestSimd : std::uint8_t { portable, avx2, avx512vl };
+
+/// What sums() uses now: the best the processor runs (x86-64, GCC or Clang), at most the
+/// limit.
+ForestSimd forest_simd();
+/// Caps what sums() uses (default: no cap), to compare the paths, as the tests do; all
+/// give the same sums, bit for bit.
+void limit_forest_simd(ForestSimd limit);
+
 /// One tree node: a split (feature >= 0) or a leaf (feature == -1).
 struct TreeNode {
   std::int32_t feature = -1;  ///< feature index; -1 for a leaf
@@ -42,9 +53,10 @@ class FlatForest {
   [[nodiscard]] double sum(std::span<const float> x, double start) const;
   /// sum(vector j, start) into out[j] for out.size() feature vectors, `x` holding them one
   /// after the other (`stride` floats each); bit-identical to sum(), faster per vector
-  /// (the walks of several vectors overlap). On x86-64 processors with AVX2, complete
-  /// trees of depth 1-5 on at most 32 features are evaluated for 8 vectors at once in
-  /// vector registers: every split compared, each vector's path then picked out by blends.
+  /// (the walks of several vectors overlap). On x86-64 processors with AVX2 (forest_simd),
+  /// complete trees of depth 1-5 on at most 32 features are evaluated for 8 vectors at
+  /// once in vector registers, 16 at a time: every split compared, each vector's path then
+  /// picked out by blends.
   void sums(std::span<const float> x, std::size_t stride, double start, std::span<double> out) const;
 
   /// Splits on the longest root-to-leaf path of any tree (0: every tree is a leaf).
