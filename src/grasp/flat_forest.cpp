@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cassert>
 #include <type_traits>
 #include <utility>
@@ -210,7 +209,6 @@ ForestSimd processor_simd() {
 ForestSimd processor_simd() { return ForestSimd::portable; }
 #endif
 
-std::atomic<ForestSimd> simd_limit{ForestSimd::avx512vl};
 
 // feature vectors walked together by sums(): enough to keep the core busy, few enough
 // for their sums to stay in registers.
@@ -294,7 +292,7 @@ void FlatForest::sums(std::span<const float> x, std::size_t stride, double start
     return;
   }
 #if MOG_FOREST_AVX2
-  const ForestSimd simd = std::min(processor_simd(), simd_limit.load(std::memory_order_relaxed));
+  const ForestSimd simd = simd_;
   if (depth_ >= 1 && depth_ <= kMaxAvx2Depth && features_ <= kMaxAvx2Features && simd != ForestSimd::portable) {
     // up to kAvx2Blocks blocks of 8 vectors at a time, sharing each split's loads; a last,
     // partial block repeats the last vector.
@@ -343,8 +341,6 @@ void FlatForest::sums(std::span<const float> x, std::size_t stride, double start
   }
 }
 
-ForestSimd forest_simd() { return std::min(processor_simd(), simd_limit.load(std::memory_order_relaxed)); }
-
-void limit_forest_simd(ForestSimd limit) { simd_limit.store(limit, std::memory_order_relaxed); }
+ForestSimd processor_forest_simd() { return processor_simd(); }
 
 }  // namespace mog::grasp

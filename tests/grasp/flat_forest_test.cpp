@@ -75,9 +75,10 @@ std::vector<float> random_features(model::Rng& rng, const Trees& trees, std::siz
   return x;
 }
 
-// expect_same_sums with the vector instructions sums() uses now.
-void expect_same_sums_now(const Trees& trees, std::size_t features, std::uint64_t seed) {
-  const FlatForest forest(trees);
+// expect_same_sums with the vector instructions `simd`, at most.
+void expect_same_sums_with(const Trees& trees, std::size_t features, std::uint64_t seed, ForestSimd simd) {
+  FlatForest forest(trees);
+  forest.limit_simd(simd);
   model::Rng rng(seed);
   std::vector<float> run;
   for (int k = 0; k < 2000; ++k) {
@@ -96,47 +97,37 @@ void expect_same_sums_now(const Trees& trees, std::size_t features, std::uint64_
   }
 }
 
-// sums() on each vector instruction set this processor runs, capped by limit_forest_simd.
-class EachSimd {
- public:
-  EachSimd() {
-    limit_forest_simd(ForestSimd::avx512vl);
-    const ForestSimd best = forest_simd();
-    for (const ForestSimd s : {ForestSimd::portable, ForestSimd::avx2, ForestSimd::avx512vl}) {
-      if (s <= best) sets_.push_back(s);
-    }
+// each vector instruction set this processor runs.
+std::vector<ForestSimd> each_simd() {
+  std::vector<ForestSimd> sets;
+  for (const ForestSimd s : {ForestSimd::portable, ForestSimd::avx2, ForestSimd::avx512vl}) {
+    if (s <= processor_forest_simd()) sets.push_back(s);
   }
-  ~EachSimd() { limit_forest_simd(ForestSimd::avx512vl); }
-  EachSimd(const EachSimd&) = delete;
-  EachSimd& operator=(const EachSimd&) = delete;
-  [[nodiscard]] const std::vector<ForestSimd>& sets() const { return sets_; }
-
- private:
-  std::vector<ForestSimd> sets_;
-};
+  return sets;
+}
 
 // the flattened forest's sum against the walk, bit for bit, on many feature vectors;
 // and its sums of runs of 1 to 19 vectors (whole and partial blocks) against the walk,
 // with each vector instruction set the processor runs (depths 1-5 take the AVX2 walks
 // where there is one, the others the portable one).
 void expect_same_sums(const Trees& trees, std::size_t features, std::uint64_t seed) {
-  const EachSimd each;
-  for (const ForestSimd simd : each.sets()) {
-    limit_forest_simd(simd);
+  for (const ForestSimd simd : each_simd()) {
     SCOPED_TRACE(static_cast<int>(simd));
-    expect_same_sums_now(trees, features, seed);
+    expect_same_sums_with(trees, features, seed, simd);
   }
 }
 
 TEST(FlatForest, LimitingTheVectorInstructions) {
-  const EachSimd each;
-  for (const ForestSimd simd : each.sets()) {
-    limit_forest_simd(simd);
-    EXPECT_EQ(forest_simd(), simd);
+  FlatForest forest;
+  for (const ForestSimd simd : each_simd()) {
+    forest.limit_simd(simd);
+    EXPECT_EQ(forest.simd(), simd);
   }
+  forest.limit_simd(ForestSimd::avx512vl);
+  EXPECT_EQ(forest.simd(), processor_forest_simd());
 #if defined(__x86_64__)
   // the processors the tests run on have AVX2: the path the built-in model takes is tested.
-  EXPECT_GE(each.sets().size(), 2u) << "no AVX2 on this processor";
+  EXPECT_GE(each_simd().size(), 2u) << "no AVX2 on this processor";
 #endif
 }
 

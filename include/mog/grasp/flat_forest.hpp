@@ -3,6 +3,7 @@
 // contiguous array, walked without branches (docs/design.md, "Ranking", cost). The
 // success model (success_model.hpp) evaluates its trees with it.
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -13,12 +14,9 @@ namespace mog::grasp {
 /// none (the portable walk), AVX2, or AVX2 with AVX-512VL's 32 registers.
 enum class ForestSimd : std::uint8_t { portable, avx2, avx512vl };
 
-/// What sums() uses now: the best the processor runs (x86-64, GCC or Clang), at most the
-/// limit.
-ForestSimd forest_simd();
-/// Caps what sums() uses (default: no cap), to compare the paths, as the tests do; all
-/// give the same sums, bit for bit.
-void limit_forest_simd(ForestSimd limit);
+/// The best this processor runs (x86-64, GCC or Clang): what a FlatForest's sums() uses
+/// unless limited.
+ForestSimd processor_forest_simd();
 
 /// One tree node: a split (feature >= 0) or a leaf (feature == -1).
 struct TreeNode {
@@ -59,6 +57,11 @@ class FlatForest {
   /// picked out by blends.
   void sums(std::span<const float> x, std::size_t stride, double start, std::span<double> out) const;
 
+  /// What sums() uses: processor_forest_simd() at most `limit` (to compare the paths, as
+  /// the tests do; all give the same sums, bit for bit).
+  void limit_simd(ForestSimd limit) { simd_ = std::min(processor_forest_simd(), limit); }
+  [[nodiscard]] ForestSimd simd() const { return simd_; }
+
   /// Splits on the longest root-to-leaf path of any tree (0: every tree is a leaf).
   [[nodiscard]] int depth() const { return depth_; }
   /// Whether the trees are complete ones (depth() <= kMaxCompleteDepth).
@@ -79,6 +82,7 @@ class FlatForest {
 
   std::size_t trees_ = 0;
   std::size_t features_ = 0;  // 1 + the largest feature a split reads
+  ForestSimd simd_ = processor_forest_simd();
   int depth_ = 0;
   bool complete_ = true;
   std::vector<Split> splits_;  // complete: 2^D - 1 per tree, tree after tree
