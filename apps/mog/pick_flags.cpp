@@ -55,6 +55,14 @@ void add_pick_run_flags(CLI::App& cmd, PickRunFlags& f, bool one_run, bool plant
   cmd.add_option("--max-attempts", f.max_attempts, "stop after this many attempts")
       ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
       ->capture_default_str();
+  cmd.add_option("--push-time", f.push.fixed_time_s,
+                 "multi+push: a push's time besides its straight move at 0.1 m/s (s), counted in PPH")
+      ->check(CLI::Range(0.0, 3600.0))
+      ->capture_default_str();
+  cmd.add_option("--push-reach", f.push.reach_m,
+                 "multi+push: objects chained this close form the cluster a push gathers (m)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd.add_option("--time-limit", f.time_limit_s, "stop once the attempts' planning + motion time reaches this (s); 0: none")
       ->check(CLI::Range(0.0, 1e7))
       ->capture_default_str();
@@ -99,6 +107,7 @@ pick::PickingOptions picking_options(const PickRunFlags& f) {
   o.planner.ranking = f.ranking;
   o.planner.pose_sigma = pose_sigma_of(f.pose_sigma);
   o.planner.max_landing_risk = f.landing_risk;
+  o.push = f.push;
   o.planner_physics = f.physics;
   o.seed = o.planner.candidates.seed;
   const std::vector<double> noise = io::parse_numbers(f.pose_noise, "--pose-noise", {"SXY", "STH"}, "metres, radians");

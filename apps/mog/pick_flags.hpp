@@ -33,6 +33,7 @@ struct PickRunFlags {
   std::string perception = "pose-noise";  ///< --perception: the cell's camera model
   CameraLookFlags look;    ///< the RGB-D camera's view and the cell's look
   double landing_risk = plan::kDefaultMaxLandingRisk;  ///< the planner's --landing-risk
+  pick::PushOptions push;  ///< multi+push: --push-time, --push-reach
   CandidateFlags candidates;
   physics::PhysicsOptions physics;  ///< the planner's physics
 };

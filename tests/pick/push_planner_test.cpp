@@ -115,13 +115,16 @@ TEST(PlanPush, APushThatCannotGainIsNotMade) {
 }
 
 TEST(PlanPush, AnObjectAloneBeyondTheOpeningIsPushedToItsNeighbour) {
-  // 110 mm apart: not one cluster of the grasp's groups, one of the pushes'.
-  const model::Scene s = model::Scene::make({cube("a", 0.0, 0.0), cube("b", 0.11, 0.0)});
+  // 90 mm apart: not one cluster of the grasp's groups (beyond the 75 mm opening), one of
+  // the pushes' (within their 0.1 m reach).
+  const model::Scene s = model::Scene::make({cube("a", 0.0, 0.0), cube("b", 0.09, 0.0)});
   EXPECT_THAT(push_cluster(s, {0}, {}), ElementsAre(0u, 1u));
   const PushSearch r = plan_push(s, {{0}, 1.0, 12.2}, {}, {}, {});
   ASSERT_TRUE(r.choice);
   EXPECT_THAT(r.choice->group_after, ElementsAre(0u, 1u));
-  EXPECT_NEAR(r.choice->push.length_m, PushOptions{}.clearance_m + 0.11 - 2 * kHalf - PushOptions{}.stop_short_m, 1e-12);
+  EXPECT_NEAR(r.choice->push.length_m, PushOptions{}.clearance_m + 0.09 - 2 * kHalf - PushOptions{}.stop_short_m, 1e-12);
+  // beyond the reach, nothing to push.
+  EXPECT_FALSE(plan_push(model::Scene::make({cube("a", 0.0, 0.0), cube("b", 0.11, 0.0)}), {{0}, 1.0, 12.2}, {}, {}, {}).choice);
 }
 
 TEST(PlanPush, APushThatBringsTwoObjectsIntoOneGraspIsChosen) {

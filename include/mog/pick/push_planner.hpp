@@ -35,9 +35,9 @@ struct PushOptions {
   /// The pushed object stops this short of the one it is pushed against (m).
   double stop_short_m = 0.001;
   /// Objects whose centres are chained this close form the cluster a push gathers (m):
-  /// twice the 2F-85's opening, so that an object alone beyond the opening can be pushed
-  /// to a neighbour.
-  double reach_m = 0.15;
+  /// beyond the 2F-85's 75 mm opening, so that an object alone beyond it can be pushed to
+  /// a neighbour; 0.1 m measured best of 0.075, 0.1 and 0.15 (docs/picking.md).
+  double reach_m = 0.1;
 };
 
 /// fixed_time_s + length / speed_mps.
