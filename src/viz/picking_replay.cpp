@@ -42,6 +42,7 @@ std::vector<ReplayMetric> running_metrics(const pick::PickingResult& run, std::s
     const pick::AttemptRecord& a = run.attempts[k];
     pick::AttemptRecord light;  // what the metrics read, without the frames and tables
     light.execution.outcome = a.execution.outcome;
+    light.push = a.push;
     light.planning_time_s = a.planning_time_s;
     light.motion_time_s = a.motion_time_s;
     so_far.attempts.push_back(std::move(light));
@@ -49,7 +50,7 @@ std::vector<ReplayMetric> running_metrics(const pick::PickingResult& run, std::s
   }
   const pick::PickingMetrics m = pick::compute_metrics(so_far);
   const pick::AttemptRecord& a = run.attempts[count - 1];
-  return {
+  std::vector<ReplayMetric> metrics{
       {"picked", static_cast<double>(a.execution.picked.size()), a.execution.picked.size() == 1 ? "object" : "objects"},
       {"planned group", static_cast<double>(a.group.size()), a.group.size() == 1 ? "object" : "objects"},
       {"attempts", static_cast<double>(m.attempts), ""},
@@ -61,6 +62,9 @@ std::vector<ReplayMetric> running_metrics(const pick::PickingResult& run, std::s
       {"planning time", a.planning_time_s, "s"},
       {"simulated objects", static_cast<double>(a.execution.simulated_objects), ""},
   };
+  // a run that may push counts its pushes apart from the grasp attempts.
+  if (run.mode == pick::PickMode::multi_push) metrics.insert(metrics.begin() + 3, {"pushes", static_cast<double>(m.pushes), ""});
+  return metrics;
 }
 
 }  // namespace
