@@ -260,6 +260,7 @@ void minkowski_sum(std::span<const Vec2> a, std::span<const Vec2> b, ClipBuffer&
   };
   const std::size_t n = a.size();
   const std::size_t m = b.size();
+  if (n == 0 || m == 0) return;  // is_empty_ring above; stated for the analyser
   const std::size_t ia = lowest(a);
   const std::size_t ib = lowest(b);
   std::size_t i = 0;
