@@ -49,6 +49,21 @@ def test_pick_is_the_cli_pick(table, tmp_path, cli_json):
     assert run.attempts_log[0].table is None and run.attempts_log[0].execution.frames == [] and run.final_table is None
 
 
+def test_multi_push_pushes_two_cubes_together_as_the_cli_does(tmp_path, cli_json):
+    scene = mog.Scene.from_dict({"objects": [{"id": "a", "shape": "small_yellow_cube", "pose": [0, 0, 0]},
+                                             {"id": "b", "shape": "small_yellow_cube", "pose": [0.06, 0.03, 0.3]}]})
+    run = mog.pick(scene, mode="multi+push")
+    assert run.mode == "multi+push" and run.pushes == 1 and run.attempts == 1 and run.objects_picked == 2
+    push, grasp = run.attempts_log
+    assert push.pushed == "b" and set(push.push) == {"start", "direction", "length"}
+    assert push.outcome == "pushed" and push.group == ["a", "b"]
+    assert grasp.push is None and grasp.pushed is None and sorted(grasp.picked) == ["a", "b"]
+    assert run.push_time_s > push.motion_time_s > 4.0
+    path = tmp_path / "two.json"
+    scene.save(str(path))
+    assert without_timing(run.to_dict()) == without_timing(cli_json("pick", "--scene", path, "--mode", "multi+push", "--quiet"))
+
+
 def test_the_default_table_and_the_options(cli_json):
     run = mog.pick(mode="single", max_attempts=1, seed=5, pose_noise=(0.001, 0.017), motion_time=12.0)
     assert run.objects_total == 33 and run.attempts == 1 and run.mode == "single"
