@@ -233,7 +233,17 @@ void bind_robot(py::module_& m) {
                              "mode 'multi+push': a push to make instead of a grasp, {'start': [x, y], 'direction': rad,\n"
                              "'length': m} in the table frame (docs/picking.md); else None. group is what it gathers.")
       .def_property_readonly("pushed", [](const pick::Step& s) { return s.push ? py::cast(s.pushed) : py::none(); },
-                             "The id of the object a push pushes; None for a grasp.");
+                             "The id of the object a push pushes; None for a grasp.")
+      .def_property_readonly("robot_push",
+                             [](const pick::Step& s) -> py::object {
+                               if (!s.robot_push) return py::none();
+                               io::Json j = io::Json::object();
+                               io::write_robot_push(j, *s.robot_push);
+                               return to_python(j);
+                             },
+                             "With a robot, a push's poses in its base frame: pre_push_pose, push_start_pose,\n"
+                             "push_end_pose, post_push_retreat_pose (PoseStamped dicts), pre_push_approach,\n"
+                             "push_move, post_push_retreat, push_posture, wrist_yaw (docs/robot.md); else None.");
   for (const auto& [name, doc] : kRobotFields) {
     const std::string key = name;
     step_class.def_property_readonly(name, [key](const pick::Step& s) { return maybe(io::step_to_json(s), key.c_str()); }, doc);

@@ -116,6 +116,7 @@ pick::AttemptRecord attempt_from_json(const Json& j, const std::string& path) {
   if (const Json* v = optional_field(j, "push")) {
     a.push = push_from_json(*v, at("push"));
     a.pushed = require_string(field("pushed"), at("pushed"));
+    if (has_robot_push(j)) a.robot_push = read_robot_push(j, path, *a.push);
   }
   a.planning_time_s = require_number(field("planning_time_s"), at("planning_time_s"));
   a.motion_time_s = require_number(field("motion_time_s"), at("motion_time_s"));
@@ -182,6 +183,7 @@ Json attempt_to_json(const pick::AttemptRecord& a) {
   }
   j["execution"] = execution_to_json(a.execution);
   if (a.robot) write_robot_grasp(j, *a.robot, a.group);
+  if (a.robot_push) write_robot_push(j, *a.robot_push);
   return j;
 }
 

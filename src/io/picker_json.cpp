@@ -88,6 +88,10 @@ Json step_to_json(const pick::Step& s) {
     j["push"] = push_to_json(*s.push);
     j["pushed"] = s.pushed;
   }
+  if (s.robot_push) {
+    j["id"] = "attempt " + std::to_string(s.attempt);
+    write_robot_push(j, *s.robot_push);
+  }
   j["planning_time_s"] = s.planning_time_s;
   j["groups_planned"] = s.groups_planned;
   j["simulations"] = s.simulations;
@@ -110,6 +114,7 @@ pick::Step step_from_json(const Json& j, const std::string& path) {
   if (const Json* v = optional_field(j, "push")) {
     s.push = push_from_json(*v, at("push"));
     s.pushed = require_string(field("pushed"), at("pushed"));
+    if (has_robot_push(j)) s.robot_push = read_robot_push(j, path, *s.push);
   }
   if (const Json* v = optional_field(j, "planning_time_s")) s.planning_time_s = require_number(*v, at("planning_time_s"));
   if (const Json* v = optional_field(j, "groups_planned")) s.groups_planned = size_from(*v, at("groups_planned"));

@@ -180,6 +180,41 @@ void write_robot_grasp(Json& j, const pick::RobotGrasp& g, const std::vector<std
 
 bool has_robot_grasp(const Json& j) { return j.is_object() && j.contains("grasp_pose"); }
 
+void write_robot_push(Json& j, const pick::RobotPush& p) {
+  j["pre_push_pose"] = pose_stamped_to_json(p.pre_push_pose, p.frame_id);
+  j["push_start_pose"] = pose_stamped_to_json(p.push_start_pose, p.frame_id);
+  j["push_end_pose"] = pose_stamped_to_json(p.push_end_pose, p.frame_id);
+  j["post_push_retreat_pose"] = pose_stamped_to_json(p.post_push_retreat_pose, p.frame_id);
+  j["pre_push_approach"] = translation_to_json(p.pre_push_approach);
+  j["push_move"] = translation_to_json(p.push_move);
+  j["post_push_retreat"] = translation_to_json(p.post_push_retreat);
+  j["push_posture"] = posture_to_json(p.push_opening_m, p.push_force_n);
+  j["wrist_yaw"] = p.wrist_yaw_rad;
+}
+
+bool has_robot_push(const Json& j) { return j.is_object() && j.contains("push_start_pose"); }
+
+pick::RobotPush read_robot_push(const Json& j, const std::string& path, const physics::Push& push_T) {
+  require_object(j, path);
+  pick::RobotPush p;
+  p.push_T = push_T;
+  const auto pose = [&](const char* key) { return read_pose(require_field(j, key, path), path_key(path, key)); };
+  const auto move = [&](const char* key) { return translation_from_json(require_field(j, key, path), path_key(path, key)); };
+  p.frame_id = frame_of(require_field(j, "push_start_pose", path), path_key(path, "push_start_pose"));
+  p.pre_push_pose = pose("pre_push_pose");
+  p.push_start_pose = pose("push_start_pose");
+  p.push_end_pose = pose("push_end_pose");
+  p.post_push_retreat_pose = pose("post_push_retreat_pose");
+  p.pre_push_approach = move("pre_push_approach");
+  p.push_move = move("push_move");
+  p.post_push_retreat = move("post_push_retreat");
+  const auto [width, effort] = posture_from_json(require_field(j, "push_posture", path), path_key(path, "push_posture"));
+  p.push_opening_m = width;
+  p.push_force_n = effort;
+  p.wrist_yaw_rad = require_number(require_field(j, "wrist_yaw", path), path_key(path, "wrist_yaw"));
+  return p;
+}
+
 pick::RobotGrasp read_robot_grasp(const Json& j, const std::string& path) {
   require_object(j, path);
   pick::RobotGrasp g;

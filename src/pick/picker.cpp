@@ -136,6 +136,7 @@ Step step_of(const AttemptRecord& a) {
   s.objects_seen = a.objects_before;
   s.push = a.push;
   s.pushed = a.pushed;
+  s.robot_push = a.robot_push;
   return s;
 }
 
@@ -357,6 +358,9 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
     a.push = push->push;
     a.pushed = seen.object(push->pushed).id();
     a.motion_time_s = push_time_s(o.push, push->push);
+    if (o.robot) {
+      a.robot_push = to_robot_push(push->push, seen.gripper(), grasp::plate_bottom_height(seen, push->group_after), *o.robot);
+    }
     if (o.record) a.observed = seen;
     state_.pending = std::move(a);
     state_.pending_report = PendingReport::none;
@@ -378,9 +382,9 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
 std::optional<PushChoice> Picker::push_first(const model::Scene& seen, const ObjectGroup& group,
                                              const plan::PlanResult& plan, AttemptRecord& a) const {
   const PickingOptions& o = state_.options;
-  // pushes are the multi+push mode's, planned in the table frame (not yet for a robot),
-  // never on a grasp planned without the landing limit, and at most max_in_a_row in a row.
-  if (o.mode != PickMode::multi_push || o.robot || a.landing_limit_lifted) return std::nullopt;
+  // pushes are the multi+push mode's, never on a grasp planned without the landing limit,
+  // and at most max_in_a_row in a row.
+  if (o.mode != PickMode::multi_push || a.landing_limit_lifted) return std::nullopt;
   std::size_t in_a_row = 0;
   for (auto it = state_.result.attempts.rbegin(); it != state_.result.attempts.rend() && it->push; ++it) ++in_a_row;
   if (in_a_row >= o.push.max_in_a_row) return std::nullopt;

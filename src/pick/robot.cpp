@@ -142,6 +142,36 @@ RobotGrasp to_robot_frame(const grasp::Grasp& g_T, const model::Gripper& gripper
   return out;
 }
 
+RobotPush to_robot_push(const physics::Push& p_T, const model::Gripper& gripper, double plate_bottom_m,
+                        const Robot& robot) {
+  const RobotGrasp start = to_robot_frame(physics::push_start_pose(p_T), gripper, plate_bottom_m, robot);
+  const geom::Vec2 along{std::cos(p_T.direction_rad), std::sin(p_T.direction_rad)};
+  const geom::Vec2 end = p_T.start + p_T.length_m * along;
+  // the same closing axis (and wrist yaw) at the end as at the start.
+  const RobotGrasp stop = to_robot_frame(grasp::Grasp{end.x, end.y, start.grasp_T.theta}, gripper, plate_bottom_m, robot);
+  RobotPush out;
+  out.frame_id = robot.base_frame;
+  out.push_T = p_T;
+  out.wrist_yaw_rad = start.wrist_yaw_rad;
+  out.pre_push_pose = start.pre_grasp_pose;
+  out.push_start_pose = start.grasp_pose;
+  out.push_end_pose = stop.grasp_pose;
+  out.post_push_retreat_pose = stop.post_grasp_retreat_pose;
+  out.pre_push_approach = start.pre_grasp_approach;
+  out.post_push_retreat = stop.post_grasp_retreat;
+  const Vec3 along_B = model::rotate_vector(robot.base_from_table, {along.x, along.y, 0.0});
+  out.push_move = {robot.base_frame, along_B, p_T.length_m, p_T.length_m};
+  out.push_opening_m = 0.0;
+  out.push_force_n = gripper.force_n;
+  return out;
+}
+
+physics::Push push_from_robot_frame(const Pose3& start_B, const Pose3& end_B, const Robot& robot) {
+  const grasp::Grasp a = from_robot_frame(start_B, robot);
+  const grasp::Grasp b = from_robot_frame(end_B, robot);
+  return {{a.x, a.y}, std::atan2(b.y - a.y, b.x - a.x), std::hypot(b.x - a.x, b.y - a.y)};
+}
+
 grasp::Grasp from_robot_frame(const Pose3& grasp_pose_B, const Robot& robot) {
   Transform3 X_BF = rotation_of(grasp_pose_B.orientation);
   at(X_BF, 0, 3) = grasp_pose_B.position.x;

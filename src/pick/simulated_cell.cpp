@@ -53,7 +53,13 @@ std::optional<StepReport> SimulatedCell::execute(const Step& step) {
   r.perception = last_perception_;
   r.overlay_png = last_overlay_png_;
   if (step.push) {
-    r.execution = plant_.push(*step.push, record_);
+    if (robot_ && !step.robot_push) {
+      throw InputError("step", "push_start_pose", "the cell has a robot: the push must give its robot-frame poses");
+    }
+    // what the robot is sent: the start and end poses of the straight move.
+    const physics::Push p =
+        robot_ ? push_from_robot_frame(step.robot_push->push_start_pose, step.robot_push->push_end_pose, *robot_) : *step.push;
+    r.execution = plant_.push(p, record_);
     return r;
   }
   if (!robot_) {

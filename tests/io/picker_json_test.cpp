@@ -173,6 +173,17 @@ TEST(PickerJson, APushStepAndItsStateReadBack) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.path(), "options.push.speed_mps");
   }
+  // with a robot the push also comes as poses in its base frame, which read back.
+  pick::PickingOptions with_robot = o;
+  with_robot.robot = options().robot;
+  pick::Picker r(with_robot);
+  const std::optional<pick::Step> rs = r.next(apart);
+  ASSERT_TRUE(rs && rs->push && rs->robot_push);
+  const Json rstep = step_to_json(*rs);
+  EXPECT_TRUE(rstep.contains("push_start_pose") && rstep.contains("push_move"));
+  EXPECT_EQ(step_to_json(step_from_json(parse_json(rstep.dump(), "step"))), rstep);
+  const Json rstate = picker_state_to_json(r.state());
+  EXPECT_EQ(picker_state_to_json(picker_state_from_json(parse_json(rstate.dump(), "s"))), rstate);
   // the push reported as a robot says it, done: made, nothing picked.
   p.report(*s, pick::StepReport::success());
   const std::optional<pick::Step> next = p.next(apart);

@@ -322,5 +322,38 @@ TEST(Picker, TheSimulatedCellExecutesWhatTheRobotIsSent) {
   EXPECT_THROW(SimulatedCell(*plant2, o), InputError);
 }
 
+TEST(Picker, TheSimulatedCellExecutesThePushesTheRobotIsSent) {
+  // two cubes no grasp holds together: multi+push pushes them together, then picks both.
+  const model::Scene truth =
+      model::Scene::make({obj("a", "small_yellow_cube", 0.0, 0.0, 0.0), obj("b", "small_yellow_cube", 0.06, 0.03, 0.3)});
+  PickingOptions o;
+  o.mode = PickMode::multi_push;
+  const auto plant1 = physics::make_mujoco_cell(truth);
+  const PickingResult table_frame = run_picking(*plant1, o);
+  o.robot = robot();
+  const auto plant2 = physics::make_mujoco_cell(truth);
+  const PickingResult robot_frame = run_picking(*plant2, o);
+  ASSERT_EQ(robot_frame.attempts.size(), table_frame.attempts.size());
+  ASSERT_TRUE(robot_frame.attempts.front().push);
+  for (std::size_t i = 0; i < table_frame.attempts.size(); ++i) {
+    const AttemptRecord& a = table_frame.attempts[i];
+    const AttemptRecord& b = robot_frame.attempts[i];
+    EXPECT_EQ(a.push.has_value(), b.push.has_value());
+    EXPECT_EQ(a.group, b.group);
+    EXPECT_EQ(a.execution.outcome, b.execution.outcome);
+    EXPECT_EQ(a.execution.picked, b.execution.picked);
+    if (b.push) {
+      ASSERT_TRUE(b.robot_push);
+      EXPECT_FALSE(b.robot);
+      EXPECT_EQ(*a.push, *b.push);
+      const physics::Push sent = push_from_robot_frame(b.robot_push->push_start_pose, b.robot_push->push_end_pose, *o.robot);
+      EXPECT_NEAR(sent.length_m, b.push->length_m, 1e-9);
+    } else {
+      EXPECT_TRUE(b.robot);
+    }
+  }
+  EXPECT_EQ(robot_frame.picked, table_frame.picked);
+}
+
 }  // namespace
 }  // namespace mog::pick

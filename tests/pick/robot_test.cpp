@@ -56,6 +56,33 @@ TEST(Robot, GraspPoseMapsBackToTheTableGrasp) {
   }
 }
 
+TEST(Robot, PushPosesMapBackToTheTablePush) {
+  model::Rng rng(9);
+  for (int k = 0; k < 200; ++k) {
+    const Robot r = robot(rng.uniform(-3.0, 3.0), rng.uniform(-0.05, 0.05));
+    const physics::Push p{{rng.uniform(-0.3, 0.3), rng.uniform(-0.2, 0.2)}, rng.uniform(-3.1, 3.1), rng.uniform(0.005, 0.2)};
+    const RobotPush rp = to_robot_push(p, model::Gripper{}, 0.002, r);
+    const physics::Push back = push_from_robot_frame(rp.push_start_pose, rp.push_end_pose, r);
+    EXPECT_NEAR(back.start.x, p.start.x, 1e-9);
+    EXPECT_NEAR(back.start.y, p.start.y, 1e-9);
+    EXPECT_NEAR(model::wrap_angle(back.direction_rad - p.direction_rad), 0.0, 1e-9);
+    EXPECT_NEAR(back.length_m, p.length_m, 1e-9);
+    // the straight move is the push in the base frame, at one height and wrist yaw.
+    EXPECT_NEAR(rp.push_move.desired_distance_m, p.length_m, 1e-12);
+    const Vec3 moved{rp.push_end_pose.position.x - rp.push_start_pose.position.x,
+                     rp.push_end_pose.position.y - rp.push_start_pose.position.y,
+                     rp.push_end_pose.position.z - rp.push_start_pose.position.z};
+    for (const auto& [got, want] : {std::pair{moved.x, rp.push_move.direction.x}, std::pair{moved.y, rp.push_move.direction.y},
+                                    std::pair{moved.z, rp.push_move.direction.z}}) {
+      EXPECT_NEAR(got, p.length_m * want, 1e-9);
+    }
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_NEAR(rp.push_end_pose.orientation[static_cast<std::size_t>(i)], rp.push_start_pose.orientation[static_cast<std::size_t>(i)], 1e-12);
+    }
+    EXPECT_DOUBLE_EQ(rp.push_opening_m, 0.0);
+  }
+}
+
 TEST(Robot, ApproachAxisPointsDownIntoTheTableAndClosingAxisAlongTheta) {
   const Robot r = robot(0.7, 0.03);
   const grasp::Grasp g{0.1, -0.05, 0.4};

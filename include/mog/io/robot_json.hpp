@@ -53,4 +53,14 @@ pick::RobotGrasp read_robot_grasp(const Json& j, const std::string& path);
 /// Whether the object `j` holds robot-frame grasp fields (its grasp_pose).
 bool has_robot_grasp(const Json& j);
 
+/// Writes a robot-frame push's fields into the object `j`: push_start_pose, push_end_pose,
+/// pre_push_pose, post_push_retreat_pose (PoseStamped), pre_push_approach, push_move,
+/// post_push_retreat (GripperTranslation), push_posture (closed), wrist_yaw.
+void write_robot_push(Json& j, const pick::RobotPush& p);
+/// The robot-frame push whose fields write_robot_push wrote into `j` at `path`, its
+/// table-frame push `push_T`. Throws InputError (no source) naming the field.
+pick::RobotPush read_robot_push(const Json& j, const std::string& path, const physics::Push& push_T);
+/// Whether the object `j` holds robot-frame push fields (its push_start_pose).
+bool has_robot_push(const Json& j);
+
 }  // namespace mog::io

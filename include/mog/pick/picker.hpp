@@ -31,6 +31,8 @@ struct Step {
   /// multi+push: a push to make in place of a grasp (table frame), and the id it pushes.
   std::optional<physics::Push> push;
   std::string pushed;
+  /// The push in the robot's base frame, when the options have a robot.
+  std::optional<RobotPush> robot_push;
   /// The grasp in the robot's base frame, when the options have a robot.
   std::optional<RobotGrasp> robot;
   std::size_t groups_planned = 0;     ///< groups (or objects) the planner tried for it

@@ -80,6 +80,7 @@ struct AttemptRecord {
   /// A push in place of a grasp, and the id of the object it pushes.
   std::optional<physics::Push> push;
   std::string pushed;
+  std::optional<RobotPush> robot_push;   ///< the push in the robot's base frame, with a robot
   std::size_t groups_planned = 0;        ///< groups (or objects) the planner tried in this attempt
   std::size_t simulations = 0;           ///< planner simulations over those
   double planning_time_s = 0.0;          ///< planning of every group tried in this attempt

@@ -15,6 +15,7 @@
 #include "mog/grasp/grasp.hpp"
 #include "mog/model/gripper.hpp"
 #include "mog/model/transform3.hpp"
+#include "mog/physics/picking_cell.hpp"
 
 namespace mog::pick {
 
@@ -91,6 +92,32 @@ struct RobotGrasp {
 /// must be valid (validate_robot).
 RobotGrasp to_robot_frame(const grasp::Grasp& g_T, const model::Gripper& gripper, double plate_bottom_m,
                           const Robot& robot);
+
+/// A push as the robot executes it (poses of the flange in the base frame): down with the
+/// jaws closed from pre_push_pose to push_start_pose, the straight move push_move to
+/// push_end_pose, up to post_push_retreat_pose.
+struct RobotPush {
+  std::string frame_id;            ///< the base frame's name, of every pose
+  physics::Push push_T;            ///< the table-frame push
+  double wrist_yaw_rad = 0.0;      ///< the tool x axis' angle in the base frame, as for a grasp
+  Pose3 pre_push_pose;             ///< above the start by the approach distance
+  Pose3 push_start_pose;           ///< where the closed jaws come down
+  Pose3 push_end_pose;             ///< where the straight move ends
+  Pose3 post_push_retreat_pose;    ///< above the end by the lift height
+  GripperTranslation pre_push_approach;  ///< along the tool's +z (down), approach distance
+  GripperTranslation push_move;          ///< along the push in the base frame, its length
+  GripperTranslation post_push_retreat;  ///< along the table's up in the base frame, lift height
+  double push_opening_m = 0.0;     ///< the jaws closed
+  double push_force_n = 0.0;       ///< the gripper force that keeps them closed
+};
+
+/// The robot-frame push of the table-frame push `p_T`, the plates' lower face
+/// `plate_bottom_m` above the table, the wrist yaw chosen as for a grasp along it.
+RobotPush to_robot_push(const physics::Push& p_T, const model::Gripper& gripper, double plate_bottom_m,
+                        const Robot& robot);
+/// The table-frame push from its start and end poses (flange, base frame): from the TCP
+/// at the start to the TCP at the end.
+physics::Push push_from_robot_frame(const Pose3& start_B, const Pose3& end_B, const Robot& robot);
 
 /// The table-frame grasp whose grasp_pose (flange, base frame) is `grasp_pose_B`: x, y of
 /// the TCP and theta of the tool's y axis, in [0, pi) (a grasp at theta equals one at
