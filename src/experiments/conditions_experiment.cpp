@@ -6,6 +6,7 @@
 #include "mog/experiments/records.hpp"
 #include "mog/grasp/features.hpp"
 #include "mog/physics/mujoco_simulator.hpp"
+#include "mog/plan/grasp_planner.hpp"
 
 namespace mog::experiments {
 
@@ -39,7 +40,7 @@ SceneConditionCounts count_scene(const model::Scene& scene, std::size_t objects,
   counts.objects = objects;
   std::vector<std::size_t> group(scene.size());
   for (std::size_t i = 0; i < group.size(); ++i) group[i] = i;
-  const grasp::GraspEvaluator ev(scene, group);
+  const grasp::GraspEvaluator ev(scene, group, plan::condition_set(o.run.physics));
   grasp::CandidateSet set = grasp::generate_candidates(ev, o.run.candidates);
   if (o.admissible_only) {
     std::erase_if(set.ranked, [](const grasp::Candidate& c) { return c.conditions.reason != grasp::Reason::admissible; });
@@ -65,7 +66,9 @@ SceneConditionCounts count_scene(const model::Scene& scene, std::size_t objects,
       ++counts.inconclusive;
     } else if (verdicts[i] == physics::Verdict::success) {
       ++counts.successes;
-      counts.false_negatives += (area_fails || diameter_fails) ? 1 : 0;
+      // the filter's: the conditions of the criterion's set (plan::condition_set).
+      const bool filtered = area_fails || (ev.conditions() == grasp::ConditionSet::frictionless && diameter_fails);
+      counts.false_negatives += filtered ? 1 : 0;
       counts.area_false_negatives += area_fails ? 1 : 0;
       counts.diameter_false_negatives += diameter_fails ? 1 : 0;
     } else {

@@ -136,8 +136,8 @@ std::string_view to_string(Reason reason) {
   return "unknown";
 }
 
-GraspEvaluator::GraspEvaluator(const model::Scene& scene, std::vector<std::size_t> group)
-    : scene_(&scene), group_(std::move(group)) {
+GraspEvaluator::GraspEvaluator(const model::Scene& scene, std::vector<std::size_t> group, ConditionSet conditions)
+    : scene_(&scene), group_(std::move(group)), conditions_(conditions) {
   assert(!group_.empty());
   bodies_.reserve(scene.size());
   for (const model::SceneObject& o : scene.objects()) {
@@ -260,13 +260,14 @@ ConditionResult GraspEvaluator::evaluate(const Grasp& g, std::span<double> areas
   r.b_right = s_max >= s_min ? s_min + ho : gr.opening_m;
   r.area_ok = all_reach;
   r.diameter_ok = r.h0 >= h_fmin_;
+  const bool diameter_decides = conditions_ == ConditionSet::frictionless;
   if (r.collision) {
     r.reason = Reason::collision;
-  } else if (too_wide()) {
+  } else if (diameter_decides && too_wide()) {
     r.reason = Reason::too_wide;
   } else if (!r.area_ok) {
     r.reason = Reason::area;
-  } else if (!r.diameter_ok) {
+  } else if (diameter_decides && !r.diameter_ok) {
     r.reason = Reason::diameter;
   } else {
     r.reason = Reason::admissible;

@@ -14,7 +14,7 @@ RobustnessEstimator::RobustnessEstimator(const GraspEvaluator& nominal, const Ro
   evaluators_.reserve(copies_.size());
   extractors_.reserve(copies_.size());
   for (const model::Scene& copy : copies_) {
-    evaluators_.emplace_back(copy, group);
+    evaluators_.emplace_back(copy, group, nominal.conditions());
     extractors_.emplace_back(evaluators_.back());
   }
 }

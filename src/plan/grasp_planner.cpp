@@ -210,10 +210,15 @@ PlanResult plan_with(const grasp::GraspEvaluator& ev, const grasp::CandidateSet&
   return r;
 }
 
+grasp::ConditionSet condition_set(const physics::PhysicsOptions& physics) {
+  return physics.criterion == physics::SuccessCriterion::lift_frictional ? grasp::ConditionSet::frictional
+                                                                         : grasp::ConditionSet::frictionless;
+}
+
 PlanResult plan_grasp(const model::Scene& scene, std::vector<std::size_t> group, const PlannerOptions& options,
                       const physics::PhysicsOptions& physics_options) {
   const auto start = Clock::now();
-  const grasp::GraspEvaluator ev(scene, std::move(group));
+  const grasp::GraspEvaluator ev(scene, std::move(group), condition_set(physics_options));
   grasp::CandidateSet set = grasp::generate_candidates(ev, options.candidates);
   // objects without a sigma of their own are off by the scene-wide one.
   const bool uncertain = grasp::has_pose_uncertainty(scene, options.pose_sigma);

@@ -5,6 +5,7 @@
 #include "mog/experiments/report.hpp"
 #include "mog/experiments/statistics.hpp"
 #include "mog/io/library_json.hpp"
+#include "mog/plan/grasp_planner.hpp"
 
 namespace mog::experiments {
 namespace {
@@ -60,9 +61,10 @@ TEST(ConditionsExperiment, CountsAddUpAndHaveNoFalseNegatives) {
   EXPECT_EQ(j["by_objects"].size(), 2u);
 }
 
-TEST(ConditionsExperiment, TheConditionsStayNecessaryUnderTheFrictionalModel) {
+TEST(ConditionsExperiment, TheFrictionalConditionsNeverRejectASuccess) {
   // friction may hold a group that never lines up (criterion lift-frictional): it
-  // succeeds more often, and still never where a condition fails.
+  // succeeds more often, and never where the frictional set's area condition fails (the
+  // diameter condition, which friction makes unnecessary, is not applied).
   ConditionsExperimentOptions o;
   o.run.object_counts = {3, 5};
   o.run.combinations = 1;
@@ -75,6 +77,23 @@ TEST(ConditionsExperiment, TheConditionsStayNecessaryUnderTheFrictionalModel) {
   EXPECT_GE(frictional.overall.successes, frictionless.overall.successes);
   EXPECT_GT(frictional.overall.successes, 0u);
   EXPECT_EQ(frictional.overall.false_negatives, 0u);
+  EXPECT_EQ(frictional.overall.area_false_negatives, 0u);
+  // the frictional set admits what the diameter condition alone rejects.
+  EXPECT_EQ(plan::condition_set(o.run.physics), grasp::ConditionSet::frictional);
+}
+
+TEST(ConditionsExperiment, TheDiameterConditionIsNotNecessaryUnderFriction) {
+  // the scenes where friction holds a pair that fails the diameter condition: 2 and 3
+  // objects of the protocol (seed 2022, draws 0-9, 2 placements: 16 such successes).
+  ConditionsExperimentOptions o;
+  o.run.object_counts = {2};
+  o.run.combinations = 10;
+  o.run.scenes_per_combination = 2;
+  o.run.threads = 2;
+  o.run.physics = physics::with_friction_model(o.run.physics, physics::FrictionModel::frictional);
+  const ConditionsExperimentResult r = run_conditions_experiment(o, io::builtin_library());
+  EXPECT_GT(r.overall.diameter_false_negatives, 0u);
+  EXPECT_EQ(r.overall.false_negatives, 0u);
 }
 
 }  // namespace

@@ -47,6 +47,13 @@ inline constexpr double kCollisionTolerance = 1e-6;
 /// object that merely touches S does not satisfy eq. 10.
 inline constexpr double kAreaTolerance = 1e-12;
 
+/// Which necessary conditions decide admissibility. frictionless: both, the paper's
+/// (too_wide, area, diameter). frictional: the area condition alone, because with
+/// friction between objects the diameter condition is not necessary: groups side by side
+/// across the closing axis are held by friction (measured: docs/design.md, "Frictional
+/// grasps"). ConditionResult still reports h0 and diameter_ok.
+enum class ConditionSet : std::uint8_t { frictionless, frictional };
+
 /// Evaluates grasps on one scene and one group of its objects. Holds references to the
 /// scene, which must outlive it; read-only after construction, so one evaluator may be
 /// shared by threads. evaluate() does not allocate.
@@ -54,13 +61,14 @@ class GraspEvaluator {
  public:
   /// `group` holds scene indices, each at most once, not empty (asserted; callers
   /// validate ids at the boundary).
-  GraspEvaluator(const model::Scene& scene, std::vector<std::size_t> group);
+  GraspEvaluator(const model::Scene& scene, std::vector<std::size_t> group, ConditionSet conditions = ConditionSet::frictionless);
 
   [[nodiscard]] const model::Scene& scene() const { return *scene_; }
   [[nodiscard]] std::span<const std::size_t> group() const { return group_; }
   /// h_fmin = sum over the group of each object's minimum final diameter (eq. 6-7), m.
   [[nodiscard]] double h_fmin() const { return h_fmin_; }
   [[nodiscard]] bool too_wide() const { return h_fmin_ > scene_->gripper().opening_m; }
+  [[nodiscard]] ConditionSet conditions() const { return conditions_; }
 
   /// The conditions at `g`. `areas` (one per group object, in group order) receives A_i
   /// when given; it must have group().size() elements.
@@ -82,6 +90,7 @@ class GraspEvaluator {
   std::vector<Body> bodies_;  // one per scene object
   std::vector<std::size_t> others_;  // the scene objects not in the group
   double h_fmin_ = 0.0;
+  ConditionSet conditions_ = ConditionSet::frictionless;
 };
 
 }  // namespace mog::grasp

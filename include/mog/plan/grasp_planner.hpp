@@ -129,4 +129,9 @@ PlanResult plan_with(const grasp::GraspEvaluator& evaluator, const grasp::Candid
 PlanResult plan_grasp(const model::Scene& scene, std::vector<std::size_t> group, const PlannerOptions& options,
                       const physics::PhysicsOptions& physics_options = {});
 
+/// The conditions that hold under `physics`' criterion: frictional for lift-frictional
+/// (the diameter condition does not hold with friction), both otherwise. plan_grasp
+/// filters by them.
+grasp::ConditionSet condition_set(const physics::PhysicsOptions& physics);
+
 }  // namespace mog::plan
