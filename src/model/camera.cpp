@@ -11,8 +11,8 @@ namespace {
 
 std::string num(double v) { return format_number(v); }
 
-double& at(Transform3& t, int r, int c) { return t[static_cast<std::size_t>(4 * r + c)]; }
-double at(const Transform3& t, int r, int c) { return t[static_cast<std::size_t>(4 * r + c)]; }
+double& at(Transform3& t, int r, int c) { return t[transform_index(r, c)]; }
+double at(const Transform3& t, int r, int c) { return t[transform_index(r, c)]; }
 
 Transform3 identity() {
   Transform3 t{};

@@ -453,7 +453,7 @@ struct Greedy {
 
 }  // namespace
 
-void choose_placements(std::vector<Placement> pool, std::span<const ShapeType> types,
+void choose_placements(const std::vector<Placement>& pool, std::span<const ShapeType> types,
                        const FootprintTemplates& templates, const ViewTest& view, std::vector<std::size_t>& remaining,
                        bool expected_pass, std::vector<Placement>& chosen) {
   // blob by blob, the largest first; in each, the best of greedy runs that start from

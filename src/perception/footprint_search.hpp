@@ -74,7 +74,7 @@ struct ViewTest {
 /// placements already chosen, in coarse cells) while it scores at least half its
 /// visible area; `remaining[type]` limits the count of each type (SIZE_MAX: none).
 /// `chosen` holds earlier placements (kept) and receives the new ones.
-void choose_placements(std::vector<Placement> pool, std::span<const ShapeType> types,
+void choose_placements(const std::vector<Placement>& pool, std::span<const ShapeType> types,
                        const FootprintTemplates& templates, const ViewTest& view, std::vector<std::size_t>& remaining,
                        bool expected_pass, std::vector<Placement>& chosen);
 

@@ -48,6 +48,13 @@ constexpr double kBand = 0.0015;
 constexpr double kRingWeight = 1.0;
 // A hole pixel's point comes from the object pixels within this many pixels.
 constexpr int kFillWindow = 2;
+constexpr std::size_t kFillSide = 5;  // the window's side, pixels
+static_assert(kFillSide == 2 * kFillWindow + 1);
+
+// the index of row v, column u of a row-major image `width` wide.
+std::size_t pixel_index(int v, int u, int width) {
+  return static_cast<std::size_t>(v) * static_cast<std::size_t>(width) + static_cast<std::size_t>(u);
+}
 // Dark pixels: below this share of the mean brightness of the object pixels in a window
 // of this many pixels around them.
 constexpr double kDarkShare = 0.8;
@@ -237,7 +244,7 @@ Perceiver::Perceiver(const model::CameraModel& camera, const model::ObjectLibrar
     std::vector<cv::Point2f> px(n), und;
     for (int v = 0; v < camera.height; ++v) {
       for (int u = 0; u < camera.width; ++u) {
-        px[static_cast<std::size_t>(v * camera.width + u)] = cv::Point2f(static_cast<float>(u), static_cast<float>(v));
+        px[pixel_index(v, u, camera.width)] = cv::Point2f(static_cast<float>(u), static_cast<float>(v));
       }
     }
     const cv::Matx33d K(camera.K.data());
@@ -251,7 +258,7 @@ Perceiver::Perceiver(const model::CameraModel& camera, const model::ObjectLibrar
   } else {
     for (int v = 0; v < camera.height; ++v) {
       for (int u = 0; u < camera.width; ++u) {
-        const auto i = static_cast<std::size_t>(v * camera.width + u);
+        const std::size_t i = pixel_index(v, u, camera.width);
         m.ray_x[i] = (u - camera.cx()) / camera.fx();
         m.ray_y[i] = (v - camera.cy()) / camera.fy();
       }
@@ -321,7 +328,7 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
   const int stride = std::max(1, opt.plane.stride);
   for (int v = stride / 2; v < H; v += stride) {
     for (int u = stride / 2; u < W; u += stride) {
-      const auto i = static_cast<std::size_t>(v * W + u);
+      const std::size_t i = pixel_index(v, u, W);
       if (frame.depth[i] == 0) continue;
       const double z = frame.depth[i] * camera.depth_scale;
       const Vec3 p_C{ray_x[i] * z, ray_y[i] * z, z};
@@ -383,6 +390,7 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
     std::nth_element(gs.begin(), gs.begin() + static_cast<std::ptrdiff_t>(gs.size() / 2), gs.end());
     colours.table = {rs[rs.size() / 2], gs[gs.size() / 2]};
     std::vector<double> ds;
+    ds.reserve(table_chromas.size());
     for (const Chroma& c : table_chromas) ds.push_back(distance(c, colours.table));
     const std::size_t q = ds.size() * 9 / 10;
     std::nth_element(ds.begin(), ds.begin() + static_cast<std::ptrdiff_t>(q), ds.end());
@@ -395,7 +403,7 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
   // that colour at their median height
   for (int v = 0; v < H; ++v) {
     for (int u = 0; u < W; ++u) {
-      const auto i = static_cast<std::size_t>(v * W + u);
+      const std::size_t i = pixel_index(v, u, W);
       if (frame.depth[i] != 0) continue;
       const std::uint8_t* c = &frame.color[3 * i];
       const Vec3 d = model::rotate_vector(X, {ray_x[i], ray_y[i], 1.0});
@@ -407,13 +415,13 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
       } else {
         cls = colours.classify(c);
         if (cls < 0) continue;
-        std::array<double, (2 * kFillWindow + 1) * (2 * kFillWindow + 1)> hs{};
+        std::array<double, kFillSide * kFillSide> hs{};
         std::size_t count = 0;
         for (int dv = -kFillWindow; dv <= kFillWindow; ++dv) {
           for (int du = -kFillWindow; du <= kFillWindow; ++du) {
             const int uu = u + du, vv = v + dv;
             if (uu < 0 || vv < 0 || uu >= W || vv >= H) continue;
-            const auto j = static_cast<std::size_t>(vv * W + uu);
+            const std::size_t j = pixel_index(vv, uu, W);
             if (fp.cls[j] == PixelClass::object && fp.filled[j] == 0 && fp.color[j] == cls) hs[count++] = fp.h[j];
           }
         }
@@ -672,7 +680,7 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
     std::vector<detail::RefinePoint> pts;
     for (int r = region.y; r < region.y + region.height; ++r) {
       for (int c = region.x; c < region.x + region.width; ++c) {
-        const auto cell = static_cast<std::size_t>(r * g.cols + c);
+        const std::size_t cell = pixel_index(r, c, g.cols);
         const int bl = g.blob.at<std::int32_t>(r, c);
         for (std::uint32_t k = cell_start[cell]; k < cell_start[cell + 1]; ++k) {
           const std::uint32_t i = cell_index[k];
@@ -685,6 +693,7 @@ PerceptionResult Perceiver::Impl::run(const model::RgbdFrame& frame, const model
       }
     }
     std::vector<detail::RefineObject> objs;
+    objs.reserve(members.size());
     for (const std::size_t i : members) objs.push_back(refined[i]);
     std::vector<geom::ConvexPolygon> others;
     for (std::size_t i = 0; i < chosen.size(); ++i) {

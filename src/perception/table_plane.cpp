@@ -71,7 +71,7 @@ Plane least_squares(std::span<const PlanePoint> pts, std::span<const double> ban
   return pl;
 }
 
-double& at(model::Transform3& t, int r, int c) { return t[static_cast<std::size_t>(4 * r + c)]; }
+double& at(model::Transform3& t, int r, int c) { return t[model::transform_index(r, c)]; }
 
 // Rotation matrix taking unit vector a onto unit vector b (Rodrigues), as a transform.
 model::Transform3 rotation_between(const Vec3& a, const Vec3& b) {

@@ -146,7 +146,7 @@ struct CameraRenderer::Impl {
   std::optional<model::CameraModel> planned_for;
   detail::Resampling plan;
 
-  explicit Impl(CameraRenderOptions o) : options(std::move(o)) {}
+  explicit Impl(const CameraRenderOptions& o) : options(o) {}
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
   ~Impl() {
@@ -233,7 +233,7 @@ struct CameraRenderer::Impl {
     for (const int b : bodies) model->body_pos[3 * b + 2] = kHiddenZ;
     for (std::size_t i = 0; i < table.size(); ++i) {
       const geom::Pose2& p = table.object(i).pose();
-      const int b = bodies[to[i]];
+      const auto b = static_cast<std::ptrdiff_t>(bodies[to[i]]);
       model->body_pos[3 * b] = p.x;
       model->body_pos[3 * b + 1] = p.y;
       model->body_pos[3 * b + 2] = 0.0;
@@ -268,7 +268,7 @@ struct CameraRenderer::Impl {
       const auto n = static_cast<float>(kNear);
       for (mjvGLCamera& c : scene.camera) {
         for (int k = 0; k < 3; ++k) {
-          const auto row = static_cast<std::size_t>(4 * k);
+          const std::size_t row = 4 * static_cast<std::size_t>(k);
           c.pos[k] = static_cast<float>(X[row + 3]);
           c.forward[k] = static_cast<float>(X[row + 2]);
           c.up[k] = static_cast<float>(-X[row + 1]);
@@ -319,7 +319,7 @@ struct CameraRenderer::Impl {
   }
 };
 
-CameraRenderer::CameraRenderer(CameraRenderOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {
+CameraRenderer::CameraRenderer(CameraRenderOptions options) : impl_(std::make_unique<Impl>(options)) {
   validate_options(impl_->options);
   detail::install_handlers();
   impl_->gl = detail::make_gl_context(impl_->options.backend);

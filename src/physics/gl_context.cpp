@@ -35,6 +35,7 @@ F symbol(void* library, const char* name) {
 }
 
 std::string dl_error() {
+  // NOLINTNEXTLINE(concurrency-mt-unsafe): called with the loader's mutex held (loader_binding)
   const char* e = dlerror();
   return e != nullptr ? e : "unknown error";
 }
@@ -185,11 +186,13 @@ using GetProcFn = OSMESAproc (*)(const char*);
 // OSMesa draws into a buffer of the caller's; MuJoCo draws into its own framebuffer
 // object, so a small one does.
 constexpr int kOsmesaBufferSide = 16;
+constexpr std::size_t kOsmesaBufferBytes = 4 * 16 * 16;  // RGBA
+static_assert(kOsmesaBufferBytes == 4 * kOsmesaBufferSide * kOsmesaBufferSide);
 
 class OsmesaContext final : public GlContext {
  public:
   OsmesaContext(MakeCurrentFn make, DestroyFn destroy, GetProcFn get_proc, OSMesaContext context)
-      : make_(make), destroy_(destroy), context_(context), buffer_(4 * kOsmesaBufferSide * kOsmesaBufferSide) {
+      : make_(make), destroy_(destroy), context_(context), buffer_(kOsmesaBufferBytes) {
     make_current();
     renderer_ = renderer_of(reinterpret_cast<GetStringFn>(get_proc("glGetString")));
     release();
@@ -252,7 +255,7 @@ std::unique_ptr<GlContext> try_osmesa(std::string& why) {
   }
   if (context == nullptr && create_ext != nullptr) context = create_ext(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (context == nullptr) return fail("cannot create an OSMesa context");
-  std::vector<unsigned char> probe(4 * kOsmesaBufferSide * kOsmesaBufferSide);
+  std::vector<unsigned char> probe(kOsmesaBufferBytes);
   if (make(context, probe.data(), GL_UNSIGNED_BYTE, kOsmesaBufferSide, kOsmesaBufferSide) != GL_TRUE) {
     destroy(context);
     return fail("cannot make an OSMesa context current");
@@ -273,6 +276,7 @@ std::unique_ptr<GlContext> make_gl_context(GlBackend requested) {
   LoaderBinding& binding = loader_binding();
   const std::lock_guard<std::mutex> lock(binding.mutex);
   if (requested == GlBackend::automatic) {
+    // NOLINTNEXTLINE(concurrency-mt-unsafe): mog never sets the environment, and the loader's mutex is held
     if (const char* env = std::getenv("MOG_GL"); env != nullptr && env[0] != '\0') {
       const std::optional<GlBackend> b = parse_gl_backend(env);
       if (!b) throw InputError("MOG_GL", {}, "must be egl, osmesa or auto, got \"" + std::string(env) + "\"");

@@ -337,7 +337,7 @@ CloseEnd MujocoWorld::close(Run& run, std::span<const std::size_t> watched, doub
   // mj_kinematics normalises the quaternions of qpos and of the mocap base in place,
   // which would change the run in its last bits: the test restores them.
   const auto nq = static_cast<std::size_t>(m->nq);
-  const auto nmocap = static_cast<std::size_t>(4 * m->nmocap);
+  const std::size_t nmocap = 4 * static_cast<std::size_t>(m->nmocap);
   run.scratch.resize(nq + nmocap);
   const auto any_escaped = [&] {
     std::copy(d->qpos, d->qpos + nq, run.scratch.begin());

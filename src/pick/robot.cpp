@@ -15,10 +15,8 @@ namespace {
 using model::Transform3;
 using model::Vec3;
 
-// the element of row r, column c (each 0-3) of a row-major 4 x 4 transform.
-std::size_t index(int r, int c) { return 4 * static_cast<std::size_t>(r) + static_cast<std::size_t>(c); }
-double& at(Transform3& t, int r, int c) { return t[index(r, c)]; }
-double at(const Transform3& t, int r, int c) { return t[index(r, c)]; }
+double& at(Transform3& t, int r, int c) { return t[model::transform_index(r, c)]; }
+double at(const Transform3& t, int r, int c) { return t[model::transform_index(r, c)]; }
 
 Vec3 operator+(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 Vec3 operator*(double s, const Vec3& a) { return {s * a.x, s * a.y, s * a.z}; }

@@ -56,12 +56,16 @@ void draw_chart(const BarChart& c, double x0, double y0, double w, double h, std
           num((top + bottom) / 2) + ")\">" + xml_escape(c.y_label) + "</text>\n";
   // y ticks: decades on a log axis, five steps otherwise.
   std::vector<double> ticks;
+  // (counted by an integer, the ticks the same values: at most 64 of them)
+  constexpr int kMaxTicks = 64;
   if (c.log_scale) {
-    for (double t = lo; t <= hi * 1.0001; t *= 10.0) ticks.push_back(t);
+    double t = lo;
+    for (int k = 0; k < kMaxTicks && t <= hi * 1.0001; ++k, t *= 10.0) ticks.push_back(t);
   } else {
     const double step = std::pow(10.0, std::floor(std::log10(hi / 5.0)));
     const double nice = hi / step > 25 ? 5 * step : hi / step > 10 ? 2 * step : step;
-    for (double t = 0.0; t <= hi * 1.0001; t += nice) ticks.push_back(t);
+    double t = 0.0;
+    for (int k = 0; k < kMaxTicks && t <= hi * 1.0001; ++k, t += nice) ticks.push_back(t);
   }
   for (const double t : ticks) {
     const double y = y_of(t);

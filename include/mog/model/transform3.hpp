@@ -3,6 +3,7 @@
 // camera and of a robot relative to the table.
 
 #include <array>
+#include <cstddef>
 #include <string>
 
 namespace mog::model {
@@ -10,6 +11,9 @@ namespace mog::model {
 /// A 4x4 rigid transform, row-major: rotation in the upper-left 3x3, translation (m) in
 /// the last column, last row 0 0 0 1.
 using Transform3 = std::array<double, 16>;
+
+/// The index in a Transform3 of row r, column c (each 0-3).
+constexpr std::size_t transform_index(int r, int c) { return 4 * static_cast<std::size_t>(r) + static_cast<std::size_t>(c); }
 
 /// A point or direction in 3D (m).
 struct Vec3 {
