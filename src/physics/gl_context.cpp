@@ -186,8 +186,8 @@ using GetProcFn = OSMESAproc (*)(const char*);
 // OSMesa draws into a buffer of the caller's; MuJoCo draws into its own framebuffer
 // object, so a small one does.
 constexpr int kOsmesaBufferSide = 16;
-constexpr std::size_t kOsmesaBufferBytes = 4 * 16 * 16;  // RGBA
-static_assert(kOsmesaBufferBytes == 4 * kOsmesaBufferSide * kOsmesaBufferSide);
+constexpr std::size_t kOsmesaBufferBytes =
+    std::size_t{4} * static_cast<std::size_t>(kOsmesaBufferSide) * static_cast<std::size_t>(kOsmesaBufferSide);  // RGBA
 
 class OsmesaContext final : public GlContext {
  public:
