@@ -13,6 +13,7 @@
 #include "mog/geom/polygon_ops.hpp"
 #include "mog/model/input_error.hpp"
 #include "mog/model/observation.hpp"
+#include "mog/model/timing.hpp"
 #include "mog/perception/perceive.hpp"
 #include "pose_refinement.hpp"
 
@@ -28,7 +29,7 @@ using geom::Vec2;
 using model::Vec3;
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+using model::seconds_since;
 
 // rg chromaticity: invariant to the brightness of white light.
 struct Chroma {

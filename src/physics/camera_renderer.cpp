@@ -16,6 +16,7 @@
 #include "gl_context.hpp"
 #include "mog/model/input_error.hpp"
 #include "mog/model/rng.hpp"
+#include "mog/model/timing.hpp"
 #include "mujoco_runtime.hpp"
 #include "sensor_noise.hpp"
 
@@ -83,9 +84,7 @@ bool same_look(const model::ObjectShape& a, const model::ObjectShape& b) {
   return a.footprint == b.footprint && a.height_m == b.height_m && a.color == b.color;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
+using model::seconds_since;
 
 // MuJoCo's renderer errors (mju_error, made exceptions by install_handlers) as RenderError.
 template <typename F>

@@ -4,10 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
+
+#include "mog/model/timing.hpp"
 
 namespace mog::pick {
 
@@ -31,10 +32,6 @@ ObjectGroup push_cluster(const model::Scene& seen, const ObjectGroup& group, con
 }
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 // a planner's world for pushes: a cell of the observation with the planner's physics,
 // on a table that loses nothing over its edges (the planner does not know the plant's).
@@ -161,7 +158,7 @@ PushSearch plan_push(const model::Scene& seen, const GraspNow& now, const plan::
       break;  // the largest group with a grasp on this table
     }
   }
-  search.planning_time_s = seconds_since(start);
+  search.planning_time_s = model::seconds_since(start);
   return search;
 }
 

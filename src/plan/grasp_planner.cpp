@@ -9,6 +9,7 @@
 
 #include "mog/grasp/landing_risk.hpp"
 #include "mog/model/rng.hpp"
+#include "mog/model/timing.hpp"
 #include "mog/physics/mujoco_simulator.hpp"
 
 namespace mog::plan {
@@ -37,7 +38,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+using model::seconds_since;
 
 // simulates the batch, the first in the calling thread and the rest in their own.
 std::vector<physics::SimulationResult> simulate_batch(const physics::GraspSimulator& sim,

@@ -5,7 +5,14 @@
 // io/timing_json.hpp lists, and comparisons of results leave exactly those out
 // (io::without_timing).
 
+#include <chrono>
+
 namespace mog::model {
+
+/// Seconds of wall time since `start` (steady clock).
+inline double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 /// The wall time of one computation (a simulated grasp, an executed attempt), s.
 struct Timing {
