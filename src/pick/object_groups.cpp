@@ -1,6 +1,7 @@
 #include "mog/pick/object_groups.hpp"
 
 #include <algorithm>
+#include <utility>
 
 namespace mog::pick {
 
@@ -25,14 +26,6 @@ double spread(const std::vector<geom::Vec2>& centres, const ObjectGroup& g) {
     for (std::size_t b = a + 1; b < g.size(); ++b) d = std::max(d, geom::norm(centres[g[a]] - centres[g[b]]));
   }
   return d;
-}
-
-bool ranked_before(const std::vector<geom::Vec2>& centres, const ObjectGroup& a, const ObjectGroup& b) {
-  if (a.size() != b.size()) return a.size() > b.size();
-  const double sa = spread(centres, a);
-  const double sb = spread(centres, b);
-  if (sa != sb) return sa < sb;
-  return a < b;
 }
 
 }  // namespace
@@ -106,8 +99,16 @@ std::vector<ObjectGroup> create_sub_groups(const model::Scene& scene, double dia
 
 void rank_sub_groups(const model::Scene& scene, std::vector<ObjectGroup>& groups) {
   const std::vector<geom::Vec2> centres = centres_of(scene);
-  std::sort(groups.begin(), groups.end(),
-            [&](const ObjectGroup& a, const ObjectGroup& b) { return ranked_before(centres, a, b); });
+  // each group's spread once, then one sort by (size descending, spread, members).
+  std::vector<std::pair<double, ObjectGroup>> keyed;
+  keyed.reserve(groups.size());
+  for (ObjectGroup& g : groups) keyed.emplace_back(spread(centres, g), std::move(g));
+  std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
+    if (a.second.size() != b.second.size()) return a.second.size() > b.second.size();
+    if (a.first != b.first) return a.first < b.first;
+    return a.second < b.second;
+  });
+  for (std::size_t k = 0; k < groups.size(); ++k) groups[k] = std::move(keyed[k].second);
 }
 
 std::vector<ObjectGroup> clusters(const model::Scene& scene, double distance_m) {
