@@ -163,6 +163,7 @@ mog_module(plan DEPS mog::physics SOURCES
 target_link_libraries(mog_plan PRIVATE Threads::Threads)
 
 mog_module(pick DEPS mog::plan mog::perception SOURCES
+  pick/clearing_cover.cpp
   pick/object_groups.cpp
   pick/observation.cpp
   pick/cell_observer.cpp

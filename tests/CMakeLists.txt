@@ -125,6 +125,7 @@ mog_test(experiments_robustness_experiment_test experiments/robustness_experimen
 mog_test(experiments_perception_metrics_test experiments/perception_metrics_test.cpp DEPS mog::experiments mog::io)
 mog_test(viz_bar_chart_test viz/bar_chart_test.cpp DEPS mog::viz LibXml2::LibXml2)
 mog_test(pick_object_groups_test pick/object_groups_test.cpp DEPS mog::pick mog::io)
+mog_test(pick_clearing_cover_test pick/clearing_cover_test.cpp DEPS mog::pick)
 mog_test(pick_picking_test pick/picking_test.cpp DEPS mog::pick mog::io)
 mog_test(pick_robot_test pick/robot_test.cpp DEPS mog::pick)
 mog_test(pick_picker_test pick/picker_test.cpp DEPS mog::pick mog::io)

@@ -63,6 +63,10 @@ void add_pick_run_flags(CLI::App& cmd, PickRunFlags& f, bool one_run, bool plant
                  "multi+push: objects chained this close form the cluster a push gathers (m)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  cmd.add_option("--gather-reach", f.push.gather_reach_m,
+                 "multi+push: a lone object (none other within --push-reach) this close to a cluster joins it, to be pushed to it (m; 0: none)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd.add_option("--time-limit", f.time_limit_s, "stop once the attempts' planning + motion time reaches this (s); 0: none")
       ->check(CLI::Range(0.0, 1e7))
       ->capture_default_str();

@@ -38,7 +38,9 @@ Numbers picking_numbers(pick::PickingOptions& p) {
           {"touch_tolerance_m", &p.camera.resolve.touch_tolerance_m},
           {"clearance_m", &p.camera.resolve.clearance_m},
           {"push_fixed_time_s", &p.push.fixed_time_s},
-          {"push_speed_mps", &p.push.speed_mps}};
+          {"push_speed_mps", &p.push.speed_mps},
+          {"push_reach_m", &p.push.reach_m},
+          {"push_gather_reach_m", &p.push.gather_reach_m}};
 }
 
 Numbers cell_numbers(physics::CellOptions& c) {

@@ -171,7 +171,9 @@ Json picking_options_state_to_json(const pick::PickingOptions& o) {
                    {"max_candidates", o.push.max_candidates},
                    {"max_in_a_row", o.push.max_in_a_row},
                    {"clearance_m", o.push.clearance_m},
-                   {"stop_short_m", o.push.stop_short_m}};
+                   {"stop_short_m", o.push.stop_short_m},
+                   {"reach_m", o.push.reach_m},
+                   {"gather_reach_m", o.push.gather_reach_m}};
   j["max_attempts"] = o.max_attempts;
   j["time_limit_s"] = o.time_limit_s;
   j["record"] = o.record;
@@ -200,10 +202,14 @@ pick::PickingOptions picking_options_state_from_json(const Json& j, const std::s
   if (const Json* p = optional_field(j, "push")) {
     const std::string pp = at(path, "push");
     require_object(*p, pp);
-    reject_unknown_keys(*p, {"fixed_time_s", "speed_mps", "max_candidates", "max_in_a_row", "clearance_m", "stop_short_m"}, pp);
+    reject_unknown_keys(*p,
+                        {"fixed_time_s", "speed_mps", "max_candidates", "max_in_a_row", "clearance_m", "stop_short_m",
+                         "reach_m", "gather_reach_m"},
+                        pp);
     pick::PushOptions& u = o.push;
     for (const auto& [key, value] : {std::pair{"fixed_time_s", &u.fixed_time_s}, std::pair{"speed_mps", &u.speed_mps},
-                                     std::pair{"clearance_m", &u.clearance_m}, std::pair{"stop_short_m", &u.stop_short_m}}) {
+                                     std::pair{"clearance_m", &u.clearance_m}, std::pair{"stop_short_m", &u.stop_short_m},
+                                     std::pair{"reach_m", &u.reach_m}, std::pair{"gather_reach_m", &u.gather_reach_m}}) {
       if (const Json* v = optional_field(*p, key)) *value = require_number(*v, at(pp, key));
     }
     if (const Json* v = optional_field(*p, "max_candidates")) u.max_candidates = size_from(*v, at(pp, "max_candidates"));

@@ -1,12 +1,15 @@
 #include "mog/pick/picker.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <utility>
 #include <cmath>
 #include <stdexcept>
 
 #include "mog/grasp/grasp.hpp"
 #include "mog/model/input_error.hpp"
+#include "mog/model/timing.hpp"
+#include "mog/pick/clearing_cover.hpp"
 #include "mog/pick/object_groups.hpp"
 
 namespace mog::pick {
@@ -321,7 +324,31 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
     }
     return plan.has_value();
   };
-  for (const ObjectGroup& g : what_to_try(seen, o.mode, draws_)) {
+  std::set<ObjectGroup> tried;
+  if (o.mode == PickMode::multi_push) {
+    // the groups of a fewest-grasps cover of the table first, its largest first; a group
+    // whose grasp the planner does not find leaves the cover, which is then drawn again
+    // (docs/picking.md, "Fewest grasps").
+    const auto scoring = std::chrono::steady_clock::now();
+    std::vector<ScoredGroup> scored;
+    for (ObjectGroup& g : create_sub_groups(seen, seen.gripper().opening_m, kMaxSubGroupSize, kMaxCoverGroups)) {
+      if (failed.contains(ids_of(seen, g))) continue;
+      const std::optional<double> p = plan::predict_grasp(seen, g, o.planner, o.planner_physics);
+      if (p && *p >= kCoverMinSuccess) scored.push_back({std::move(g), *p});
+    }
+    a.planning_time_s += model::seconds_since(scoring);
+    while (!plan) {
+      const std::vector<ScoredGroup> cover = fewest_grasps_cover(scored);
+      if (cover.empty()) break;
+      const ObjectGroup g = cover.front().group;
+      std::erase_if(scored, [&](const ScoredGroup& s) { return s.group == g; });
+      tried.insert(g);
+      try_group(g, o.planner);
+    }
+  }
+  const std::vector<ObjectGroup> order = plan ? std::vector<ObjectGroup>{} : what_to_try(seen, o.mode, draws_);
+  for (const ObjectGroup& g : order) {
+    if (tried.contains(g)) continue;
     if (failed.contains(ids_of(seen, g))) {
       ++skipped;
       continue;
@@ -353,7 +380,7 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
     }
     return stop(StopReason::no_grasp, std::move(detail));
   }
-  if (std::optional<PushChoice> push = push_first(seen, plan_group, *plan, a)) {
+  if (std::optional<PushChoice> push = push_first(seen, plan_group, a)) {
     a.group = ids_of(seen, push->group_after);
     a.push = push->push;
     a.pushed = seen.object(push->pushed).id();
@@ -380,7 +407,7 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
 }
 
 std::optional<PushChoice> Picker::push_first(const model::Scene& seen, const ObjectGroup& group,
-                                             const plan::PlanResult& plan, AttemptRecord& a) const {
+                                             AttemptRecord& a) const {
   const PickingOptions& o = state_.options;
   // pushes are the multi+push mode's, never on a grasp planned without the landing limit,
   // and at most max_in_a_row in a row.
@@ -389,7 +416,7 @@ std::optional<PushChoice> Picker::push_first(const model::Scene& seen, const Obj
   for (auto it = state_.result.attempts.rbegin(); it != state_.result.attempts.rend() && it->push; ++it) ++in_a_row;
   if (in_a_row >= o.push.max_in_a_row) return std::nullopt;
   // the motion time alone: a measured planning time would make the choice depend on the machine.
-  const GraspNow now{group, plan.predicted_success.value_or(1.0), o.motion_time_s};
+  const GraspNow now{group, o.motion_time_s};
   const PushSearch search = plan_push(seen, now, o.planner, o.planner_physics, o.push);
   a.planning_time_s += search.planning_time_s;
   a.simulations += search.simulated;

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "mog/model/timing.hpp"
+#include "mog/pick/clearing_cover.hpp"
 
 namespace mog::pick {
 
@@ -25,10 +27,22 @@ double reach_along(const model::SceneObject& object, geom::Vec2 d) {
 }  // namespace
 
 ObjectGroup push_cluster(const model::Scene& seen, const ObjectGroup& group, const PushOptions& options) {
-  for (ObjectGroup& c : clusters(seen, options.reach_m)) {
-    if (std::includes(c.begin(), c.end(), group.begin(), group.end())) return c;
+  const std::vector<ObjectGroup> all = clusters(seen, options.reach_m);
+  const auto holds_group = [&](const ObjectGroup& c) { return std::includes(c.begin(), c.end(), group.begin(), group.end()); };
+  const auto it = std::find_if(all.begin(), all.end(), holds_group);
+  if (it == all.end()) return group;  // the group's objects are not chained: no cluster beyond it
+  ObjectGroup out = *it;
+  // the lone objects (clusters of one) within the gathering reach of the cluster.
+  for (const ObjectGroup& c : all) {
+    if (c.size() != 1 || c == *it) continue;
+    const geom::Vec2 p = seen.object(c.front()).footprint().centroid();
+    const bool near = std::any_of(it->begin(), it->end(), [&](std::size_t i) {
+      return geom::norm(seen.object(i).footprint().centroid() - p) <= options.gather_reach_m;
+    });
+    if (near) out.push_back(c.front());
   }
-  return group;  // the group's objects are not chained: no cluster beyond it
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 namespace {
@@ -53,7 +67,8 @@ double push_time_s(const PushOptions& options, const physics::Push& push) {
 void validate_push_options(const PushOptions& o) {
   const auto in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
   if (!in(o.fixed_time_s, 0.0, 3600.0) || !in(o.speed_mps, 1e-3, 10.0) || o.max_candidates < 1 ||
-      !in(o.clearance_m, 0.0, 0.1) || !in(o.stop_short_m, 0.0, 0.1) || !in(o.reach_m, 0.0, 1.0)) {
+      !in(o.clearance_m, 0.0, 0.1) || !in(o.stop_short_m, 0.0, 0.1) || !in(o.reach_m, 0.0, 1.0) ||
+      !in(o.gather_reach_m, 0.0, 1.0)) {
     throw std::invalid_argument("PushOptions: a time, speed, distance or candidate count out of range");
   }
 }
@@ -103,6 +118,39 @@ std::vector<physics::Push> push_candidates(const model::Scene& seen, const Objec
   return out;
 }
 
+namespace {
+
+// The fewest-grasps cover of `objects` (scene indices of `scene`), planned on those
+// objects alone: the others lie beyond the push reach of every one of them, so no jaw
+// over these comes down on them. Its groups are given as indices of `scene`.
+struct ClusterCover {
+  std::size_t grasps = 0;
+  std::vector<ScoredGroup> groups;
+};
+
+ClusterCover cover_of(const model::Scene& scene, const ObjectGroup& objects, const plan::PlannerOptions& planner,
+                      const physics::PhysicsOptions& physics) {
+  std::vector<model::SceneObject> kept;
+  kept.reserve(objects.size());
+  for (const std::size_t i : objects) kept.push_back(scene.object(i));
+  const model::Scene alone = model::Scene::make(std::move(kept), scene.gripper());
+  std::vector<ScoredGroup> scored;
+  for (ObjectGroup& g : create_sub_groups(alone, alone.gripper().opening_m, kMaxSubGroupSize, kMaxCoverGroups)) {
+    const std::optional<double> p = plan::predict_grasp(alone, g, planner, physics);
+    if (!p || *p < kCoverMinSuccess) continue;
+    for (std::size_t& k : g) k = objects[k];  // `objects` is sorted, so g stays sorted
+    scored.push_back({std::move(g), *p});
+  }
+  ClusterCover c;
+  c.groups = fewest_grasps_cover(scored);
+  std::size_t held = 0;
+  for (const ScoredGroup& g : c.groups) held += g.group.size();
+  c.grasps = c.groups.size() + (objects.size() - held);
+  return c;
+}
+
+}  // namespace
+
 PushSearch plan_push(const model::Scene& seen, const GraspNow& now, const plan::PlannerOptions& planner,
                      const physics::PhysicsOptions& physics, const PushOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -112,51 +160,64 @@ PushSearch plan_push(const model::Scene& seen, const GraspNow& now, const plan::
   std::vector<std::size_t> pushed;
   const std::vector<physics::Push> candidates = push_candidates(seen, now.group, options, &pushed);
   search.candidates = candidates.size();
-  const double rate_now = now.success * static_cast<double>(now.group.size()) / now.motion_time_s;
+  if (candidates.empty()) {
+    search.planning_time_s = model::seconds_since(start);
+    return search;
+  }
+  // grasping now: the group, then the rest of its cluster in the fewest grasps.
+  ObjectGroup rest;
+  std::set_difference(cluster.begin(), cluster.end(), now.group.begin(), now.group.end(), std::back_inserter(rest));
+  const std::size_t grasps_now = 1 + cover_of(seen, rest, planner, physics).grasps;
+  // the most a push can leave: the cluster in groups of the largest size.
+  const std::size_t fewest = (cluster.size() + kMaxSubGroupSize - 1) / kMaxSubGroupSize;
   const physics::CellOptions world = push_world_options(physics, options);
-  double best = rate_now;
+  double best = 0.0;  // the best expected time saved so far (s)
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     const physics::Push& p = candidates[k];
-    const double total_time = push_time_s(options, p) + now.motion_time_s;
-    // the most a push can do: the whole cluster in one sure grasp.
-    if (static_cast<double>(std::min(cluster.size(), kMaxSubGroupSize)) / total_time <= best) continue;
+    const double push_time = push_time_s(options, p);
+    if (static_cast<double>(grasps_now - std::min(grasps_now, fewest)) * now.motion_time_s - push_time <= best) continue;
     const std::unique_ptr<physics::PickingCell> cell = physics::make_mujoco_cell(seen, world);
     const physics::Execution e = cell->push(p);
     ++search.simulated;
     if (e.outcome != physics::AttemptOutcome::pushed || !e.fell_off.empty()) continue;
     const model::Scene& after = cell->table();
-    const std::string& pushed_id = seen.object(pushed[k]).id();
-    // the sub-groups of the cluster's objects that hold the pushed object, on the table the
-    // push leaves: what the push can have made graspable. Largest first.
-    for (const ObjectGroup& g : create_sub_groups(after, after.gripper().opening_m, kMaxSubGroupSize, kMaxSubGroups)) {
-      if (static_cast<double>(g.size()) / total_time <= best) break;  // largest first: none better
-      bool in_cluster = true;
-      bool holds_pushed = false;
-      for (const std::size_t i : g) {
-        const std::optional<std::size_t> before = seen.find(after.object(i).id());
-        in_cluster = in_cluster && before && std::binary_search(cluster.begin(), cluster.end(), *before);
-        holds_pushed = holds_pushed || after.object(i).id() == pushed_id;
-      }
-      if (!in_cluster || !holds_pushed) continue;
-      plan::PlanResult r = plan::plan_grasp(after, g, planner, physics);
-      ++search.grasp_plans;
-      if (!r.found) continue;
-      const double success = r.predicted_success.value_or(1.0);
-      const double rate = success * static_cast<double>(g.size()) / total_time;
-      if (rate > best) {
-        best = rate;
-        PushChoice c;
-        c.push = p;
-        c.pushed = pushed[k];
-        for (const std::size_t i : g) c.group_after.push_back(*seen.find(after.object(i).id()));
-        std::sort(c.group_after.begin(), c.group_after.end());
-        c.success_after = success;
-        c.rate_per_s = rate;
-        c.rate_now_per_s = rate_now;
-        search.choice = std::move(c);
-      }
-      break;  // the largest group with a grasp on this table
+    // the cluster's objects on the table the push leaves, and the grasps they then need.
+    ObjectGroup moved;
+    for (const std::size_t i : cluster) {
+      if (const std::optional<std::size_t> j = after.find(seen.object(i).id())) moved.push_back(*j);
     }
+    std::sort(moved.begin(), moved.end());
+    const ClusterCover c = cover_of(after, moved, planner, physics);
+    if (c.grasps >= grasps_now || c.groups.empty()) continue;
+    const double saved_upper = static_cast<double>(grasps_now - c.grasps) * now.motion_time_s - push_time;
+    if (saved_upper <= best) continue;
+    // the grasp it makes possible: the cover's largest group that holds the pushed object,
+    // else its largest.
+    const std::optional<std::size_t> pushed_after = after.find(seen.object(pushed[k]).id());
+    const ObjectGroup* target = &c.groups.front().group;
+    for (const ScoredGroup& g : c.groups) {
+      if (pushed_after && std::binary_search(g.group.begin(), g.group.end(), *pushed_after)) {
+        target = &g.group;
+        break;
+      }
+    }
+    const plan::PlanResult r = plan::plan_grasp(after, *target, planner, physics);
+    ++search.grasp_plans;
+    if (!r.found) continue;
+    const double success = r.predicted_success.value_or(1.0);
+    const double saved = success * static_cast<double>(grasps_now - c.grasps) * now.motion_time_s - push_time;
+    if (saved <= best) continue;
+    best = saved;
+    PushChoice choice;
+    choice.push = p;
+    choice.pushed = pushed[k];
+    for (const std::size_t i : *target) choice.group_after.push_back(*seen.find(after.object(i).id()));
+    std::sort(choice.group_after.begin(), choice.group_after.end());
+    choice.success_after = success;
+    choice.grasps_now = grasps_now;
+    choice.grasps_after = c.grasps;
+    choice.time_saved_s = saved;
+    search.choice = std::move(choice);
   }
   search.planning_time_s = model::seconds_since(start);
   return search;

@@ -216,15 +216,16 @@ grasp::ConditionSet condition_set(const physics::PhysicsOptions& physics) {
                                                                          : grasp::ConditionSet::frictionless;
 }
 
-PlanResult plan_grasp(const model::Scene& scene, std::vector<std::size_t> group, const PlannerOptions& options,
-                      const physics::PhysicsOptions& physics_options) {
-  const auto start = Clock::now();
-  const grasp::GraspEvaluator ev(scene, std::move(group), condition_set(physics_options));
+namespace {
+
+// The analytic stage of plan_grasp: `ev`'s candidates with their landing risks (when
+// some pose is uncertain) in the options' ranking. Sets `landing` when a pose is uncertain.
+grasp::CandidateSet prepared_candidates(const grasp::GraspEvaluator& ev, const model::Scene& scene,
+                                        const PlannerOptions& options, std::optional<grasp::LandingRisk>& landing) {
   grasp::CandidateSet set = grasp::generate_candidates(ev, options.candidates);
   // objects without a sigma of their own are off by the scene-wide one.
   const bool uncertain = grasp::has_pose_uncertainty(scene, options.pose_sigma);
   const model::PoseSigma scene_sigma = options.pose_sigma.value_or(model::PoseSigma{});
-  std::optional<grasp::LandingRisk> landing;
   if (uncertain) {
     landing.emplace(scene, options.pose_sigma);
     // a filtering method simulates admissible candidates only; the others need every one.
@@ -239,6 +240,32 @@ PlanResult plan_grasp(const model::Scene& scene, std::vector<std::size_t> group,
     }
     grasp::rank_candidates(ev, set, ranking);
   }
+  return set;
+}
+
+}  // namespace
+
+std::optional<double> predict_grasp(const model::Scene& scene, std::vector<std::size_t> group,
+                                    const PlannerOptions& options, const physics::PhysicsOptions& physics_options) {
+  const grasp::GraspEvaluator ev(scene, std::move(group), condition_set(physics_options));
+  std::optional<grasp::LandingRisk> landing;
+  const grasp::CandidateSet set = prepared_candidates(ev, scene, options, landing);
+  std::optional<double> best;
+  for (const grasp::Candidate& c : set.ranked) {
+    if (filters(options.method) && filter_of(c, options) != Filter::pass) continue;
+    best = std::max(best.value_or(0.0), c.predicted_success.value_or(1.0));
+  }
+  return best;
+}
+
+PlanResult plan_grasp(const model::Scene& scene, std::vector<std::size_t> group, const PlannerOptions& options,
+                      const physics::PhysicsOptions& physics_options) {
+  const auto start = Clock::now();
+  const grasp::GraspEvaluator ev(scene, std::move(group), condition_set(physics_options));
+  std::optional<grasp::LandingRisk> landing;
+  const grasp::CandidateSet set = prepared_candidates(ev, scene, options, landing);
+  const bool uncertain = landing.has_value();
+  const model::PoseSigma scene_sigma = options.pose_sigma.value_or(model::PoseSigma{});
   const double candidates_time = seconds_since(start);
   std::vector<geom::Vec2> focus;
   for (const std::size_t i : ev.group()) {

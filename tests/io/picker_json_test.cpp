@@ -145,6 +145,8 @@ TEST(PickerJson, ABrokenStateIsRefusedWithTheField) {
 TEST(PickerJson, APushStepAndItsStateReadBack) {
   pick::PickingOptions o;
   o.mode = pick::PickMode::multi_push;
+  o.push.reach_m = 0.09;
+  o.push.gather_reach_m = 0.25;
   pick::Picker p(o);
   const model::Scene apart =
       model::Scene::make({obj("a", "small_yellow_cube", 0.0, 0.0, 0.0), obj("b", "small_yellow_cube", 0.06, 0.03, 0.3)});
@@ -157,6 +159,10 @@ TEST(PickerJson, APushStepAndItsStateReadBack) {
   EXPECT_TRUE(j["pending"].contains("push"));
   EXPECT_EQ(picker_state_to_json(picker_state_from_json(parse_json(j.dump(), "s"))), j);
   EXPECT_EQ(j["options"]["mode"], "multi+push");
+  // the pushes' reaches travel with the state.
+  const pick::PickingOptions back = picking_options_state_from_json(j["options"], "options");
+  EXPECT_DOUBLE_EQ(back.push.reach_m, 0.09);
+  EXPECT_DOUBLE_EQ(back.push.gather_reach_m, 0.25);
   Json bad = step;
   bad["push"]["length"] = 0.0;
   try {

@@ -3,13 +3,16 @@
 
 #include "mog/pick/push_planner.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 #include <numbers>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "mog/io/library_json.hpp"
+#include "mog/pick/object_groups.hpp"
 #include "mog/pick/picking.hpp"
 
 namespace mog::pick {
@@ -66,7 +69,7 @@ TEST(PushCandidates, PushTheObjectAlongTheLineOfCentresToStopJustShortOfItsNeigh
 TEST(PushCandidates, NoneForObjectsAlreadyTouchingOrOutsideTheCluster) {
   const model::Scene touching = model::Scene::make({cube("a", 0.0, 0.0), cube("b", 0.0265, 0.0)});
   EXPECT_TRUE(push_candidates(touching, {0}, {}).empty());
-  const model::Scene far = model::Scene::make({cube("a", 0.0, 0.0), cube("b", 0.2, 0.0)});
+  const model::Scene far = model::Scene::make({cube("a", 0.0, 0.0), cube("b", 0.25, 0.0)});
   EXPECT_TRUE(push_candidates(far, {0}, {}).empty());
 }
 
@@ -86,32 +89,52 @@ TEST(PushCandidates, AtMostTheLimitNearestPushedObjectsFirst) {
 
 TEST(PlanPush, NoPushWhenTheGraspTakesTheWholeCluster) {
   const model::Scene s = apart();
-  const PushSearch r = plan_push(s, {{0, 1}, 1.0, 12.2}, {}, {}, {});
+  const PushSearch r = plan_push(s, {{0, 1}, 12.2}, {}, {}, {});
   EXPECT_FALSE(r.choice);
   EXPECT_EQ(r.candidates, 0u);
   EXPECT_EQ(r.simulated, 0u);
 }
 
 TEST(PlanPush, APushThatCannotGainIsNotMade) {
-  // a row of three graspable now and a fourth cube 60 mm beyond: even all four in one
-  // grasp after the push, 4 / (4.5 + 12.2) s, would not beat 3 / 12.2 s now, so nothing
-  // is even simulated.
+  // a row of three graspable now and a fourth cube 60 mm beyond: grasping now takes two
+  // grasps (the row, then the fourth). A push could at best save one, 12.2 s, for its
+  // 4.5 s, so it is simulated; but no grasp holds four cubes, so the table it leaves
+  // still needs two, and nothing is chosen.
   const model::Scene s = model::Scene::make(
       {cube("a", 0.0, 0.0), cube("b", 0.026, 0.0), cube("c", 0.052, 0.0), cube("d", 0.052, 0.06)});
-  const PushSearch r = plan_push(s, {{0, 1, 2}, 1.0, 12.2}, {}, {}, {});
+  const PushSearch r = plan_push(s, {{0, 1, 2}, 12.2}, {}, {}, {});
   EXPECT_GT(r.candidates, 0u);
-  EXPECT_EQ(r.simulated, 0u);
+  EXPECT_GT(r.simulated, 0u);
   EXPECT_FALSE(r.choice);
-  // a slow arm makes the same push pay for itself: 4 / (4.5 + 60) s against 3 / 60 s.
-  const PushSearch slow = plan_push(s, {{0, 1, 2}, 1.0, 60.0}, {}, {}, {});
-  EXPECT_GT(slow.simulated, 0u);
-  // two cubes no grasp holds together now, and a push that takes as long as a grasp:
-  // 2 / (12.2 + 12.2) s does not beat 1 / 12.2 s.
+  // a push that takes as long as the grasp it could save is not even simulated.
   PushOptions long_push;
   long_push.fixed_time_s = 12.2;
-  const PushSearch two = plan_push(apart(), {{0}, 1.0, 12.2}, {}, {}, long_push);
+  const PushSearch slow = plan_push(s, {{0, 1, 2}, 12.2}, {}, {}, long_push);
+  EXPECT_GT(slow.candidates, 0u);
+  EXPECT_EQ(slow.simulated, 0u);
+  EXPECT_FALSE(slow.choice);
+  const PushSearch two = plan_push(apart(), {{0}, 12.2}, {}, {}, long_push);
   EXPECT_EQ(two.simulated, 0u);
   EXPECT_FALSE(two.choice);
+}
+
+// a pair graspable now, and beside it two cubes no grasp holds together as they lie:
+// grasping now leaves them to a grasp each (three in all). Pushing one of them against
+// the other makes them a pair (two grasps). The group after the push is no larger than
+// the group now, so a rule of picks per second (2 / 16.7 s against 2 / 12.2 s) would not
+// push; the grasp it saves pays for it.
+TEST(PlanPush, APushThatSavesALaterGraspIsChosenThoughTheNextGraspIsNoLarger) {
+  const model::Scene s = model::Scene::make(
+      {cube("a", 0.0, 0.0), cube("b", 0.030, 0.0), cube("c", 0.10, 0.0), cube("d", 0.16, 0.03, 0.3)});
+  ASSERT_TRUE(plan::plan_grasp(s, {0, 1}, {}, {}).found);
+  ASSERT_FALSE(plan::plan_grasp(s, {2, 3}, {}, {}).found);
+  const PushSearch r = plan_push(s, {{0, 1}, 12.2}, {}, {}, {});
+  ASSERT_TRUE(r.choice);
+  EXPECT_EQ(r.choice->grasps_now, 3u);
+  EXPECT_EQ(r.choice->grasps_after, 2u);
+  EXPECT_TRUE(r.choice->pushed == 2u || r.choice->pushed == 3u);
+  EXPECT_NEAR(r.choice->time_saved_s, r.choice->success_after * 12.2 - push_time_s({}, r.choice->push), 1e-12);
+  EXPECT_GT(r.choice->time_saved_s, 0.0);
 }
 
 TEST(PlanPush, AnObjectAloneBeyondTheOpeningIsPushedToItsNeighbour) {
@@ -119,24 +142,36 @@ TEST(PlanPush, AnObjectAloneBeyondTheOpeningIsPushedToItsNeighbour) {
   // the pushes' (within their 0.1 m reach).
   const model::Scene s = model::Scene::make({cube("a", 0.0, 0.0), cube("b", 0.09, 0.0)});
   EXPECT_THAT(push_cluster(s, {0}, {}), ElementsAre(0u, 1u));
-  const PushSearch r = plan_push(s, {{0}, 1.0, 12.2}, {}, {}, {});
+  const PushSearch r = plan_push(s, {{0}, 12.2}, {}, {}, {});
   ASSERT_TRUE(r.choice);
   EXPECT_THAT(r.choice->group_after, ElementsAre(0u, 1u));
   EXPECT_NEAR(r.choice->push.length_m, PushOptions{}.clearance_m + 0.09 - 2 * kHalf - PushOptions{}.stop_short_m, 1e-12);
-  // beyond the reach, nothing to push.
-  EXPECT_FALSE(plan_push(model::Scene::make({cube("a", 0.0, 0.0), cube("b", 0.11, 0.0)}), {{0}, 1.0, 12.2}, {}, {}, {}).choice);
+  // beyond the reach, a lone cube within the gathering reach (0.2 m) is pushed too; one
+  // beyond that is not.
+  const model::Scene lone = model::Scene::make({cube("a", 0.0, 0.0), cube("b", 0.15, 0.0)});
+  EXPECT_THAT(push_cluster(lone, {0}, {}), ElementsAre(0u, 1u));
+  const PushSearch gathered = plan_push(lone, {{0}, 12.2}, {}, {}, {});
+  ASSERT_TRUE(gathered.choice);
+  EXPECT_THAT(gathered.choice->group_after, ElementsAre(0u, 1u));
+  PushOptions no_gathering;
+  no_gathering.gather_reach_m = 0.0;
+  EXPECT_THAT(push_cluster(lone, {0}, no_gathering), ElementsAre(0u));
+  EXPECT_FALSE(plan_push(lone, {{0}, 12.2}, {}, {}, no_gathering).choice);
+  const model::Scene far = model::Scene::make({cube("a", 0.0, 0.0), cube("b", 0.21, 0.0)});
+  EXPECT_THAT(push_cluster(far, {0}, {}), ElementsAre(0u));
+  EXPECT_FALSE(plan_push(far, {{0}, 12.2}, {}, {}, {}).choice);
 }
 
 TEST(PlanPush, APushThatBringsTwoObjectsIntoOneGraspIsChosen) {
   const model::Scene s = apart();
   // no grasp holds both as they lie.
   ASSERT_FALSE(plan::plan_grasp(s, {0, 1}, {}, {}).found);
-  const PushSearch r = plan_push(s, {{0}, 1.0, 12.2}, {}, {}, {});
+  const PushSearch r = plan_push(s, {{0}, 12.2}, {}, {}, {});
   ASSERT_TRUE(r.choice);
   EXPECT_THAT(r.choice->group_after, ElementsAre(0u, 1u));
-  EXPECT_GT(r.choice->rate_per_s, r.choice->rate_now_per_s);
-  EXPECT_NEAR(r.choice->rate_now_per_s, 1.0 / 12.2, 1e-12);
-  EXPECT_NEAR(r.choice->rate_per_s, 2.0 * r.choice->success_after / (push_time_s({}, r.choice->push) + 12.2), 1e-12);
+  EXPECT_EQ(r.choice->grasps_now, 2u);  // a, then b
+  EXPECT_EQ(r.choice->grasps_after, 1u);
+  EXPECT_NEAR(r.choice->time_saved_s, r.choice->success_after * 12.2 - push_time_s({}, r.choice->push), 1e-12);
   EXPECT_GE(r.simulated, 1u);
   EXPECT_GE(r.grasp_plans, 1u);
 }
@@ -166,6 +201,37 @@ TEST(MultiPush, PushesTwoCubesTogetherAndPicksBothInOneGrasp) {
   EXPECT_DOUBLE_EQ(m.success_rate_percent, 100.0);
   EXPECT_NEAR(m.push_time_s, push.planning_time_s + push.motion_time_s, 1e-12);
   EXPECT_NEAR(m.attempt_time_s, m.push_time_s + r.attempts[1].planning_time_s + r.attempts[1].motion_time_s, 1e-9);
+  EXPECT_EQ(r.stop, StopReason::table_clear);
+}
+
+// four cubes in a zigzag: c1 and c2 side by side (11 mm apart, the tightest pair), c0
+// 15 mm beyond c1 and c3 15 mm beyond c2, on opposite sides. Largest-first and
+// tightest-first takes c1 and c2 and leaves c0 and c3, 98 mm apart, to a grasp each
+// (three grasps); the fewest-grasps cover takes c0 with c1 and c2 with c3 (two). No
+// triple has a grasp. Pushes are off, so that the choice of groups alone decides.
+TEST(MultiPush, ClearsFourCubesInTwoGraspsWhereTheTightestPairFirstNeedsThree) {
+  const model::Scene row = model::Scene::make(
+      {cube("c0", 0.0, 0.04), cube("c1", 0.0, 0.0), cube("c2", 0.036, 0.0), cube("c3", 0.036, -0.04)});
+  std::vector<ObjectGroup> pairs;
+  for (const ObjectGroup& g : create_sub_groups(row, row.gripper().opening_m, kMaxSubGroupSize, kMaxSubGroups)) {
+    if (g.size() == 2) pairs.push_back(g);
+  }
+  ASSERT_FALSE(pairs.empty());
+  EXPECT_THAT(pairs[0], ElementsAre(1u, 2u));  // the tightest pair first
+  const auto cell = physics::make_mujoco_cell(row);
+  PickingOptions o;
+  o.mode = PickMode::multi_push;
+  o.push.max_in_a_row = 0;
+  const PickingResult r = run_picking(*cell, o);
+  ASSERT_EQ(r.attempts.size(), 2u);
+  std::set<std::vector<std::string>> picked;
+  for (const AttemptRecord& a : r.attempts) {
+    std::vector<std::string> ids = a.execution.picked;
+    std::sort(ids.begin(), ids.end());
+    EXPECT_EQ(ids, a.group);
+    picked.insert(ids);
+  }
+  EXPECT_THAT(picked, ElementsAre(std::vector<std::string>{"c0", "c1"}, std::vector<std::string>{"c2", "c3"}));
   EXPECT_EQ(r.stop, StopReason::table_clear);
 }
 

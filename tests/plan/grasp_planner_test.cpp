@@ -349,6 +349,39 @@ TEST(PlannerMujoco, ObjectsOwnSigmasStandInForTheSceneWideOne) {
   EXPECT_FALSE(sure.copies_held.has_value());
 }
 
+// the analytic stage alone: what plan_grasp would simulate first, and nothing for a group
+// no grasp can hold.
+TEST(PlannerMujoco, PredictGraspIsTheAnalyticStageOfPlanGrasp) {
+  const model::Scene scene = io::parse_scene(io::default_scene_text(), "default", io::builtin_library());
+  const std::optional<double> p = predict_grasp(scene, {0, 1, 2}, {});
+  ASSERT_TRUE(p.has_value());
+  EXPECT_GT(*p, kDefaultMinPredictedSuccess);
+  EXPECT_LE(*p, 1.0);
+  const PlanResult r = plan_grasp(scene, {0, 1, 2}, {});
+  ASSERT_TRUE(r.found && r.predicted_success);
+  EXPECT_LE(*r.predicted_success, *p);  // the answer is at most the best the ranking saw
+  // the paper's area ranking predicts nothing: a passing candidate counts as sure.
+  PlannerOptions area;
+  area.ranking = grasp::Ranking::area;
+  EXPECT_EQ(predict_grasp(scene, {0, 1, 2}, area), 1.0);
+
+  // two cubes 0.2 m apart: no grasp holds both, so nothing is predicted, and the planner
+  // simulates nothing either.
+  const model::ObjectShape& cube = *io::builtin_library().find("small_yellow_cube");
+  const model::Scene apart = model::Scene::make({model::SceneObject("a", cube, {0.0, 0.0, 0.0}),
+                                                 model::SceneObject("b", cube, {0.2, 0.0, 0.0})});
+  EXPECT_FALSE(predict_grasp(apart, {0, 1}, {}).has_value());
+  const PlanResult none = plan_grasp(apart, {0, 1}, {});
+  EXPECT_FALSE(none.found);
+  EXPECT_EQ(none.simulated, 0u);
+  // each cube alone has one.
+  EXPECT_TRUE(predict_grasp(apart, {0}, {}).has_value());
+  // with a pose sigma the landing filter applies as in plan_grasp.
+  PlannerOptions careful;
+  careful.pose_sigma = model::kCameraPoseSigma;
+  EXPECT_TRUE(predict_grasp(apart, {1}, careful).has_value());
+}
+
 TEST(Methods, NamesRoundTrip) {
   for (const auto m : {Method::gp, Method::rand_phys, Method::rank_phys, Method::rand_fil_phys}) {
     EXPECT_EQ(parse_method(to_string(m)), m);

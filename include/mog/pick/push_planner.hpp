@@ -2,9 +2,9 @@
 // Pushes that gather a cluster before a multi-object grasp (the multi+push mode,
 // docs/picking.md, "Pushes"): when the grasp planned now takes fewer objects than its
 // cluster holds, pushes that bring another of the cluster's objects against one of its
-// neighbours are simulated in the planner's own world, the grasp is planned again on what
-// each leaves, and the push whose expected picks per second (its time included) beat the
-// grasp's now is made first.
+// neighbours are simulated in the planner's own world, the cluster's grasps are counted
+// again on what each leaves, and the push that saves more time in grasps than it takes
+// is made first.
 
 #include <cstddef>
 #include <optional>
@@ -38,6 +38,9 @@ struct PushOptions {
   /// beyond the 2F-85's 75 mm opening, so that an object alone beyond it can be pushed to
   /// a neighbour; 0.1 m measured best of 0.075, 0.1 and 0.15 (docs/picking.md).
   double reach_m = 0.1;
+  /// A lone object (none other within reach_m) this close to a cluster's object joins the
+  /// cluster, so that it can be pushed to it (m; 0: none). Measured in docs/picking.md.
+  double gather_reach_m = 0.2;
 };
 
 /// fixed_time_s + length / speed_mps.
@@ -50,8 +53,7 @@ void validate_push_options(const PushOptions& options);
 /// The grasp that would be made now, for the comparison.
 struct GraspNow {
   ObjectGroup group;        ///< scene indices
-  double success = 1.0;     ///< its predicted success (1 without a prediction)
-  double motion_time_s = 0.0;
+  double motion_time_s = 0.0;  ///< a grasp's motion time
 };
 
 /// A push worth making.
@@ -60,10 +62,13 @@ struct PushChoice {
   std::size_t pushed = 0;                 ///< scene index of the object pushed
   std::vector<std::size_t> group_after;  ///< scene indices of the group graspable after it
   double success_after = 1.0;            ///< that grasp's predicted success
-  /// success_after * group_after's size / (the push's time + now.motion_time_s)
-  double rate_per_s = 0.0;
-  /// The grasp's now: now.success * its size / now.motion_time_s
-  double rate_now_per_s = 0.0;
+  /// Grasps to clear the cluster: grasping the group now, then its rest in the fewest
+  /// grasps; and in the fewest grasps on the table the push leaves.
+  std::size_t grasps_now = 0;
+  std::size_t grasps_after = 0;
+  /// The expected time it saves: success_after x (grasps_now - grasps_after) x the
+  /// motion time, less the push's time (s); positive.
+  double time_saved_s = 0.0;
 };
 
 /// What the search did.
@@ -76,8 +81,9 @@ struct PushSearch {
 };
 
 /// The cluster a push gathers: the objects whose centres are chained within
-/// options.reach_m of each other, holding every object of `group` (sorted); `group`
-/// alone when they are not chained.
+/// options.reach_m of each other, holding every object of `group` (sorted), and every
+/// lone object (no other centre within reach_m) within options.gather_reach_m of one of
+/// them; `group` alone when its objects are not chained.
 ObjectGroup push_cluster(const model::Scene& seen, const ObjectGroup& group, const PushOptions& options);
 
 /// The pushes of the push cluster holding `group`: for each object of the cluster outside the group and each
@@ -87,13 +93,14 @@ ObjectGroup push_cluster(const model::Scene& seen, const ObjectGroup& group, con
 std::vector<physics::Push> push_candidates(const model::Scene& seen, const ObjectGroup& group, const PushOptions& options,
                                            std::vector<std::size_t>* pushed = nullptr);
 
-/// Searches the candidates: each is simulated in a MuJoCo cell of `seen` with
-/// `physics` (the planner's world, not the plant's), then the sub-groups of the cluster
-/// that hold the pushed object are planned on the table it leaves, largest first, until
-/// one has a grasp. The push whose expected picks per second, success * size / (its
-/// time + a grasp's), are the best is chosen when they beat the grasp's now, success *
-/// size / motion time. Nothing is chosen when the cluster holds no more than the group.
-/// Deterministic.
+/// Searches the candidates (docs/picking.md, "Pushes"). Grasping now costs one grasp
+/// and then the fewest-grasps cover of the rest of the cluster (pick/clearing_cover.hpp,
+/// on the analytic stage's predictions). Each candidate is simulated in a MuJoCo cell of
+/// `seen` with `physics` (the planner's world, not the plant's), the cluster is covered
+/// again on the table it leaves, and the cover's largest group holding the pushed object
+/// (else its largest) is planned there. The push that saves the most expected time,
+/// success x grasps saved x motion time - its own time, is chosen when that is positive.
+/// Nothing is chosen when the cluster holds no more than the group. Deterministic.
 PushSearch plan_push(const model::Scene& seen, const GraspNow& now, const plan::PlannerOptions& planner,
                      const physics::PhysicsOptions& physics, const PushOptions& options);
 

@@ -129,6 +129,13 @@ PlanResult plan_with(const grasp::GraspEvaluator& evaluator, const grasp::Candid
 PlanResult plan_grasp(const model::Scene& scene, std::vector<std::size_t> group, const PlannerOptions& options,
                       const physics::PhysicsOptions& physics_options = {});
 
+/// plan_grasp's analytic stage alone: the best predicted success (1 for an unpredicted
+/// ranking) of the candidates a filtering method would simulate, or nullopt when none
+/// passes its filters (or, for the other methods, none is collision-free). Nothing is
+/// simulated: an estimate of whether `group` has a grasp, at a few hundred microseconds.
+std::optional<double> predict_grasp(const model::Scene& scene, std::vector<std::size_t> group,
+                                    const PlannerOptions& options, const physics::PhysicsOptions& physics_options = {});
+
 /// The conditions that hold under `physics`' criterion: frictional for lift-frictional
 /// (the diameter condition does not hold with friction), both otherwise. plan_grasp
 /// filters by them.

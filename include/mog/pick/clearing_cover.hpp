@@ -1,0 +1,42 @@
+#pragma once
+// The multi+push mode's choice of group (docs/picking.md, "Fewest grasps"): of the groups
+// the analytic stage expects a grasp for, the exact cover of the table by groups and
+// single objects with the fewest groups, so that a large group is not taken where it
+// leaves its neighbours to be picked one by one.
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "mog/pick/object_groups.hpp"
+
+namespace mog::pick {
+
+/// A group of two or more objects and the analytic stage's estimate of its grasp's
+/// success (plan::predict_grasp).
+struct ScoredGroup {
+  ObjectGroup group;
+  double success = 1.0;
+};
+
+/// The multi+push mode counts a group in its cover when the analytic stage predicts its
+/// grasp to succeed with at least this probability (docs/picking.md, "Fewest grasps").
+inline constexpr double kCoverMinSuccess = 0.5;
+/// Sub-groups scored per observation for the cover (the densest tables have a few hundred).
+inline constexpr std::size_t kMaxCoverGroups = 2048;
+
+/// Components larger than this are covered greedily, largest group first: the exact
+/// search visits up to 2^n sets of picked objects.
+inline constexpr std::size_t kMaxExactCover = 24;
+
+/// The groups of a fewest-grasps cover of the objects `groups` hold: a set of disjoint
+/// groups of `groups` such that these groups plus one single-object grasp for every
+/// object they leave out clear those objects in the fewest grasps; among such covers, the
+/// one whose groups' successes have the largest product (a single's counted as sure).
+/// Objects linked by no group are covered apart (components); a component of more than
+/// kMaxExactCover objects greedily. Returned largest first, then most likely to succeed,
+/// then in lexicographic order of their members; the singles are not listed.
+/// Deterministic; the order of `groups` does not matter.
+std::vector<ScoredGroup> fewest_grasps_cover(std::span<const ScoredGroup> groups);
+
+}  // namespace mog::pick

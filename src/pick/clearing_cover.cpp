@@ -1,0 +1,144 @@
+#include "mog/pick/clearing_cover.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <numeric>
+#include <unordered_map>
+
+namespace mog::pick {
+
+namespace {
+
+// largest first, then the most likely to succeed, then by members.
+bool before(const ScoredGroup& a, const ScoredGroup& b) {
+  if (a.group.size() != b.group.size()) return a.group.size() > b.group.size();
+  if (a.success != b.success) return a.success > b.success;
+  return a.group < b.group;
+}
+
+// of two covers, the better: fewer grasps, then the larger log-product of successes.
+struct Value {
+  std::size_t grasps = 0;
+  double log_success = 0.0;
+  bool better_than(const Value& o) const {
+    return grasps != o.grasps ? grasps < o.grasps : log_success > o.log_success;
+  }
+};
+
+// The exact search over one component of n <= kMaxExactCover objects: groups as bit
+// masks of the component's objects, the cover built by always covering the lowest
+// object not yet covered (each cover is visited once).
+class ExactCover {
+ public:
+  ExactCover(std::size_t n, std::vector<std::uint32_t> masks, std::vector<double> log_success)
+      : full_(n == 32 ? ~0u : (1u << n) - 1u), masks_(std::move(masks)), log_success_(std::move(log_success)) {}
+
+  // the chosen groups' indices.
+  std::vector<std::size_t> solve() {
+    value(0);
+    std::vector<std::size_t> chosen;
+    for (std::uint32_t covered = 0; covered != full_;) {
+      const Entry& e = memo_.at(covered);
+      if (e.group == kSingle) {
+        covered |= lowest_free(covered);
+      } else {
+        chosen.push_back(e.group);
+        covered |= masks_[e.group];
+      }
+    }
+    return chosen;
+  }
+
+ private:
+  static constexpr std::size_t kSingle = static_cast<std::size_t>(-1);
+  struct Entry {
+    Value value;
+    std::size_t group = kSingle;
+  };
+
+  static std::uint32_t lowest_free(std::uint32_t covered) { return ~covered & (covered + 1u); }
+
+  Value value(std::uint32_t covered) {
+    if (covered == full_) return {};
+    if (const auto it = memo_.find(covered); it != memo_.end()) return it->second.value;
+    const std::uint32_t o = lowest_free(covered);
+    Entry best;
+    best.value = value(covered | o);
+    ++best.value.grasps;
+    for (std::size_t g = 0; g < masks_.size(); ++g) {
+      if ((masks_[g] & o) == 0 || (masks_[g] & covered) != 0) continue;
+      Value v = value(covered | masks_[g]);
+      ++v.grasps;
+      v.log_success += log_success_[g];
+      if (v.better_than(best.value)) best = {v, g};
+    }
+    memo_.emplace(covered, best);
+    return best.value;
+  }
+
+  std::uint32_t full_;
+  std::vector<std::uint32_t> masks_;
+  std::vector<double> log_success_;
+  std::unordered_map<std::uint32_t, Entry> memo_;
+};
+
+}  // namespace
+
+std::vector<ScoredGroup> fewest_grasps_cover(std::span<const ScoredGroup> groups) {
+  std::vector<ScoredGroup> sorted(groups.begin(), groups.end());
+  std::erase_if(sorted, [](const ScoredGroup& g) { return g.group.size() < 2; });
+  std::sort(sorted.begin(), sorted.end(), before);
+  // the components: objects linked by a common group (union-find over the objects held).
+  std::map<std::size_t, std::size_t> parent;
+  const auto find = [&](std::size_t x) {
+    while (parent.at(x) != x) x = parent[x] = parent.at(parent.at(x));
+    return x;
+  };
+  for (const ScoredGroup& g : sorted) {
+    for (const std::size_t i : g.group) parent.emplace(i, i);
+    for (const std::size_t i : g.group) {
+      const std::size_t a = find(g.group.front());
+      const std::size_t b = find(i);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  std::map<std::size_t, std::vector<std::size_t>> members;  // root -> its objects, ascending
+  for (const auto& [i, p] : parent) members[find(i)].push_back(i);
+  std::map<std::size_t, std::vector<std::size_t>> groups_of;  // root -> its groups, in `sorted` order
+  for (std::size_t k = 0; k < sorted.size(); ++k) groups_of[find(sorted[k].group.front())].push_back(k);
+
+  std::vector<ScoredGroup> cover;
+  for (const auto& [root, objects] : members) {
+    const std::vector<std::size_t>& mine = groups_of[root];
+    if (objects.size() > kMaxExactCover) {
+      std::vector<bool> taken(objects.size(), false);
+      const auto local = [&](std::size_t i) { return static_cast<std::size_t>(std::lower_bound(objects.begin(), objects.end(), i) - objects.begin()); };
+      for (const std::size_t k : mine) {
+        const ObjectGroup& g = sorted[k].group;
+        if (std::any_of(g.begin(), g.end(), [&](std::size_t i) { return taken[local(i)]; })) continue;
+        for (const std::size_t i : g) taken[local(i)] = true;
+        cover.push_back(sorted[k]);
+      }
+      continue;
+    }
+    std::vector<std::uint32_t> masks;
+    std::vector<double> logs;
+    for (const std::size_t k : mine) {
+      std::uint32_t m = 0;
+      for (const std::size_t i : sorted[k].group) {
+        m |= 1u << static_cast<unsigned>(std::lower_bound(objects.begin(), objects.end(), i) - objects.begin());
+      }
+      masks.push_back(m);
+      logs.push_back(std::log(std::max(sorted[k].success, 1e-300)));
+    }
+    for (const std::size_t g : ExactCover(objects.size(), std::move(masks), std::move(logs)).solve()) {
+      cover.push_back(sorted[mine[g]]);
+    }
+  }
+  std::sort(cover.begin(), cover.end(), before);
+  return cover;
+}
+
+}  // namespace mog::pick
