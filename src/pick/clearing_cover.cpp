@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
-#include <numeric>
+#include <optional>
 #include <unordered_map>
 
 namespace mog::pick {
@@ -35,9 +35,11 @@ class ExactCover {
   ExactCover(std::size_t n, std::vector<std::uint32_t> masks, std::vector<double> log_success)
       : full_(n == 32 ? ~0u : (1u << n) - 1u), masks_(std::move(masks)), log_success_(std::move(log_success)) {}
 
-  // the chosen groups' indices.
-  std::vector<std::size_t> solve() {
+  // the chosen groups' indices, or nullopt when the search needs more than kMaxCoverStates
+  // sets of covered objects.
+  std::optional<std::vector<std::size_t>> solve() {
     value(0);
+    if (exhausted_) return std::nullopt;
     std::vector<std::size_t> chosen;
     for (std::uint32_t covered = 0; covered != full_;) {
       const Entry& e = memo_.at(covered);
@@ -61,8 +63,12 @@ class ExactCover {
   static std::uint32_t lowest_free(std::uint32_t covered) { return ~covered & (covered + 1u); }
 
   Value value(std::uint32_t covered) {
-    if (covered == full_) return {};
+    if (covered == full_ || exhausted_) return {};
     if (const auto it = memo_.find(covered); it != memo_.end()) return it->second.value;
+    if (memo_.size() >= kMaxCoverStates) {
+      exhausted_ = true;
+      return {};
+    }
     const std::uint32_t o = lowest_free(covered);
     Entry best;
     best.value = value(covered | o);
@@ -82,7 +88,23 @@ class ExactCover {
   std::vector<std::uint32_t> masks_;
   std::vector<double> log_success_;
   std::unordered_map<std::uint32_t, Entry> memo_;
+  bool exhausted_ = false;
 };
+
+// largest first, each group that shares no object with those taken before it.
+void greedy_cover(const std::vector<ScoredGroup>& sorted, const std::vector<std::size_t>& mine,
+                  const std::vector<std::size_t>& objects, std::vector<ScoredGroup>& cover) {
+  std::vector<bool> taken(objects.size(), false);
+  const auto local = [&](std::size_t i) {
+    return static_cast<std::size_t>(std::lower_bound(objects.begin(), objects.end(), i) - objects.begin());
+  };
+  for (const std::size_t k : mine) {
+    const ObjectGroup& g = sorted[k].group;
+    if (std::any_of(g.begin(), g.end(), [&](std::size_t i) { return taken[local(i)]; })) continue;
+    for (const std::size_t i : g) taken[local(i)] = true;
+    cover.push_back(sorted[k]);
+  }
+}
 
 }  // namespace
 
@@ -113,14 +135,7 @@ std::vector<ScoredGroup> fewest_grasps_cover(std::span<const ScoredGroup> groups
   for (const auto& [root, objects] : members) {
     const std::vector<std::size_t>& mine = groups_of[root];
     if (objects.size() > kMaxExactCover) {
-      std::vector<bool> taken(objects.size(), false);
-      const auto local = [&](std::size_t i) { return static_cast<std::size_t>(std::lower_bound(objects.begin(), objects.end(), i) - objects.begin()); };
-      for (const std::size_t k : mine) {
-        const ObjectGroup& g = sorted[k].group;
-        if (std::any_of(g.begin(), g.end(), [&](std::size_t i) { return taken[local(i)]; })) continue;
-        for (const std::size_t i : g) taken[local(i)] = true;
-        cover.push_back(sorted[k]);
-      }
+      greedy_cover(sorted, mine, objects, cover);
       continue;
     }
     std::vector<std::uint32_t> masks;
@@ -133,9 +148,13 @@ std::vector<ScoredGroup> fewest_grasps_cover(std::span<const ScoredGroup> groups
       masks.push_back(m);
       logs.push_back(std::log(std::max(sorted[k].success, 1e-300)));
     }
-    for (const std::size_t g : ExactCover(objects.size(), std::move(masks), std::move(logs)).solve()) {
-      cover.push_back(sorted[mine[g]]);
+    const std::optional<std::vector<std::size_t>> exact =
+        ExactCover(objects.size(), std::move(masks), std::move(logs)).solve();
+    if (!exact) {
+      greedy_cover(sorted, mine, objects, cover);
+      continue;
     }
+    for (const std::size_t g : *exact) cover.push_back(sorted[mine[g]]);
   }
   std::sort(cover.begin(), cover.end(), before);
   return cover;

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "mog/grasp/grasp.hpp"
 #include "mog/model/timing.hpp"
 #include "mog/pick/clearing_cover.hpp"
 
@@ -118,6 +119,54 @@ std::vector<physics::Push> push_candidates(const model::Scene& seen, const Objec
   return out;
 }
 
+std::vector<physics::Push> axis_push_candidates(const model::Scene& seen, const ObjectGroup& group,
+                                                const grasp::Grasp& grasp, const PushOptions& options,
+                                                std::vector<std::size_t>* pushed) {
+  if (pushed != nullptr) pushed->clear();
+  std::vector<physics::Push> out;
+  const ObjectGroup cluster = push_cluster(seen, group, options);
+  const geom::Vec2 c{grasp.x, grasp.y};
+  const geom::Vec2 u{std::cos(grasp.theta), std::sin(grasp.theta)};
+  // the group's extent along the closing axis, from the grasp's centre.
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  for (const std::size_t g : group) {
+    for (const geom::Vec2 v : seen.object(g).footprint().vertices()) {
+      lo = std::min(lo, geom::dot(v - c, u));
+      hi = std::max(hi, geom::dot(v - c, u));
+    }
+  }
+  const double opening = seen.gripper().opening_m;
+  const double face = physics::push_face_offset_m(seen.gripper());
+  std::vector<std::size_t> outside;
+  for (const std::size_t i : cluster) {
+    if (!std::binary_search(group.begin(), group.end(), i)) outside.push_back(i);
+  }
+  // nearest to the grasp's centre first.
+  const auto to_centre = [&](std::size_t i) { return geom::norm(seen.object(i).footprint().centroid() - c); };
+  std::stable_sort(outside.begin(), outside.end(), [&](std::size_t a, std::size_t b) { return to_centre(a) < to_centre(b); });
+  for (const std::size_t o : outside) {
+    const model::SceneObject& obj = seen.object(o);
+    const geom::Vec2 p = obj.footprint().centroid();
+    const double ahead = reach_along(obj, u);
+    const double behind = reach_along(obj, -u);
+    // the group and the object side by side along the axis must fit between the open jaws.
+    if ((hi - lo) + options.stop_short_m + ahead + behind > opening - 2.0 * options.stop_short_m) continue;
+    // on the axis, just beyond the group's end on the object's side.
+    const bool plus = geom::dot(p - c, u) >= 0.0;
+    const geom::Vec2 target = plus ? c + (hi + options.stop_short_m + behind) * u : c + (lo - options.stop_short_m - ahead) * u;
+    const geom::Vec2 line = target - p;
+    const double distance = geom::norm(line);
+    if (distance <= 0.002) continue;  // there already
+    const geom::Vec2 d = (1.0 / distance) * line;
+    const double back = reach_along(obj, -d) + face + options.clearance_m;
+    out.push_back({p - back * d, std::atan2(d.y, d.x), std::min(1.0, options.clearance_m + distance)});
+    if (pushed != nullptr) pushed->push_back(o);
+    if (out.size() >= options.max_candidates) break;
+  }
+  return out;
+}
+
 namespace {
 
 // The fewest-grasps cover of `objects` (scene indices of `scene`), planned on those
@@ -158,7 +207,17 @@ PushSearch plan_push(const model::Scene& seen, const GraspNow& now, const plan::
   const ObjectGroup cluster = push_cluster(seen, now.group, options);
   if (cluster.size() <= now.group.size() || now.motion_time_s <= 0.0) return search;
   std::vector<std::size_t> pushed;
-  const std::vector<physics::Push> candidates = push_candidates(seen, now.group, options, &pushed);
+  std::vector<physics::Push> candidates;
+  if (now.grasp) {
+    // onto the grasp's axis first: the pushes most likely to lengthen its line.
+    candidates = axis_push_candidates(seen, now.group, *now.grasp, options, &pushed);
+  }
+  std::vector<std::size_t> pushed_along;
+  const std::vector<physics::Push> along = push_candidates(seen, now.group, options, &pushed_along);
+  for (std::size_t k = 0; k < along.size() && candidates.size() < options.max_candidates; ++k) {
+    candidates.push_back(along[k]);
+    pushed.push_back(pushed_along[k]);
+  }
   search.candidates = candidates.size();
   if (candidates.empty()) {
     search.planning_time_s = model::seconds_since(start);

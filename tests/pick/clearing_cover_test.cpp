@@ -143,5 +143,20 @@ TEST(ClearingCover, ALargeComponentIsCoveredGreedilyAndDisjointly) {
   EXPECT_EQ(objects_of(cover).size(), n);  // greedy in member order pairs 0-1, 2-3, ...
 }
 
+TEST(ClearingCover, ADenseHeapEndsInADisjointCover) {
+  // 22 objects, every pair and every triple of neighbours a group: more sets of covered
+  // objects than the exact search visits; the cover is still disjoint and whole.
+  std::vector<ScoredGroup> groups;
+  const std::size_t n = 22;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) groups.push_back({{i, j}, 0.9});
+    if (i + 2 < n) groups.push_back({{i, i + 1, i + 2}, 0.8});
+  }
+  const std::vector<ScoredGroup> cover = fewest_grasps_cover(groups);
+  EXPECT_TRUE(disjoint(cover));
+  EXPECT_EQ(objects_of(cover).size(), n);
+  EXPECT_LE(grasps(cover, n), 11u);
+}
+
 }  // namespace
 }  // namespace mog::pick

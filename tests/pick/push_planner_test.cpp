@@ -87,6 +87,35 @@ TEST(PushCandidates, AtMostTheLimitNearestPushedObjectsFirst) {
   EXPECT_EQ(two, std::vector<physics::Push>(all.begin(), all.begin() + 2));
 }
 
+TEST(AxisPushCandidates, BringTheObjectOntoTheGraspsAxisJustBeyondTheGroup) {
+  // a cube gripped along x at its centre, a second 60 mm above and 10 mm to the right:
+  // pushed so that its centre ends on the x axis, 1 mm beyond the first cube's face.
+  const model::Scene s = model::Scene::make({cube("a", 0.0, 0.0), cube("b", 0.01, 0.06)});
+  const PushOptions o;
+  std::vector<std::size_t> pushed;
+  const std::vector<physics::Push> c = axis_push_candidates(s, {0}, {0.0, 0.0, 0.0}, o, &pushed);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_THAT(pushed, ElementsAre(1u));
+  const geom::Vec2 target{kHalf + o.stop_short_m + kHalf, 0.0};
+  const geom::Vec2 from{0.01, 0.06};
+  const double distance = geom::norm(target - from);
+  EXPECT_NEAR(c[0].length_m, o.clearance_m + distance, 1e-12);
+  const geom::Vec2 d{std::cos(c[0].direction_rad), std::sin(c[0].direction_rad)};
+  EXPECT_NEAR(geom::norm(from + distance * d - target), 0.0, 1e-12);
+  // the pushing face starts clearance behind the cube, on the line through its centre.
+  const double behind = geom::dot(from - c[0].start, d);
+  EXPECT_GT(behind, physics::push_face_offset_m(s.gripper()) + o.clearance_m);
+  EXPECT_NEAR(geom::norm(c[0].start + behind * d - from), 0.0, 1e-12);
+  // on the other side of the grasp's centre it goes to the other end.
+  const model::Scene left = model::Scene::make({cube("a", 0.0, 0.0), cube("b", -0.01, 0.06)});
+  const std::vector<physics::Push> l = axis_push_candidates(left, {0}, {0.0, 0.0, 0.0}, o);
+  ASSERT_EQ(l.size(), 1u);
+  EXPECT_LT(std::cos(l[0].direction_rad), 0.0);
+  // three cubes side by side do not fit the 75 mm opening: no push.
+  const model::Scene pair = model::Scene::make({cube("a", 0.0, 0.0), cube("a2", 0.026, 0.0), cube("b", 0.01, 0.06)});
+  EXPECT_TRUE(axis_push_candidates(pair, {0, 1}, {0.013, 0.0, 0.0}, o).empty());
+}
+
 TEST(PlanPush, NoPushWhenTheGraspTakesTheWholeCluster) {
   const model::Scene s = apart();
   const PushSearch r = plan_push(s, {{0, 1}, 12.2}, {}, {}, {});

@@ -28,13 +28,16 @@ inline constexpr std::size_t kMaxCoverGroups = 2048;
 /// Components larger than this are covered greedily, largest group first: the exact
 /// search visits up to 2^n sets of picked objects.
 inline constexpr std::size_t kMaxExactCover = 24;
+/// So is a component whose exact search would visit more sets of covered objects than
+/// this (a dense heap; the paper's tables need a few hundred at most).
+inline constexpr std::size_t kMaxCoverStates = std::size_t{1} << 18;
 
 /// The groups of a fewest-grasps cover of the objects `groups` hold: a set of disjoint
 /// groups of `groups` such that these groups plus one single-object grasp for every
 /// object they leave out clear those objects in the fewest grasps; among such covers, the
 /// one whose groups' successes have the largest product (a single's counted as sure).
 /// Objects linked by no group are covered apart (components); a component of more than
-/// kMaxExactCover objects greedily. Returned largest first, then most likely to succeed,
+/// kMaxExactCover objects, or whose search exceeds kMaxCoverStates, greedily. Returned largest first, then most likely to succeed,
 /// then in lexicographic order of their members; the singles are not listed.
 /// Deterministic; the order of `groups` does not matter.
 std::vector<ScoredGroup> fewest_grasps_cover(std::span<const ScoredGroup> groups);

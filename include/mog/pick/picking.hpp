@@ -21,9 +21,9 @@ namespace mog::pick {
 
 /// multi: the paper's picking system (the largest groups first). single: the baseline,
 /// each attempt on one object drawn at random among those on the table. multi_push
-/// ("multi+push"): multi with the sub-groups of a cluster before single objects and
-/// pushes that gather a cluster when they pay for their time (docs/picking.md, "Beyond
-/// the paper").
+/// ("multi+push"): the groups of a fewest-grasps cover of the table's sub-groups before
+/// the others and single objects, and pushes that gather a cluster when the grasps they
+/// save pay for their time (docs/picking.md, "The multi+push mode").
 enum class PickMode : std::uint8_t { multi, single, multi_push };
 
 /// "multi", "single", "multi+push".

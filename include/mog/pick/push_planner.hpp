@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "mog/grasp/grasp.hpp"
 #include "mog/model/scene.hpp"
 #include "mog/physics/picking_cell.hpp"
 #include "mog/pick/object_groups.hpp"
@@ -52,8 +53,10 @@ void validate_push_options(const PushOptions& options);
 
 /// The grasp that would be made now, for the comparison.
 struct GraspNow {
-  ObjectGroup group;        ///< scene indices
+  ObjectGroup group;           ///< scene indices
   double motion_time_s = 0.0;  ///< a grasp's motion time
+  /// The grasp planned for the group, if any: pushes onto its closing axis are tried first.
+  std::optional<grasp::Grasp> grasp;
 };
 
 /// A push worth making.
@@ -93,7 +96,17 @@ ObjectGroup push_cluster(const model::Scene& seen, const ObjectGroup& group, con
 std::vector<physics::Push> push_candidates(const model::Scene& seen, const ObjectGroup& group, const PushOptions& options,
                                            std::vector<std::size_t>* pushed = nullptr);
 
-/// Searches the candidates (docs/picking.md, "Pushes"). Grasping now costs one grasp
+/// The pushes that bring an object of the push cluster outside `group` onto the closing
+/// axis of `grasp`, just beyond the group's end on the object's side, where the group and
+/// the object side by side fit between the open jaws: each from `clearance_m` behind the
+/// object, straight to where its centre lies on the axis `stop_short_m` from the group's
+/// extent. Objects nearest the grasp's centre first, at most max_candidates.
+std::vector<physics::Push> axis_push_candidates(const model::Scene& seen, const ObjectGroup& group,
+                                                const grasp::Grasp& grasp, const PushOptions& options,
+                                                std::vector<std::size_t>* pushed = nullptr);
+
+/// Searches the candidates (docs/picking.md, "Pushes"): axis_push_candidates of now.grasp
+/// when it is given, then push_candidates, at most max_candidates in all. Grasping now costs one grasp
 /// and then the fewest-grasps cover of the rest of the cluster (pick/clearing_cover.hpp,
 /// on the analytic stage's predictions). Each candidate is simulated in a MuJoCo cell of
 /// `seen` with `physics` (the planner's world, not the plant's), the cluster is covered
