@@ -18,6 +18,11 @@ bool before(const ScoredGroup& a, const ScoredGroup& b) {
   return a.group < b.group;
 }
 
+// the position of object `i` among a component's sorted `objects`.
+std::size_t local_index(const std::vector<std::size_t>& objects, std::size_t i) {
+  return static_cast<std::size_t>(std::lower_bound(objects.begin(), objects.end(), i) - objects.begin());
+}
+
 // of two covers, the better: fewer grasps, then the larger log-product of successes.
 struct Value {
   std::size_t grasps = 0;
@@ -30,10 +35,12 @@ struct Value {
 // The exact search over one component of n <= kMaxExactCover objects: groups as bit
 // masks of the component's objects, the cover built by always covering the lowest
 // object not yet covered (each cover is visited once).
+static_assert(kMaxExactCover < 32, "a component's objects are bits of a 32-bit mask");
+
 class ExactCover {
  public:
   ExactCover(std::size_t n, std::vector<std::uint32_t> masks, std::vector<double> log_success)
-      : full_(n == 32 ? ~0u : (1u << n) - 1u), masks_(std::move(masks)), log_success_(std::move(log_success)) {}
+      : full_((1u << n) - 1u), masks_(std::move(masks)), log_success_(std::move(log_success)) {}
 
   // the chosen groups' indices, or nullopt when the search needs more than kMaxCoverStates
   // sets of covered objects.
@@ -95,18 +102,27 @@ class ExactCover {
 void greedy_cover(const std::vector<ScoredGroup>& sorted, const std::vector<std::size_t>& mine,
                   const std::vector<std::size_t>& objects, std::vector<ScoredGroup>& cover) {
   std::vector<bool> taken(objects.size(), false);
-  const auto local = [&](std::size_t i) {
-    return static_cast<std::size_t>(std::lower_bound(objects.begin(), objects.end(), i) - objects.begin());
-  };
   for (const std::size_t k : mine) {
     const ObjectGroup& g = sorted[k].group;
-    if (std::any_of(g.begin(), g.end(), [&](std::size_t i) { return taken[local(i)]; })) continue;
-    for (const std::size_t i : g) taken[local(i)] = true;
+    if (std::any_of(g.begin(), g.end(), [&](std::size_t i) { return taken[local_index(objects, i)]; })) continue;
+    for (const std::size_t i : g) taken[local_index(objects, i)] = true;
     cover.push_back(sorted[k]);
   }
 }
 
 }  // namespace
+
+std::vector<ScoredGroup> score_sub_groups(const model::Scene& scene, const plan::PlannerOptions& planner,
+                                          const physics::PhysicsOptions& physics,
+                                          const std::function<bool(const ObjectGroup&)>& skip) {
+  std::vector<ScoredGroup> scored;
+  for (ObjectGroup& g : create_sub_groups(scene, scene.gripper().opening_m, kMaxSubGroupSize, kMaxCoverGroups)) {
+    if (skip && skip(g)) continue;
+    const std::optional<double> p = plan::predict_grasp(scene, g, planner, physics);
+    if (p && *p >= kCoverMinSuccess) scored.push_back({std::move(g), *p});
+  }
+  return scored;
+}
 
 std::vector<ScoredGroup> fewest_grasps_cover(std::span<const ScoredGroup> groups) {
   std::vector<ScoredGroup> sorted(groups.begin(), groups.end());
@@ -143,7 +159,7 @@ std::vector<ScoredGroup> fewest_grasps_cover(std::span<const ScoredGroup> groups
     for (const std::size_t k : mine) {
       std::uint32_t m = 0;
       for (const std::size_t i : sorted[k].group) {
-        m |= 1u << static_cast<unsigned>(std::lower_bound(objects.begin(), objects.end(), i) - objects.begin());
+        m |= 1u << local_index(objects, i);
       }
       masks.push_back(m);
       logs.push_back(std::log(std::max(sorted[k].success, 1e-300)));

@@ -330,12 +330,8 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
     // whose grasp the planner does not find leaves the cover, which is then drawn again
     // (docs/picking.md, "Fewest grasps").
     const auto scoring = std::chrono::steady_clock::now();
-    std::vector<ScoredGroup> scored;
-    for (ObjectGroup& g : create_sub_groups(seen, seen.gripper().opening_m, kMaxSubGroupSize, kMaxCoverGroups)) {
-      if (failed.contains(ids_of(seen, g))) continue;
-      const std::optional<double> p = plan::predict_grasp(seen, g, o.planner, o.planner_physics);
-      if (p && *p >= kCoverMinSuccess) scored.push_back({std::move(g), *p});
-    }
+    std::vector<ScoredGroup> scored = score_sub_groups(
+        seen, o.planner, o.planner_physics, [&](const ObjectGroup& g) { return failed.contains(ids_of(seen, g)); });
     a.planning_time_s += model::seconds_since(scoring);
     while (!plan) {
       const std::vector<ScoredGroup> cover = fewest_grasps_cover(scored);

@@ -74,9 +74,18 @@ void validate_push_options(const PushOptions& o) {
   }
 }
 
-std::vector<physics::Push> push_candidates(const model::Scene& seen, const ObjectGroup& group, const PushOptions& options,
-                                           std::vector<std::size_t>* pushed) {
-  const ObjectGroup cluster = push_cluster(seen, group, options);
+namespace {
+
+// the objects of `cluster` outside `group` (both sorted), in cluster order.
+std::vector<std::size_t> outside_of(const ObjectGroup& cluster, const ObjectGroup& group) {
+  std::vector<std::size_t> outside;
+  std::set_difference(cluster.begin(), cluster.end(), group.begin(), group.end(), std::back_inserter(outside));
+  return outside;
+}
+
+// push_candidates on the push cluster `cluster` of `group`.
+std::vector<physics::Push> line_pushes(const model::Scene& seen, const ObjectGroup& group, const ObjectGroup& cluster,
+                                       const PushOptions& options, std::vector<std::size_t>* pushed) {
   std::vector<geom::Vec2> centre(seen.size());
   for (std::size_t i = 0; i < seen.size(); ++i) centre[i] = seen.object(i).footprint().centroid();
   // the objects outside the group, nearest to it first.
@@ -85,10 +94,7 @@ std::vector<physics::Push> push_candidates(const model::Scene& seen, const Objec
     for (const std::size_t g : group) d = std::min(d, geom::norm(centre[i] - centre[g]));
     return d;
   };
-  std::vector<std::size_t> outside;
-  for (const std::size_t i : cluster) {
-    if (!std::binary_search(group.begin(), group.end(), i)) outside.push_back(i);
-  }
+  std::vector<std::size_t> outside = outside_of(cluster, group);
   std::stable_sort(outside.begin(), outside.end(), [&](std::size_t a, std::size_t b) { return to_group(a) < to_group(b); });
   const double face = physics::push_face_offset_m(seen.gripper());
   std::vector<physics::Push> out;
@@ -119,12 +125,12 @@ std::vector<physics::Push> push_candidates(const model::Scene& seen, const Objec
   return out;
 }
 
-std::vector<physics::Push> axis_push_candidates(const model::Scene& seen, const ObjectGroup& group,
-                                                const grasp::Grasp& grasp, const PushOptions& options,
-                                                std::vector<std::size_t>* pushed) {
+// axis_push_candidates on the push cluster `cluster` of `group`.
+std::vector<physics::Push> axis_pushes(const model::Scene& seen, const ObjectGroup& group, const ObjectGroup& cluster,
+                                       const grasp::Grasp& grasp, const PushOptions& options,
+                                       std::vector<std::size_t>* pushed) {
   if (pushed != nullptr) pushed->clear();
   std::vector<physics::Push> out;
-  const ObjectGroup cluster = push_cluster(seen, group, options);
   const geom::Vec2 c{grasp.x, grasp.y};
   const geom::Vec2 u{std::cos(grasp.theta), std::sin(grasp.theta)};
   // the group's extent along the closing axis, from the grasp's centre.
@@ -138,10 +144,7 @@ std::vector<physics::Push> axis_push_candidates(const model::Scene& seen, const 
   }
   const double opening = seen.gripper().opening_m;
   const double face = physics::push_face_offset_m(seen.gripper());
-  std::vector<std::size_t> outside;
-  for (const std::size_t i : cluster) {
-    if (!std::binary_search(group.begin(), group.end(), i)) outside.push_back(i);
-  }
+  std::vector<std::size_t> outside = outside_of(cluster, group);
   // nearest to the grasp's centre first.
   const auto to_centre = [&](std::size_t i) { return geom::norm(seen.object(i).footprint().centroid() - c); };
   std::stable_sort(outside.begin(), outside.end(), [&](std::size_t a, std::size_t b) { return to_centre(a) < to_centre(b); });
@@ -167,6 +170,19 @@ std::vector<physics::Push> axis_push_candidates(const model::Scene& seen, const 
   return out;
 }
 
+}  // namespace
+
+std::vector<physics::Push> push_candidates(const model::Scene& seen, const ObjectGroup& group, const PushOptions& options,
+                                           std::vector<std::size_t>* pushed) {
+  return line_pushes(seen, group, push_cluster(seen, group, options), options, pushed);
+}
+
+std::vector<physics::Push> axis_push_candidates(const model::Scene& seen, const ObjectGroup& group,
+                                                const grasp::Grasp& grasp, const PushOptions& options,
+                                                std::vector<std::size_t>* pushed) {
+  return axis_pushes(seen, group, push_cluster(seen, group, options), grasp, options, pushed);
+}
+
 namespace {
 
 // The fewest-grasps cover of `objects` (scene indices of `scene`), planned on those
@@ -183,12 +199,9 @@ ClusterCover cover_of(const model::Scene& scene, const ObjectGroup& objects, con
   kept.reserve(objects.size());
   for (const std::size_t i : objects) kept.push_back(scene.object(i));
   const model::Scene alone = model::Scene::make(std::move(kept), scene.gripper());
-  std::vector<ScoredGroup> scored;
-  for (ObjectGroup& g : create_sub_groups(alone, alone.gripper().opening_m, kMaxSubGroupSize, kMaxCoverGroups)) {
-    const std::optional<double> p = plan::predict_grasp(alone, g, planner, physics);
-    if (!p || *p < kCoverMinSuccess) continue;
-    for (std::size_t& k : g) k = objects[k];  // `objects` is sorted, so g stays sorted
-    scored.push_back({std::move(g), *p});
+  std::vector<ScoredGroup> scored = score_sub_groups(alone, planner, physics);
+  for (ScoredGroup& g : scored) {
+    for (std::size_t& k : g.group) k = objects[k];  // `objects` is sorted, so each group stays sorted
   }
   ClusterCover c;
   c.groups = fewest_grasps_cover(scored);
@@ -210,10 +223,10 @@ PushSearch plan_push(const model::Scene& seen, const GraspNow& now, const plan::
   std::vector<physics::Push> candidates;
   if (now.grasp) {
     // onto the grasp's axis first: the pushes most likely to lengthen its line.
-    candidates = axis_push_candidates(seen, now.group, *now.grasp, options, &pushed);
+    candidates = axis_pushes(seen, now.group, cluster, *now.grasp, options, &pushed);
   }
   std::vector<std::size_t> pushed_along;
-  const std::vector<physics::Push> along = push_candidates(seen, now.group, options, &pushed_along);
+  const std::vector<physics::Push> along = line_pushes(seen, now.group, cluster, options, &pushed_along);
   for (std::size_t k = 0; k < along.size() && candidates.size() < options.max_candidates; ++k) {
     candidates.push_back(along[k]);
     pushed.push_back(pushed_along[k]);
@@ -224,8 +237,7 @@ PushSearch plan_push(const model::Scene& seen, const GraspNow& now, const plan::
     return search;
   }
   // grasping now: the group, then the rest of its cluster in the fewest grasps.
-  ObjectGroup rest;
-  std::set_difference(cluster.begin(), cluster.end(), now.group.begin(), now.group.end(), std::back_inserter(rest));
+  const ObjectGroup rest = outside_of(cluster, now.group);
   const std::size_t grasps_now = 1 + cover_of(seen, rest, planner, physics).grasps;
   // the most a push can leave: the cluster in groups of the largest size.
   const std::size_t fewest = (cluster.size() + kMaxSubGroupSize - 1) / kMaxSubGroupSize;

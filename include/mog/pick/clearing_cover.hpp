@@ -5,10 +5,14 @@
 // leaves its neighbours to be picked one by one.
 
 #include <cstddef>
+#include <functional>
 #include <span>
 #include <vector>
 
+#include "mog/model/scene.hpp"
+#include "mog/physics/grasp_simulator.hpp"
 #include "mog/pick/object_groups.hpp"
+#include "mog/plan/grasp_planner.hpp"
 
 namespace mog::pick {
 
@@ -31,6 +35,14 @@ inline constexpr std::size_t kMaxExactCover = 24;
 /// So is a component whose exact search would visit more sets of covered objects than
 /// this (a dense heap; the paper's tables need a few hundred at most).
 inline constexpr std::size_t kMaxCoverStates = std::size_t{1} << 18;
+
+/// The sub-groups of `scene` (create_sub_groups with the gripper's opening, at most
+/// kMaxCoverGroups) that the analytic stage (plan::predict_grasp) predicts to succeed with
+/// at least kCoverMinSuccess, with that prediction; those `skip` holds true for are not
+/// scored. In create_sub_groups' order.
+std::vector<ScoredGroup> score_sub_groups(const model::Scene& scene, const plan::PlannerOptions& planner,
+                                          const physics::PhysicsOptions& physics,
+                                          const std::function<bool(const ObjectGroup&)>& skip = {});
 
 /// The groups of a fewest-grasps cover of the objects `groups` hold: a set of disjoint
 /// groups of `groups` such that these groups plus one single-object grasp for every
