@@ -12,6 +12,9 @@ void add_candidate_flags(CLI::App& cmd, CandidateFlags& f) {
   cmd.add_option("--orientations", f.orientations, "N_theta: orientations evenly over [0, pi)")
       ->check(CLI::Range(std::size_t{1}, grasp::kMaxOrientations))
       ->capture_default_str();
+  cmd.add_flag("--object-orientations", f.object_orientations,
+               "also close along each object's narrowest direction and along the group's line (beyond the paper; "
+               "multi+push always does)");
   cmd.add_option("--scheme", f.scheme, "position samples: grid (the paper's) or random")
       ->check(CLI::IsMember({"grid", "random"}))
       ->capture_default_str();
@@ -23,6 +26,7 @@ grasp::CandidateOptions candidate_options(const CandidateFlags& f) {
   o.scheme = f.scheme == "random" ? grasp::PositionScheme::random : grasp::PositionScheme::grid;
   o.num_positions = f.positions;
   o.num_orientations = f.orientations;
+  o.object_orientations = f.object_orientations;
   o.seed = io::parse_uint(f.seed, "--seed");
   return o;
 }

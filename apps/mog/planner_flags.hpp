@@ -18,8 +18,9 @@ struct CandidateFlags {
   std::size_t orientations = grasp::CandidateOptions{}.num_orientations;
   std::string seed = "0";
   std::string scheme = "grid";
+  bool object_orientations = false;
 };
-/// --positions, --orientations, --scheme, --seed.
+/// --positions, --orientations, --object-orientations, --scheme, --seed.
 void add_candidate_flags(CLI::App& cmd, CandidateFlags& flags);
 /// The options of the flags; throws InputError for a bad --seed.
 grasp::CandidateOptions candidate_options(const CandidateFlags& flags);

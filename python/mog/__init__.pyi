@@ -281,6 +281,8 @@ class Candidates:
     @property
     def orientations(self) -> int: ...
     @property
+    def object_orientations(self) -> bool: ...
+    @property
     def generated(self) -> int: ...
     @property
     def collision_free(self) -> int: ...
@@ -347,7 +349,8 @@ def check(scene: Scene, grasp: GraspLike, group: GroupLike = None, simulate: boo
 
 def candidates(scene: Scene, group: GroupLike = None, positions: int = 70, orientations: int = 7,
                scheme: Scheme = "grid", seed: int = 0, ranking: Ranking = "predicted",
-               pose_sigma: Optional[tuple[float, float]] = None) -> Candidates:
+               pose_sigma: Optional[tuple[float, float]] = None,
+               object_orientations: bool = False) -> Candidates:
     """Grasp candidates over the group's hull, checked and ranked."""
 
 def plan(scene: Scene, group: GroupLike = None, method: Method = "gp", seed: int = 0, threads: int = 1,

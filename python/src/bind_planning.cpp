@@ -97,12 +97,13 @@ void bind_planning(py::module_& m) {
       "candidates",
       [](const SceneArg& scene_arg, const py::object& group_value, std::int64_t positions, std::int64_t orientations,
          const std::string& scheme, const py::object& seed, const std::string& ranking_name,
-         const py::object& pose_sigma) {
+         const py::object& pose_sigma, bool object_orientations) {
         const ScenePtr scene = shared(scene_arg);
         const std::vector<std::size_t> group = group_arg(*scene, group_value);
         auto c = std::make_shared<Candidates>();
         c->scene = scene;
         c->options = candidate_options_arg(positions, orientations, scheme, seed);
+        c->options.object_orientations = object_orientations;
         c->ranking = ranking_name;
         grasp::RankingOptions ranking{ranking_arg(ranking_name), nullptr, std::nullopt};
         const std::optional<model::PoseSigma> sigma = pose_sigma_arg(pose_sigma);
@@ -134,10 +135,11 @@ void bind_planning(py::module_& m) {
       },
       py::arg("scene"), py::arg("group") = py::none(), py::arg("positions") = 70, py::arg("orientations") = 7,
       py::arg("scheme") = "grid", py::arg("seed") = 0, py::arg("ranking") = "predicted",
-      py::arg("pose_sigma") = py::none(),
+      py::arg("pose_sigma") = py::none(), py::arg("object_orientations") = false,
       "Grasp candidates for group over its convex hull, checked and ranked, as `mog candidates`:\n"
       "positions N_p (grid cells or random points, scheme 'grid' or 'random'), orientations\n"
-      "N_theta evenly over [0, pi), seed for the random scheme. ranking: 'predicted' (admissible\n"
+      "N_theta evenly over [0, pi) (object_orientations: also each object's narrowest direction\n"
+      "and the group's line, as multi+push), seed for the random scheme. ranking: 'predicted' (admissible\n"
       "candidates by the success a fitted model predicts; with pose_sigma (sxy, stheta) in m and\n"
       "rad, averaged over 32 perturbed copies of the scene and weighed by the landing risk) or\n"
       "'area' (the paper's). With pose_sigma (or objects' own sigmas) every candidate has its\n"

@@ -227,6 +227,7 @@ void bind_results(py::module_& m) {
       .def_property_readonly("ranking", [](const Candidates& c) { return c.ranking; }, "'predicted' or 'area': the order of the collision-free candidates.")
       .def_property_readonly("positions", [](const Candidates& c) { return c.set.positions; }, "Position samples kept.")
       .def_property_readonly("orientations", [](const Candidates& c) { return c.options.num_orientations; }, "N_theta: orientations evenly over [0, pi).")
+      .def_property_readonly("object_orientations", [](const Candidates& c) { return c.options.object_orientations; }, "Whether each object's narrowest direction and the group's line were added to the N_theta.")
       .def_property_readonly("generated", [](const Candidates& c) { return c.set.generated(); }, "How many were generated (collision-free and colliding).")
       .def_property_readonly("collision_free", [](const Candidates& c) { return c.set.ranked.size(); }, "How many are collision-free: the first collision_free entries.")
       .def_property_readonly("admissible",

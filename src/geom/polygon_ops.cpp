@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace mog::geom {
 
@@ -298,6 +299,25 @@ double width_along(std::span<const Vec2> ring, Vec2 u) {
   if (ring.empty()) return 0.0;
   const Interval iv = project(ring, u);
   return iv.hi - iv.lo;
+}
+
+double narrowest_direction(std::span<const Vec2> ring) {
+  double best_width = std::numeric_limits<double>::infinity();
+  double best = 0.0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Vec2 e = ring[(i + 1) % ring.size()] - ring[i];
+    const double length = norm(e);
+    if (length <= 0.0) continue;
+    const Vec2 u{-e.y / length, e.x / length};
+    const double w = width_along(ring, u);
+    if (w < best_width) {
+      best_width = w;
+      best = std::atan2(u.y, u.x);
+    }
+  }
+  if (best < 0.0) best += std::numbers::pi;
+  if (best >= std::numbers::pi) best -= std::numbers::pi;
+  return best;
 }
 
 }  // namespace mog::geom

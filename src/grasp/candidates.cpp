@@ -80,6 +80,37 @@ void rank_by_total_area(std::span<Candidate> candidates) {
   });
 }
 
+std::vector<double> candidate_orientations(const GraspEvaluator& ev, const CandidateOptions& options) {
+  std::vector<double> thetas;
+  thetas.reserve(options.num_orientations + ev.group().size());
+  for (std::size_t k = 0; k < options.num_orientations; ++k) {
+    thetas.push_back(std::numbers::pi * static_cast<double>(k) / static_cast<double>(options.num_orientations));
+  }
+  if (!options.object_orientations) return thetas;
+  const auto apart = [](double a, double b) {
+    const double d = std::fmod(std::abs(a - b), std::numbers::pi);
+    return std::min(d, std::numbers::pi - d) >= kSameOrientationRad;
+  };
+  const auto add = [&](double theta) {
+    if (std::all_of(thetas.begin(), thetas.end(), [&](double t) { return apart(t, theta); })) thetas.push_back(theta);
+  };
+  for (const std::size_t i : ev.group()) add(geom::narrowest_direction(ev.scene().object(i).footprint().vertices()));
+  // the line of the group: through its two centres farthest apart.
+  double longest = 0.0;
+  geom::Vec2 line{};
+  for (const std::size_t i : ev.group()) {
+    for (const std::size_t j : ev.group()) {
+      const geom::Vec2 d = ev.scene().object(j).footprint().centroid() - ev.scene().object(i).footprint().centroid();
+      if (i < j && geom::norm(d) > longest) {
+        longest = geom::norm(d);
+        line = d;
+      }
+    }
+  }
+  if (longest > 0.0) add(std::fmod(std::atan2(line.y, line.x) + std::numbers::pi, std::numbers::pi));
+  return thetas;
+}
+
 CandidateSet generate_candidates(const GraspEvaluator& ev, const CandidateOptions& options) {
   assert(options.num_positions <= kMaxPositions && options.num_orientations <= kMaxOrientations);
   CandidateSet set;
@@ -87,14 +118,14 @@ CandidateSet generate_candidates(const GraspEvaluator& ev, const CandidateOption
   set.h_fmin = ev.h_fmin();
   const std::vector<geom::Vec2> positions = position_samples(ev, options);
   set.positions = positions.size();
-  const std::size_t total = positions.size() * options.num_orientations;
+  const std::vector<double> thetas = candidate_orientations(ev, options);
+  const std::size_t total = positions.size() * thetas.size();
   set.area_table.assign(total * set.group_size, 0.0);
   set.ranked.reserve(total);
   set.colliding.reserve(total);
   std::uint32_t index = 0;
   for (const geom::Vec2& p : positions) {
-    for (std::size_t k = 0; k < options.num_orientations; ++k) {
-      const double theta = std::numbers::pi * static_cast<double>(k) / static_cast<double>(options.num_orientations);
+    for (const double theta : thetas) {
       Candidate c;
       c.grasp = {p.x, p.y, theta};
       c.index = index;

@@ -75,6 +75,7 @@ Json candidates_to_json(const grasp::GraspEvaluator& ev, const grasp::CandidateS
   j["scheme"] = std::string(grasp::to_string(options.scheme));
   j["positions"] = set.positions;
   j["orientations"] = options.num_orientations;
+  j["object_orientations"] = options.object_orientations;
   j["generated"] = set.generated();
   j["collision_free"] = set.ranked.size();
   j["admissible"] = admissible;

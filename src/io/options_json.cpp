@@ -89,12 +89,13 @@ Json candidate_options_to_json(const grasp::CandidateOptions& o) {
   return Json{{"scheme", std::string(grasp::to_string(o.scheme))},
               {"positions", o.num_positions},
               {"orientations", o.num_orientations},
+              {"object_orientations", o.object_orientations},
               {"seed", o.seed}};
 }
 
 grasp::CandidateOptions candidate_options_from_json(const Json& j, const std::string& path) {
   require_object(j, path);
-  reject_unknown_keys(j, {"scheme", "positions", "orientations", "seed"}, path);
+  reject_unknown_keys(j, {"scheme", "positions", "orientations", "object_orientations", "seed"}, path);
   grasp::CandidateOptions o;
   if (const Json* v = optional_field(j, "scheme")) {
     const std::string s = require_string(*v, path_key(path, "scheme"));
@@ -109,6 +110,9 @@ grasp::CandidateOptions candidate_options_from_json(const Json& j, const std::st
   if (const Json* v = optional_field(j, "positions")) o.num_positions = require_uint(*v, path_key(path, "positions"));
   if (const Json* v = optional_field(j, "orientations")) {
     o.num_orientations = require_uint(*v, path_key(path, "orientations"));
+  }
+  if (const Json* v = optional_field(j, "object_orientations")) {
+    o.object_orientations = require_bool(*v, path_key(path, "object_orientations"));
   }
   if (const Json* v = optional_field(j, "seed")) o.seed = require_uint(*v, path_key(path, "seed"));
   return o;

@@ -235,6 +235,8 @@ Json picking_options_to_json(const pick::PickingOptions& o) {
   j["planner"] = Json{{"method", std::string(plan::to_string(o.planner.method))},
                       {"positions", o.planner.candidates.num_positions},
                       {"orientations", o.planner.candidates.num_orientations},
+                      {"object_orientations",
+                       o.planner.candidates.object_orientations || o.mode == pick::PickMode::multi_push},
                       {"criterion", std::string(physics::to_string(o.planner_physics.criterion))},
                       {"ranking", std::string(grasp::to_string(o.planner.ranking))}};
   if (o.planner.pose_sigma) {

@@ -113,6 +113,14 @@ double attempt_time(const std::vector<AttemptRecord>& attempts) {
   return t;
 }
 
+// The planner a mode plans with: multi+push's also closes along its objects' own
+// narrowest directions and its group's line (grasp::CandidateOptions::object_orientations).
+plan::PlannerOptions mode_planner(const PickingOptions& o) {
+  plan::PlannerOptions p = o.planner;
+  if (o.mode == PickMode::multi_push) p.candidates.object_orientations = true;
+  return p;
+}
+
 }  // namespace
 
 std::string end_detail(const std::vector<std::string>& objects_left, const std::vector<std::string>& fell_off) {
@@ -310,8 +318,9 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
   std::size_t skipped = 0;
   // groups that had admissible grasps, all beyond the landing limit: (least risk, group).
   std::vector<std::pair<double, ObjectGroup>> risky;
-  const auto try_group = [&](const ObjectGroup& g, const plan::PlannerOptions& planner) {
-    plan::PlanResult r = plan::plan_grasp(seen, g, planner, o.planner_physics);
+  const plan::PlannerOptions planner = mode_planner(o);
+  const auto try_group = [&](const ObjectGroup& g, const plan::PlannerOptions& with) {
+    plan::PlanResult r = plan::plan_grasp(seen, g, with, o.planner_physics);
     ++a.groups_planned;
     a.simulations += r.simulated;
     a.planning_time_s += r.timing.planning_s;
@@ -331,7 +340,7 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
     // (docs/picking.md, "Fewest grasps").
     const auto scoring = std::chrono::steady_clock::now();
     std::vector<ScoredGroup> scored = score_sub_groups(
-        seen, o.planner, o.planner_physics, [&](const ObjectGroup& g) { return failed.contains(ids_of(seen, g)); });
+        seen, planner, o.planner_physics, [&](const ObjectGroup& g) { return failed.contains(ids_of(seen, g)); });
     a.planning_time_s += model::seconds_since(scoring);
     while (!plan) {
       const std::vector<ScoredGroup> cover = fewest_grasps_cover(scored);
@@ -339,7 +348,7 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
       const ObjectGroup g = cover.front().group;
       std::erase_if(scored, [&](const ScoredGroup& s) { return s.group == g; });
       tried.insert(g);
-      try_group(g, o.planner);
+      try_group(g, planner);
     }
   }
   const std::vector<ObjectGroup> order = plan ? std::vector<ObjectGroup>{} : what_to_try(seen, o.mode, draws_);
@@ -349,13 +358,13 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
       ++skipped;
       continue;
     }
-    if (try_group(g, o.planner)) break;
+    if (try_group(g, planner)) break;
   }
   if (!plan && !risky.empty()) {
     // every grasp left would land a jaw near an object the camera may have misplaced:
     // the groups whose jaws come closest to free space, without the landing limit.
     std::stable_sort(risky.begin(), risky.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    plan::PlannerOptions unlimited = o.planner;
+    plan::PlannerOptions unlimited = planner;
     unlimited.max_landing_risk = 1.0;
     const std::vector<std::pair<double, ObjectGroup>> fallback = std::move(risky);
     risky.clear();
@@ -413,7 +422,7 @@ std::optional<PushChoice> Picker::push_first(const model::Scene& seen, const Obj
   if (in_a_row >= o.push.max_in_a_row) return std::nullopt;
   // the motion time alone: a measured planning time would make the choice depend on the machine.
   const GraspNow now{group, o.motion_time_s, grasp};
-  const PushSearch search = plan_push(seen, now, o.planner, o.planner_physics, o.push);
+  const PushSearch search = plan_push(seen, now, mode_planner(o), o.planner_physics, o.push);
   a.planning_time_s += search.planning_time_s;
   a.simulations += search.simulated;
   return search.choice;

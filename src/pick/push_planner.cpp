@@ -6,9 +6,12 @@
 #include <iterator>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
+#include "mog/geom/polygon_ops.hpp"
 #include "mog/grasp/grasp.hpp"
 #include "mog/model/timing.hpp"
 #include "mog/pick/clearing_cover.hpp"
@@ -125,15 +128,8 @@ std::vector<physics::Push> line_pushes(const model::Scene& seen, const ObjectGro
   return out;
 }
 
-// axis_push_candidates on the push cluster `cluster` of `group`.
-std::vector<physics::Push> axis_pushes(const model::Scene& seen, const ObjectGroup& group, const ObjectGroup& cluster,
-                                       const grasp::Grasp& grasp, const PushOptions& options,
-                                       std::vector<std::size_t>* pushed) {
-  if (pushed != nullptr) pushed->clear();
-  std::vector<physics::Push> out;
-  const geom::Vec2 c{grasp.x, grasp.y};
-  const geom::Vec2 u{std::cos(grasp.theta), std::sin(grasp.theta)};
-  // the group's extent along the closing axis, from the grasp's centre.
+// the group's extent along unit `u` from `c`: [lo, hi] of dot(v - c, u) over its vertices.
+std::pair<double, double> extent_along(const model::Scene& seen, const ObjectGroup& group, geom::Vec2 c, geom::Vec2 u) {
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
   for (const std::size_t g : group) {
@@ -142,28 +138,72 @@ std::vector<physics::Push> axis_pushes(const model::Scene& seen, const ObjectGro
       hi = std::max(hi, geom::dot(v - c, u));
     }
   }
-  const double opening = seen.gripper().opening_m;
-  const double face = physics::push_face_offset_m(seen.gripper());
+  return {lo, hi};
+}
+
+// the push that brings object `o` onto the axis through `c` along unit `u`, its centre
+// just beyond the group's end on its side, when the group and it side by side fit between
+// the open jaws.
+std::optional<physics::Push> onto_axis(const model::Scene& seen, const ObjectGroup& group, std::size_t o, geom::Vec2 c,
+                                       geom::Vec2 u, const PushOptions& options) {
+  const auto [lo, hi] = extent_along(seen, group, c, u);
+  const model::SceneObject& obj = seen.object(o);
+  const geom::Vec2 p = obj.footprint().centroid();
+  const double ahead = reach_along(obj, u);
+  const double behind = reach_along(obj, -u);
+  if ((hi - lo) + options.stop_short_m + ahead + behind > seen.gripper().opening_m - 2.0 * options.stop_short_m) {
+    return std::nullopt;
+  }
+  const bool plus = geom::dot(p - c, u) >= 0.0;
+  const geom::Vec2 target = plus ? c + (hi + options.stop_short_m + behind) * u : c + (lo - options.stop_short_m - ahead) * u;
+  const geom::Vec2 line = target - p;
+  const double distance = geom::norm(line);
+  if (distance <= 0.002) return std::nullopt;  // there already
+  const geom::Vec2 d = (1.0 / distance) * line;
+  const double back = reach_along(obj, -d) + physics::push_face_offset_m(seen.gripper()) + options.clearance_m;
+  return physics::Push{p - back * d, std::atan2(d.y, d.x), std::min(1.0, options.clearance_m + distance)};
+}
+
+// the objects of `cluster` outside `group`, nearest to `c` first.
+std::vector<std::size_t> outside_nearest(const model::Scene& seen, const ObjectGroup& cluster, const ObjectGroup& group,
+                                         geom::Vec2 c) {
   std::vector<std::size_t> outside = outside_of(cluster, group);
-  // nearest to the grasp's centre first.
-  const auto to_centre = [&](std::size_t i) { return geom::norm(seen.object(i).footprint().centroid() - c); };
-  std::stable_sort(outside.begin(), outside.end(), [&](std::size_t a, std::size_t b) { return to_centre(a) < to_centre(b); });
-  for (const std::size_t o : outside) {
-    const model::SceneObject& obj = seen.object(o);
-    const geom::Vec2 p = obj.footprint().centroid();
-    const double ahead = reach_along(obj, u);
-    const double behind = reach_along(obj, -u);
-    // the group and the object side by side along the axis must fit between the open jaws.
-    if ((hi - lo) + options.stop_short_m + ahead + behind > opening - 2.0 * options.stop_short_m) continue;
-    // on the axis, just beyond the group's end on the object's side.
-    const bool plus = geom::dot(p - c, u) >= 0.0;
-    const geom::Vec2 target = plus ? c + (hi + options.stop_short_m + behind) * u : c + (lo - options.stop_short_m - ahead) * u;
-    const geom::Vec2 line = target - p;
-    const double distance = geom::norm(line);
-    if (distance <= 0.002) continue;  // there already
-    const geom::Vec2 d = (1.0 / distance) * line;
-    const double back = reach_along(obj, -d) + face + options.clearance_m;
-    out.push_back({p - back * d, std::atan2(d.y, d.x), std::min(1.0, options.clearance_m + distance)});
+  const auto to_c = [&](std::size_t i) { return geom::norm(seen.object(i).footprint().centroid() - c); };
+  std::stable_sort(outside.begin(), outside.end(), [&](std::size_t a, std::size_t b) { return to_c(a) < to_c(b); });
+  return outside;
+}
+
+// axis_push_candidates on the push cluster `cluster` of `group`.
+std::vector<physics::Push> axis_pushes(const model::Scene& seen, const ObjectGroup& group, const ObjectGroup& cluster,
+                                       const grasp::Grasp& grasp, const PushOptions& options,
+                                       std::vector<std::size_t>* pushed) {
+  if (pushed != nullptr) pushed->clear();
+  std::vector<physics::Push> out;
+  const geom::Vec2 c{grasp.x, grasp.y};
+  const geom::Vec2 u{std::cos(grasp.theta), std::sin(grasp.theta)};
+  for (const std::size_t o : outside_nearest(seen, cluster, group, c)) {
+    const std::optional<physics::Push> p = onto_axis(seen, group, o, c, u, options);
+    if (!p) continue;
+    out.push_back(*p);
+    if (pushed != nullptr) pushed->push_back(o);
+    if (out.size() >= options.max_candidates) break;
+  }
+  return out;
+}
+
+// face_push_candidates on the push cluster `cluster` of `group`.
+std::vector<physics::Push> face_pushes(const model::Scene& seen, const ObjectGroup& group, const ObjectGroup& cluster,
+                                       const PushOptions& options, std::vector<std::size_t>* pushed) {
+  if (pushed != nullptr) pushed->clear();
+  std::vector<physics::Push> out;
+  geom::Vec2 c{};
+  for (const std::size_t g : group) c = c + seen.object(g).footprint().centroid();
+  c = (1.0 / static_cast<double>(group.size())) * c;
+  for (const std::size_t o : outside_nearest(seen, cluster, group, c)) {
+    const double theta = geom::narrowest_direction(seen.object(o).footprint().vertices());
+    const std::optional<physics::Push> p = onto_axis(seen, group, o, c, {std::cos(theta), std::sin(theta)}, options);
+    if (!p) continue;
+    out.push_back(*p);
     if (pushed != nullptr) pushed->push_back(o);
     if (out.size() >= options.max_candidates) break;
   }
@@ -181,6 +221,11 @@ std::vector<physics::Push> axis_push_candidates(const model::Scene& seen, const 
                                                 const grasp::Grasp& grasp, const PushOptions& options,
                                                 std::vector<std::size_t>* pushed) {
   return axis_pushes(seen, group, push_cluster(seen, group, options), grasp, options, pushed);
+}
+
+std::vector<physics::Push> face_push_candidates(const model::Scene& seen, const ObjectGroup& group,
+                                                const PushOptions& options, std::vector<std::size_t>* pushed) {
+  return face_pushes(seen, group, push_cluster(seen, group, options), options, pushed);
 }
 
 namespace {
@@ -225,12 +270,17 @@ PushSearch plan_push(const model::Scene& seen, const GraspNow& now, const plan::
     // onto the grasp's axis first: the pushes most likely to lengthen its line.
     candidates = axis_pushes(seen, now.group, cluster, *now.grasp, options, &pushed);
   }
-  std::vector<std::size_t> pushed_along;
-  const std::vector<physics::Push> along = line_pushes(seen, now.group, cluster, options, &pushed_along);
-  for (std::size_t k = 0; k < along.size() && candidates.size() < options.max_candidates; ++k) {
-    candidates.push_back(along[k]);
-    pushed.push_back(pushed_along[k]);
-  }
+  const auto append = [&](const std::vector<physics::Push>& more, const std::vector<std::size_t>& objects) {
+    for (std::size_t k = 0; k < more.size() && candidates.size() < options.max_candidates; ++k) {
+      candidates.push_back(more[k]);
+      pushed.push_back(objects[k]);
+    }
+  };
+  std::vector<std::size_t> pushed_more;
+  const std::vector<physics::Push> face = face_pushes(seen, now.group, cluster, options, &pushed_more);
+  append(face, pushed_more);
+  const std::vector<physics::Push> along = line_pushes(seen, now.group, cluster, options, &pushed_more);
+  append(along, pushed_more);
   search.candidates = candidates.size();
   if (candidates.empty()) {
     search.planning_time_s = model::seconds_since(start);

@@ -1,5 +1,8 @@
 #include "mog/geom/polygon_ops.hpp"
 
+#include <cmath>
+#include <limits>
+#include <numbers>
 #include <random>
 #include <span>
 #include <utility>
@@ -79,6 +82,47 @@ TEST(PolygonOps, WidthAlong) {
   const ConvexPolygon a = rect(0, 0, 2, 1);
   EXPECT_DOUBLE_EQ(width_along(a.vertices(), {1, 0}), 2.0);
   EXPECT_DOUBLE_EQ(width_along(a.vertices(), {0, 1}), 1.0);
+}
+
+TEST(PolygonOps, NarrowestDirection) {
+  // a 2 x 1 rectangle is narrowest along y; turned by 0.3 rad, along 0.3 + pi / 2.
+  EXPECT_NEAR(narrowest_direction(rect(0, 0, 2, 1).vertices()), std::numbers::pi / 2, 1e-12);
+  std::vector<Vec2> turned;
+  const ConvexPolygon flat = rect(-1, -0.5, 1, 0.5);
+  for (const Vec2 v : flat.vertices()) {
+    turned.push_back({std::cos(0.3) * v.x - std::sin(0.3) * v.y, std::sin(0.3) * v.x + std::cos(0.3) * v.y});
+  }
+  EXPECT_NEAR(narrowest_direction(turned), 0.3 + std::numbers::pi / 2, 1e-12);
+  // a right triangle with legs 3 and 4: narrowest across the hypotenuse (height 2.4).
+  const std::vector<Vec2> tri{{0, 0}, {4, 0}, {0, 3}};
+  const double t = narrowest_direction(tri);
+  EXPECT_NEAR(width_along(tri, {std::cos(t), std::sin(t)}), 2.4, 1e-12);
+  EXPECT_EQ(narrowest_direction(std::vector<Vec2>{}), 0.0);
+  EXPECT_EQ(narrowest_direction(std::vector<Vec2>{{1, 1}}), 0.0);
+}
+
+// the least width over every direction (a fine sweep) is never below the width along
+// narrowest_direction, and comes within the sweep's resolution of it.
+TEST(PolygonOpsOracle, NarrowestDirectionAgainstASweep) {
+  std::mt19937_64 rng(20261222);
+  std::uniform_real_distribution<double> coord(-0.03, 0.03);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<Vec2> pts(static_cast<std::size_t>(3 + trial % 8));
+    for (Vec2& p : pts) p = {coord(rng), coord(rng)};
+    const std::vector<Vec2> hull = convex_hull(pts);
+    if (hull.size() < 3) continue;
+    const double t = narrowest_direction(hull);
+    ASSERT_GE(t, 0.0);
+    ASSERT_LT(t, std::numbers::pi);
+    const double w = width_along(hull, {std::cos(t), std::sin(t)});
+    double least = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 20000; ++k) {
+      const double a = std::numbers::pi * k / 20000.0;
+      least = std::min(least, width_along(hull, {std::cos(a), std::sin(a)}));
+    }
+    EXPECT_LE(w, least + 1e-12) << "trial " << trial;
+    EXPECT_GE(w, least - 0.06 * std::numbers::pi / 20000.0) << "trial " << trial;
+  }
 }
 
 // randomised cross-checks against Boost.Geometry: intersection area, distance and the

@@ -1,6 +1,7 @@
 #include "mog/grasp/candidates.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <set>
 
@@ -55,6 +56,51 @@ TEST(Candidates, OrientationsAndCounts) {
   EXPECT_NEAR(*thetas.rbegin(), 6 * std::numbers::pi / 7, 1e-15);
   for (const auto& c : set.ranked) EXPECT_FALSE(c.conditions.collision);
   for (const auto& c : set.colliding) EXPECT_EQ(c.conditions.reason, Reason::collision);
+}
+
+// multi+push's orientations: the N_theta even ones, then each object's narrowest
+// direction and the group's line, each once.
+TEST(Candidates, ObjectOrientationsAddEachObjectsNarrowestDirectionAndTheGroupsLine) {
+  const model::Scene s = default_scene();
+  const std::vector<std::size_t> g{0, 1, 2};
+  const GraspEvaluator ev(s, g);
+  CandidateOptions o;
+  EXPECT_EQ(candidate_orientations(ev, o).size(), 7u);
+  o.object_orientations = true;
+  const std::vector<double> thetas = candidate_orientations(ev, o);
+  ASSERT_GE(thetas.size(), 8u);
+  ASSERT_LE(thetas.size(), 7u + g.size() + 1u);
+  for (std::size_t k = 0; k < 7; ++k) EXPECT_DOUBLE_EQ(thetas[k], std::numbers::pi * static_cast<double>(k) / 7.0);
+  const auto listed = [&](double theta) {
+    return std::any_of(thetas.begin(), thetas.end(), [&](double t) {
+      const double d = std::fmod(std::abs(t - theta), std::numbers::pi);
+      return std::min(d, std::numbers::pi - d) < kSameOrientationRad;
+    });
+  };
+  for (const std::size_t i : g) EXPECT_TRUE(listed(geom::narrowest_direction(s.object(i).footprint().vertices())));
+  double longest = 0.0;
+  double line = 0.0;
+  for (const std::size_t i : g) {
+    for (const std::size_t j : g) {
+      const geom::Vec2 d = s.object(j).footprint().centroid() - s.object(i).footprint().centroid();
+      if (geom::norm(d) > longest) {
+        longest = geom::norm(d);
+        line = std::atan2(d.y, d.x);
+      }
+    }
+  }
+  EXPECT_TRUE(listed(line));
+  for (std::size_t a = 0; a < thetas.size(); ++a) {
+    EXPECT_GE(thetas[a], 0.0);
+    EXPECT_LT(thetas[a], std::numbers::pi);
+    for (std::size_t b = a + 1; b < thetas.size(); ++b) {
+      const double d = std::fmod(std::abs(thetas[a] - thetas[b]), std::numbers::pi);
+      EXPECT_GE(std::min(d, std::numbers::pi - d), kSameOrientationRad);
+    }
+  }
+  // the candidates: every position at every orientation.
+  const CandidateSet set = generate_candidates(ev, o);
+  EXPECT_EQ(set.generated(), set.positions * thetas.size());
 }
 
 TEST(Candidates, RankingIsAPermutationSortedByTotalArea) {

@@ -11,6 +11,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "mog/geom/polygon_ops.hpp"
 #include "mog/io/library_json.hpp"
 #include "mog/pick/object_groups.hpp"
 #include "mog/pick/picking.hpp"
@@ -114,6 +115,37 @@ TEST(AxisPushCandidates, BringTheObjectOntoTheGraspsAxisJustBeyondTheGroup) {
   // three cubes side by side do not fit the 75 mm opening: no push.
   const model::Scene pair = model::Scene::make({cube("a", 0.0, 0.0), cube("a2", 0.026, 0.0), cube("b", 0.01, 0.06)});
   EXPECT_TRUE(axis_push_candidates(pair, {0, 1}, {0.013, 0.0, 0.0}, o).empty());
+}
+
+TEST(FacePushCandidates, BringTheObjectFaceOnOntoTheAxisAcrossItsNarrowSide) {
+  // a cube at the origin and a 50 x 7 mm plate 60 mm away, turned 0.4 rad: it is pushed
+  // onto the axis through the cube's centre along the plate's narrow direction (0.4 +
+  // pi/2), to stop with its centre 1 mm + 3.5 mm beyond the cube's extent along it.
+  const model::ObjectShape& plate = *io::builtin_library().find("r_1");
+  const double yaw = 0.4;
+  const model::Scene s = model::Scene::make({cube("a", 0.0, 0.0), {"p", plate, {0.02, 0.06, yaw}}});
+  const double theta = geom::narrowest_direction(s.object(1).footprint().vertices());
+  const geom::Vec2 u{std::cos(theta), std::sin(theta)};
+  ASSERT_NEAR(geom::width_along(s.object(1).footprint().vertices(), u), 0.007, 1e-9);
+  const PushOptions o;
+  std::vector<std::size_t> pushed;
+  const std::vector<physics::Push> c = face_push_candidates(s, {0}, o, &pushed);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_THAT(pushed, ElementsAre(1u));
+  double hi = 0.0;
+  for (const geom::Vec2 v : s.object(0).footprint().vertices()) hi = std::max(hi, geom::dot(v, u));
+  const geom::Vec2 from = s.object(1).footprint().centroid();
+  const double side = geom::dot(from, u) >= 0.0 ? 1.0 : -1.0;
+  const geom::Vec2 target = (side * (hi + o.stop_short_m + 0.0035)) * u;
+  const double distance = geom::norm(target - from);
+  EXPECT_NEAR(c[0].length_m, o.clearance_m + distance, 1e-9);
+  const geom::Vec2 d{std::cos(c[0].direction_rad), std::sin(c[0].direction_rad)};
+  EXPECT_NEAR(geom::norm(from + distance * d - target), 0.0, 1e-9);
+  // three cubes in a column already span 77 mm along the plate's narrow direction (y): it
+  // would not fit beside them, so no push.
+  const model::Scene column = model::Scene::make(
+      {cube("a", 0.0, 0.0), cube("a2", 0.0, 0.026), cube("a3", 0.0, 0.052), {"p", plate, {0.0, 0.12, 0.0}}});
+  EXPECT_TRUE(face_push_candidates(column, {0, 1, 2}, o).empty());
 }
 
 TEST(PlanPush, NoPushWhenTheGraspTakesTheWholeCluster) {

@@ -111,4 +111,9 @@ std::vector<Vec2> intersection(const ConvexPolygon& a, const ConvexPolygon& b);
 /// Extent (m) of a ring's projection on the unit direction `u`: max - min of dot(v, u).
 double width_along(std::span<const Vec2> ring, Vec2 u);
 
+/// The direction (rad, in [0, pi)) along which a convex ring is narrowest: the normal of
+/// the edge whose farthest vertex is nearest (a convex ring's least width lies across one
+/// of its edges). The first such edge on ties; 0 for fewer than two distinct vertices.
+double narrowest_direction(std::span<const Vec2> ring);
+
 }  // namespace mog::geom

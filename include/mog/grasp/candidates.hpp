@@ -30,7 +30,16 @@ struct CandidateOptions {
   std::size_t num_positions = 70;   ///< N_p: grid cells, or random samples
   std::size_t num_orientations = 7; ///< N_theta: evenly over [0, pi)
   std::uint64_t seed = 0;           ///< used by the random scheme only
+  /// Beyond the paper: also close along each group object's narrowest direction
+  /// (geom::narrowest_direction), where none of the N_theta lies within
+  /// kSameOrientationRad, so that objects lying alike are squeezed face to face instead of
+  /// up to pi / (2 N_theta) askew. Off in the paper's mode, on in multi+push
+  /// (docs/picking.md, "Orientations of the objects").
+  bool object_orientations = false;
 };
+
+/// Orientations closer than this (rad, modulo pi) count as one.
+inline constexpr double kSameOrientationRad = 0.0175;
 
 /// Largest N_p and N_theta accepted (a million candidates is already absurd).
 inline constexpr std::size_t kMaxPositions = 100000;
@@ -71,6 +80,11 @@ struct CandidateSet {
 
 /// Position samples (world frame) covering the convex hull of the group's vertices.
 std::vector<geom::Vec2> position_samples(const GraspEvaluator& evaluator, const CandidateOptions& options);
+
+/// The closing directions (rad, in [0, pi)) candidates are generated at: the N_theta
+/// even ones, then, with object_orientations, each group object's narrowest direction
+/// not within kSameOrientationRad of one already listed, in group order.
+std::vector<double> candidate_orientations(const GraspEvaluator& evaluator, const CandidateOptions& options);
 
 /// GenGraspCands + RankGraspCands. Deterministic for given inputs and options.
 CandidateSet generate_candidates(const GraspEvaluator& evaluator, const CandidateOptions& options = {});

@@ -105,8 +105,17 @@ std::vector<physics::Push> axis_push_candidates(const model::Scene& seen, const 
                                                 const grasp::Grasp& grasp, const PushOptions& options,
                                                 std::vector<std::size_t>* pushed = nullptr);
 
+/// The pushes that bring an object of the push cluster outside `group` onto the axis
+/// along the object's own narrowest direction (geom::narrowest_direction) through the
+/// mean of the group's centres, just beyond the group's end on the object's side, where
+/// the two fit between the open jaws: so that the object comes to lie face on to a grasp
+/// closing across it. Otherwise as axis_push_candidates; objects nearest that mean first.
+std::vector<physics::Push> face_push_candidates(const model::Scene& seen, const ObjectGroup& group,
+                                                const PushOptions& options, std::vector<std::size_t>* pushed = nullptr);
+
 /// Searches the candidates (docs/picking.md, "Pushes"): axis_push_candidates of now.grasp
-/// when it is given, then push_candidates, at most max_candidates in all. Grasping now costs one grasp
+/// when it is given, then face_push_candidates, then push_candidates, at most
+/// max_candidates in all. Grasping now costs one grasp
 /// and then the fewest-grasps cover of the rest of the cluster (pick/clearing_cover.hpp,
 /// on the analytic stage's predictions). Each candidate is simulated in a MuJoCo cell of
 /// `seen` with `physics` (the planner's world, not the plant's), the cluster is covered
