@@ -52,6 +52,8 @@ const std::vector<OptionFlag>& option_flags() {
       {"--pose-sigma", {"/planner/pose_sigma"}},
       {"--positions", {"/planner/candidates/positions"}},
       {"--orientations", {"/planner/candidates/orientations"}},
+      {"--object-orientations", {"/planner/candidates/object_orientations"}},
+      {"--friction-model", {"/friction_model", "/planner_physics"}},
       {"--scheme", {"/planner/candidates/scheme"}},
       {"--seed", {"/seed", "/planner/seed", "/planner/candidates/seed"}},
       {"--physics", {"/planner_physics"}},

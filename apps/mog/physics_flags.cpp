@@ -5,7 +5,7 @@
 
 namespace mog::cli {
 
-void add_physics_flags(CLI::App& cmd, physics::PhysicsOptions& physics) {
+void add_physics_flags(CLI::App& cmd, physics::PhysicsOptions& physics, std::optional<physics::FrictionModel>* chosen) {
   // declared first, so CLI11 applies the preset before the flags that override it.
   cmd.add_option_function<std::string>(
          "--physics", [&physics](const std::string& v) { physics = *physics::physics_preset(v); },
@@ -21,12 +21,20 @@ void add_physics_flags(CLI::App& cmd, physics::PhysicsOptions& physics) {
       ->default_str("mog");  // PhysicsOptions{}
   cmd.add_option_function<std::string>(
          "--friction-model",
-         [&physics](const std::string& v) { physics = physics::with_friction_model(physics, *physics::parse_friction_model(v)); },
-         "friction between objects in the planner's world: frictionless (the paper's) or frictional (an estimate of "
-         "0.2 while closing and lifting, criterion lift-frictional: groups that friction holds before they line up; "
-         "docs/design.md)")
-      ->check(CLI::IsMember({"frictionless", "frictional"}))
-      ->default_str("frictionless");
+         [&physics, chosen](const std::string& v) {
+           const physics::FrictionModel m = *physics::parse_friction_model(v);
+           physics = physics::with_friction_model(physics, m);
+           if (chosen != nullptr) *chosen = m;
+         },
+         chosen != nullptr
+             ? "friction between objects in the planner's world: frictionless (the paper's) or frictional (an "
+               "estimate of 0.2 while closing and lifting, criterion lift-frictional: groups that friction holds "
+               "before they line up; docs/design.md) (default: frictional for multi+push, frictionless otherwise)"
+             : "friction between objects in the planner's world: frictionless (the paper's) or frictional (an "
+               "estimate of 0.2 while closing and lifting, criterion lift-frictional: groups that friction holds "
+               "before they line up; docs/design.md)")
+      ->check(CLI::IsMember({"frictionless", "frictional"}));
+  if (chosen == nullptr) cmd.get_option("--friction-model")->default_str("frictionless");
   cmd.add_option_function<std::string>(
          "--criterion", [&physics](const std::string& v) { physics.criterion = *physics::parse_criterion(v); },
          "what a successful simulated grasp is: lift (close near-frictionless, then lift every group "

@@ -92,7 +92,7 @@ void add_pick_run_flags(CLI::App& cmd, PickRunFlags& f, bool one_run, bool plant
       ->type_name("SXY,STH");
   add_landing_risk_flag(cmd, f.landing_risk);
   add_candidate_flags(cmd, f.candidates);
-  add_physics_flags(cmd, f.physics);
+  add_physics_flags(cmd, f.physics, &f.friction_model);
 }
 
 void add_robot_flag(CLI::App& cmd, std::string& file) {
@@ -113,6 +113,7 @@ pick::PickingOptions picking_options(const PickRunFlags& f) {
   o.planner.max_landing_risk = f.landing_risk;
   o.push = f.push;
   o.planner_physics = f.physics;
+  o.friction_model = f.friction_model;
   o.seed = o.planner.candidates.seed;
   const std::vector<double> noise = io::parse_numbers(f.pose_noise, "--pose-noise", {"SXY", "STH"}, "metres, radians");
   o.camera.noise = {noise[0], noise[1]};

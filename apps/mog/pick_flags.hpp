@@ -36,6 +36,7 @@ struct PickRunFlags {
   pick::PushOptions push;  ///< multi+push: --push-time, --push-reach
   CandidateFlags candidates;
   physics::PhysicsOptions physics;  ///< the planner's physics
+  std::optional<physics::FrictionModel> friction_model;  ///< --friction-model, when given
 };
 /// The flags of `flags`; --mode and --threads only for `one_run` (mog pick): an
 /// experiment runs both modes, and its --threads runs tables at once. The simulated

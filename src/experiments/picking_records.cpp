@@ -129,6 +129,7 @@ io::Json picking_experiment_options_to_json(const PickingExperimentOptions& o, c
   }
   picking["candidates"] = io::candidate_options_to_json(c.picking.planner.candidates);
   picking["planner_physics"] = io::physics_options_to_json(c.picking.planner_physics);
+  if (c.picking.friction_model) picking["friction_model"] = std::string(physics::to_string(*c.picking.friction_model));
   io::Json cell = numbers_to_json(cell_numbers(c.cell));
   cell["table"] = rect_to_json(c.cell.layout.table);
   cell["bin"] = rect_to_json(c.cell.layout.bin);
@@ -195,6 +196,13 @@ PickingExperimentOptions picking_experiment_options_from_json(const io::Json& j,
       io::candidate_options_from_json(io::require_field(picking, "candidates", pp), path_key(pp, "candidates"));
   o.picking.planner_physics =
       io::physics_options_from_json(io::require_field(picking, "planner_physics", pp), path_key(pp, "planner_physics"));
+  if (const io::Json* v = io::optional_field(picking, "friction_model")) {
+    const std::string fp = path_key(pp, "friction_model");
+    o.picking.friction_model = physics::parse_friction_model(io::require_string(*v, fp));
+    if (!o.picking.friction_model) {
+      throw InputError({}, fp, "unknown friction model " + io::brief(*v) + " (frictionless, frictional)");
+    }
+  }
 
   const std::string cp = path_key(path, "cell");
   const io::Json& cell = io::require_field(j, "cell", path);

@@ -235,9 +235,9 @@ Json picking_options_to_json(const pick::PickingOptions& o) {
   j["planner"] = Json{{"method", std::string(plan::to_string(o.planner.method))},
                       {"positions", o.planner.candidates.num_positions},
                       {"orientations", o.planner.candidates.num_orientations},
-                      {"object_orientations",
-                       o.planner.candidates.object_orientations || o.mode == pick::PickMode::multi_push},
-                      {"criterion", std::string(physics::to_string(o.planner_physics.criterion))},
+                      {"object_orientations", pick::mode_planner(o).candidates.object_orientations},
+                      {"friction_model", std::string(physics::to_string(pick::mode_friction_model(o)))},
+                      {"criterion", std::string(physics::to_string(pick::mode_planner_physics(o).criterion))},
                       {"ranking", std::string(grasp::to_string(o.planner.ranking))}};
   if (o.planner.pose_sigma) {
     j["planner"]["pose_sigma"] = pose_sigma_to_json(*o.planner.pose_sigma);

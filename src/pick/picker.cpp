@@ -113,14 +113,6 @@ double attempt_time(const std::vector<AttemptRecord>& attempts) {
   return t;
 }
 
-// The planner a mode plans with: multi+push's also closes along its objects' own
-// narrowest directions and its group's line (grasp::CandidateOptions::object_orientations).
-plan::PlannerOptions mode_planner(const PickingOptions& o) {
-  plan::PlannerOptions p = o.planner;
-  if (o.mode == PickMode::multi_push) p.candidates.object_orientations = true;
-  return p;
-}
-
 }  // namespace
 
 std::string end_detail(const std::vector<std::string>& objects_left, const std::vector<std::string>& fell_off) {
@@ -319,8 +311,9 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
   // groups that had admissible grasps, all beyond the landing limit: (least risk, group).
   std::vector<std::pair<double, ObjectGroup>> risky;
   const plan::PlannerOptions planner = mode_planner(o);
+  const physics::PhysicsOptions planner_physics = mode_planner_physics(o);
   const auto try_group = [&](const ObjectGroup& g, const plan::PlannerOptions& with) {
-    plan::PlanResult r = plan::plan_grasp(seen, g, with, o.planner_physics);
+    plan::PlanResult r = plan::plan_grasp(seen, g, with, planner_physics);
     ++a.groups_planned;
     a.simulations += r.simulated;
     a.planning_time_s += r.timing.planning_s;
@@ -340,7 +333,7 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
     // (docs/picking.md, "Fewest grasps").
     const auto scoring = std::chrono::steady_clock::now();
     std::vector<ScoredGroup> scored = score_sub_groups(
-        seen, planner, o.planner_physics, [&](const ObjectGroup& g) { return failed.contains(ids_of(seen, g)); });
+        seen, planner, planner_physics, [&](const ObjectGroup& g) { return failed.contains(ids_of(seen, g)); });
     a.planning_time_s += model::seconds_since(scoring);
     while (!plan) {
       const std::vector<ScoredGroup> cover = fewest_grasps_cover(scored);
@@ -422,7 +415,7 @@ std::optional<PushChoice> Picker::push_first(const model::Scene& seen, const Obj
   if (in_a_row >= o.push.max_in_a_row) return std::nullopt;
   // the motion time alone: a measured planning time would make the choice depend on the machine.
   const GraspNow now{group, o.motion_time_s, grasp};
-  const PushSearch search = plan_push(seen, now, mode_planner(o), o.planner_physics, o.push);
+  const PushSearch search = plan_push(seen, now, mode_planner(o), mode_planner_physics(o), o.push);
   a.planning_time_s += search.planning_time_s;
   a.simulations += search.simulated;
   return search.choice;

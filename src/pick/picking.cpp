@@ -36,6 +36,21 @@ std::string_view to_string(StopReason r) {
   return "unknown";
 }
 
+plan::PlannerOptions mode_planner(const PickingOptions& options) {
+  plan::PlannerOptions p = options.planner;
+  if (options.mode == PickMode::multi_push) p.candidates.object_orientations = true;
+  return p;
+}
+
+physics::FrictionModel mode_friction_model(const PickingOptions& options) {
+  if (options.friction_model) return *options.friction_model;
+  return options.mode == PickMode::multi_push ? physics::FrictionModel::frictional : physics::FrictionModel::frictionless;
+}
+
+physics::PhysicsOptions mode_planner_physics(const PickingOptions& options) {
+  return physics::with_friction_model(options.planner_physics, mode_friction_model(options));
+}
+
 PickingMetrics compute_metrics(const PickingResult& r) {
   PickingMetrics m;
   m.objects_total = r.objects_total;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 #include <set>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -101,6 +103,35 @@ TEST(Candidates, ObjectOrientationsAddEachObjectsNarrowestDirectionAndTheGroupsL
   // the candidates: every position at every orientation.
   const CandidateSet set = generate_candidates(ev, o);
   EXPECT_EQ(set.generated(), set.positions * thetas.size());
+}
+
+// six 50 x 7 mm plates stacked 12 mm apart along y: the paper's 7 directions all lie at
+// least 12.9 degrees off their faces' normal (y); with the objects' own orientations the
+// candidates also close along y exactly, and some of those are admissible. (The
+// conditions admit the askew ones too, clipped to S; in simulation only the face-on
+// squeeze lifts such a stack whole: tests/pick/push_planner_test.cpp, MultiPush.)
+TEST(Candidates, ObjectOrientationsCloseAStackFaceOn) {
+  const model::ObjectShape& plate = *io::builtin_library().find("r_1");
+  std::vector<model::SceneObject> objects;
+  for (int k = 0; k < 6; ++k) {
+    objects.emplace_back(std::string(1, static_cast<char>('a' + k)), plate, geom::Pose2{0.0, 0.012 * k, 0.0});
+  }
+  const model::Scene s = model::Scene::make(std::move(objects));
+  const GraspEvaluator ev(s, all(s));
+  const auto face_on = [](const CandidateSet& set) {
+    std::size_t n = 0;
+    for (const Candidate& c : set.ranked) {
+      n += c.conditions.reason == Reason::admissible && std::abs(c.grasp.theta - std::numbers::pi / 2) < 1e-12;
+    }
+    return n;
+  };
+  EXPECT_EQ(face_on(generate_candidates(ev, {})), 0u);
+  CandidateOptions o;
+  o.object_orientations = true;
+  // every plate has the same narrowest direction and the stack's line is along it: one
+  // direction added.
+  EXPECT_EQ(candidate_orientations(ev, o).size(), 8u);
+  EXPECT_GT(face_on(generate_candidates(ev, o)), 0u);
 }
 
 TEST(Candidates, RankingIsAPermutationSortedByTotalArea) {

@@ -69,8 +69,12 @@ TEST(OptionsJson, CandidatesRoundTrip) {
   o.num_positions = 33;
   o.num_orientations = 5;
   o.seed = 12;
+  o.object_orientations = true;
   const Json j = candidate_options_to_json(o);
   EXPECT_EQ(candidate_options_to_json(candidate_options_from_json(j, "c")), j);
+  EXPECT_TRUE(candidate_options_from_json(j, "c").object_orientations);
+  EXPECT_FALSE(candidate_options_from_json(Json::object(), "c").object_orientations);
+  EXPECT_THROW((void)candidate_options_from_json({{"object_orientations", 1}}, "c"), InputError);
   EXPECT_THROW((void)candidate_options_from_json({{"scheme", "hex"}}, "c"), InputError);
   EXPECT_THROW((void)candidate_options_from_json({{"positions", -1}}, "c"), InputError);
   EXPECT_THROW((void)candidate_options_from_json({{"positions", 1.5}}, "c"), InputError);

@@ -163,6 +163,19 @@ TEST(PickerJson, APushStepAndItsStateReadBack) {
   const pick::PickingOptions back = picking_options_state_from_json(j["options"], "options");
   EXPECT_DOUBLE_EQ(back.push.reach_m, 0.09);
   EXPECT_DOUBLE_EQ(back.push.gather_reach_m, 0.25);
+  // the friction model: unset (the mode's) or given, and nothing else.
+  EXPECT_TRUE(j["options"]["friction_model"].is_null());
+  EXPECT_FALSE(back.friction_model);
+  Json chosen = j["options"];
+  chosen["friction_model"] = "frictionless";
+  EXPECT_EQ(picking_options_state_from_json(chosen, "options").friction_model, physics::FrictionModel::frictionless);
+  chosen["friction_model"] = "sticky";
+  try {
+    picking_options_state_from_json(chosen, "options");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), "options.friction_model");
+  }
   Json bad = step;
   bad["push"]["length"] = 0.0;
   try {

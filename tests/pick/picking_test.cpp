@@ -64,6 +64,30 @@ model::Scene small_table() {
                              obj("b3", "gr_1", 0.15, 0.0135, 0.0), obj("cube", "small_yellow_cube", -0.15, 0.05, 0.3)});
 }
 
+// what each mode plans with: the paper's modes the options as given, multi+push the
+// objects' own orientations and the frictional model unless a model is given.
+TEST(Picking, EachModesPlannerAndFrictionModel) {
+  PickingOptions o;
+  for (const PickMode m : {PickMode::multi, PickMode::single}) {
+    o.mode = m;
+    EXPECT_FALSE(mode_planner(o).candidates.object_orientations);
+    EXPECT_EQ(mode_friction_model(o), physics::FrictionModel::frictionless);
+    EXPECT_EQ(mode_planner_physics(o).criterion, o.planner_physics.criterion);
+  }
+  o.mode = PickMode::multi_push;
+  EXPECT_TRUE(mode_planner(o).candidates.object_orientations);
+  EXPECT_EQ(mode_friction_model(o), physics::FrictionModel::frictional);
+  EXPECT_EQ(mode_planner_physics(o).criterion, physics::SuccessCriterion::lift_frictional);
+  EXPECT_DOUBLE_EQ(mode_planner_physics(o).object_friction, physics::kFrictionEstimate);
+  o.friction_model = physics::FrictionModel::frictionless;
+  EXPECT_EQ(mode_planner_physics(o).criterion, o.planner_physics.criterion);
+  EXPECT_DOUBLE_EQ(mode_planner_physics(o).object_friction, o.planner_physics.object_friction);
+  o.mode = PickMode::multi;
+  o.friction_model = physics::FrictionModel::frictional;
+  EXPECT_EQ(mode_planner_physics(o).criterion, physics::SuccessCriterion::lift_frictional);
+  EXPECT_FALSE(mode_planner(o).candidates.object_orientations);
+}
+
 TEST(Picking, AnEmptyTableEndsAtOnce) {
   ScriptedCell cell(model::Scene::make({}));
   const PickingResult r = run_picking(cell, {});

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <string>
 #include <numbers>
 
 #include <gmock/gmock.h>
@@ -294,6 +295,25 @@ TEST(MultiPush, ClearsFourCubesInTwoGraspsWhereTheTightestPairFirstNeedsThree) {
   }
   EXPECT_THAT(picked, ElementsAre(std::vector<std::string>{"c0", "c1"}, std::vector<std::string>{"c2", "c3"}));
   EXPECT_EQ(r.stop, StopReason::table_clear);
+}
+
+// five 50 x 7 mm plates stacked 15 mm apart along y (67 mm across their faces): only a
+// grasp closing along y holds them all, and none of the paper's 7 directions is within
+// 12.9 degrees of it. multi+push, closing along the plates' own direction, picks all
+// five in one grasp; the paper's system needs more.
+TEST(MultiPush, PicksAStackOfPlatesInOneGraspAlongTheirOwnDirection) {
+  const model::ObjectShape& plate = *io::builtin_library().find("r_1");
+  std::vector<model::SceneObject> objects;
+  for (int k = 0; k < 5; ++k) objects.emplace_back(std::string(1, static_cast<char>('a' + k)), plate, geom::Pose2{0.0, 0.015 * k, 0.0});
+  const model::Scene stack = model::Scene::make(std::move(objects));
+  const PickingResult r = clear(stack, PickMode::multi_push);
+  ASSERT_FALSE(r.attempts.empty());
+  EXPECT_FALSE(r.attempts[0].push);
+  EXPECT_EQ(r.attempts[0].execution.picked.size(), 5u);
+  EXPECT_NEAR(std::abs(std::cos(r.attempts[0].grasp.theta)), 0.0, 1e-9);
+  EXPECT_EQ(r.stop, StopReason::table_clear);
+  const PickingResult paper = clear(stack, PickMode::multi);
+  EXPECT_GT(compute_metrics(paper).attempts, 1u);
 }
 
 TEST(MultiPush, ThePapersModeNeverPushes) {

@@ -50,6 +50,11 @@ struct PickingOptions {
   /// `threads` simulate candidates at once without changing any answer.
   plan::PlannerOptions planner;
   physics::PhysicsOptions planner_physics;
+  /// The planner's friction model, applied to planner_physics
+  /// (physics::with_friction_model). Unset: the mode's, frictional for multi+push (it
+  /// measures better there, with and without camera error: docs/experiments.md),
+  /// planner_physics as given for multi and single.
+  std::optional<physics::FrictionModel> friction_model;
   CameraOptions camera;
   /// The arm's motion time per attempt (s), added to its planning time for PPH: the
   /// execution time per attempt of the paper's released robot data, 12.2 s (with it the
@@ -142,6 +147,19 @@ struct PickingMetrics {
 };
 
 PickingMetrics compute_metrics(const PickingResult& r);
+
+/// The planner options the mode plans with: multi+push's also close along its objects'
+/// own narrowest directions and its group's line (grasp::CandidateOptions::
+/// object_orientations); the others' are options.planner.
+plan::PlannerOptions mode_planner(const PickingOptions& options);
+
+/// The planner physics the mode plans with: options.planner_physics with
+/// options.friction_model, or with the mode's (PickingOptions::friction_model).
+physics::PhysicsOptions mode_planner_physics(const PickingOptions& options);
+
+/// The friction model mode_planner_physics applies: options.friction_model, else
+/// frictional for multi+push, else frictionless (planner_physics as given).
+physics::FrictionModel mode_friction_model(const PickingOptions& options);
 
 /// Called after each attempt with the record and the objects left on the table.
 using AttemptCallback = std::function<void(const AttemptRecord&, std::size_t objects_left)>;
