@@ -593,7 +593,7 @@ class Picker:
                  motion_time: float = 12.2, max_attempts: int = 100, time_limit: float = 0.0, threads: int = 1,
                  positions: int = 70, orientations: int = 7, scheme: Scheme = "grid", criterion: Criterion = "lift",
                  ranking: Ranking = "predicted", pose_sigma: Optional[tuple[float, float]] = None,
-                 robot: Optional[Robot] = None) -> None: ...
+                 robot: Optional[Robot] = None, friction_model: Optional[str] = None) -> None: ...
     def next(self, scene: Union[Scene, dict]) -> Optional[Step]: ...
     def report(self, step: Union[Step, dict], outcome: StepOutcome) -> None: ...
     @property
@@ -629,7 +629,8 @@ def pick(scene: Optional[Scene] = None, mode: PickMode = "multi", seed: int = 0,
          plant_table_friction: float = 0.3, plant_jaw_friction: float = 0.8, arm_speed: float = 0.5,
          record: bool = False, ranking: Ranking = "predicted",
          pose_sigma: Optional[tuple[float, float]] = None, landing_risk: float = 0.05, cell: Optional[object] = None,
-         robot: Optional[Robot] = None, perception: str = "pose-noise", camera: Optional[Union[Camera, dict]] = None) -> Picking:
+         robot: Optional[Robot] = None, perception: str = "pose-noise", camera: Optional[Union[Camera, dict]] = None,
+         friction_model: Optional[str] = None) -> Picking:
     """Clears a table in the simulated picking cell, as `mog pick`, or with your own cell."""
 
 def perceive(color: npt.NDArray[np.uint8], depth: Union[npt.NDArray[np.uint16], npt.NDArray[np.float32]],

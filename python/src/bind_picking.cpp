@@ -60,6 +60,14 @@ model::PoseSigma pose_noise_arg(const py::handle& noise) {
 
 }  // namespace
 
+std::optional<physics::FrictionModel> friction_model_arg(const py::object& model) {
+  if (model.is_none()) return std::nullopt;
+  const std::string name = py::str(model).cast<std::string>();
+  const std::optional<physics::FrictionModel> m = physics::parse_friction_model(name);
+  if (!m) throw InputError("friction_model", {}, "unknown friction model \"" + name + "\" (known: frictionless, frictional)");
+  return m;
+}
+
 pick::PickingOptions picking_options_arg(const std::string& mode, const py::object& seed, const py::object& pose_noise,
                                          double motion_time, std::int64_t max_attempts, double time_limit, std::int64_t threads,
                                          std::int64_t positions, std::int64_t orientations, const std::string& scheme,
@@ -248,12 +256,13 @@ void bind_picking(py::module_& m) {
          std::int64_t positions, std::int64_t orientations, const std::string& scheme, const std::string& criterion_name,
          double object_friction, double table_friction, double jaw_friction, double arm_speed, bool record,
          const std::string& ranking, const py::object& pose_sigma, double landing_risk, const py::object& cell, const py::object& robot,
-         const std::string& perception, const py::object& camera) {
+         const std::string& perception, const py::object& camera, const py::object& friction_model) {
         // the checks and ranges of `mog pick`'s flags, named by the keywords.
         auto p = std::make_shared<Picking>();
         pick::PickingOptions& o = p->options;
         o = picking_options_arg(mode, seed, pose_noise, motion_time, max_attempts, time_limit, threads, positions, orientations,
                                 scheme, criterion_name, ranking, pose_sigma);
+        o.friction_model = friction_model_arg(friction_model);
         o.planner.max_landing_risk = ranged("landing_risk", landing_risk, 0.0, 1.0);
         const std::optional<pick::CameraKind> kind = pick::parse_camera_kind(perception);
         if (!kind) throw InputError("perception", {}, "must be \"pose-noise\" or \"rgbd\", got \"" + perception + "\"");
@@ -304,7 +313,7 @@ void bind_picking(py::module_& m) {
       py::arg("plant_object_friction") = 0.3, py::arg("plant_table_friction") = 0.3, py::arg("plant_jaw_friction") = 0.8,
       py::arg("arm_speed") = 0.5, py::arg("record") = false, py::arg("ranking") = "predicted",
       py::arg("pose_sigma") = py::none(), py::arg("landing_risk") = plan::kDefaultMaxLandingRisk, py::arg("cell") = py::none(), py::arg("robot") = py::none(),
-      py::arg("perception") = "pose-noise", py::arg("camera") = py::none(),
+      py::arg("perception") = "pose-noise", py::arg("camera") = py::none(), py::arg("friction_model") = py::none(),
       "Clears the table `scene` (None: the built-in 33-object paper table) in the simulated picking\n"
       "cell, as `mog pick`: mode 'multi' (the paper's picking system, Alg. 1: the largest object\n"
       "groups first), 'single' (the baseline) or 'multi+push' (multi with a cluster's sub-groups and\n"

@@ -143,6 +143,10 @@ struct Picking {
 };
 using PickingPtr = std::shared_ptr<const Picking>;
 
+/// The keyword friction_model: None (the mode's), "frictionless" or "frictional";
+/// InputError naming it for another value.
+std::optional<physics::FrictionModel> friction_model_arg(const py::object& model);
+
 /// The picking options of mog.pick's and mog.Picker's keywords, checked as `mog pick`
 /// checks its flags (errors name the keywords).
 pick::PickingOptions picking_options_arg(const std::string& mode, const py::object& seed, const py::object& pose_noise,

@@ -62,6 +62,13 @@ def test_multi_push_pushes_two_cubes_together_as_the_cli_does(tmp_path, cli_json
     path = tmp_path / "two.json"
     scene.save(str(path))
     assert without_timing(run.to_dict()) == without_timing(cli_json("pick", "--scene", path, "--mode", "multi+push", "--quiet"))
+    assert run.options["planner"]["friction_model"] == "frictional"
+    assert run.options["planner"]["object_orientations"] is True
+    paper = mog.pick(scene, mode="multi+push", friction_model="frictionless")
+    assert paper.options["planner"]["friction_model"] == "frictionless"
+    assert without_timing(paper.to_dict()) == without_timing(
+        cli_json("pick", "--scene", path, "--mode", "multi+push", "--friction-model", "frictionless", "--quiet"))
+    assert mog.pick(scene, mode="multi").options["planner"]["friction_model"] == "frictionless"
 
 
 def test_the_default_table_and_the_options(cli_json):
@@ -153,6 +160,8 @@ def test_a_table_the_cell_cannot_hold_is_the_cli_message(cli, tmp_path):
 def test_other_argument_errors(table):
     with pytest.raises(ValueError, match='^mode: unknown mode "both" \\(known: multi, single, multi\\+push\\)$'):
         mog.pick(table, mode="both")
+    with pytest.raises(ValueError, match=r'^friction_model: unknown friction model "sticky" \(known: frictionless, frictional\)$'):
+        mog.pick(table, friction_model="sticky")
     with pytest.raises(ValueError, match=r"^max_attempts: must be in \[1, 100000\], got 0$"):
         mog.pick(table, max_attempts=0)
     with pytest.raises(ValueError, match=r"^motion_time: must be in \[0, 3600\], got -1$"):
