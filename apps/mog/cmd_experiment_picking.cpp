@@ -53,6 +53,7 @@ void add_picking_experiment_command(CLI::App& exp, Context& ctx, Action& action)
       }
       o.modes.push_back(*pick::parse_pick_mode(m));
     }
+    check_criterion(p->pick, o.picking, o.modes);
     run_scene_experiment(ctx, p->run, experiments::picking_scene_experiment(o, ctx.library()));
   });
 }

@@ -13,6 +13,7 @@
 #include "mog/io/file_io.hpp"
 #include "mog/io/grasp_json.hpp"
 #include "mog/io/json_write.hpp"
+#include "mog/io/options_json.hpp"
 #include "mog/io/pick_json.hpp"
 #include "mog/io/picker_json.hpp"
 #include "mog/io/robot_json.hpp"
@@ -52,8 +53,9 @@ const std::vector<OptionFlag>& option_flags() {
       {"--pose-sigma", {"/planner/pose_sigma"}},
       {"--positions", {"/planner/candidates/positions"}},
       {"--orientations", {"/planner/candidates/orientations"}},
-      {"--object-orientations", {"/planner/candidates/object_orientations"}},
-      {"--friction-model", {"/friction_model", "/planner_physics"}},
+      // what the mode plans with, not the fields as given: multi+push has its own defaults.
+      {"--object-orientations", {"/resolved/object_orientations"}},
+      {"--friction-model", {"/resolved/friction_model", "/resolved/planner_physics"}},
       {"--scheme", {"/planner/candidates/scheme"}},
       {"--seed", {"/seed", "/planner/seed", "/planner/candidates/seed"}},
       {"--physics", {"/planner_physics"}},
@@ -62,6 +64,15 @@ const std::vector<OptionFlag>& option_flags() {
       {"--robot", {"/robot"}},
   };
   return flags;
+}
+
+// the options' JSON, with what the mode plans with under "resolved".
+io::Json with_resolved(const pick::PickingOptions& o) {
+  io::Json j = io::picking_options_state_to_json(o);
+  j["resolved"] = io::Json{{"object_orientations", pick::mode_planner(o).candidates.object_orientations},
+                           {"friction_model", std::string(physics::to_string(pick::mode_friction_model(o)))},
+                           {"planner_physics", io::physics_options_to_json(pick::mode_planner_physics(o))}};
+  return j;
 }
 
 pick::PickingOptions options_of(const NextFlags& f) {
@@ -81,8 +92,10 @@ pick::Picker picker_of(const CLI::App& cmd, const NextFlags& f) {
     if (!e.source().empty()) throw;
     throw e.with_source(f.state);
   }
-  const io::Json given = io::picking_options_state_to_json(options_of(f));
-  const io::Json held = io::picking_options_state_to_json(state.options);
+  pick::PickingOptions given_options = options_of(f);
+  if (cmd.count("--mode") == 0) given_options.mode = state.options.mode;  // the state's mode decides the defaults
+  const io::Json given = with_resolved(given_options);
+  const io::Json held = with_resolved(state.options);
   for (const OptionFlag& o : option_flags()) {
     if (cmd.count(o.flag) == 0) continue;
     for (const char* field : o.fields) {

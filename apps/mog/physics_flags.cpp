@@ -5,7 +5,7 @@
 
 namespace mog::cli {
 
-void add_physics_flags(CLI::App& cmd, physics::PhysicsOptions& physics, std::optional<physics::FrictionModel>* chosen) {
+void add_physics_flags(CLI::App& cmd, physics::PhysicsOptions& physics, PhysicsChoice* chosen) {
   // declared first, so CLI11 applies the preset before the flags that override it.
   cmd.add_option_function<std::string>(
          "--physics", [&physics](const std::string& v) { physics = *physics::physics_preset(v); },
@@ -24,19 +24,20 @@ void add_physics_flags(CLI::App& cmd, physics::PhysicsOptions& physics, std::opt
          [&physics, chosen](const std::string& v) {
            const physics::FrictionModel m = *physics::parse_friction_model(v);
            physics = physics::with_friction_model(physics, m);
-           if (chosen != nullptr) *chosen = m;
+           if (chosen != nullptr) chosen->friction_model = m;
          },
-         chosen != nullptr
-             ? "friction between objects in the planner's world: frictionless (the paper's) or frictional (an "
-               "estimate of 0.2 while closing and lifting, criterion lift-frictional: groups that friction holds "
-               "before they line up; docs/design.md) (default: frictional for multi+push, frictionless otherwise)"
-             : "friction between objects in the planner's world: frictionless (the paper's) or frictional (an "
-               "estimate of 0.2 while closing and lifting, criterion lift-frictional: groups that friction holds "
-               "before they line up; docs/design.md)")
+         std::string("friction between objects in the planner's world: frictionless (the paper's) or frictional (an "
+                     "estimate of 0.2 while closing and lifting, criterion lift-frictional: groups that friction holds "
+                     "before they line up; docs/design.md)") +
+             (chosen != nullptr ? " (default: frictional for multi+push, frictionless otherwise)" : ""))
       ->check(CLI::IsMember({"frictionless", "frictional"}));
   if (chosen == nullptr) cmd.get_option("--friction-model")->default_str("frictionless");
   cmd.add_option_function<std::string>(
-         "--criterion", [&physics](const std::string& v) { physics.criterion = *physics::parse_criterion(v); },
+         "--criterion",
+         [&physics, chosen](const std::string& v) {
+           physics.criterion = *physics::parse_criterion(v);
+           if (chosen != nullptr) chosen->criterion = true;
+         },
          "what a successful simulated grasp is: lift (close near-frictionless, then lift every group "
          "object), gap (the paper's released code), lift-frictionless, lift-frictional (close and lift with "
          "friction, no line required) (default: the preset's, lift for mog, gap for reference)")

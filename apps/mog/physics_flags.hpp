@@ -13,10 +13,16 @@ namespace mog::cli {
 /// --physics PRESET sets the whole of `physics` to the preset (mog: PhysicsOptions{}, the
 /// default; reference: the paper's released script); --criterion and --object-model then
 /// override its fields, whatever their order on the command line.
-/// --friction-model applies physics::with_friction_model to `physics`, and also records
-/// the model given in `*chosen` when that is not null (the picking commands, whose
-/// multi+push mode has its own default: pick::PickingOptions::friction_model).
-void add_physics_flags(CLI::App& cmd, physics::PhysicsOptions& physics,
-                       std::optional<physics::FrictionModel>* chosen = nullptr);
+/// What the picking commands need to know of the physics flags given: multi+push has its
+/// own friction model by default (pick::PickingOptions::friction_model), which sets the
+/// criterion.
+struct PhysicsChoice {
+  std::optional<physics::FrictionModel> friction_model;  ///< --friction-model, when given
+  bool criterion = false;                                 ///< whether --criterion was given
+};
+
+/// --friction-model applies physics::with_friction_model to `physics`; with `chosen`
+/// (the picking commands) the flags given are also recorded there.
+void add_physics_flags(CLI::App& cmd, physics::PhysicsOptions& physics, PhysicsChoice* chosen = nullptr);
 
 }  // namespace mog::cli

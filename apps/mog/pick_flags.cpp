@@ -92,7 +92,7 @@ void add_pick_run_flags(CLI::App& cmd, PickRunFlags& f, bool one_run, bool plant
       ->type_name("SXY,STH");
   add_landing_risk_flag(cmd, f.landing_risk);
   add_candidate_flags(cmd, f.candidates);
-  add_physics_flags(cmd, f.physics, &f.friction_model);
+  add_physics_flags(cmd, f.physics, &f.physics_given);
 }
 
 void add_robot_flag(CLI::App& cmd, std::string& file) {
@@ -100,6 +100,19 @@ void add_robot_flag(CLI::App& cmd, std::string& file) {
                  "the robot block (JSON: base_from_table, the TCP offset, approach, lift, bin drop, neutral yaw; "
                  "docs/robot.md): each step also gives its grasp as poses in the robot's base frame")
       ->type_name("FILE");
+}
+
+void check_criterion(const PickRunFlags& f, const pick::PickingOptions& options, std::span<const pick::PickMode> modes) {
+  if (!f.physics_given.criterion) return;
+  for (const pick::PickMode m : modes) {
+    pick::PickingOptions o = options;
+    o.mode = m;
+    if (pick::mode_friction_model(o) == physics::FrictionModel::frictional) {
+      throw InputError("--criterion", {},
+                       "is set by the frictional model (lift-frictional), which " + std::string(pick::to_string(m)) +
+                           " plans with here; give --friction-model frictionless to plan with another criterion");
+    }
+  }
 }
 
 pick::PickingOptions picking_options(const PickRunFlags& f) {
@@ -113,7 +126,8 @@ pick::PickingOptions picking_options(const PickRunFlags& f) {
   o.planner.max_landing_risk = f.landing_risk;
   o.push = f.push;
   o.planner_physics = f.physics;
-  o.friction_model = f.friction_model;
+  o.friction_model = f.physics_given.friction_model;
+  check_criterion(f, o, std::span<const pick::PickMode>(&o.mode, 1));
   o.seed = o.planner.candidates.seed;
   const std::vector<double> noise = io::parse_numbers(f.pose_noise, "--pose-noise", {"SXY", "STH"}, "metres, radians");
   o.camera.noise = {noise[0], noise[1]};

@@ -3,6 +3,7 @@
 // one in a fresh simulated cell with its replay pictures and page.
 
 #include <iosfwd>
+#include <span>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -10,6 +11,7 @@
 #include "camera_flags.hpp"
 #include "planner_flags.hpp"
 #include "mog/io/json_read.hpp"
+#include "physics_flags.hpp"
 #include "mog/physics/picking_cell.hpp"
 #include "mog/pick/picking.hpp"
 
@@ -36,12 +38,15 @@ struct PickRunFlags {
   pick::PushOptions push;  ///< multi+push: --push-time, --push-reach
   CandidateFlags candidates;
   physics::PhysicsOptions physics;  ///< the planner's physics
-  std::optional<physics::FrictionModel> friction_model;  ///< --friction-model, when given
+  PhysicsChoice physics_given;       ///< --friction-model and --criterion, when given
 };
 /// The flags of `flags`; --mode and --threads only for `one_run` (mog pick): an
 /// experiment runs both modes, and its --threads runs tables at once. The simulated
 /// cell's flags (--plant-*, --arm-speed) only with `plant` (not for mog next).
 void add_pick_run_flags(CLI::App& cmd, PickRunFlags& flags, bool one_run, bool plant = true);
+/// Throws InputError naming --criterion when it was given for a mode that plans with the
+/// frictional model, whose criterion is lift-frictional.
+void check_criterion(const PickRunFlags& flags, const pick::PickingOptions& options, std::span<const pick::PickMode> modes);
 /// --robot FILE: the robot block (io/robot_json.hpp).
 void add_robot_flag(CLI::App& cmd, std::string& file);
 /// The run's options; throws InputError for a bad --pose-noise or --seed.

@@ -64,14 +64,18 @@ std::optional<physics::FrictionModel> friction_model_arg(const py::object& model
   if (model.is_none()) return std::nullopt;
   const std::string name = py::str(model).cast<std::string>();
   const std::optional<physics::FrictionModel> m = physics::parse_friction_model(name);
-  if (!m) throw InputError("friction_model", {}, "unknown friction model \"" + name + "\" (known: frictionless, frictional)");
+  if (!m) {
+    throw InputError("friction_model", {},
+                     "unknown friction model \"" + name + "\" (known: " + physics::friction_model_names() + ")");
+  }
   return m;
 }
 
 pick::PickingOptions picking_options_arg(const std::string& mode, const py::object& seed, const py::object& pose_noise,
                                          double motion_time, std::int64_t max_attempts, double time_limit, std::int64_t threads,
                                          std::int64_t positions, std::int64_t orientations, const std::string& scheme,
-                                         const std::string& criterion, const std::string& ranking, const py::object& pose_sigma) {
+                                         const std::string& criterion, const std::string& ranking, const py::object& pose_sigma,
+                                         const py::object& friction_model) {
   pick::PickingOptions o;
   const auto parsed = pick::parse_pick_mode(mode);
   if (!parsed) throw InputError("mode", {}, "unknown mode \"" + mode + "\" (known: " + pick::pick_mode_names() + ")");
@@ -88,6 +92,12 @@ pick::PickingOptions picking_options_arg(const std::string& mode, const py::obje
   o.motion_time_s = ranged("motion_time", motion_time, 0.0, 3600.0);
   o.max_attempts = ranged_count("max_attempts", max_attempts, 1, 100000);
   o.time_limit_s = ranged("time_limit", time_limit, 0.0, 1e7);
+  o.friction_model = friction_model_arg(friction_model);
+  if (criterion != "lift" && pick::mode_friction_model(o) == physics::FrictionModel::frictional) {
+    throw InputError("criterion", {},
+                     "is set by the frictional model (lift-frictional), which " + std::string(pick::to_string(o.mode)) +
+                         " plans with here; give friction_model=\"frictionless\" to plan with another criterion");
+  }
   return o;
 }
 
@@ -261,8 +271,7 @@ void bind_picking(py::module_& m) {
         auto p = std::make_shared<Picking>();
         pick::PickingOptions& o = p->options;
         o = picking_options_arg(mode, seed, pose_noise, motion_time, max_attempts, time_limit, threads, positions, orientations,
-                                scheme, criterion_name, ranking, pose_sigma);
-        o.friction_model = friction_model_arg(friction_model);
+                                scheme, criterion_name, ranking, pose_sigma, friction_model);
         o.planner.max_landing_risk = ranged("landing_risk", landing_risk, 0.0, 1.0);
         const std::optional<pick::CameraKind> kind = pick::parse_camera_kind(perception);
         if (!kind) throw InputError("perception", {}, "must be \"pose-noise\" or \"rgbd\", got \"" + perception + "\"");

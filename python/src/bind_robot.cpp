@@ -263,8 +263,8 @@ void bind_robot(py::module_& m) {
                        const std::string& ranking, const py::object& pose_sigma, const py::object& robot,
                        const py::object& friction_model) {
              pick::PickingOptions o = picking_options_arg(mode, seed, pose_noise, motion_time, max_attempts, time_limit, threads,
-                                                          positions, orientations, scheme, criterion, ranking, pose_sigma);
-             o.friction_model = friction_model_arg(friction_model);
+                                                          positions, orientations, scheme, criterion, ranking, pose_sigma,
+                                                          friction_model);
              if (!robot.is_none()) o.robot = robot.cast<pick::Robot>();
              return pick::Picker(o);
            }),
@@ -353,7 +353,7 @@ void bind_robot(py::module_& m) {
                        double object_friction, double table_friction, double jaw_friction, double arm_speed) {
              const pick::PickingOptions o = picking_options_arg("multi", seed, pose_noise, pick::PickingOptions{}.motion_time_s,
                                                                 static_cast<std::int64_t>(pick::PickingOptions{}.max_attempts), 0.0, 1, 70, 7, "grid", "lift",
-                                                                "predicted", py::none());
+                                                                "predicted", py::none(), py::none());
              pick::PickingOptions with_robot = o;
              if (!robot.is_none()) with_robot.robot = robot.cast<pick::Robot>();
              const physics::CellOptions c = cell_options_arg(object_friction, table_friction, jaw_friction, arm_speed);

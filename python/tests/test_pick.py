@@ -162,6 +162,8 @@ def test_other_argument_errors(table):
         mog.pick(table, mode="both")
     with pytest.raises(ValueError, match=r'^friction_model: unknown friction model "sticky" \(known: frictionless, frictional\)$'):
         mog.pick(table, friction_model="sticky")
+    with pytest.raises(ValueError, match=r"^criterion: is set by the frictional model \(lift-frictional\), which multi\+push"):
+        mog.pick(table, mode="multi+push", criterion="gap")
     with pytest.raises(ValueError, match=r"^max_attempts: must be in \[1, 100000\], got 0$"):
         mog.pick(table, max_attempts=0)
     with pytest.raises(ValueError, match=r"^motion_time: must be in \[0, 3600\], got -1$"):

@@ -97,7 +97,7 @@ std::size_t read_size(const io::Json& obj, std::string_view key, const std::stri
 pick::PickMode read_mode(const io::Json& v, const std::string& path) {
   const std::string name = io::require_string(v, path);
   const std::optional<pick::PickMode> m = pick::parse_pick_mode(name);
-  if (!m) throw InputError({}, path, "unknown mode " + io::brief(v) + " (multi, single)");
+  if (!m) throw InputError({}, path, "unknown mode " + io::brief(v) + " (" + pick::pick_mode_names() + ")");
   return *m;
 }
 
@@ -129,7 +129,7 @@ io::Json picking_experiment_options_to_json(const PickingExperimentOptions& o, c
   }
   picking["candidates"] = io::candidate_options_to_json(c.picking.planner.candidates);
   picking["planner_physics"] = io::physics_options_to_json(c.picking.planner_physics);
-  if (c.picking.friction_model) picking["friction_model"] = std::string(physics::to_string(*c.picking.friction_model));
+  picking["friction_model"] = io::friction_model_to_json(c.picking.friction_model);
   io::Json cell = numbers_to_json(cell_numbers(c.cell));
   cell["table"] = rect_to_json(c.cell.layout.table);
   cell["bin"] = rect_to_json(c.cell.layout.bin);
@@ -196,13 +196,8 @@ PickingExperimentOptions picking_experiment_options_from_json(const io::Json& j,
       io::candidate_options_from_json(io::require_field(picking, "candidates", pp), path_key(pp, "candidates"));
   o.picking.planner_physics =
       io::physics_options_from_json(io::require_field(picking, "planner_physics", pp), path_key(pp, "planner_physics"));
-  if (const io::Json* v = io::optional_field(picking, "friction_model")) {
-    const std::string fp = path_key(pp, "friction_model");
-    o.picking.friction_model = physics::parse_friction_model(io::require_string(*v, fp));
-    if (!o.picking.friction_model) {
-      throw InputError({}, fp, "unknown friction model " + io::brief(*v) + " (frictionless, frictional)");
-    }
-  }
+  o.picking.friction_model =
+      io::friction_model_from_json(io::optional_field(picking, "friction_model"), path_key(pp, "friction_model"));
 
   const std::string cp = path_key(path, "cell");
   const io::Json& cell = io::require_field(j, "cell", path);

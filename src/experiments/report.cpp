@@ -195,6 +195,12 @@ io::Json picking_to_json(const PickingExperimentResult& r, bool records) {
     m["group_sizes"] = s.group_sizes;
     m["pushes_per_table"] = summary_to_json(s.pushes);
     m["push_time_per_table_s"] = summary_to_json(s.push_time_s);
+    // what the mode planned with (multi+push has its own defaults: pick::mode_planner).
+    pick::PickingOptions as_run = o.picking;
+    as_run.mode = s.mode;
+    m["planner"] = {{"criterion", std::string(physics::to_string(pick::mode_planner_physics(as_run).criterion))},
+                    {"friction_model", std::string(physics::to_string(pick::mode_friction_model(as_run)))},
+                    {"object_orientations", pick::mode_planner(as_run).candidates.object_orientations}};
     if (s.landing_total.attempts > 0) {
       // the planner's predicted landing risk against the landings the cell observed.
       io::Json bins = io::Json::array();

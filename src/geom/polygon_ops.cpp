@@ -310,13 +310,14 @@ double narrowest_direction(std::span<const Vec2> ring) {
     if (length <= 0.0) continue;
     const Vec2 u{-e.y / length, e.x / length};
     const double w = width_along(ring, u);
+    double theta = std::atan2(u.y, u.x);
+    if (!(theta > 0.0)) theta += std::numbers::pi;  // -0.0 too
+    if (theta >= std::numbers::pi) theta -= std::numbers::pi;
     if (w < best_width) {
       best_width = w;
-      best = std::atan2(u.y, u.x);
+      best = theta;
     }
   }
-  if (best < 0.0) best += std::numbers::pi;
-  if (best >= std::numbers::pi) best -= std::numbers::pi;
   return best;
 }
 

@@ -118,6 +118,20 @@ grasp::CandidateOptions candidate_options_from_json(const Json& j, const std::st
   return o;
 }
 
+Json friction_model_to_json(const std::optional<physics::FrictionModel>& model) {
+  return model ? Json(std::string(physics::to_string(*model))) : Json(nullptr);
+}
+
+std::optional<physics::FrictionModel> friction_model_from_json(const Json* field, const std::string& path) {
+  if (field == nullptr) return physics::FrictionModel::frictionless;
+  if (field->is_null()) return std::nullopt;
+  const std::optional<physics::FrictionModel> m = physics::parse_friction_model(require_string(*field, path));
+  if (!m) {
+    throw InputError({}, path, "unknown friction model " + brief(*field) + " (" + physics::friction_model_names() + ")");
+  }
+  return m;
+}
+
 Json physics_options_to_json(const PhysicsOptions& o) {
   Json j = Json::object();
   j["criterion"] = std::string(physics::to_string(o.criterion));

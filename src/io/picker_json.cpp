@@ -180,7 +180,7 @@ Json picking_options_state_to_json(const pick::PickingOptions& o) {
   j["camera"] = std::move(camera);
   j["planner"] = std::move(planner);
   j["planner_physics"] = physics_options_to_json(o.planner_physics);
-  j["friction_model"] = o.friction_model ? Json(std::string(physics::to_string(*o.friction_model))) : Json(nullptr);
+  j["friction_model"] = friction_model_to_json(o.friction_model);
   j["robot"] = o.robot ? robot_to_json(*o.robot) : Json(nullptr);
   return j;
 }
@@ -260,12 +260,7 @@ pick::PickingOptions picking_options_state_from_json(const Json& j, const std::s
   if (const Json* v = optional_field(j, "planner_physics")) {
     o.planner_physics = physics_options_from_json(*v, at(path, "planner_physics"));
   }
-  if (const Json* v = optional_field(j, "friction_model"); v != nullptr && !v->is_null()) {
-    o.friction_model = physics::parse_friction_model(require_string(*v, at(path, "friction_model")));
-    if (!o.friction_model) {
-      throw InputError({}, at(path, "friction_model"), "unknown friction model " + brief(*v) + " (frictionless, frictional)");
-    }
-  }
+  o.friction_model = friction_model_from_json(optional_field(j, "friction_model"), at(path, "friction_model"));
   if (const Json* v = optional_field(j, "robot"); v != nullptr && !v->is_null()) o.robot = robot_from_json(*v, at(path, "robot"));
   return o;
 }

@@ -47,6 +47,8 @@ std::string_view to_string(FrictionModel m) { return model::name_of(kFrictionMod
 
 std::optional<FrictionModel> parse_friction_model(std::string_view text) { return model::value_of(kFrictionModelNames, text); }
 
+std::string friction_model_names() { return model::names_of(kFrictionModelNames); }
+
 PhysicsOptions with_friction_model(PhysicsOptions physics, FrictionModel model) {
   if (model == FrictionModel::frictional) {
     physics.criterion = SuccessCriterion::lift_frictional;

@@ -179,6 +179,7 @@ std::vector<physics::Push> axis_pushes(const model::Scene& seen, const ObjectGro
                                        std::vector<std::size_t>* pushed) {
   if (pushed != nullptr) pushed->clear();
   std::vector<physics::Push> out;
+  if (group.empty()) return out;
   const geom::Vec2 c{grasp.x, grasp.y};
   const geom::Vec2 u{std::cos(grasp.theta), std::sin(grasp.theta)};
   for (const std::size_t o : outside_nearest(seen, cluster, group, c)) {
@@ -196,6 +197,7 @@ std::vector<physics::Push> face_pushes(const model::Scene& seen, const ObjectGro
                                        const PushOptions& options, std::vector<std::size_t>* pushed) {
   if (pushed != nullptr) pushed->clear();
   std::vector<physics::Push> out;
+  if (group.empty()) return out;
   geom::Vec2 c{};
   for (const std::size_t g : group) c = c + seen.object(g).footprint().centroid();
   c = (1.0 / static_cast<double>(group.size())) * c;

@@ -62,6 +62,22 @@ TEST_F(Next, AStateFileCarriesTheRunFromCallToCall) {
   o = mog({"next", "--scene", scene(), "--state", state, "--max-attempts", "4"});
   EXPECT_EQ(o.code, 2);
   EXPECT_THAT(o.err, HasSubstr("--max-attempts: differs from the options the state file"));
+  o = mog({"next", "--scene", scene(), "--state", state, "--friction-model", "frictional"});
+  EXPECT_EQ(o.code, 2);
+  EXPECT_THAT(o.err, HasSubstr("--friction-model: differs from the options the state file"));
+  o = mog({"next", "--scene", scene(), "--state", state, "--object-orientations"});
+  EXPECT_EQ(o.code, 2);
+  EXPECT_THAT(o.err, HasSubstr("--object-orientations: differs from the options the state file"));
+  // multi+push's own defaults are what it plans with: giving them again is fine, another is not.
+  const std::string pushing = path("push.json");
+  o = mog({"next", "--scene", scene(), "--state", pushing, "--mode", "multi+push"});
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_EQ(io::parse_json(io::read_text_file(pushing), pushing)["options"]["friction_model"], nullptr);
+  o = mog({"next", "--scene", scene(), "--state", pushing, "--friction-model", "frictional", "--object-orientations"});
+  EXPECT_EQ(o.code, 0) << o.err;
+  o = mog({"next", "--scene", scene(), "--state", pushing, "--friction-model", "frictionless"});
+  EXPECT_EQ(o.code, 2);
+  EXPECT_THAT(o.err, HasSubstr("--friction-model: differs from the options the state file"));
   // the limit of the state's options ends the run
   o = mog({"next", "--scene", scene(), "--state", state, "--report", "failed"});
   ASSERT_EQ(o.code, 0) << o.err;
@@ -72,6 +88,18 @@ TEST_F(Next, AStateFileCarriesTheRunFromCallToCall) {
   EXPECT_EQ(s["attempts"].size(), 3u);
   EXPECT_EQ(s["options"]["max_attempts"], 3);
   EXPECT_TRUE(s["options"]["robot"].is_object());
+}
+
+// the frictional model sets the criterion: another one with it is refused, naming the flag.
+TEST_F(Next, ACriterionBesideTheFrictionalModelIsRefused) {
+  test::Outcome o = mog({"next", "--scene", scene(), "--mode", "multi+push", "--criterion", "gap"});
+  EXPECT_EQ(o.code, 2);
+  EXPECT_THAT(o.err, HasSubstr("--criterion: is set by the frictional model (lift-frictional), which multi+push"));
+  o = mog({"next", "--scene", scene(), "--mode", "multi", "--friction-model", "frictional", "--criterion", "gap"});
+  EXPECT_EQ(o.code, 2);
+  o = mog({"next", "--scene", scene(), "--mode", "multi+push", "--friction-model", "frictionless", "--criterion", "gap"});
+  EXPECT_EQ(o.code, 0) << o.err;
+  EXPECT_EQ(mog({"next", "--scene", scene(), "--mode", "multi", "--criterion", "gap"}).code, 0);
 }
 
 TEST_F(Next, BadReportsAreRefused) {

@@ -103,6 +103,10 @@ TEST(PickingExperiment, ASmallRunGivesTheSameCountsWhenRerunAndWithMoreThreads) 
   }
   EXPECT_GT(j["pph_ratio"].get<double>(), 0.0);
   for (const PickingRunRecord& r : a.records) EXPECT_GT(r.metrics.objects_picked, 0u);
+  // what each mode planned with.
+  EXPECT_EQ(j["multi"]["planner"], (io::Json{{"criterion", "lift"}, {"friction_model", "frictionless"},
+                                              {"object_orientations", false}}));
+  EXPECT_EQ(j["single"]["planner"]["friction_model"], "frictionless");
 
   PickingExperimentOptions o = small();
   o.threads = 2;

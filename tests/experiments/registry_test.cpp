@@ -129,6 +129,22 @@ TEST(PickingRecords, OptionsAndRecordsRoundTrip) {
   EXPECT_EQ(back.modes.size(), 1u);
   EXPECT_EQ(back.table.layout, ClusterLayout::scatter);
   EXPECT_THROW(picking_experiment_options_from_json(io::Json{{"tables", 1}}, "options"), InputError);
+  // the friction model: null (the mode's) or given, told apart in the results folder.
+  EXPECT_TRUE(j["picking"]["friction_model"].is_null());
+  EXPECT_FALSE(back.picking.friction_model);
+  o.picking.friction_model = physics::FrictionModel::frictionless;
+  const io::Json given = picking_experiment_options_to_json(o, io::builtin_library());
+  EXPECT_NE(given, j);
+  EXPECT_EQ(picking_experiment_options_from_json(given, "options").picking.friction_model,
+            physics::FrictionModel::frictionless);
+  io::Json sticky = given;
+  sticky["picking"]["friction_model"] = "sticky";
+  try {
+    (void)picking_experiment_options_from_json(sticky, "options");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), "options.picking.friction_model");
+  }
 
   PickingRunRecord r;
   r.table = 4;

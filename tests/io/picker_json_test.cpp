@@ -167,6 +167,8 @@ TEST(PickerJson, APushStepAndItsStateReadBack) {
   EXPECT_TRUE(j["options"]["friction_model"].is_null());
   EXPECT_FALSE(back.friction_model);
   Json chosen = j["options"];
+  chosen.erase("friction_model");  // a state written before multi+push had a model of its own
+  EXPECT_EQ(picking_options_state_from_json(chosen, "options").friction_model, physics::FrictionModel::frictionless);
   chosen["friction_model"] = "frictionless";
   EXPECT_EQ(picking_options_state_from_json(chosen, "options").friction_model, physics::FrictionModel::frictionless);
   chosen["friction_model"] = "sticky";

@@ -113,7 +113,8 @@ double width_along(std::span<const Vec2> ring, Vec2 u);
 
 /// The direction (rad, in [0, pi)) along which a convex ring is narrowest: the normal of
 /// the edge whose farthest vertex is nearest (a convex ring's least width lies across one
-/// of its edges). The first such edge on ties; 0 for fewer than two distinct vertices.
+/// of its edges). On ties (a square, a regular polygon) the first such edge in vertex
+/// order, as the widths compare in floating point; 0 for fewer than two distinct vertices.
 double narrowest_direction(std::span<const Vec2> ring);
 
 }  // namespace mog::geom

@@ -31,10 +31,11 @@ struct CandidateOptions {
   std::size_t num_orientations = 7; ///< N_theta: evenly over [0, pi)
   std::uint64_t seed = 0;           ///< used by the random scheme only
   /// Beyond the paper: also close along each group object's narrowest direction
-  /// (geom::narrowest_direction), where none of the N_theta lies within
-  /// kSameOrientationRad, so that objects lying alike are squeezed face to face instead of
-  /// up to pi / (2 N_theta) askew. Off in the paper's mode, on in multi+push
-  /// (docs/picking.md, "Orientations of the objects").
+  /// (geom::narrowest_direction) and along the group's line (its two centres farthest
+  /// apart), each where no direction listed lies within kSameOrientationRad, so that
+  /// objects lying alike are squeezed face to face instead of up to pi / (2 N_theta)
+  /// askew. Off in the paper's mode, on in multi+push (docs/picking.md, "The objects' own
+  /// orientations").
   bool object_orientations = false;
 };
 
@@ -82,8 +83,9 @@ struct CandidateSet {
 std::vector<geom::Vec2> position_samples(const GraspEvaluator& evaluator, const CandidateOptions& options);
 
 /// The closing directions (rad, in [0, pi)) candidates are generated at: the N_theta
-/// even ones, then, with object_orientations, each group object's narrowest direction
-/// not within kSameOrientationRad of one already listed, in group order.
+/// even ones, then, with object_orientations, each group object's narrowest direction in
+/// group order and the group's line, each not within kSameOrientationRad of one already
+/// listed.
 std::vector<double> candidate_orientations(const GraspEvaluator& evaluator, const CandidateOptions& options);
 
 /// GenGraspCands + RankGraspCands. Deterministic for given inputs and options.

@@ -3,6 +3,7 @@
 // results folder records of them (io/results_folder.hpp). Every field is written, so two
 // runs whose options differ in anything that decides a result never compare equal.
 
+#include <optional>
 #include <string>
 
 #include "mog/grasp/candidates.hpp"
@@ -31,5 +32,13 @@ grasp::CandidateOptions candidate_options_from_json(const Json& j, const std::st
 Json physics_options_to_json(const physics::PhysicsOptions& o);
 /// The inverse; absent fields keep their defaults. Throws InputError at `path`.
 physics::PhysicsOptions physics_options_from_json(const Json& j, const std::string& path);
+
+/// A picking run's friction model (pick::PickingOptions::friction_model): its name, or
+/// null when unset (the mode's).
+Json friction_model_to_json(const std::optional<physics::FrictionModel>& model);
+/// The friction model of the field `field` at `path`: null is unset (the mode's); no
+/// field (files written before multi+push had a model of its own) is frictionless, as
+/// those runs planned. InputError naming `path` for another value.
+std::optional<physics::FrictionModel> friction_model_from_json(const Json* field, const std::string& path);
 
 }  // namespace mog::io

@@ -152,6 +152,8 @@ struct PhysicsOptions {
 enum class FrictionModel : std::uint8_t { frictionless, frictional };
 std::string_view to_string(FrictionModel m);
 std::optional<FrictionModel> parse_friction_model(std::string_view text);
+/// Every friction model's name, ", " between them.
+std::string friction_model_names();
 
 /// The frictional model's friction between objects: the low end of plastic on plastic
 /// (0.2-0.4), so that a grasp it accepts holds with less friction than a table of
