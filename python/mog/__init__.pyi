@@ -356,7 +356,8 @@ def candidates(scene: Scene, group: GroupLike = None, positions: int = 70, orien
 def plan(scene: Scene, group: GroupLike = None, method: Method = "gp", seed: int = 0, threads: int = 1,
          positions: int = 70, orientations: int = 7, scheme: Scheme = "grid",
          criterion: Criterion = "lift", ranking: Ranking = "predicted",
-         pose_sigma: Optional[tuple[float, float]] = None, landing_risk: float = 0.05) -> Plan:
+         pose_sigma: Optional[tuple[float, float]] = None, landing_risk: float = 0.05,
+         object_orientations: bool = False) -> Plan:
     """A push-grasp of the group by the paper's planner or a baseline."""
 
 def simulate(scene: Scene, grasp: GraspLike, group: GroupLike = None, frames: bool = False,

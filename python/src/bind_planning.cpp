@@ -150,7 +150,7 @@ void bind_planning(py::module_& m) {
       [](const SceneArg& scene_arg, const py::object& group_value, const std::string& method, const py::object& seed,
          std::int64_t threads, std::int64_t positions, std::int64_t orientations, const std::string& scheme,
          const std::string& criterion_name, const std::string& ranking_name, const py::object& pose_sigma,
-         double landing_risk) {
+         double landing_risk, bool object_orientations) {
         const ScenePtr scene = shared(scene_arg);
         std::vector<std::size_t> group = group_arg(*scene, group_value);
         plan::PlannerOptions options;
@@ -160,6 +160,7 @@ void bind_planning(py::module_& m) {
         }
         options.method = *parsed;
         options.candidates = candidate_options_arg(positions, orientations, scheme, seed);
+        options.candidates.object_orientations = object_orientations;
         options.seed = options.candidates.seed;  // as the CLI: one seed for every random choice
         if (threads < 1 || threads > 256) {
           throw InputError("threads", {}, "must be in [1, 256], got " + std::to_string(threads));
@@ -184,14 +185,15 @@ void bind_planning(py::module_& m) {
       py::arg("scene"), py::arg("group") = py::none(), py::arg("method") = "gp", py::arg("seed") = 0,
       py::arg("threads") = 1, py::arg("positions") = 70, py::arg("orientations") = 7, py::arg("scheme") = "grid",
       py::arg("criterion") = "lift", py::arg("ranking") = "predicted", py::arg("pose_sigma") = py::none(),
-      py::arg("landing_risk") = plan::kDefaultMaxLandingRisk,
+      py::arg("landing_risk") = plan::kDefaultMaxLandingRisk, py::arg("object_orientations") = false,
       "A push-grasp of group by the paper's planner (method 'gp', Alg. 2) or a baseline\n"
       "('rand-phys', 'rank-phys', 'rand-fil-phys'), as `mog plan`. threads: simulate that many\n"
       "candidates at once (the answer does not change). ranking: 'predicted' (mog's default) or\n"
       "'area' (the paper's). pose_sigma: (sxy, stheta) of the scene's pose error (m, rad; objects'\n"
       "own sigmas override it); the planner then skips candidates whose jaws land on an object\n"
       "with a probability above landing_risk, ranks on perturbed copies and verifies its grasp on\n"
-      "a few. The GIL is released while planning.");
+      "a few. object_orientations: also close along each object's narrowest direction and the\n"
+      "group's line (as multi+push). The GIL is released while planning.");
 
   m.def(
       "simulate",

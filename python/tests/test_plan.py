@@ -17,6 +17,15 @@ def test_plan_is_the_cli_plan(scene, cli_json):
     assert len(p.simulation_times_s) == p.simulated
 
 
+def test_object_orientations_as_the_cli(cli_json):
+    path = SCENES / "three_in_a_row.json"
+    p = mog.plan(mog.Scene.load(str(path)), object_orientations=True)
+    assert without_timing(p.to_dict()) == without_timing(cli_json("plan", "--scene", path, "--object-orientations"))
+    c = mog.candidates(mog.Scene.load(str(path)), object_orientations=True)
+    assert c.object_orientations and c.orientations == 7
+    assert c.generated > mog.candidates(mog.Scene.load(str(path))).generated
+
+
 @pytest.mark.parametrize("method", ["gp", "rand-phys", "rank-phys", "rand-fil-phys"])
 def test_every_method_on_a_file_scene(method, cli_json):
     path = SCENES / "three_in_a_row.json"
