@@ -69,9 +69,8 @@ const std::vector<OptionFlag>& option_flags() {
 // the options' JSON, with what the mode plans with under "resolved".
 io::Json with_resolved(const pick::PickingOptions& o) {
   io::Json j = io::picking_options_state_to_json(o);
-  j["resolved"] = io::Json{{"object_orientations", pick::mode_planner(o).candidates.object_orientations},
-                           {"friction_model", std::string(physics::to_string(pick::mode_friction_model(o)))},
-                           {"planner_physics", io::physics_options_to_json(pick::mode_planner_physics(o))}};
+  j["resolved"] = io::mode_planner_to_json(o);
+  j["resolved"]["planner_physics"] = io::physics_options_to_json(pick::mode_planner_physics(o));
   return j;
 }
 

@@ -10,9 +10,6 @@
 
 namespace mog::cli {
 
-/// --physics PRESET sets the whole of `physics` to the preset (mog: PhysicsOptions{}, the
-/// default; reference: the paper's released script); --criterion and --object-model then
-/// override its fields, whatever their order on the command line.
 /// What the picking commands need to know of the physics flags given: multi+push has its
 /// own friction model by default (pick::PickingOptions::friction_model), which sets the
 /// criterion.
@@ -21,8 +18,11 @@ struct PhysicsChoice {
   bool criterion = false;                                 ///< whether --criterion was given
 };
 
-/// --friction-model applies physics::with_friction_model to `physics`; with `chosen`
-/// (the picking commands) the flags given are also recorded there.
+/// --physics PRESET sets the whole of `physics` to the preset (mog: PhysicsOptions{}, the
+/// default; reference: the paper's released script); --friction-model applies
+/// physics::with_friction_model; --criterion and --object-model then override its fields,
+/// whatever their order on the command line. With `chosen` (the picking commands) the
+/// flags given are also recorded there.
 void add_physics_flags(CLI::App& cmd, physics::PhysicsOptions& physics, PhysicsChoice* chosen = nullptr);
 
 }  // namespace mog::cli

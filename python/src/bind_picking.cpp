@@ -58,8 +58,7 @@ model::PoseSigma pose_noise_arg(const py::handle& noise) {
   return sigma;
 }
 
-}  // namespace
-
+// the keyword friction_model: None (the mode's), "frictionless" or "frictional".
 std::optional<physics::FrictionModel> friction_model_arg(const py::object& model) {
   if (model.is_none()) return std::nullopt;
   const std::string name = py::str(model).cast<std::string>();
@@ -70,6 +69,8 @@ std::optional<physics::FrictionModel> friction_model_arg(const py::object& model
   }
   return m;
 }
+
+}  // namespace
 
 pick::PickingOptions picking_options_arg(const std::string& mode, const py::object& seed, const py::object& pose_noise,
                                          double motion_time, std::int64_t max_attempts, double time_limit, std::int64_t threads,

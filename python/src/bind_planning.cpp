@@ -102,8 +102,7 @@ void bind_planning(py::module_& m) {
         const std::vector<std::size_t> group = group_arg(*scene, group_value);
         auto c = std::make_shared<Candidates>();
         c->scene = scene;
-        c->options = candidate_options_arg(positions, orientations, scheme, seed);
-        c->options.object_orientations = object_orientations;
+        c->options = candidate_options_arg(positions, orientations, scheme, seed, object_orientations);
         c->ranking = ranking_name;
         grasp::RankingOptions ranking{ranking_arg(ranking_name), nullptr, std::nullopt};
         const std::optional<model::PoseSigma> sigma = pose_sigma_arg(pose_sigma);
@@ -159,8 +158,7 @@ void bind_planning(py::module_& m) {
           throw InputError("method", {}, "unknown method \"" + method + "\" (known: gp, rand-phys, rank-phys, rand-fil-phys)");
         }
         options.method = *parsed;
-        options.candidates = candidate_options_arg(positions, orientations, scheme, seed);
-        options.candidates.object_orientations = object_orientations;
+        options.candidates = candidate_options_arg(positions, orientations, scheme, seed, object_orientations);
         options.seed = options.candidates.seed;  // as the CLI: one seed for every random choice
         if (threads < 1 || threads > 256) {
           throw InputError("threads", {}, "must be in [1, 256], got " + std::to_string(threads));

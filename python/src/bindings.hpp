@@ -58,7 +58,7 @@ std::uint64_t seed_arg(const py::handle& seed);
 
 /// Candidate options from the keyword arguments, checked.
 grasp::CandidateOptions candidate_options_arg(std::int64_t positions, std::int64_t orientations,
-                                              const std::string& scheme, const py::handle& seed);
+                                              const std::string& scheme, const py::handle& seed, bool object_orientations = false);
 
 /// `ranking=`: "predicted" (mog's default) or "area" (the paper's).
 grasp::Ranking ranking_arg(const std::string& ranking);
@@ -142,10 +142,6 @@ struct Picking {
   physics::CellLayout layout;
 };
 using PickingPtr = std::shared_ptr<const Picking>;
-
-/// The keyword friction_model: None (the mode's), "frictionless" or "frictional";
-/// InputError naming it for another value.
-std::optional<physics::FrictionModel> friction_model_arg(const py::object& model);
 
 /// The picking options of mog.pick's and mog.Picker's keywords, checked as `mog pick`
 /// checks its flags (errors name the keywords).

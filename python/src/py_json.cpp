@@ -191,7 +191,7 @@ std::uint64_t seed_arg(const py::handle& seed) {
 }
 
 grasp::CandidateOptions candidate_options_arg(std::int64_t positions, std::int64_t orientations,
-                                              const std::string& scheme, const py::handle& seed) {
+                                              const std::string& scheme, const py::handle& seed, bool object_orientations) {
   grasp::CandidateOptions o;
   if (scheme != "grid" && scheme != "random") {
     throw InputError("scheme", {}, "unknown scheme \"" + scheme + "\" (known: grid, random)");
@@ -208,6 +208,7 @@ grasp::CandidateOptions candidate_options_arg(std::int64_t positions, std::int64
   }
   o.num_positions = static_cast<std::size_t>(positions);
   o.num_orientations = static_cast<std::size_t>(orientations);
+  o.object_orientations = object_orientations;
   o.seed = seed_arg(seed);
   return o;
 }

@@ -4,6 +4,7 @@
 
 #include "mog/experiments/records.hpp"
 #include "mog/io/options_json.hpp"
+#include "mog/io/pick_json.hpp"
 
 namespace mog::experiments {
 
@@ -198,9 +199,7 @@ io::Json picking_to_json(const PickingExperimentResult& r, bool records) {
     // what the mode planned with (multi+push has its own defaults: pick::mode_planner).
     pick::PickingOptions as_run = o.picking;
     as_run.mode = s.mode;
-    m["planner"] = {{"criterion", std::string(physics::to_string(pick::mode_planner_physics(as_run).criterion))},
-                    {"friction_model", std::string(physics::to_string(pick::mode_friction_model(as_run)))},
-                    {"object_orientations", pick::mode_planner(as_run).candidates.object_orientations}};
+    m["planner"] = io::mode_planner_to_json(as_run);
     if (s.landing_total.attempts > 0) {
       // the planner's predicted landing risk against the landings the cell observed.
       io::Json bins = io::Json::array();

@@ -222,6 +222,12 @@ Json picking_to_json(const pick::PickingResult& r, bool attempts_log) {
   return j;
 }
 
+Json mode_planner_to_json(const pick::PickingOptions& o) {
+  return Json{{"criterion", std::string(physics::to_string(pick::mode_planner_physics(o).criterion))},
+              {"friction_model", std::string(physics::to_string(pick::mode_friction_model(o)))},
+              {"object_orientations", pick::mode_planner(o).candidates.object_orientations}};
+}
+
 Json picking_options_to_json(const pick::PickingOptions& o) {
   Json j = Json::object();
   j["mode"] = std::string(pick::to_string(o.mode));
@@ -235,10 +241,8 @@ Json picking_options_to_json(const pick::PickingOptions& o) {
   j["planner"] = Json{{"method", std::string(plan::to_string(o.planner.method))},
                       {"positions", o.planner.candidates.num_positions},
                       {"orientations", o.planner.candidates.num_orientations},
-                      {"object_orientations", pick::mode_planner(o).candidates.object_orientations},
-                      {"friction_model", std::string(physics::to_string(pick::mode_friction_model(o)))},
-                      {"criterion", std::string(physics::to_string(pick::mode_planner_physics(o).criterion))},
                       {"ranking", std::string(grasp::to_string(o.planner.ranking))}};
+  j["planner"].update(mode_planner_to_json(o));
   if (o.planner.pose_sigma) {
     j["planner"]["pose_sigma"] = pose_sigma_to_json(*o.planner.pose_sigma);
     j["planner"]["max_landing_risk"] = o.planner.max_landing_risk;

@@ -378,7 +378,7 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
     }
     return stop(StopReason::no_grasp, std::move(detail));
   }
-  if (std::optional<PushChoice> push = push_first(seen, plan_group, *plan->grasp, a)) {
+  if (std::optional<PushChoice> push = push_first(seen, plan_group, *plan->grasp, planner, planner_physics, a)) {
     a.group = ids_of(seen, push->group_after);
     a.push = push->push;
     a.pushed = seen.object(push->pushed).id();
@@ -405,7 +405,8 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
 }
 
 std::optional<PushChoice> Picker::push_first(const model::Scene& seen, const ObjectGroup& group,
-                                             const grasp::Grasp& grasp, AttemptRecord& a) const {
+                                             const grasp::Grasp& grasp, const plan::PlannerOptions& planner,
+                                             const physics::PhysicsOptions& physics, AttemptRecord& a) const {
   const PickingOptions& o = state_.options;
   // pushes are the multi+push mode's, never on a grasp planned without the landing limit,
   // and at most max_in_a_row in a row.
@@ -415,7 +416,7 @@ std::optional<PushChoice> Picker::push_first(const model::Scene& seen, const Obj
   if (in_a_row >= o.push.max_in_a_row) return std::nullopt;
   // the motion time alone: a measured planning time would make the choice depend on the machine.
   const GraspNow now{group, o.motion_time_s, grasp};
-  const PushSearch search = plan_push(seen, now, mode_planner(o), mode_planner_physics(o), o.push);
+  const PushSearch search = plan_push(seen, now, planner, physics, o.push);
   a.planning_time_s += search.planning_time_s;
   a.simulations += search.simulated;
   return search.choice;

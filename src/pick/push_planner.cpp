@@ -173,17 +173,17 @@ std::vector<std::size_t> outside_nearest(const model::Scene& seen, const ObjectG
   return outside;
 }
 
-// axis_push_candidates on the push cluster `cluster` of `group`.
-std::vector<physics::Push> axis_pushes(const model::Scene& seen, const ObjectGroup& group, const ObjectGroup& cluster,
-                                       const grasp::Grasp& grasp, const PushOptions& options,
-                                       std::vector<std::size_t>* pushed) {
+// the pushes onto_axis gives for each object of `cluster` outside `group`, nearest to `c`
+// first, each onto the axis through `c` along axis_of(object), at most max_candidates.
+template <class AxisOf>
+std::vector<physics::Push> onto_axes(const model::Scene& seen, const ObjectGroup& group, const ObjectGroup& cluster,
+                                     geom::Vec2 c, const AxisOf& axis_of, const PushOptions& options,
+                                     std::vector<std::size_t>* pushed) {
   if (pushed != nullptr) pushed->clear();
   std::vector<physics::Push> out;
   if (group.empty()) return out;
-  const geom::Vec2 c{grasp.x, grasp.y};
-  const geom::Vec2 u{std::cos(grasp.theta), std::sin(grasp.theta)};
   for (const std::size_t o : outside_nearest(seen, cluster, group, c)) {
-    const std::optional<physics::Push> p = onto_axis(seen, group, o, c, u, options);
+    const std::optional<physics::Push> p = onto_axis(seen, group, o, c, axis_of(o), options);
     if (!p) continue;
     out.push_back(*p);
     if (pushed != nullptr) pushed->push_back(o);
@@ -192,24 +192,25 @@ std::vector<physics::Push> axis_pushes(const model::Scene& seen, const ObjectGro
   return out;
 }
 
+// axis_push_candidates on the push cluster `cluster` of `group`.
+std::vector<physics::Push> axis_pushes(const model::Scene& seen, const ObjectGroup& group, const ObjectGroup& cluster,
+                                       const grasp::Grasp& grasp, const PushOptions& options,
+                                       std::vector<std::size_t>* pushed) {
+  const geom::Vec2 u{std::cos(grasp.theta), std::sin(grasp.theta)};
+  return onto_axes(seen, group, cluster, {grasp.x, grasp.y}, [&](std::size_t) { return u; }, options, pushed);
+}
+
 // face_push_candidates on the push cluster `cluster` of `group`.
 std::vector<physics::Push> face_pushes(const model::Scene& seen, const ObjectGroup& group, const ObjectGroup& cluster,
                                        const PushOptions& options, std::vector<std::size_t>* pushed) {
-  if (pushed != nullptr) pushed->clear();
-  std::vector<physics::Push> out;
-  if (group.empty()) return out;
   geom::Vec2 c{};
   for (const std::size_t g : group) c = c + seen.object(g).footprint().centroid();
-  c = (1.0 / static_cast<double>(group.size())) * c;
-  for (const std::size_t o : outside_nearest(seen, cluster, group, c)) {
+  if (!group.empty()) c = (1.0 / static_cast<double>(group.size())) * c;
+  const auto own_axis = [&](std::size_t o) {
     const double theta = geom::narrowest_direction(seen.object(o).footprint().vertices());
-    const std::optional<physics::Push> p = onto_axis(seen, group, o, c, {std::cos(theta), std::sin(theta)}, options);
-    if (!p) continue;
-    out.push_back(*p);
-    if (pushed != nullptr) pushed->push_back(o);
-    if (out.size() >= options.max_candidates) break;
-  }
-  return out;
+    return geom::Vec2{std::cos(theta), std::sin(theta)};
+  };
+  return onto_axes(seen, group, cluster, c, own_axis, options, pushed);
 }
 
 }  // namespace

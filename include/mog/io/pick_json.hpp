@@ -43,9 +43,14 @@ Json metrics_to_json(const pick::PickingMetrics& m);
 /// attempt.
 Json picking_to_json(const pick::PickingResult& r, bool attempts_log = true);
 
+/// What the run's mode plans with (pick::mode_planner, pick::mode_planner_physics):
+/// {criterion, friction_model, object_orientations}.
+Json mode_planner_to_json(const pick::PickingOptions& o);
+
 /// The options a run was made with (for experiment files): mode, seed, motion_time_s,
 /// max_attempts, time_limit_s, pose_noise [xy, theta], overlap_tolerance, planner
-/// {method, positions, orientations, criterion}, and the robot block when there is one.
+/// {method, positions, orientations, ranking, and mode_planner_to_json's fields}, and the
+/// robot block when there is one.
 Json picking_options_to_json(const pick::PickingOptions& o);
 
 }  // namespace mog::io

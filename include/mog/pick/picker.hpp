@@ -141,9 +141,10 @@ class Picker {
   void settle(AttemptRecord a);
   void settle_pending(const model::Scene& seen);
   std::optional<Step> stop(StopReason reason, std::string detail);
-  // multi+push: the push to make before `grasp`, planned for `group`, if one pays; adds
-  // its search's planning to `a`.
+  // multi+push: the push to make before `grasp`, planned for `group` with `planner` and
+  // `physics` (the mode's), if one pays; adds its search's planning to `a`.
   std::optional<PushChoice> push_first(const model::Scene& seen, const ObjectGroup& group, const grasp::Grasp& grasp,
+                                       const plan::PlannerOptions& planner, const physics::PhysicsOptions& physics,
                                        AttemptRecord& a) const;
 
   PickerState state_;
