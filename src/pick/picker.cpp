@@ -106,6 +106,22 @@ class ChangeDetector {
   std::map<std::string, geom::Pose2>& last_;
 };
 
+// the group the last attempt gathered, when it was a push made and every object of that
+// group is still seen.
+std::optional<ObjectGroup> gathered_group(const model::Scene& seen, const std::vector<AttemptRecord>& attempts) {
+  if (attempts.empty() || !attempts.back().push || attempts.back().execution.outcome != physics::AttemptOutcome::pushed) {
+    return std::nullopt;
+  }
+  ObjectGroup g;
+  for (const std::string& id : attempts.back().group) {
+    const std::optional<std::size_t> i = seen.find(id);
+    if (!i) return std::nullopt;
+    g.push_back(*i);
+  }
+  std::sort(g.begin(), g.end());
+  return g;
+}
+
 // the time of the attempts so far: planning + motion, summed in attempt order.
 double attempt_time(const std::vector<AttemptRecord>& attempts) {
   double t = 0.0;
@@ -335,6 +351,14 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
     std::vector<ScoredGroup> scored = score_sub_groups(
         seen, planner, planner_physics, [&](const ObjectGroup& g) { return failed.contains(ids_of(seen, g)); });
     a.planning_time_s += model::seconds_since(scoring);
+    // the group the last push gathered first: the push was made for its grasp, and
+    // another grasp or push first may undo what it gathered.
+    if (const std::optional<ObjectGroup> g = gathered_group(seen, state_.result.attempts)) {
+      if (!failed.contains(ids_of(seen, *g))) {
+        tried.insert(*g);
+        try_group(*g, planner);
+      }
+    }
     while (!plan) {
       const std::vector<ScoredGroup> cover = fewest_grasps_cover(scored);
       if (cover.empty()) break;

@@ -261,6 +261,20 @@ ClusterCover cover_of(const model::Scene& scene, const ObjectGroup& objects, con
 
 }  // namespace
 
+std::optional<model::Scene> aimed_table(const model::Scene& seen, std::size_t o, const physics::Push& p,
+                                        const PushOptions& options) {
+  const double travel = std::max(0.0, p.length_m - options.clearance_m);
+  const geom::Pose2 at = seen.object(o).pose();
+  const model::SceneObject moved = seen.object(o).with_pose(
+      {at.x + travel * std::cos(p.direction_rad), at.y + travel * std::sin(p.direction_rad), at.theta});
+  std::vector<model::SceneObject> objects(seen.objects().begin(), seen.objects().end());
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    if (i != o && geom::overlaps(objects[i].footprint().vertices(), moved.footprint().vertices())) return std::nullopt;
+  }
+  objects[o] = moved;
+  return model::Scene::make(std::move(objects), seen.gripper());
+}
+
 PushSearch plan_push(const model::Scene& seen, const GraspNow& now, const plan::PlannerOptions& planner,
                      const physics::PhysicsOptions& physics, const PushOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -300,6 +314,13 @@ PushSearch plan_push(const model::Scene& seen, const GraspNow& now, const plan::
     const physics::Push& p = candidates[k];
     const double push_time = push_time_s(options, p);
     if (static_cast<double>(grasps_now - std::min(grasps_now, fewest)) * now.motion_time_s - push_time <= best) continue;
+    // a push that would save no grasp even if it went exactly as aimed is not simulated.
+    if (const std::optional<model::Scene> aimed = aimed_table(seen, pushed[k], p, options)) {
+      if (cover_of(*aimed, cluster, planner, physics).grasps >= grasps_now) {
+        ++search.not_aimed;
+        continue;
+      }
+    }
     const std::unique_ptr<physics::PickingCell> cell = physics::make_mujoco_cell(seen, world);
     const physics::Execution e = cell->push(p);
     ++search.simulated;

@@ -14,7 +14,9 @@
 
 #include "mog/geom/polygon_ops.hpp"
 #include "mog/io/library_json.hpp"
+#include "mog/pick/clearing_cover.hpp"
 #include "mog/pick/object_groups.hpp"
+#include "mog/pick/picker.hpp"
 #include "mog/pick/picking.hpp"
 
 namespace mog::pick {
@@ -160,13 +162,14 @@ TEST(PlanPush, NoPushWhenTheGraspTakesTheWholeCluster) {
 TEST(PlanPush, APushThatCannotGainIsNotMade) {
   // a row of three graspable now and a fourth cube 60 mm beyond: grasping now takes two
   // grasps (the row, then the fourth). A push could at best save one, 12.2 s, for its
-  // 4.5 s, so it is simulated; but no grasp holds four cubes, so the table it leaves
-  // still needs two, and nothing is chosen.
+  // 4.5 s; but no grasp holds four cubes, so even the table each push aims at still needs
+  // two: none is simulated, and nothing is chosen.
   const model::Scene s = model::Scene::make(
       {cube("a", 0.0, 0.0), cube("b", 0.026, 0.0), cube("c", 0.052, 0.0), cube("d", 0.052, 0.06)});
   const PushSearch r = plan_push(s, {{0, 1, 2}, 12.2}, {}, {}, {});
   EXPECT_GT(r.candidates, 0u);
-  EXPECT_GT(r.simulated, 0u);
+  EXPECT_EQ(r.not_aimed, r.candidates);
+  EXPECT_EQ(r.simulated, 0u);
   EXPECT_FALSE(r.choice);
   // a push that takes as long as the grasp it could save is not even simulated.
   PushOptions long_push;
@@ -178,6 +181,26 @@ TEST(PlanPush, APushThatCannotGainIsNotMade) {
   const PushSearch two = plan_push(apart(), {{0}, 12.2}, {}, {}, long_push);
   EXPECT_EQ(two.simulated, 0u);
   EXPECT_FALSE(two.choice);
+}
+
+TEST(AimedTable, MovesThePushedObjectThePushsTravelAndNothingElse) {
+  const model::Scene s = model::Scene::make({cube("a", 0.0, 0.0), cube("b", 0.10, 0.0, 0.2)});
+  const PushOptions o;
+  const double face = physics::push_face_offset_m(s.gripper());
+  // b pushed 60 mm along +y from clearance behind its -y face.
+  const physics::Push up{{0.10, -kHalf - face - o.clearance_m}, 0.5 * std::numbers::pi, 0.06};
+  const std::optional<model::Scene> aimed = aimed_table(s, 1, up, o);
+  ASSERT_TRUE(aimed);
+  ASSERT_EQ(aimed->size(), 2u);
+  EXPECT_EQ(aimed->object(0).pose(), s.object(0).pose());
+  EXPECT_EQ(aimed->object(1).id(), "b");
+  EXPECT_NEAR(aimed->object(1).pose().x, 0.10, 1e-12);
+  EXPECT_NEAR(aimed->object(1).pose().y, 0.06 - o.clearance_m, 1e-12);
+  EXPECT_DOUBLE_EQ(aimed->object(1).pose().theta, 0.2);
+  // pushed 90 mm towards a, b would end inside it: the push moves a too, and only a
+  // simulation can tell where.
+  const physics::Push onto_a{{0.10 + kHalf + face + o.clearance_m, 0.0}, std::numbers::pi, 0.09};
+  EXPECT_FALSE(aimed_table(s, 1, onto_a, o));
 }
 
 // a pair graspable now, and beside it two cubes no grasp holds together as they lie:
@@ -264,6 +287,38 @@ TEST(MultiPush, PushesTwoCubesTogetherAndPicksBothInOneGrasp) {
   EXPECT_NEAR(m.push_time_s, push.planning_time_s + push.motion_time_s, 1e-12);
   EXPECT_NEAR(m.attempt_time_s, m.push_time_s + r.attempts[1].planning_time_s + r.attempts[1].motion_time_s, 1e-9);
   EXPECT_EQ(r.stop, StopReason::table_clear);
+}
+
+// After a push the next step grasps the group the push gathered, though another group
+// as large and as likely comes first in the cover's order: a copy of the gathered pair
+// (seen only now, as when the camera missed it), listed first.
+TEST(MultiPush, AfterAPushTheNextStepGraspsTheGroupItGathered) {
+  PickingOptions o;
+  o.mode = PickMode::multi_push;
+  Picker picker(o);
+  const model::Scene before = apart();
+  const std::optional<Step> push = picker.next(before);
+  ASSERT_TRUE(push && push->push);
+  EXPECT_THAT(push->group, ElementsAre("a", "b"));
+  const auto cell = physics::make_mujoco_cell(before);
+  ASSERT_EQ(cell->push(*push->push).outcome, physics::AttemptOutcome::pushed);
+  picker.report(*push, StepReport::success());
+  std::vector<model::SceneObject> seen;
+  for (const model::SceneObject& obj : cell->table().objects()) {
+    const geom::Pose2 p = obj.pose();
+    seen.push_back(obj.with_pose({p.x, p.y + 0.2, p.theta}));
+    seen.back() = model::SceneObject("0" + obj.id(), *io::builtin_library().find("small_yellow_cube"), seen.back().pose());
+  }
+  for (const model::SceneObject& obj : cell->table().objects()) seen.push_back(obj);
+  const model::Scene after = model::Scene::make(std::move(seen));
+  const std::vector<ScoredGroup> cover =
+      fewest_grasps_cover(score_sub_groups(after, mode_planner(o), mode_planner_physics(o)));
+  ASSERT_EQ(cover.size(), 2u);
+  ASSERT_THAT(cover.front().group, ElementsAre(0u, 1u));  // the copy first
+  const std::optional<Step> next = picker.next(after);
+  ASSERT_TRUE(next);
+  EXPECT_FALSE(next->push);
+  EXPECT_THAT(next->group, ElementsAre("a", "b"));
 }
 
 // four cubes in a zigzag: c1 and c2 side by side (11 mm apart, the tightest pair), c0

@@ -78,10 +78,22 @@ struct PushChoice {
 struct PushSearch {
   std::optional<PushChoice> choice;
   std::size_t candidates = 0;   ///< pushes generated
-  std::size_t simulated = 0;    ///< of those, simulated (the others land the jaws on an object)
+  /// of those, not simulated: the table each aims at (the pushed object moved the push's
+  /// travel, nothing else moved) needs no fewer grasps than grasping now
+  std::size_t not_aimed = 0;
+  std::size_t simulated = 0;    ///< of those, simulated
   std::size_t grasp_plans = 0;  ///< groups planned on the pushed tables
   double planning_time_s = 0.0;
 };
+
+/// The table push `p` of object `o` aims at: `o` moved the push's travel along it (the
+/// push's length less clearance_m, the gap its pushing face starts behind the object),
+/// every other object where it lies, indices as in `seen`; nullopt when `o` there would
+/// overlap another object, which the push would then move too (only a simulation can
+/// place both). plan_push simulates no push whose aimed table needs as many grasps as
+/// grasping now.
+std::optional<model::Scene> aimed_table(const model::Scene& seen, std::size_t o, const physics::Push& p,
+                                        const PushOptions& options);
 
 /// The cluster a push gathers: the objects whose centres are chained within
 /// options.reach_m of each other, holding every object of `group` (sorted), and every
