@@ -594,7 +594,8 @@ class Picker:
                  motion_time: float = 12.2, max_attempts: int = 100, time_limit: float = 0.0, threads: int = 1,
                  positions: int = 70, orientations: int = 7, scheme: Scheme = "grid", criterion: Criterion = "lift",
                  ranking: Ranking = "predicted", pose_sigma: Optional[tuple[float, float]] = None,
-                 robot: Optional[Robot] = None, friction_model: Optional[str] = None) -> None: ...
+                 robot: Optional[Robot] = None, friction_model: Optional[str] = None,
+                 object_orientations: bool = False) -> None: ...
     def next(self, scene: Union[Scene, dict]) -> Optional[Step]: ...
     def report(self, step: Union[Step, dict], outcome: StepOutcome) -> None: ...
     @property
@@ -631,7 +632,7 @@ def pick(scene: Optional[Scene] = None, mode: PickMode = "multi", seed: int = 0,
          record: bool = False, ranking: Ranking = "predicted",
          pose_sigma: Optional[tuple[float, float]] = None, landing_risk: float = 0.05, cell: Optional[object] = None,
          robot: Optional[Robot] = None, perception: str = "pose-noise", camera: Optional[Union[Camera, dict]] = None,
-         friction_model: Optional[str] = None) -> Picking:
+         friction_model: Optional[str] = None, object_orientations: bool = False) -> Picking:
     """Clears a table in the simulated picking cell, as `mog pick`, or with your own cell."""
 
 def perceive(color: npt.NDArray[np.uint8], depth: Union[npt.NDArray[np.uint16], npt.NDArray[np.float32]],

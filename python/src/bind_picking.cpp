@@ -76,12 +76,12 @@ pick::PickingOptions picking_options_arg(const std::string& mode, const py::obje
                                          double motion_time, std::int64_t max_attempts, double time_limit, std::int64_t threads,
                                          std::int64_t positions, std::int64_t orientations, const std::string& scheme,
                                          const std::string& criterion, const std::string& ranking, const py::object& pose_sigma,
-                                         const py::object& friction_model) {
+                                         const py::object& friction_model, bool object_orientations) {
   pick::PickingOptions o;
   const auto parsed = pick::parse_pick_mode(mode);
   if (!parsed) throw InputError("mode", {}, "unknown mode \"" + mode + "\" (known: " + pick::pick_mode_names() + ")");
   o.mode = *parsed;
-  o.planner.candidates = candidate_options_arg(positions, orientations, scheme, seed);
+  o.planner.candidates = candidate_options_arg(positions, orientations, scheme, seed, object_orientations);
   o.planner.seed = o.planner.candidates.seed;
   o.planner.threads = ranged_count("threads", threads, 1, 256);
   o.planner.ranking = ranking_arg(ranking);
@@ -267,12 +267,12 @@ void bind_picking(py::module_& m) {
          std::int64_t positions, std::int64_t orientations, const std::string& scheme, const std::string& criterion_name,
          double object_friction, double table_friction, double jaw_friction, double arm_speed, bool record,
          const std::string& ranking, const py::object& pose_sigma, double landing_risk, const py::object& cell, const py::object& robot,
-         const std::string& perception, const py::object& camera, const py::object& friction_model) {
+         const std::string& perception, const py::object& camera, const py::object& friction_model, bool object_orientations) {
         // the checks and ranges of `mog pick`'s flags, named by the keywords.
         auto p = std::make_shared<Picking>();
         pick::PickingOptions& o = p->options;
         o = picking_options_arg(mode, seed, pose_noise, motion_time, max_attempts, time_limit, threads, positions, orientations,
-                                scheme, criterion_name, ranking, pose_sigma, friction_model);
+                                scheme, criterion_name, ranking, pose_sigma, friction_model, object_orientations);
         o.planner.max_landing_risk = ranged("landing_risk", landing_risk, 0.0, 1.0);
         const std::optional<pick::CameraKind> kind = pick::parse_camera_kind(perception);
         if (!kind) throw InputError("perception", {}, "must be \"pose-noise\" or \"rgbd\", got \"" + perception + "\"");
@@ -324,6 +324,7 @@ void bind_picking(py::module_& m) {
       py::arg("arm_speed") = 0.5, py::arg("record") = false, py::arg("ranking") = "predicted",
       py::arg("pose_sigma") = py::none(), py::arg("landing_risk") = plan::kDefaultMaxLandingRisk, py::arg("cell") = py::none(), py::arg("robot") = py::none(),
       py::arg("perception") = "pose-noise", py::arg("camera") = py::none(), py::arg("friction_model") = py::none(),
+      py::arg("object_orientations") = false,
       "Clears the table `scene` (None: the built-in 33-object paper table) in the simulated picking\n"
       "cell, as `mog pick`: mode 'multi' (the paper's picking system, Alg. 1: the largest object\n"
       "groups first), 'single' (the baseline) or 'multi+push' (multi with a cluster's sub-groups and\n"
@@ -331,7 +332,9 @@ void bind_picking(py::module_& m) {
       "the planner; pose_noise: (sigma_xy, sigma_theta) of the camera (m, rad); motion_time: the arm's\n"
       "time per attempt for PPH (s); max_attempts, time_limit (s, 0: none); threads: planner\n"
       "simulations at once (the run does not change); positions, orientations, scheme, criterion: the\n"
-      "planner's; ranking: the planner's 'predicted' (mog's) or 'area' (the paper's); pose_sigma:\n"
+      "planner's; object_orientations: also close along each object's narrowest direction and the\n"
+      "group's line (multi+push always does); ranking: the planner's 'predicted' (mog's) or 'area'\n"
+      "(the paper's); pose_sigma:\n"
       "(sxy, stheta) told to the planner (m, rad), which then skips grasps whose jaws land on an\n"
       "object with a probability above landing_risk and ranks and verifies on perturbed copies; plant_*_friction, arm_speed (m/s): the cell's. record=True keeps each attempt's\n"
       "table, observation and frames (for replay_html). robot: a mog.Robot; each attempt then\n"

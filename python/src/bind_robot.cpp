@@ -261,10 +261,10 @@ void bind_robot(py::module_& m) {
                        std::int64_t max_attempts, double time_limit, std::int64_t threads, std::int64_t positions,
                        std::int64_t orientations, const std::string& scheme, const std::string& criterion,
                        const std::string& ranking, const py::object& pose_sigma, const py::object& robot,
-                       const py::object& friction_model) {
+                       const py::object& friction_model, bool object_orientations) {
              pick::PickingOptions o = picking_options_arg(mode, seed, pose_noise, motion_time, max_attempts, time_limit, threads,
                                                           positions, orientations, scheme, criterion, ranking, pose_sigma,
-                                                          friction_model);
+                                                          friction_model, object_orientations);
              if (!robot.is_none()) o.robot = robot.cast<pick::Robot>();
              return pick::Picker(o);
            }),
@@ -273,7 +273,7 @@ void bind_robot(py::module_& m) {
            py::arg("max_attempts") = pick::PickingOptions{}.max_attempts, py::arg("time_limit") = 0.0, py::arg("threads") = 1,
            py::arg("positions") = 70, py::arg("orientations") = 7, py::arg("scheme") = "grid", py::arg("criterion") = "lift",
            py::arg("ranking") = "predicted", py::arg("pose_sigma") = py::none(), py::arg("robot") = py::none(),
-           py::arg("friction_model") = py::none(),
+           py::arg("friction_model") = py::none(), py::arg("object_orientations") = false,
            "The options of mog.pick: mode 'multi', 'single' or 'multi+push', seed, pose_noise (sxy, stheta): the\n"
            "camera's error (m, rad), which decides when the table changed; robot: a mog.Robot for\n"
            "robot-frame steps. Fixed for the run (and kept in its state).")

@@ -149,7 +149,7 @@ pick::PickingOptions picking_options_arg(const std::string& mode, const py::obje
                                          double motion_time, std::int64_t max_attempts, double time_limit, std::int64_t threads,
                                          std::int64_t positions, std::int64_t orientations, const std::string& scheme,
                                          const std::string& criterion, const std::string& ranking, const py::object& pose_sigma,
-                                         const py::object& friction_model);
+                                         const py::object& friction_model, bool object_orientations = false);
 
 /// The simulated cell's options of the keywords plant_*_friction and arm_speed (m/s),
 /// checked as `mog pick` checks its flags.

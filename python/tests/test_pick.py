@@ -71,6 +71,25 @@ def test_multi_push_pushes_two_cubes_together_as_the_cli_does(tmp_path, cli_json
     assert mog.pick(scene, mode="multi").options["planner"]["friction_model"] == "frictionless"
 
 
+def test_object_orientations_as_the_cli(tmp_path, cli_json):
+    # a stack of five plates lying along y: the paper's system closes along the objects'
+    # own direction only when told to, as `mog pick --object-orientations`.
+    plates = [{"id": k, "shape": "r_1", "pose": [0, 0.015 * i, 0]} for i, k in enumerate("abcde")]
+    scene = mog.Scene.from_dict({"objects": plates})
+    path = tmp_path / "stack.json"
+    scene.save(str(path))
+    own = mog.pick(scene, mode="multi", object_orientations=True)
+    assert own.options["planner"]["object_orientations"] is True
+    assert without_timing(own.to_dict()) == without_timing(
+        cli_json("pick", "--scene", path, "--mode", "multi", "--object-orientations", "--quiet"))
+    assert mog.pick(scene, mode="multi").options["planner"]["object_orientations"] is False
+    assert own.attempts_log[0].objects_picked == 5 and own.attempts == 1
+    picker = mog.Picker("multi", object_orientations=True)
+    step = picker.next(scene)
+    assert step.grasp == own.attempts_log[0].grasp
+    assert mog.Picker("multi").next(scene).grasp != step.grasp
+
+
 def test_the_default_table_and_the_options(cli_json):
     run = mog.pick(mode="single", max_attempts=1, seed=5, pose_noise=(0.001, 0.017), motion_time=12.0)
     assert run.objects_total == 33 and run.attempts == 1 and run.mode == "single"

@@ -14,6 +14,7 @@
 
 #include "mog/geom/polygon_ops.hpp"
 #include "mog/io/library_json.hpp"
+#include "mog/io/picker_json.hpp"
 #include "mog/pick/clearing_cover.hpp"
 #include "mog/pick/object_groups.hpp"
 #include "mog/pick/picker.hpp"
@@ -315,10 +316,17 @@ TEST(MultiPush, AfterAPushTheNextStepGraspsTheGroupItGathered) {
       fewest_grasps_cover(score_sub_groups(after, mode_planner(o), mode_planner_physics(o)));
   ASSERT_EQ(cover.size(), 2u);
   ASSERT_THAT(cover.front().group, ElementsAre(0u, 1u));  // the copy first
+  // a picker resumed from its state's JSON (as `mog next` runs) does the same.
+  Picker resumed = Picker::from_state(io::picker_state_from_json(io::picker_state_to_json(picker.state())));
   const std::optional<Step> next = picker.next(after);
   ASSERT_TRUE(next);
   EXPECT_FALSE(next->push);
   EXPECT_THAT(next->group, ElementsAre("a", "b"));
+  const std::optional<Step> again = resumed.next(after);
+  ASSERT_TRUE(again);
+  EXPECT_FALSE(again->push);
+  EXPECT_EQ(again->group, next->group);
+  EXPECT_EQ(again->grasp, next->grasp);
 }
 
 // four cubes in a zigzag: c1 and c2 side by side (11 mm apart, the tightest pair), c0
