@@ -318,7 +318,7 @@ struct CameraRenderer::Impl {
   }
 };
 
-CameraRenderer::CameraRenderer(CameraRenderOptions options) : impl_(std::make_unique<Impl>(options)) {
+CameraRenderer::CameraRenderer(const CameraRenderOptions& options) : impl_(std::make_unique<Impl>(options)) {
   validate_options(impl_->options);
   detail::install_handlers();
   impl_->gl = detail::make_gl_context(impl_->options.backend);

@@ -129,7 +129,7 @@ class CameraRenderer {
   /// Makes the OpenGL context: throws RenderError(no_gl_context) saying what was tried
   /// when none can be made, InputError for a bad MOG_GL value, std::invalid_argument for
   /// options out of range.
-  explicit CameraRenderer(CameraRenderOptions options = {});
+  explicit CameraRenderer(const CameraRenderOptions& options = {});
   ~CameraRenderer();
   CameraRenderer(const CameraRenderer&) = delete;
   CameraRenderer& operator=(const CameraRenderer&) = delete;
