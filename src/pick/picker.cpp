@@ -364,7 +364,7 @@ std::optional<Step> Picker::next(const model::ResolvedObservation& obs) {
       if (cover.empty()) break;
       const ObjectGroup g = cover.front().group;
       std::erase_if(scored, [&](const ScoredGroup& s) { return s.group == g; });
-      tried.insert(g);
+      if (!tried.insert(g).second) continue;  // the gathered group, planned above without a grasp
       try_group(g, planner);
     }
   }
