@@ -103,16 +103,7 @@ void add_robot_flag(CLI::App& cmd, std::string& file) {
 }
 
 void check_criterion(const PickRunFlags& f, const pick::PickingOptions& options, std::span<const pick::PickMode> modes) {
-  if (!f.physics_given.criterion) return;
-  for (const pick::PickMode m : modes) {
-    pick::PickingOptions o = options;
-    o.mode = m;
-    if (pick::mode_friction_model(o) == physics::FrictionModel::frictional) {
-      throw InputError("--criterion", {},
-                       "is set by the frictional model (lift-frictional), which " + std::string(pick::to_string(m)) +
-                           " plans with here; give --friction-model frictionless to plan with another criterion");
-    }
-  }
+  if (f.physics_given.criterion) pick::check_criterion_given(options, modes, "--criterion", "--friction-model frictionless");
 }
 
 pick::PickingOptions picking_options(const PickRunFlags& f) {

@@ -3,6 +3,7 @@
 // the GIL held; the run goes without it.
 
 #include <cmath>
+#include <span>
 
 #include <pybind11/stl.h>
 
@@ -94,10 +95,8 @@ pick::PickingOptions picking_options_arg(const std::string& mode, const py::obje
   o.max_attempts = ranged_count("max_attempts", max_attempts, 1, 100000);
   o.time_limit_s = ranged("time_limit", time_limit, 0.0, 1e7);
   o.friction_model = friction_model_arg(friction_model);
-  if (criterion != "lift" && pick::mode_friction_model(o) == physics::FrictionModel::frictional) {
-    throw InputError("criterion", {},
-                     "is set by the frictional model (lift-frictional), which " + std::string(pick::to_string(o.mode)) +
-                         " plans with here; give friction_model=\"frictionless\" to plan with another criterion");
+  if (criterion != "lift") {
+    pick::check_criterion_given(o, std::span<const pick::PickMode>(&o.mode, 1), "criterion", "friction_model=\"frictionless\"");
   }
   return o;
 }

@@ -47,6 +47,19 @@ physics::FrictionModel mode_friction_model(const PickingOptions& options) {
   return options.mode == PickMode::multi_push ? physics::FrictionModel::frictional : physics::FrictionModel::frictionless;
 }
 
+void check_criterion_given(const PickingOptions& options, std::span<const PickMode> modes, const std::string& criterion,
+                           const std::string& frictionless) {
+  for (const PickMode m : modes) {
+    PickingOptions o = options;
+    o.mode = m;
+    if (mode_friction_model(o) == physics::FrictionModel::frictional) {
+      throw InputError(criterion, {},
+                       "is set by the frictional model (lift-frictional), which " + std::string(to_string(m)) +
+                           " plans with here; give " + frictionless + " to plan with another criterion");
+    }
+  }
+}
+
 physics::PhysicsOptions mode_planner_physics(const PickingOptions& options) {
   return physics::with_friction_model(options.planner_physics, mode_friction_model(options));
 }

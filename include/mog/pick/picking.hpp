@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -160,6 +161,13 @@ physics::PhysicsOptions mode_planner_physics(const PickingOptions& options);
 /// The friction model mode_planner_physics applies: options.friction_model, else
 /// frictional for multi+push, else frictionless (planner_physics as given).
 physics::FrictionModel mode_friction_model(const PickingOptions& options);
+
+/// For a criterion the user set (`criterion`: the flag or keyword that set it): throws
+/// InputError naming it when one of `modes` plans with the frictional model, which sets
+/// the criterion (lift-frictional); `frictionless` says how to choose the frictionless
+/// model instead (a flag or a keyword).
+void check_criterion_given(const PickingOptions& options, std::span<const PickMode> modes, const std::string& criterion,
+                           const std::string& frictionless);
 
 /// Called after each attempt with the record and the objects left on the table.
 using AttemptCallback = std::function<void(const AttemptRecord&, std::size_t objects_left)>;
